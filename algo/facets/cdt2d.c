@@ -99,7 +99,15 @@ static cdt3_status fold(fct_cdt *c, const char *fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
-  return core_error(c->ctx, CDT3_EFAIL, "%s folds when projected on its plane: %s",
+  /* With input points only, the fold is the input's: the warped facet is no
+   * simple polygon in its plane (an invalid PLC, exit 3). With Steiner
+   * points, it may be this mesher's doing (exit 1). */
+  int steiner = 0;
+  for (uint32_t v = 0; v < c->nv && !steiner; v++)
+    steiner = c->glob[v] != PLC_NONE && c->glob[v] >= c->pp->npoints;
+  return core_error(c->ctx, steiner ? CDT3_EFAIL : CDT3_EINPUT,
+                    steiner ? "%s folds when projected on its plane: %s"
+                            : "%s folds when projected on its plane (no simple polygon there): %s",
                     fct_name(c->pp, c->facet, nm, sizeof nm), what);
 }
 

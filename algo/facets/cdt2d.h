@@ -30,8 +30,10 @@
  * Folding: a strongly warped facet can fold in projection. Any projected
  * degeneracy that is not a 3D one (two vertices on one projected point, a
  * vertex on a projected segment, two projected segments crossing) is reported
- * as CDT3_EFAIL "NAME:LINE: facet F folds when projected ...". The 3D
- * degeneracies are excluded beforehand by plc_check_segments.
+ * as "NAME:LINE: facet F folds when projected ...": CDT3_EINPUT while the
+ * facet has input points only (the input facet is no simple polygon in its
+ * plane), else CDT3_EFAIL. The 3D degeneracies are excluded beforehand by
+ * plc_check_segments.
  */
 #ifndef CDT3_CDT2D_H
 #define CDT3_CDT2D_H

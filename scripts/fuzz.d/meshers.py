@@ -192,7 +192,32 @@ def signature(res):
     elif res["cls"] == "invalid":
         m = re.search(r"failed ([A-Z,]+)", res["note"])
         sig.append(m.group(1) if m else res["note"][:40])
+    elif res["cls"] == "error":
+        sig += [res["note"], error_pattern(res)]
     return tuple(sig)
+
+
+def error_pattern(res):
+    """A clean error's message with its numbers and FILE:LINE prefix taken out:
+    'facets # and # intersect (...)'. Two errors with one pattern are one
+    failure (one reproducer); an error that changes its pattern while being
+    minimized has become another failure."""
+    lines = [l for l in res.get("output", "").split(" | ") if l.strip()]
+    msg = lines[-1] if lines else ""
+    msg = re.sub(r"^\S*?:\d+: ", "", msg.strip())
+    msg = re.sub(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", "#", msg)
+    return msg[:160]
+
+
+def error_kind(res, base_res):
+    """For a clean error of a mesher with cdt3's exit codes: 'base-invalid'
+    when it refused the input as invalid (exit 3) and refuses the unperturbed
+    base the same way (the right answer: the base itself is the reproducer);
+    'rejected' for exit 3 on a perturbed input whose base it accepted; 'failed'
+    for any other error (meshing failed, a limit). TetGen's errors: 'failed'."""
+    if res["rc"] == 3 and base_res is not None and base_res["cls"] == "error" and base_res["rc"] == 3:
+        return "base-invalid"
+    return "rejected" if res["rc"] == 3 else "failed"
 
 
 def run_case(mesher, inp, work, verifier, timeout):

@@ -27,7 +27,27 @@ def summarize(cases, mesher_names):
             _bump(total, r["mesher"], "all", r["cls"])
     perturb_errors = sum(1 for c in cases if "perturb_error" in c)
     return {"meshers": mesher_names, "by_mode": _rates(by_mode), "by_decade": _rates(by_decade),
-            "total": _rates(total), "perturb_errors": perturb_errors}
+            "total": _rates(total), "perturb_errors": perturb_errors, "errors": _errors(cases)}
+
+
+def _errors(cases):
+    """Per mesher: its clean errors by kind (base-invalid, rejected, failed;
+    TetGen's are not sorted), the distinct failures (one reproducer each),
+    how many were minimized and how many minimized reproducers still fail."""
+    out = {}
+    for c in cases:
+        for r in c.get("results", []):
+            if r["cls"] != "error":
+                continue
+            e = out.setdefault(r["mesher"], {"base-invalid": 0, "rejected": 0, "failed": 0, "unsorted": 0,
+                                             "distinct": 0, "minimized": 0, "confirmed": 0})
+            e[r.get("error_kind", "unsorted")] += 1
+            if r.get("saved") and r.get("reproducer") == r.get("saved"):
+                e["distinct"] += 1
+                if r.get("minimized"):
+                    e["minimized"] += 1
+                    e["confirmed"] += bool(r["minimized"].get("confirmed"))
+    return out
 
 
 def _decade_key(k):
@@ -48,6 +68,15 @@ def render(summary):
                 r = rows[k]
                 lines.append("%-14s %-8s %5d " % (m, k, r["n"]) + " ".join("%10d" % r[c] for c in cols)
                              + "  %5.1f" % (100 * r["bad_rate"]))
+    errs = summary.get("errors", {})
+    if errs:
+        keys = ("base-invalid", "rejected", "failed", "unsorted", "distinct", "minimized", "confirmed")
+        lines.append("== clean errors (base-invalid: the base is refused too; distinct: one reproducer each, "
+                     "under failures/)")
+        lines.append("%-14s " % "mesher" + " ".join("%12s" % k for k in keys))
+        for m in summary["meshers"]:
+            if m in errs:
+                lines.append("%-14s " % m + " ".join("%12d" % errs[m][k] for k in keys))
     if summary["perturb_errors"]:
         lines.append("(%d cases where cdt3 perturb refused the input)" % summary["perturb_errors"])
     return "\n".join(lines)

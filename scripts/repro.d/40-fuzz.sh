@@ -54,5 +54,29 @@ if bad:
         print("- ... {} more".format(len(bad) - 40))
 else:
     print("No bad runs.")
+errs = d["rates"].get("errors", {})
+if errs:
+    print()
+    print("Clean errors by kind: base-invalid = the input is refused as an invalid PLC and so is its "
+          "unperturbed base (the right answer); rejected = refused as invalid although the base is "
+          "accepted (the perturbation broke the PLC, e.g. a jitter above a slab's thickness); failed = "
+          "meshing failed or hit a limit on the input. Each distinct rejected or failed error (mesher, "
+          "base, exit code, message pattern) is saved once and minimized under `out/repro/fuzz/failures/`.")
+    print()
+    keys = ["base-invalid", "rejected", "failed", "distinct", "minimized", "confirmed"]
+    print("| mesher | " + " | ".join(keys) + " |")
+    print("|---|" + "---|" * len(keys))
+    for m, e in errs.items():
+        if e.get("unsorted"):
+            continue
+        print("| {} | ".format(m) + " | ".join(str(e[k]) for k in keys) + " |")
+    fails = [(c["id"], r["mesher"], r["error_kind"], r["output"].split(" | ")[-1]) for c in d["cases"]
+             for r in c["results"] if r.get("error_kind") == "failed" and r.get("saved")]
+    if fails:
+        print()
+        print("Distinct failures (meshing failed or a limit):")
+        print()
+        for i, m, k, msg in fails[:30]:
+            print("- case {} {}: {}".format(i, m, msg[:200].replace("|", "/")))
 PYEOF
 exit 0

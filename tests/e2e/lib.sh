@@ -83,13 +83,13 @@ e2e_need_tools() {
 # e2e_classify IN PREFIX MESH_RC VERIFY_RC: the outcome of one run, one word:
 #   ok                  meshed and certified
 #   invalid-input       the (perturbed) input is no valid PLC: cdt3 said so
-#                       (exit 3 "FILE:LINE: ...", or a facet folding in projection)
+#                       (exit 3 "FILE:LINE: ...", e.g. a warped facet that folds
+#                       in projection on input points alone)
 #   FAIL                anything else: a crash, an error on a valid input, or an
 #                       output the verifier rejects (it has no tolerated classes)
 e2e_classify() {
   local pre=$2 mrc=$3 vrc=$4
   if [ "$mrc" = 3 ] && grep -q -E ':[0-9]+: ' "$pre.log"; then echo invalid-input; return; fi
-  if [ "$mrc" = 1 ] && grep -q "folds when projected" "$pre.log"; then echo invalid-input; return; fi
   if [ "$mrc" = 0 ] && [ "$vrc" = 0 ]; then echo ok; return; fi
   echo FAIL
 }

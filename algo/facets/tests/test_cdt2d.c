@@ -256,7 +256,7 @@ int main(void) {
     for (int i = 0; i < 6; i++) REQUIRE(cdt3_plc_add_point(plc, p[i], 0, &v[i]) == CDT3_OK);
     REQUIRE(cdt3_plc_add_facet(plc, 1, &six, v, 0, NULL, 1, NULL) == CDT3_OK);
     fct_cdt *c = build_one(ctx, plc, &pp, &st);
-    CHECK(c == NULL && st == CDT3_EFAIL);
+    CHECK(c == NULL && st == CDT3_EINPUT); /* input points only: the input's fold */
     CHECKF(strstr(cdt3_ctx_error(ctx), "folds when projected") != NULL, "%s", cdt3_ctx_error(ctx));
     CHECK(strstr(cdt3_ctx_error(ctx), "facet 1") != NULL);
     plc_prep_free(pp);

@@ -83,6 +83,34 @@ for c in S["cases"]:
     for m in ("hang", "exit7") + (("garbage",) if S["verifier"] else ()):
         assert os.path.isdir(os.path.join(sys.argv[1], res[m]["saved"])), m
     assert "saved" not in res["refuse"]
+    assert res["refuse"]["error_kind"] == "base-invalid", res["refuse"]
+assert S["rates"]["errors"]["refuse"]["base-invalid"] == len(S["cases"])
+assert not os.path.isdir(os.path.join(sys.argv[1], "failures"))
+PYEOF
+
+# Clean errors: one reproducer per distinct error (mesher, base, exit code,
+# message pattern), minimized with its pattern kept (K+1 facets); the other
+# cases with that error point at it.
+fuzz --budget 3 --seed 2 --bases generated:stairs_3 --mesher failk --mesher-cmd "failk=$t/fail_over_k.sh" \
+  --timeout 30 --error-probes 150 --out "$tmp/e" > "$tmp/e.log" || { cat "$tmp/e.log"; fail "fuzz run e"; }
+grep -q "== clean errors" "$tmp/e.log" || fail "no clean-error table printed"
+"$PY" - "$tmp/e" "$FUZZ_TEST_K" <<'PYEOF' || fail "clean-error checks"
+import json, os, sys
+sys.path.insert(0, os.path.join(os.environ["CDT3_SRC"], "corpora", "gen"))
+from plc import read_poly
+S, k = json.load(open(os.path.join(sys.argv[1], "summary.json"))), int(sys.argv[2])
+res = [c["results"][0] for c in S["cases"]]
+assert [r["error_kind"] for r in res] == ["failed"] * 3, res
+first = res[0]["reproducer"]
+assert all(r["reproducer"] == first for r in res), [r["reproducer"] for r in res]
+assert "saved" in res[0] and all("saved" not in r for r in res[1:])
+d = os.path.join(sys.argv[1], first)
+m = json.load(open(os.path.join(d, "min.json")))
+assert m["confirmed"] and m["class"] == "error", m
+assert m["signature"][2] == "fail_over_k: # facets left unrecovered", m["signature"]
+assert len(read_poly(os.path.join(d, "min.poly")).facets) == k + 1, m
+e = S["rates"]["errors"]["failk"]
+assert (e["failed"], e["distinct"], e["minimized"], e["confirmed"]) == (3, 1, 1, 1), e
 PYEOF
 
 # A cdt3 mesh of the convex hull (facets that enclose no volume: the flat
