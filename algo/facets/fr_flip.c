@@ -51,8 +51,13 @@ static void put(const dt_tess *T, uint32_t *o, uint32_t a, uint32_t b, uint32_t 
  * and u, and the face between t and u is no constraint: G's quadrilateral
  * a-x-b-y is then triangulated by the other diagonal instead -- w's faces
  * (x, y, a) and (x, y, b) become G's subfaces (constraints), the old two
- * plain faces. The tets do not change. 1 switched, 0 not applicable, -1 error. */
-static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_t t, uint32_t u) {
+ * plain faces. Only when the quadrilateral is strictly convex in G's
+ * projection: otherwise the other diagonal does not tile it (a reflex corner,
+ * e.g. a vertex on a hole's arc between x and y, lies inside triangle x-y-b)
+ * and the new subfaces would overlap. The tets do not change. 1 switched,
+ * 0 not applicable, -1 error (*err set). */
+static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_t t, uint32_t u,
+                       cdt3_status *err) {
   dt_tess *T = st->T;
   fr_surf *S = &st->surf;
   uint32_t xy[2], m = 0;
@@ -75,30 +80,40 @@ static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_
     if (dt_constraint(T, w, j) && !on_ab) return 0; /* w's other faces are free */
     if (on_ab && n != t && n != u) return 0;
   }
+  /* strictly convex in projection: the diagonals ab and xy cross properly
+   * (exact orient2d, no tolerance) */
+  int oa = fr_orient2d(st, g, xy[0], xy[1], a), ob = fr_orient2d(st, g, xy[0], xy[1], b);
+  int ox = fr_orient2d(st, g, a, b, xy[0]), oy = fr_orient2d(st, g, a, b, xy[1]);
+  if (oa * ob >= 0 || ox * oy >= 0) return 0;
   /* the new subfaces, counterclockwise in G's projection */
   uint32_t nv[2][3] = {{xy[0], xy[1], a}, {xy[0], xy[1], b}};
-  for (int k = 0; k < 2; k++) {
-    int o = fr_orient2d(st, g, nv[k][0], nv[k][1], nv[k][2]);
-    if (o == 0) return 0;
-    if (o < 0) {
+  for (int k = 0; k < 2; k++)
+    if ((k ? ob : oa) < 0) {
       uint32_t x = nv[k][0];
       nv[k][0] = nv[k][1], nv[k][1] = x;
     }
-  }
   fr_surf_kill(st, s1); /* clears their constraint bits */
   fr_surf_kill(st, s2);
   for (int k = 0; k < 2; k++) {
     uint32_t id;
-    if (fr_surf_add(st, g, nv[k][0], nv[k][1], nv[k][2], &id)) return -1;
-    if (!fr_surf_mark(st, id)) return -1;
+    if ((*err = fr_surf_add(st, g, nv[k][0], nv[k][1], nv[k][2], &id))) return -1;
+    if (!fr_surf_mark(st, id)) {
+      char nm[400];
+      *err = core_error(st->ctx, CDT3_EFAIL,
+                        "%s: facet recovery: switched subface %u-%u-%u is no face (internal error)",
+                        fr_facet_name(st, g, nm, sizeof nm), nv[k][0] + (uint32_t)st->pp->plc->firstnumber,
+                        nv[k][1] + (uint32_t)st->pp->plc->firstnumber, nv[k][2] + (uint32_t)st->pp->plc->firstnumber);
+      return -1;
+    }
   }
   st->n_flat_switch++;
   return 1;
 }
 
 /* Tries to flip face i of t (non-Delaunay, not a constraint). Pushes the
- * faces of the new tets on the stack. 1 flipped, 0 not flippable, -1 error. */
-static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack) {
+ * faces of the new tets on the stack. 1 flipped, 0 not flippable, -1 error
+ * (*err: the status, which need not be CDT3_ELIMIT). */
+static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack, int phase3, cdt3_status *err) {
   dt_tess *T = st->T;
   uint32_t u = dt_nbr(T, t, i);
   uint32_t d = T->vert[4 * (size_t)t + i], e = T->vert[4 * (size_t)u + dt_nbr_face(T, t, i)];
@@ -128,7 +143,18 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack) {
       for (int c = 0; c < 3; c++) k = s[c] > 0 ? c : k;
     if (k < 0) return 0;
     uint32_t a = f[k], b = f[(k + 1) % 3], c3 = f[(k + 2) % 3];
-    if (fr_segs_find(&st->segs, a, b) != FR_NONE) return 0;
+    uint32_t g = fr_segs_find(&st->segs, a, b);
+    if (g != FR_NONE) {
+      /* The only flip that repairs this face removes subsegment ab: ab is
+       * no longer Delaunay here although no point lies in its diametral
+       * sphere (seen on the diagonal of a nearly cocircular quadrilateral
+       * of two facets, whose diametral sphere passes through the other two
+       * corners up to rounding, and a new point just outside it). During
+       * facet recovery ab is split once the current step is done
+       * (fr_queue.c), as an encroached subsegment would be. */
+      if (phase3 && (*err = fr_push(st->ctx, &st->unsafe, g))) return -1;
+      return 0;
+    }
     uint32_t tt;
     int ia, ib;
     if (!dt_find_edge(T, a, b, &tt, &ia, &ib)) return 0;
@@ -149,7 +175,7 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack) {
         if ((n == t || n == u || n == w) && dt_constraint(T, ring[r], j)) blocked = 1;
       }
     if (blocked) {
-      int sw = switch_flat(st, w, a, b, t, u);
+      int sw = switch_flat(st, w, a, b, t, u, err);
       if (sw <= 0) return sw;
     }
     old[0] = t, old[1] = u, old[2] = w, nold = 3;
@@ -163,17 +189,19 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack) {
   cdt3_status r = dt_replace(T, old, nold, newv, nnew, NULL, ids);
   if (r) {
     memcpy(st->ctx->err, saved, sizeof saved);
-    return r == CDT3_ELIMIT ? -1 : 0;
+    if (r != CDT3_ELIMIT) return 0;
+    *err = r;
+    return -1;
   }
   if (nnew == 3) st->n_flip23++;
   else st->n_flip32++;
   for (uint32_t k = 0; k < nnew; k++)
     for (int j = 0; j < 4; j++)
-      if (fr_push2(st->ctx, stack, ids[k], (uint32_t)j)) return -1;
+      if ((*err = fr_push2(st->ctx, stack, ids[k], (uint32_t)j))) return -1;
   return 1;
 }
 
-cdt3_status fr_lawson(fr_state *st, uint32_t q) {
+static cdt3_status lawson(fr_state *st, uint32_t q, int phase3) {
   dt_tess *T = st->T;
   cdt3_ctx *ctx = st->ctx;
   fr_vec stack = {0};
@@ -193,12 +221,36 @@ cdt3_status fr_lawson(fr_state *st, uint32_t q) {
     uint32_t t = stack.a[--stack.n];
     if (dt_is_dead(T, t) || !non_delaunay(T, t, i)) continue;
     if (++guard > FLIP_LIMIT) break;
-    int f = flip(st, t, i, &stack);
-    if (f < 0) r = CDT3_ELIMIT;
+    cdt3_status err = CDT3_ELIMIT;
+    int f = flip(st, t, i, &stack, phase3, &err);
+    /* the flip's own status: an internal EFAIL must not turn into exit 4 */
+    if (f < 0) r = err ? err : CDT3_ELIMIT;
     if (f == 0) st->n_unflippable++;
   }
   fr_vec_free(ctx, &stack);
   return r;
+}
+
+cdt3_status fr_lawson(fr_state *st, uint32_t q) { return lawson(st, q, 1); }
+
+int fr_edge_nondelaunay(fr_state *st, uint32_t a, uint32_t b) {
+  dt_tess *T = st->T;
+  uint32_t t, buf[64], *ring = buf;
+  int ia, ib, bad = 0;
+  if (!dt_find_edge(T, a, b, &t, &ia, &ib)) return 0;
+  uint32_t n = dt_edge_ring(T, t, ia, ib, buf, 64);
+  if (n > 64) {
+    /* out of memory: say 1, so that the caller's split (which reports the
+     * error) is not skipped silently */
+    if (!(ring = core_malloc(st->ctx, (size_t)n * sizeof(uint32_t)))) return 1;
+    n = dt_edge_ring(T, t, ia, ib, ring, n);
+  }
+  for (uint32_t k = 0; k < n && !bad; k++) {
+    const uint32_t *v = T->vert + 4 * (size_t)ring[k];
+    for (int i = 0; i < 4 && !bad; i++) bad = v[i] != a && v[i] != b && non_delaunay(T, ring[k], i);
+  }
+  if (ring != buf) core_free(st->ctx, ring);
+  return bad;
 }
 
 /* A non-constraint face between two finite tets that both count (keep NULL:
@@ -235,7 +287,8 @@ cdt3_status fr_delaunay_repair(fr_state *st, const uint8_t *keep) {
     for (int i = 0; !r && i < 4; i++)
       if (bad_face(T, keep, t, i)) r = fr_push(st->ctx, &seeds, T->vert[4 * (size_t)t + dt_face_vert[i][0]]);
   }
-  for (size_t k = 0; !r && k < seeds.n; k++) r = fr_lawson(st, seeds.a[k]);
+  /* after facet recovery: nothing is split any more */
+  for (size_t k = 0; !r && k < seeds.n; k++) r = lawson(st, seeds.a[k], 0);
   fr_vec_free(st->ctx, &seeds);
   return r;
 }

@@ -127,8 +127,13 @@ int fr_has_edge(fr_state *st, uint32_t a, uint32_t b);
 /* ---- fr_flip.c */
 /* Lawson flips (2-3, 3-2) of non-constraint faces that are not locally
  * Delaunay, from the faces of the tets around q, never removing a subsegment
- * or a constraint face. Faces that no such flip can repair stay (counted). */
+ * or a constraint face. Faces that no such flip can repair stay (counted);
+ * when the one flip would remove a subsegment, it goes to st->unsafe (split
+ * by the queue after the current step). */
 cdt3_status fr_lawson(fr_state *st, uint32_t q);
+/* 1 when a face of T through the edge ab (between two finite tets, not a
+ * constraint) is not locally Delaunay. */
+int fr_edge_nondelaunay(fr_state *st, uint32_t a, uint32_t b);
 
 /* ---- fr_region.c */
 /* Forms the missing region of subface s (st->reg, bnd, inner, rverts, the

@@ -93,7 +93,7 @@ void fr_free(fr_state *st) {
   fr_surf_free(ctx, &st->surf);
   fr_segs_free(ctx, &st->segs);
   core_free(ctx, st->kind);
-  fr_vec *v[] = {&st->queue, &st->missing, &st->reg, &st->bnd, &st->inner, &st->rverts,
+  fr_vec *v[] = {&st->queue, &st->missing, &st->unsafe, &st->reg, &st->bnd, &st->inner, &st->rverts,
                  &st->cav, &st->xedge, &st->xflat, &st->tmp, &st->tmp2};
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) fr_vec_free(ctx, v[i]);
   core_free(ctx, st->tstamp);
@@ -128,6 +128,7 @@ static void report(fr_state *st) {
   core_event_set(ctx, "facets.steiner_facet", st->n_steiner_facet);
   core_event_set(ctx, "facets.steiner_segment", st->n_steiner_segment);
   core_event_set(ctx, "facets.segments_rerecovered", st->n_seg_rerecovered);
+  if (st->n_seg_unsafe) core_event_set(ctx, "facets.nondelaunay_segment_splits", st->n_seg_unsafe);
   core_event_set(ctx, "facets.subfaces_retriangulated", st->n_replaced_tri);
   core_event_set(ctx, "facets.remeshregion_flat_tets", st->n_flat_upper);
   core_event_set(ctx, "facets.coplanar_crossings", st->n_flat_cross);
@@ -212,6 +213,25 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
   return r ? r : fr_queue_push(st, s);
 }
 
+/* The subsegments Lawson flips could not get past (st->unsafe): each one
+ * still live and still beside a face that is not locally Delaunay is split
+ * at its midpoint (its facets' subfaces requeued), then lost subsegments are
+ * recovered. The new insertions may queue more; Steiner bounds end it. */
+static cdt3_status split_unsafe(fr_state *st) {
+  cdt3_status r = CDT3_OK;
+  while (!r && st->unsafe.n) {
+    uint32_t g = st->unsafe.a[--st->unsafe.n];
+    if (st->segs.dead[g] || !fr_edge_nondelaunay(st, st->segs.ab[2 * (size_t)g], st->segs.ab[2 * (size_t)g + 1]))
+      continue;
+    st->n_seg_unsafe++;
+    core_log(st->ctx, 2, "facets: subsegment %u-%u beside a face that is not locally Delaunay: split",
+             st->segs.ab[2 * (size_t)g], st->segs.ab[2 * (size_t)g + 1]);
+    r = fr_split_subseg(st, g, NULL);
+    if (!r) r = fr_segs_recover(st);
+  }
+  return r;
+}
+
 /* Final state: every live subface recovered, every subsegment an edge. */
 static cdt3_status check_done(fr_state *st) {
   char nm[400];
@@ -246,7 +266,11 @@ cdt3_status fr_recover(fr_state *st) {
   if (!r) r = fr_segs_recover(st);
   fr_vec *q = &st->queue;
   uint64_t since_progress = 0;
-  while (!r && st->queue_head < q->n) {
+  while (!r && (st->unsafe.n || st->queue_head < q->n)) {
+    if (st->unsafe.n) { /* between two steps: every subface consistent */
+      r = split_unsafe(st);
+      continue;
+    }
     uint32_t s = q->a[st->queue_head++];
     if (st->queue_head > 4096 && 2 * st->queue_head > q->n) {
       memmove(q->a, q->a + st->queue_head, (q->n - st->queue_head) * sizeof(uint32_t));

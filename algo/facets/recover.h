@@ -85,6 +85,7 @@ typedef struct fr_state {
   fr_vec queue;    /* FIFO of subfaces from queue_head */
   size_t queue_head;
   fr_vec missing;  /* subsegments to re-recover */
+  fr_vec unsafe;   /* subsegments beside a non-Delaunay face no flip repairs: to split */
   uint64_t max_steiner;   /* on the total (phases 2 and 3); 0: internal bound only */
   uint64_t steiner_before; /* Steiner points made before phase 3 */
   uint64_t bound;          /* internal bound on phase-3 Steiner points */
@@ -94,7 +95,7 @@ typedef struct fr_state {
       n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,
       n_encroach, n_steiner_facet, n_steiner_segment, n_seg_rerecovered, n_replaced_tri,
       n_merge_dropped, n_flat_upper, n_flat_cross, n_shrunk, n_flip23, n_flip32, n_unflippable,
-      n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out;
+      n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe;
   /* scratch: stamps (marked = equal to the epoch) of tets, vertices, region
    * vertices and region subfaces; vloc[v]: a local id, valid while v is
    * marked in vstamp */

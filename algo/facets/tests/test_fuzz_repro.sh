@@ -27,6 +27,20 @@
 #                          the facet's 2D CDT region leaked to its frame and
 #                          the fold check read a vertex it lacked (SIGSEGV).
 #                          Now a clean refusal: exit 1 with a message.
+#   part1_jitter.poly      netgen part1 jittered by 3.2e-8, reduced: a fan of
+#                          slivers around a circular hole, merged into larger
+#                          facets. Two bugs: (1) a Lawson flip switched the
+#                          diagonal of a flat tet's quadrilateral that is not
+#                          convex in projection (a vertex on the hole's arc),
+#                          folding the facet: "two subfaces on the edge ...
+#                          (internal error)", reported as exit 4; (2) after
+#                          that, a Steiner point outside the diametral sphere
+#                          of a near-rectangle's diagonal segment made it non-
+#                          Delaunay beside a face no flip may repair; the run
+#                          ended with non-Delaunay faces (exit 1). Now the
+#                          switch needs a strictly convex quadrilateral and
+#                          such a subsegment is split (event
+#                          facets.nondelaunay_segment_splits > 0): certified.
 # Meshes of the convex hull (facets that enclose no volume) are verified with
 # --hull, as cdt3 reports them (event carve.no_volume).
 set -uo pipefail
@@ -110,5 +124,14 @@ for name in degtri_leak fan_leak; do
     *) echo "FAIL $name: exit $rc (a crash?)"; fail=1 ;;
   esac
 done
+run part1_jitter
+spl=$(event "$tmp/part1_jitter.json" facets.nondelaunay_segment_splits)
+echo "part1_jitter: exit $rc, non-Delaunay subsegment splits $spl $msg"
+if [ "$rc" != 0 ]; then
+  echo "FAIL part1_jitter: exit $rc"; fail=1
+else
+  [ "$spl" -gt 0 ] || { echo "FAIL part1_jitter: no subsegment split: the case no longer exercises the fix"; fail=1; }
+  certified part1_jitter || fail=1
+fi
 [ $fail = 0 ] && echo "PASS"
 exit $fail
