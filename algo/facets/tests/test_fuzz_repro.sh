@@ -106,15 +106,22 @@ echo "slab_small: exit $rc: $msg"
   { echo "FAIL slab_small: a route reported success without recovering its subface"; fail=1; }
 clean slab_small
 
-run truncated_jitter
-rep=$(event "$tmp/truncated_jitter.json" carve.delaunay_repair_rounds)
-echo "truncated_jitter: exit $rc, repair rounds $rep $msg"
-if [ "$rc" != 0 ]; then
-  echo "FAIL truncated_jitter: exit $rc"; fail=1
-else
-  [ "$rep" -gt 0 ] || { echo "FAIL truncated_jitter: no repair round: the case no longer exercises the fix"; fail=1; }
-  certified truncated_jitter || fail=1
-fi
+# fixed NAME EVENT WHAT: NAME must mesh and be certified, with EVENT > 0
+# (WHAT happened: the case still exercises its fix).
+fixed() {
+  run "$1"
+  local n
+  n=$(event "$tmp/$1.json" "$2")
+  echo "$1: exit $rc, $3 $n $msg"
+  if [ "$rc" != 0 ]; then
+    echo "FAIL $1: exit $rc"; fail=1
+  else
+    [ "$n" -gt 0 ] || { echo "FAIL $1: no $3: the case no longer exercises the fix"; fail=1; }
+    certified "$1" || fail=1
+  fi
+}
+
+fixed truncated_jitter carve.delaunay_repair_rounds "repair rounds"
 for name in degtri_leak fan_leak; do
   run $name
   echo "$name: exit $rc: $msg"
@@ -124,14 +131,6 @@ for name in degtri_leak fan_leak; do
     *) echo "FAIL $name: exit $rc (a crash?)"; fail=1 ;;
   esac
 done
-run part1_jitter
-spl=$(event "$tmp/part1_jitter.json" facets.nondelaunay_segment_splits)
-echo "part1_jitter: exit $rc, non-Delaunay subsegment splits $spl $msg"
-if [ "$rc" != 0 ]; then
-  echo "FAIL part1_jitter: exit $rc"; fail=1
-else
-  [ "$spl" -gt 0 ] || { echo "FAIL part1_jitter: no subsegment split: the case no longer exercises the fix"; fail=1; }
-  certified part1_jitter || fail=1
-fi
+fixed part1_jitter facets.nondelaunay_segment_splits "non-Delaunay subsegment splits"
 [ $fail = 0 ] && echo "PASS"
 exit $fail
