@@ -40,5 +40,6 @@ vf_test(test_vf_gaps SOURCES tests/test_vf_gaps.c)
 # 65000 separate parts: more location work than the first version's cap allowed
 vf_test(test_vf_gaps_many_parts EXE test_vf_gaps ARGS --many-parts LABELS slow)
 cdt3_script_test(verify_cli verify/tests/cli.sh)
+cdt3_script_test(verify_issue7 verify/tests/issue7.sh)
 # Runs the TetGen peer and Python: Release pass only.
 cdt3_script_test(verify_tetgen_foreign verify/tests/tetgen_foreign.sh LABELS nosan)

@@ -2,6 +2,7 @@
  * never cross a subface (a face whose constraint bit is set). */
 #include "carve.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 /* Floods from tet t0 across non-constraint faces over finite tets whose mark
@@ -39,6 +40,46 @@ void cv_result_free(cdt3_ctx *ctx, cv_result *res) {
   memset(res, 0, sizeof *res);
 }
 
+static int cmp_u64(const void *pa, const void *pb) {
+  uint64_t a = *(const uint64_t *)pa, b = *(const uint64_t *)pb;
+  return (a > b) - (a < b);
+}
+
+/* *closed = 1 when the input facets form a surface without boundary: every
+ * edge of a polygon of >= 3 vertices (over representatives) is an edge of
+ * at least two such polygons. A valid PLC's closed surface encloses a
+ * volume, so when then nothing is enclosed a subface went missing. */
+static cdt3_status closed_surface(cdt3_ctx *ctx, const plc_prep *pp, int *closed) {
+  const cdt3_plc *plc = pp->plc;
+  *closed = 0;
+  size_t n = 0;
+  for (uint32_t p = 0; p < plc->npolys; p++)
+    if (plc_poly_nverts(plc, p) >= 3) n += plc_poly_nverts(plc, p);
+  if (!n) return CDT3_OK;
+  uint64_t *e = core_malloc(ctx, n * sizeof *e);
+  if (!e) return CDT3_ELIMIT;
+  n = 0;
+  for (uint32_t p = 0; p < plc->npolys; p++) {
+    uint32_t k = plc_poly_nverts(plc, p);
+    const uint32_t *v = plc_poly_verts(plc, p);
+    for (uint32_t i = 0; k >= 3 && i < k; i++) {
+      uint32_t a = pp->rep[v[i]], b = pp->rep[v[(i + 1) % k]];
+      e[n++] = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
+    }
+  }
+  qsort(e, n, sizeof *e, cmp_u64);
+  int ok = 1;
+  for (size_t i = 0; i < n && ok;) {
+    size_t j = i + 1;
+    while (j < n && e[j] == e[i]) j++;
+    ok = j - i >= 2;
+    i = j;
+  }
+  core_free(ctx, e);
+  *closed = ok;
+  return CDT3_OK;
+}
+
 /* res->keep (allocated here), res->hull and the removal counts: the domain
  * floods of the file comment. quiet: no warning (a recomputation). */
 static cdt3_status domain(fr_state *fr, const cdt3_options *opt, cv_result *res, fr_vec *stack, int quiet) {
@@ -67,6 +108,16 @@ static cdt3_status domain(fr_state *fr, const cdt3_options *opt, cv_result *res,
       if (dt_locate(T, plc->hole_xyz + 3 * (size_t)h, DT_NONE, &t, &i1, &i2) == DT_LOC_OUTSIDE) continue;
       res->removed_holes += flood(ctx, T, keep, t, 1, 0, stack, &err);
     }
+    int closed = 0;
+    if (!err && res->removed_exterior + res->removed_holes == nfinite)
+      err = closed_surface(ctx, fr->pp, &closed);
+    if (!err && closed && res->removed_exterior + res->removed_holes == nfinite)
+      /* the hull would be a mesh of some other PLC: refuse (seen on perturbed
+       * nearly invalid inputs, issue 7) */
+      return core_error(ctx, CDT3_EFAIL,
+                        "%s: the facets form a closed surface, but the recovered subfaces enclose "
+                        "no volume (a subface is missing); no mesh written",
+                        plc->name[0] ? plc->name : "<plc>");
     if (!err && res->removed_exterior + res->removed_holes == nfinite) {
       /* nothing enclosed: keep the hull rather than return no tets */
       for (uint32_t t = 0; t < T->ntets; t++)

@@ -6,7 +6,9 @@
 #include "prep.h"
 #include "../predicates/predicates.h"
 
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* ------------------------------------------------------------ primitives */
@@ -373,5 +375,263 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
   }
   plc_grid_free(&g);
   core_free(ctx, box);
+  return st;
+}
+
+/* ------------------------------------------------------------ merge audit */
+
+/* A merged facet is a union of input facets that are coplanar only within the
+ * merge tolerance, and every later step (its 2D CDT, phase 3, cdt3-verify's
+ * tiling check) treats it as one planar region in its projection. That is
+ * sound only when the members tile that projection without overlap and no
+ * other segment ending on two of its vertices runs through it: on nearly
+ * invalid inputs (a folded sliver lying on a merged facet, a fan of
+ * zero-area-ish triangles) both happen while the exact 3D checks pass, since
+ * the parts miss each other by less than the tolerance. The audit finds such
+ * members, exactly in the projection; they are then kept out of merging. */
+
+/* Members of merged groups that are one triangle (the audit's unit). */
+static int tri_member(const cdt3_plc *plc, uint32_t f) {
+  return plc_facet_npolys(plc, f) == 1 && plc_poly_nverts(plc, plc->facet_poly[f]) == 3;
+}
+
+/* Interiors of projected triangles t1, t2 (both non-degenerate along ax) meet:
+ * no edge line of either has the other triangle on its closed outer side
+ * (separating axes of two convex polygons in the plane). */
+static int tri_overlap_2d(const double *const t1[3], const double *const t2[3], int ax) {
+  for (int pass = 0; pass < 2; pass++) {
+    const double *const *p = pass ? t2 : t1, *const *q = pass ? t1 : t2;
+    int s = orient2_ax(p[0], p[1], p[2], ax);
+    for (int i = 0; i < 3; i++) {
+      const double *a = p[i], *b = p[(i + 1) % 3];
+      if (s * orient2_ax(a, b, q[0], ax) <= 0 && s * orient2_ax(a, b, q[1], ax) <= 0 &&
+          s * orient2_ax(a, b, q[2], ax) <= 0)
+        return 0;
+    }
+  }
+  return 1;
+}
+
+/* The open segment ab meets the closed projected triangle t (non-degenerate
+ * along ax); a and b are vertex ids, tv the triangle's ids. */
+static int seg_meets_tri_2d(const double *xyz, uint32_t a, uint32_t b, const uint32_t *tv, int ax) {
+#define X(id) (xyz + 3 * (size_t)(id))
+  int ia = -1, ib = -1;
+  for (int i = 0; i < 3; i++) {
+    if (tv[i] == a) ia = i;
+    if (tv[i] == b) ib = i;
+  }
+  if (ia >= 0 && ib >= 0) return 1;
+  if (ia >= 0 || ib >= 0) { /* from a vertex: inside the closed wedge there (convexity) */
+    int i = ia >= 0 ? ia : ib;
+    const double *v = X(tv[i]), *w = X(ia >= 0 ? b : a);
+    const double *q = X(tv[(i + 1) % 3]), *r = X(tv[(i + 2) % 3]);
+    int s = orient2_ax(v, q, r, ax);
+    return s * orient2_ax(v, q, w, ax) >= 0 && s * orient2_ax(v, w, r, ax) >= 0;
+  }
+  const double *p = X(a), *q = X(b), *t0 = X(tv[0]), *t1 = X(tv[1]), *t2 = X(tv[2]);
+#undef X
+  return point_in_tri_2d(p, t0, t1, t2, ax) || point_in_tri_2d(q, t0, t1, t2, ax) ||
+         seg_seg_2d(p, q, t0, t1, ax) || seg_seg_2d(p, q, t1, t2, ax) || seg_seg_2d(p, q, t2, t0, ax);
+}
+
+static int cmp_u64(const void *pa, const void *pb) {
+  uint64_t a = *(const uint64_t *)pa, b = *(const uint64_t *)pb;
+  return (a > b) - (a < b);
+}
+
+/* keep[f] = 1 for a member newly found unsafe; counts them. */
+static void audit_keep(uint8_t *keep, uint32_t f, uint32_t *nnew, uint32_t *first) {
+  if (keep[f]) return;
+  keep[f] = 1;
+  if (*nnew == 0 || f < *first) *first = f;
+  (*nnew)++;
+}
+
+cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *ab,
+                            const uint8_t *removed, const uint32_t *sin_start, const uint32_t *sin,
+                            const uint32_t *group, uint8_t *keep, uint32_t *nnew) {
+  cdt3_ctx *ctx = pp->ctx;
+  const cdt3_plc *plc = pp->plc;
+  const double *xyz = plc->xyz;
+  const uint32_t *rep = pp->rep;
+  uint32_t nf = plc->nfacets, first = 0;
+  *nnew = 0;
+  uint32_t *cnt = core_calloc(ctx, (size_t)nf + 1, sizeof(uint32_t));
+  uint32_t *mem = core_malloc(ctx, ((size_t)nf + 1) * sizeof(uint32_t));
+  int8_t *axis = core_malloc(ctx, (size_t)nf + 1);
+  double *box = core_malloc(ctx, ((size_t)nf + 1) * 6 * sizeof(double));
+  uint32_t *tid = core_malloc(ctx, ((size_t)nf + 1) * sizeof(uint32_t));
+  uint64_t *vg = NULL;
+  cdt3_status st = CDT3_OK;
+  if (!cnt || !mem || !axis || !box || !tid) {
+    st = CDT3_ELIMIT;
+    goto out;
+  }
+  /* members of each group (CSR by root, ascending) */
+  for (uint32_t f = 0; f < nf; f++) cnt[group[f] + 1]++;
+  for (uint32_t f = 0; f < nf; f++) cnt[f + 1] += cnt[f];
+  for (uint32_t f = 0; f < nf; f++) mem[cnt[group[f]]++] = f;
+  for (uint32_t f = nf; f > 0; f--) cnt[f] = cnt[f - 1];
+  cnt[0] = 0;
+  /* projection of each merged group: largest component of its summed Newell
+   * normal (doubles: this only picks the plane, every test in it is exact) */
+  for (uint32_t r = 0; r < nf; r++) {
+    axis[r] = -1;
+    if (group[r] != r || cnt[r + 1] - cnt[r] < 2) continue;
+    double n[3] = {0, 0, 0};
+    for (uint32_t k = cnt[r]; k < cnt[r + 1]; k++) {
+      uint32_t f = mem[k];
+      for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++) {
+        uint32_t m = plc_poly_nverts(plc, p);
+        const uint32_t *v = plc_poly_verts(plc, p);
+        double q[3] = {0, 0, 0};
+        for (uint32_t i = 0; m >= 3 && i < m; i++) {
+          const double *x = xyz + 3 * (size_t)rep[v[i]], *y = xyz + 3 * (size_t)rep[v[(i + 1) % m]];
+          for (int d = 0; d < 3; d++) {
+            int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+            q[d] += (x[d1] - y[d1]) * (x[d2] + y[d2]);
+          }
+        }
+        double dot = q[0] * n[0] + q[1] * n[1] + q[2] * n[2];
+        for (int d = 0; d < 3; d++) n[d] += dot < 0 ? -q[d] : q[d];
+      }
+    }
+    int k = 0;
+    for (int d = 1; d < 3; d++)
+      if (fabs(n[d]) > fabs(n[k])) k = d;
+    axis[r] = (int8_t)k;
+  }
+  /* triangle members: degenerate in the projection (a sliver standing on
+   * its edge) are unsafe; the others get a 2D box (dropped coordinate 0) */
+  uint32_t nt = 0;
+  for (uint32_t f = 0; f < nf; f++) {
+    int ax = axis[group[f]];
+    if (ax < 0 || !tri_member(plc, f)) continue;
+    const uint32_t *v = plc_poly_verts(plc, plc->facet_poly[f]);
+    uint32_t tv[3] = {rep[v[0]], rep[v[1]], rep[v[2]]};
+    if (!orient2_ax(xyz + 3 * (size_t)tv[0], xyz + 3 * (size_t)tv[1], xyz + 3 * (size_t)tv[2], ax)) {
+      audit_keep(keep, f, nnew, &first);
+      continue;
+    }
+    box_of(xyz, tv, 3, box + 6 * (size_t)nt);
+    box[6 * (size_t)nt + ax] = box[6 * (size_t)nt + 3 + ax] = 0;
+    tid[nt++] = f;
+  }
+  /* 1. two members of one group overlapping in its projection (a fold) */
+  plc_grid g;
+  memset(&g, 0, sizeof g);
+  if (nt) st = plc_grid_build(ctx, box, nt, 1.0, &g);
+  for (uint32_t i = 0; !st && i < nt; i++) {
+    uint32_t lo[3], hi[3], fi = tid[i];
+    const double *bi = box + 6 * (size_t)i;
+    plc_grid_range(&g, bi, lo, hi);
+    for (uint32_t z = lo[2]; z <= hi[2]; z++)
+      for (uint32_t y = lo[1]; y <= hi[1]; y++)
+        for (uint32_t x = lo[0]; x <= hi[0]; x++) {
+          uint32_t c = plc_grid_cell(&g, x, y, z);
+          for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
+            uint32_t j = g.item[k], fj = tid[j];
+            const double *bj = box + 6 * (size_t)j;
+            if (j <= i || group[fj] != group[fi] || !box_overlap(bi, bj) ||
+                !first_cell(&g, bi, bj, x, y, z))
+              continue;
+            const uint32_t *vi = plc_poly_verts(plc, plc->facet_poly[fi]);
+            const uint32_t *vj = plc_poly_verts(plc, plc->facet_poly[fj]);
+            const double *t1[3], *t2[3];
+            for (int q = 0; q < 3; q++) {
+              t1[q] = xyz + 3 * (size_t)rep[vi[q]];
+              t2[q] = xyz + 3 * (size_t)rep[vj[q]];
+            }
+            if (tri_overlap_2d(t1, t2, axis[group[fi]])) {
+              audit_keep(keep, fi, nnew, &first);
+              audit_keep(keep, fj, nnew, &first);
+            }
+          }
+        }
+  }
+  /* 2. a segment not on a group but ending on two of its vertices that runs
+   * through it in the projection (cdt3-verify would take it as a constraint
+   * inside the facet; the mesher does not): its projected box against the
+   * grid of the group's triangles */
+  size_t nvg = 0, capvg = 0;
+  for (uint32_t f = 0; !st && nt && f < nf; f++) {
+    if (axis[group[f]] < 0) continue;
+    for (uint32_t p = plc->facet_poly[f]; !st && p < plc->facet_poly[f + 1]; p++)
+      for (uint32_t i = 0; i < plc_poly_nverts(plc, p); i++) {
+        if (core_grow(ctx, (void **)&vg, &capvg, nvg + 1, sizeof *vg)) {
+          st = CDT3_ELIMIT;
+          break;
+        }
+        vg[nvg++] = (uint64_t)rep[plc_poly_verts(plc, p)[i]] << 32 | group[f];
+      }
+  }
+  if (!st && nvg) qsort(vg, nvg, sizeof *vg, cmp_u64);
+  for (uint32_t s = 0; !st && s < nseg && nvg; s++) {
+    if (removed[s]) continue;
+    uint32_t a = ab[2 * (size_t)s], b = ab[2 * (size_t)s + 1];
+    /* groups of a: the run of keys a << 32 | * */
+    size_t lo = 0, hi = nvg;
+    while (lo < hi) {
+      size_t mid = lo + (hi - lo) / 2;
+      if (vg[mid] >> 32 < a)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    for (size_t k = lo; k < nvg && vg[k] >> 32 == a; k++) {
+      if (k > lo && vg[k] == vg[k - 1]) continue;
+      uint32_t r = (uint32_t)vg[k];
+      uint64_t key = (uint64_t)b << 32 | r;
+      if (!bsearch(&key, vg, nvg, sizeof *vg, cmp_u64)) continue;
+      int own = 0;
+      for (uint32_t q = sin_start[s]; q < sin_start[s + 1] && !own; q++) own = group[sin[q]] == r;
+      if (own) continue;
+      int ax = axis[r], hit = 0;
+      uint32_t e[2] = {a, b}, clo[3], chi[3];
+      double bs[6];
+      box_of(xyz, e, 2, bs);
+      bs[ax] = bs[3 + ax] = 0;
+      plc_grid_range(&g, bs, clo, chi);
+      for (uint32_t z = clo[2]; z <= chi[2]; z++)
+        for (uint32_t y = clo[1]; y <= chi[1]; y++)
+          for (uint32_t x = clo[0]; x <= chi[0]; x++) {
+            uint32_t c = plc_grid_cell(&g, x, y, z);
+            for (uint32_t q = g.cell_start[c]; q < g.cell_start[c + 1]; q++) {
+              uint32_t j = g.item[q], f = tid[j];
+              if (group[f] != r || !box_overlap(bs, box + 6 * (size_t)j)) continue;
+              const uint32_t *v = plc_poly_verts(plc, plc->facet_poly[f]);
+              uint32_t tv[3] = {rep[v[0]], rep[v[1]], rep[v[2]]};
+              if (seg_meets_tri_2d(xyz, a, b, tv, ax)) hit = 1, audit_keep(keep, f, nnew, &first);
+            }
+          }
+      /* the members holding a or b go too, so that no remaining part of the
+       * group has both ends of the segment */
+      for (uint32_t q = cnt[r]; hit && q < cnt[r + 1]; q++) {
+        uint32_t f = mem[q];
+        for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++)
+          for (uint32_t i = 0; i < plc_poly_nverts(plc, p); i++) {
+            uint32_t x = rep[plc_poly_verts(plc, p)[i]];
+            if (x == a || x == b) audit_keep(keep, f, nnew, &first);
+          }
+      }
+    }
+  }
+  if (nt) plc_grid_free(&g);
+  if (!st && *nnew) {
+    char w[300];
+    core_log(ctx, 0,
+             "%s: facet %u and %u other%s not merged: merged with nearly coplanar neighbours they "
+             "would overlap another facet or segment in projection",
+             plc_where(plc, plc->facet_line[first], w, sizeof w), first + plc->firstnumber,
+             *nnew - 1, *nnew == 2 ? "" : "s");
+  }
+out:
+  core_free(ctx, cnt);
+  core_free(ctx, mem);
+  core_free(ctx, axis);
+  core_free(ctx, box);
+  core_free(ctx, tid);
+  core_free(ctx, vg);
   return st;
 }

@@ -102,6 +102,56 @@ static void facet_verts(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, ui
     }
 }
 
+/* 1 when facet f is thin: all its vertices within tol * L of one line (L the
+ * diagonal of its bounding box). Such a facet (a nearly zero-area sliver) is
+ * within the tolerance of every plane through that line, so the coplanarity
+ * test says nothing about it: merged, it can fold onto its group or pinch the
+ * group's polygon to a width below the tolerance, and the later exact steps
+ * then see a region that is not what the members tile. Never merged. The
+ * line runs through v0's farthest vertex p and p's farthest vertex q (a
+ * diameter within a factor 2); rounding only moves the threshold a little,
+ * and either answer is safe: not merging is always allowed. */
+static int thin_facet(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, double tol) {
+  const uint32_t *v = plc->vert + plc->poly_vert[plc->facet_poly[f]];
+  uint32_t n = plc->poly_vert[plc->facet_poly[f + 1]] - plc->poly_vert[plc->facet_poly[f]];
+  if (n < 3) return 0;
+#define X(i) (plc->xyz + 3 * (size_t)rep[v[i]])
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; d++) lo[d] = hi[d] = X(0)[d];
+  uint32_t ip = 0, iq = 0;
+  double best = -1;
+  for (uint32_t i = 0; i < n; i++) {
+    const double *x = X(i);
+    double e[3] = {x[0] - X(0)[0], x[1] - X(0)[1], x[2] - X(0)[2]};
+    if (dot3(e, e) > best) best = dot3(e, e), ip = i;
+    for (int d = 0; d < 3; d++) {
+      if (x[d] < lo[d]) lo[d] = x[d];
+      if (x[d] > hi[d]) hi[d] = x[d];
+    }
+  }
+  best = -1;
+  for (uint32_t i = 0; i < n; i++) {
+    const double *x = X(i), *p = X(ip);
+    double e[3] = {x[0] - p[0], x[1] - p[1], x[2] - p[2]};
+    if (dot3(e, e) > best) best = dot3(e, e), iq = i;
+  }
+  const double *p = X(ip), *q = X(iq);
+  double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+  double diag[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+  double lu = sqrt(dot3(u, u)), L = sqrt(dot3(diag, diag));
+  if (!(lu > 0)) return 1;
+  double dev = 0;
+  for (uint32_t i = 0; i < n; i++) {
+    const double *x = X(i);
+    double e[3] = {x[0] - p[0], x[1] - p[1], x[2] - p[2]};
+    double c[3] = {e[1] * u[2] - e[2] * u[1], e[2] * u[0] - e[0] * u[2], e[0] * u[1] - e[1] * u[0]};
+    double dl = sqrt(dot3(c, c)) / lu;
+    if (dl > dev) dev = dl;
+  }
+#undef X
+  return dev <= tol * L;
+}
+
 /* The coplanarity test of F u G; returns 1 to merge and the relative deviation. */
 static int coplanar_pair(const cdt3_plc *plc, const uint32_t *rep, const double *normals, uint32_t f,
                          uint32_t g, double tol, uint32_t *stamp, uint32_t mark, uint32_t *vs,
@@ -142,13 +192,15 @@ static int coplanar_pair(const cdt3_plc *plc, const uint32_t *rep, const double 
 
 cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nseg,
                              const uint32_t *ab, const uint8_t *flags, const uint32_t *sin_start,
-                             const uint32_t *sin, uint8_t *removed, uint32_t *group) {
+                             const uint32_t *sin, const uint8_t *keep, uint8_t *removed,
+                             uint32_t *group) {
   cdt3_ctx *ctx = pp->ctx;
   const cdt3_plc *plc = pp->plc;
   uint32_t nf = plc->nfacets;
   for (uint32_t f = 0; f < nf; f++) group[f] = f;
   pp->segs_removed = 0;
   pp->merge_max_dev = 0;
+  pp->merge_thin = 0;
   if (!opt->merge) return CDT3_OK;
   size_t nc = 0;
   for (uint32_t s = 0; s < nseg; s++) {
@@ -158,6 +210,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     if (plc->facet_marker[f] != plc->facet_marker[g]) continue;
     if (plc->facet_hole[f + 1] != plc->facet_hole[f] || plc->facet_hole[g + 1] != plc->facet_hole[g])
       continue;
+    if (keep && (keep[f] || keep[g])) continue;
     nc++;
   }
   if (!nc) return CDT3_OK;
@@ -185,11 +238,12 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     if (plc->facet_marker[f] != plc->facet_marker[g]) continue;
     if (plc->facet_hole[f + 1] != plc->facet_hole[f] || plc->facet_hole[g + 1] != plc->facet_hole[g])
       continue;
+    if (keep && (keep[f] || keep[g])) continue;
     c[nc].f = f, c[nc].g = g, c[nc].s = s;
     nc++;
   }
   qsort(c, nc, sizeof *c, cand_cmp);
-  uint8_t *have_normal = core_calloc(ctx, nf, 1);
+  uint8_t *have_normal = core_calloc(ctx, nf, 1); /* bit 0 normal, bit 1 thin known, bit 2 thin */
   if (!have_normal) {
     core_free(ctx, c);
     core_free(ctx, normals);
@@ -202,8 +256,19 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     size_t e = i + 1;
     while (e < nc && c[e].f == c[i].f && c[e].g == c[i].g) e++;
     uint32_t f = c[i].f, g = c[i].g;
-    if (!have_normal[f]) facet_normal(plc, pp->rep, f, normals + 3 * (size_t)f), have_normal[f] = 1;
-    if (!have_normal[g]) facet_normal(plc, pp->rep, g, normals + 3 * (size_t)g), have_normal[g] = 1;
+    uint32_t fg[2] = {f, g};
+    int thin = 0;
+    for (int k = 0; k < 2; k++) {
+      uint32_t h = fg[k];
+      if (!(have_normal[h] & 1)) facet_normal(plc, pp->rep, h, normals + 3 * (size_t)h), have_normal[h] |= 1;
+      if (!(have_normal[h] & 2))
+        have_normal[h] |= (uint8_t)(2 | (thin_facet(plc, pp->rep, h, opt->merge_tol) ? 4 : 0));
+      thin |= have_normal[h] & 4;
+    }
+    if (thin) {
+      i = e;
+      continue;
+    }
     double rel = 0, sf[3], sg[3];
     /* Merged facets must meet from opposite sides of their common segment:
      * two on the same side overlap (a doubled or folded-back triangle), and
@@ -225,6 +290,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     i = e;
   }
   for (uint32_t f = 0; f < nf; f++) group[f] = uf_find(group, f);
+  for (uint32_t f = 0; f < nf; f++) pp->merge_thin += (have_normal[f] & 4) != 0;
   core_free(ctx, have_normal);
   core_free(ctx, c);
   core_free(ctx, normals);

@@ -640,7 +640,7 @@ cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_option
   pp->nfacets_in = plc->nfacets;
   raw_segs rs;
   memset(&rs, 0, sizeof rs);
-  uint8_t *line_facet = NULL, *removed = NULL;
+  uint8_t *line_facet = NULL, *removed = NULL, *keep = NULL;
   uint32_t *stamp = NULL, *group = NULL;
   cdt3_status st = find_duplicates(pp);
   if (!st) {
@@ -658,10 +658,21 @@ cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_option
   if (!st) {
     pp->nsegs_derived = rs.n;
     removed = core_calloc(ctx, rs.n ? rs.n : 1, 1);
-    if (!removed) st = CDT3_ELIMIT;
+    keep = core_calloc(ctx, plc->nfacets ? plc->nfacets : 1, 1);
+    if (!removed || !keep) st = CDT3_ELIMIT;
   }
-  if (!st) {
-    st = plc_merge_decide(pp, opt, rs.n, rs.ab, rs.flags, rs.in_start, rs.in, removed, group);
+  /* Merge, audit the groups exactly, and merge again without the unsafe
+   * facets until the audit finds nothing new (each round keeps at least one
+   * more facet apart, so this ends). */
+  for (;;) {
+    if (st) break;
+    st = plc_merge_decide(pp, opt, rs.n, rs.ab, rs.flags, rs.in_start, rs.in, keep, removed, group);
+    if (st || !pp->segs_removed) break;
+    uint32_t nnew = 0;
+    st = plc_merge_audit(pp, rs.n, rs.ab, removed, rs.in_start, rs.in, group, keep, &nnew);
+    if (st || !nnew) break;
+    pp->merge_unsafe += nnew;
+    memset(removed, 0, rs.n ? rs.n : 1);
   }
   if (!st) st = build_facets(pp, &rs, line_facet, removed, group);
   if (!st) st = build_segments(pp, &rs, removed);
@@ -669,6 +680,7 @@ cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_option
   core_free(ctx, line_facet);
   core_free(ctx, group);
   core_free(ctx, removed);
+  core_free(ctx, keep);
   raw_free(ctx, &rs);
   if (st) {
     plc_prep_free(pp);
@@ -685,6 +697,8 @@ cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_option
     core_event_add(ctx, "plc.facets_merged_groups", groups);
     core_event_set(ctx, "plc.merge_max_dev_e15", (uint64_t)llround(pp->merge_max_dev * 1e15));
   }
+  if (pp->merge_unsafe) core_event_add(ctx, "plc.merge_unsafe_facets", pp->merge_unsafe);
+  if (pp->merge_thin) core_event_add(ctx, "plc.merge_thin_facets", pp->merge_thin);
   *out = pp;
   return CDT3_OK;
 }

@@ -26,7 +26,10 @@
  *
  * Facet merging (the project's one definition; cdt3-verify uses the same). A
  * segment s is removed when it is not explicit, lies on exactly two input
- * facets F != G, both have area, no hole points, equal markers, F and G lie
+ * facets F != G, both have area, no hole points, equal markers, neither is
+ * thin (all its vertices within T * its bounding-box diagonal of one line,
+ * the line through a diameter found in two farthest-vertex steps: a sliver
+ * is within T of every plane through that line), F and G lie
  * on opposite sides of s (else they overlap: left to the facet checks), and
  * F u G is coplanar within T = merge_tol: with V the distinct vertices of F then of G
  * (polygon order), c their centroid (sum / |V|), L the diagonal of their
@@ -38,7 +41,9 @@
  *     n = sum_i (v_i - v0) x (v_{i+1} - v0), indices mod k (double arithmetic
  *     in this order). Merged facets are the connected groups of input facets
  * over removed segments. Facets with hole points are never merged (a hole of
- * one member could be filled by another). */
+ * one member could be filled by another). Facets the exact audit finds unsafe
+ * (plc_merge_audit: folds and foreign segments in a group's projection) are
+ * then kept out of merging, and the decision is made again without them. */
 #ifndef CDT3_PREP_H
 #define CDT3_PREP_H
 
@@ -90,6 +95,8 @@ typedef struct plc_prep {
   uint32_t segs_removed;   /* by merging */
   uint32_t facets_grouped; /* input facets that ended up in a group of >= 2 */
   double merge_max_dev;    /* largest dev / L among merged pairs (0 when none) */
+  uint32_t merge_unsafe;   /* input facets kept out of merging by plc_merge_audit */
+  uint32_t merge_thin;     /* merge candidates never merged because they are thin */
 } plc_prep;
 
 /* Builds the prepared PLC of plc with opt's merge settings (opt NULL = the
@@ -151,7 +158,22 @@ const char *plc_where(const cdt3_plc *plc, uint32_t line, char *buf, size_t n);
  * group, and pp->segs_removed, pp->merge_max_dev. See the header comment. */
 cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nseg,
                              const uint32_t *ab, const uint8_t *flags, const uint32_t *sin_start,
-                             const uint32_t *sin, uint8_t *removed, uint32_t *group);
+                             const uint32_t *sin, const uint8_t *keep, uint8_t *removed,
+                             uint32_t *group);
+/* The exact audit of a merge decision (check.c), in each merged group's
+ * projection (the plane of the largest component of its Newell normal): a
+ * triangle member with zero projected area, two triangle members whose
+ * projected interiors overlap (a fold), and a segment that is not on the
+ * group, ends on two of its vertices and meets a triangle member's closed
+ * projection (a sliver or edge of another facet lying on the group) make
+ * members unsafe: the triangles involved and, for such a segment, every
+ * member holding one of its ends. Sets keep[f] = 1 for them and *nnew to
+ * how many were new; the caller decides the merging again without them
+ * until nothing new is found. Members of more than 3 vertices are not
+ * audited. */
+cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *ab,
+                            const uint8_t *removed, const uint32_t *sin_start, const uint32_t *sin,
+                            const uint32_t *group, uint8_t *keep, uint32_t *nnew);
 
 /* Uniform grid of axis-aligned boxes (for near-linear pair searches). */
 typedef struct plc_grid {

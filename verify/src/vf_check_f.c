@@ -103,6 +103,38 @@ static int has_dedge(const dedge *d, size_t n, uint64_t key) {
   return l < n && d[l].key == key;
 }
 
+/* Order of (edge, index) uint64 pairs by edge then index. */
+static int cmp16u(const void *a, const void *b) {
+  const uint64_t *x = a, *y = b;
+  if (x[0] != y[0]) return x[0] < y[0] ? -1 : 1;
+  return (x[1] > y[1]) - (x[1] < y[1]);
+}
+
+/* First pair of the sorted (edge, index) pairs p[0..n) with edge key. */
+static size_t first_pair(const uint64_t *p, size_t n, uint64_t key) {
+  size_t l = 0, h = n;
+  while (l < h) {
+    size_t mid = (l + h) / 2;
+    if (p[2 * mid] < key)
+      l = mid + 1;
+    else
+      h = mid;
+  }
+  return l;
+}
+
+static int cmp_u64key(const void *a, const void *b);
+
+/* Directed edge key in the grown set: an edge of a face that must be used
+ * (sorted mde) or of a taken optional face (pairs oe). */
+static int in_set(const uint64_t *mde, size_t nmde, const uint64_t *oe, size_t noe,
+                  const uint8_t *take, uint64_t key) {
+  if (nmde && bsearch(&key, mde, nmde, sizeof *mde, cmp_u64key)) return 1;
+  for (size_t k = first_pair(oe, noe, key); k < noe && oe[2 * k] == key; k++)
+    if (take[oe[2 * k + 1]]) return 1;
+  return 0;
+}
+
 static int seg_in_list(const vf_u32v *l, uint32_t s) {
   size_t lo = 0, hi = l->n;
   while (lo < hi) {
@@ -630,7 +662,11 @@ static int cmp_u64key(const void *a, const void *b) {
  * those that repeat no directed edge of the faces that must be used (in the
  * projection, made counterclockwise: no overlap across an edge with them);
  * none; those facing up, those facing down along the projection axis (a
- * convex hull's faces on one side of it never overlap in the projection).
+ * convex hull's faces on one side of it never overlap in the projection);
+ * those grown from the faces that must be used across their open edges
+ * (hull_grown: a flat hull can need a mix of up and down faces); those facing
+ * up, those facing down, with their centroid in the group's region (a
+ * non-convex facet of a flat hull leaves hull faces in its pockets).
  * Each is checked exactly; the first that tiles is taken. */
 static int hull_optional(const vf_state *st, uint32_t f) {
   if (!st->opt->hull) return 0;
@@ -653,6 +689,65 @@ static int hull_face_up(vf_state *st, uint32_t f, int ax, int ay) {
   int in = vf_orient3d(&st->num, P(v[0]), P(v[1]), P(v[2]), P(apex));
   int o2 = vf_orient2d(&st->num, P(v[0]), P(v[1]), P(v[2]), ax, ay);
   return -in * o2;
+}
+
+/* Hull mode, the seventh subset: the hull faces grown from the faces that
+ * must be used. From every directed edge a->b of the set (counterclockwise
+ * in the projection) used once that is no subsegment of the group's
+ * segments gs, the one optional face holding b->a is added when it is the
+ * only such face and repeats no directed edge of the set; repeated until
+ * nothing is added. That is the tiling continued across its open edges, the
+ * mix of up- and down-facing hull faces a nearly flat facet of a flat
+ * hull can need (the other subsets take them all or by one rule). take[j]
+ * for the j-th optional face of fl in order. 0 ok, -1 out of memory. */
+static int hull_grown(vf_state *st, const uint32_t *fl, uint32_t nfl, const vf_u32v *gs, int ax,
+                      int ay, const uint64_t *mde, size_t nmde, uint32_t nopt, uint8_t *take) {
+  memset(take, 0, nopt);
+  uint64_t *oe = vf_alloc(6 * (size_t)nopt + 1, sizeof(uint64_t)); /* (edge, j) pairs */
+  uint64_t *queue = vf_alloc(nmde + 3 * (size_t)nopt + 1, sizeof(uint64_t));
+  uint64_t *ej = vf_alloc(3 * (size_t)nopt + 1, sizeof(uint64_t)); /* edges of face j */
+  if (!oe || !queue || !ej) {
+    free(oe);
+    free(queue);
+    free(ej);
+    return -1;
+  }
+  uint32_t j = 0;
+  for (uint32_t i = 0; i < nfl; i++) {
+    if (!hull_optional(st, fl[i])) continue;
+    uint64_t e[3];
+    ccw_edges(st, fl[i], ax, ay, e);
+    for (int q = 0; q < 3; q++) {
+      ej[3 * (size_t)j + (size_t)q] = e[q];
+      oe[2 * (3 * (size_t)j + (size_t)q)] = e[q];
+      oe[2 * (3 * (size_t)j + (size_t)q) + 1] = j;
+    }
+    j++;
+  }
+  size_t noe = 3 * (size_t)nopt, nq = 0;
+  qsort(oe, noe, 2 * sizeof(uint64_t), cmp16u);
+  for (size_t i = 0; i < nmde; i++) queue[nq++] = mde[i];
+  for (size_t qi = 0; qi < nq; qi++) {
+    uint64_t e = queue[qi], rev = e << 32 | e >> 32;
+    uint32_t a = (uint32_t)(e >> 32), b = (uint32_t)e, sg;
+    if (in_set(mde, nmde, oe, noe, take, rev)) continue; /* an inner edge */
+    if (is_subseg(st, a, b, &sg) && seg_in_list(gs, sg)) continue;
+    size_t lo = first_pair(oe, noe, rev);
+    uint32_t cand = VF_NONE, ncand = 0;
+    for (size_t k = lo; k < noe && oe[2 * k] == rev; k++)
+      if (!take[oe[2 * k + 1]]) cand = (uint32_t)oe[2 * k + 1], ncand++;
+    if (ncand != 1) continue;
+    const uint64_t *ce = ej + 3 * (size_t)cand;
+    int clash = 0;
+    for (int q = 0; q < 3 && !clash; q++) clash = in_set(mde, nmde, oe, noe, take, ce[q]);
+    if (clash) continue;
+    take[cand] = 1;
+    for (int q = 0; q < 3; q++) queue[nq++] = ce[q];
+  }
+  free(oe);
+  free(queue);
+  free(ej);
+  return 0;
 }
 
 /* The check with S's mergeable chains as constraints (merge_present 0) or
@@ -970,7 +1065,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
       /* hull faces that may or may not be subfaces of g (hull_optional):
        * try the subsets in order, take the first that tiles g */
       free(omask);
-      omask = vf_alloc(6 * (size_t)nopt + 1, 1);
+      omask = vf_alloc(9 * (size_t)nopt + 1, 1);
       if (!omask) {
         vf_region_free(&rg);
         goto out;
@@ -995,11 +1090,15 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
         nmde += 3;
       }
       if (nmde) qsort(mde, nmde, sizeof *mde, cmp_u64key);
-      for (int t = 0; t < 6; t++) {
+      for (int t = 0; t < 9; t++) {
         uint8_t *mk = omask + (size_t)ntry * nopt;
         uint32_t j = 0;
         int usable = 1;
-        for (uint32_t i = t0; i < t1; i++) {
+        if (t == 6 && hull_grown(st, tlist + t0, nt, &gs, ax, ay, mde, nmde, nopt, mk)) {
+          vf_region_free(&rg);
+          goto out;
+        }
+        for (uint32_t i = t0; i < t1 && t != 6; i++) {
           uint32_t f = tlist[i];
           if (!hull_optional(st, f)) continue;
           int take = 1;
@@ -1015,8 +1114,12 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
               take = !nmde || !bsearch(&e[q], mde, nmde, sizeof *mde, cmp_u64key);
           } else if (t == 3) {
             take = 0;
-          } else if (t >= 4) {
+          } else if (t == 4 || t == 5) {
             take = hull_face_up(st, f, ax, ay) == (t == 4 ? 1 : -1);
+          } else if (t >= 7) { /* facing up (down) with the centroid in the region */
+            const uint32_t *v = m->face + 3 * (size_t)f;
+            take = hull_face_up(st, f, ax, ay) == (t == 7 ? 1 : -1) &&
+                   vf_region_locate(&rg, P(v[0]), P(v[1]), P(v[2]));
           }
           mk[j++] = (uint8_t)take;
         }

@@ -93,7 +93,9 @@ typedef struct swalk {
   int choice;       /* this segment: b was a candidate beside Steiner candidates */
   uint64_t *ekey;   /* the .edge rows (min << 32 | max), sorted: the mesher's claim */
   size_t nekey;
-  const uint32_t *forbid; /* per mesh point: the segment that must not take it, or NULL */
+  const uint32_t *forbid; /* per mesh point: the only segment that may take it (VF_NONE:
+                             any), or NULL */
+  int listed_only;  /* walk only along edges the .edge file lists (the mesher's claim) */
 } swalk;
 
 static void swalk_free(swalk *wk) {
@@ -151,7 +153,7 @@ static int walk_expand(vf_state *st, swalk *wk, uint32_t s, uint32_t v, uint32_t
   for (size_t k = 0; k < wk->nbr.n; k++) {
     uint32_t w = wk->nbr.v[k];
     if (st->mesh2plc[w] != VF_NONE || wk->dead[w] == s + 1) continue; /* input vertices are never interior */
-    if (wk->forbid && wk->forbid[w] == s) continue;
+    if (wk->forbid && wk->forbid[w] != VF_NONE && wk->forbid[w] != s) continue;
     const double *W = P(w);
     if (W[0] < lo[0] || W[0] > hi[0] || W[1] < lo[1] || W[1] > hi[1] || W[2] < lo[2] ||
         W[2] > hi[2])
@@ -177,6 +179,7 @@ static int walk_expand(vf_state *st, swalk *wk, uint32_t s, uint32_t v, uint32_t
      * id order (nbr is ascending) */
     uint32_t i = n;
     int ln = listed(wk, v, w);
+    if (wk->listed_only && !ln) continue;
     while (i > 0) {
       uint32_t o = wk->ord[i - 1];
       int lso = listed(wk, v, wk->id[o]);
@@ -187,7 +190,7 @@ static int walk_expand(vf_state *st, swalk *wk, uint32_t s, uint32_t v, uint32_t
     wk->ord[i] = n++;
   }
   uint32_t c0 = (uint32_t)wk->cand.n;
-  int to_b = vf_topo_edge_tet(&st->topo, m, v, b) != VF_NONE;
+  int to_b = vf_topo_edge_tet(&st->topo, m, v, b) != VF_NONE && (!wk->listed_only || listed(wk, v, b));
   if (to_b && n) wk->choice = 1;
   if (to_b && !st->walk_finest && vf_u32v_push(&wk->cand, b)) return -1;
   for (uint32_t i = 0; i < n; i++)
@@ -244,10 +247,10 @@ static int walk_segment(vf_state *st, swalk *wk, uint32_t s, uint32_t a, uint32_
   return 0;
 }
 
-/* One pass of S. forbid (or NULL): per mesh point the segment whose walk
- * must not take it. Each Steiner point met on two chains is appended to
+/* One pass of S. forbid (or NULL): per mesh point the only segment whose
+ * walk may take it (VF_NONE: any). Each Steiner point met on two chains is appended to
  * conf as (point, first segment, second segment). 0 ok, -1 oom. */
-static int check_s_pass(vf_state *st, const uint32_t *forbid, vf_u32v *conf) {
+static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, vf_u32v *conf) {
   const vf_mesh *m = st->mesh;
   const vf_plc *p = st->plc;
   vf_result *r = &st->res[VF_CS];
@@ -257,6 +260,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, vf_u32v *conf) {
   swalk wk;
   memset(&wk, 0, sizeof wk);
   wk.forbid = forbid;
+  wk.listed_only = listed_only;
   st->chain_off = vf_alloc((size_t)p->nsegs + 1, sizeof(uint32_t));
   st->seg_state = vf_zalloc(p->nsegs, 1);
   st->vseg = vf_alloc(m->npoints, sizeof(uint32_t));
@@ -498,14 +502,60 @@ static void line_d2(const vf_state *st, uint32_t s, uint32_t w, mpq_t num, mpq_t
   mpq_clears(c, t, NULL);
 }
 
+/* Drops the results of a pass of S, for another one. */
+static void reset_s(vf_state *st) {
+  free(st->chain_off);
+  free(st->chain);
+  free(st->seg_state);
+  free(st->vseg);
+  free(st->sub_key);
+  free(st->sub_seg);
+  st->chain_off = st->chain = st->vseg = st->sub_seg = NULL;
+  st->seg_state = NULL;
+  st->sub_key = NULL;
+  st->nsub = 0;
+  st->nmerged = st->nmerged_present = st->nmerged_angle = st->nwalk_choices = 0;
+  st->seg_dev_abs = st->merge_dev_rel = st->merge_angle_dev = 0;
+  memset(&st->res[VF_CS], 0, sizeof st->res[VF_CS]);
+  st->res[VF_CS].status = VF_PASS;
+}
+
+/* Whether the mesher's .edge file (sorted keys ek) claims Steiner point w
+ * for segment s: in s's chain of the pass just run, both edges at w are
+ * listed. */
+static int edge_claim(const vf_state *st, const uint64_t *ek, size_t nek, uint32_t s, uint32_t w) {
+  if (!nek) return 0;
+  for (uint32_t i = st->chain_off[s] + 1; i + 1 < st->chain_off[s + 1]; i++) {
+    if (st->chain[i] != w) continue;
+    uint32_t x = st->chain[i - 1], y = st->chain[i + 1];
+    uint64_t k1 = x < w ? (uint64_t)x << 32 | w : (uint64_t)w << 32 | x;
+    uint64_t k2 = y < w ? (uint64_t)y << 32 | w : (uint64_t)w << 32 | y;
+    return bsearch(&k1, ek, nek, sizeof k1, cmp_u64) && bsearch(&k2, ek, nek, sizeof k2, cmp_u64);
+  }
+  return 0;
+}
+
 /* Two segments closer than the tolerance (a common endpoint, an angle of
  * 1e-7) can both reach a Steiner point of the other within the tolerance;
- * the walks then share it. When the first pass finds such points, a second
- * pass runs with each of them forbidden to the segment whose line is farther
- * from it (exact squared distances; not on a tie), and its result is kept. */
+ * the walks then share it. When the first pass finds such points:
+ * - when the mesh has an .edge file, a pass walks along its rows only (the
+ *   mesher's subsegments); when every segment is a chain that way (or
+ *   merged away) with no point shared, that result is kept
+ *   (listed_edges_only=yes);
+ * - else a pass runs with each shared point given to one segment and
+ *   forbidden to every other: to the one segment whose chain the .edge file
+ *   claims at it (both chain edges at the point listed), else to the segment
+ *   whose line is nearest to it among all the walks that took it (exact
+ *   squared distances; none when two are nearest alike: several segments
+ *   within the tolerance of one another, e.g. a perturbed fan of zero-area
+ *   triangles, can all take one point, so the owner is the nearest of all,
+ *   not of the first pair), and its result is kept.
+ * Every chain of those passes is checked as in the first: they only narrow
+ * the walks, so they can make S fail, never pass a mesh whose segments are
+ * not chains. */
 int vf_check_s(vf_state *st) {
   vf_u32v conf = {0};
-  int rc = check_s_pass(st, NULL, &conf);
+  int rc = check_s_pass(st, NULL, 0, &conf);
   if (rc || !conf.n) {
     vf_u32v_free(&conf);
     return rc;
@@ -520,37 +570,84 @@ int vf_check_s(vf_state *st) {
   mpq_t n0, d0, n1, d1;
   mpq_inits(n0, d0, n1, d1, NULL);
   uint32_t nforbid = 0;
+  uint8_t *tie = vf_zalloc(m->npoints ? m->npoints : 1, 1);
+  if (!tie) {
+    mpq_clears(n0, d0, n1, d1, NULL);
+    free(forbid);
+    vf_u32v_free(&conf);
+    return -1;
+  }
   for (size_t i = 0; i + 2 < conf.n; i += 3) {
-    uint32_t w = conf.v[i], s0 = conf.v[i + 1], s1 = conf.v[i + 2];
-    line_d2(st, s0, w, n0, d0);
-    line_d2(st, s1, w, n1, d1);
-    mpq_mul(n0, n0, d1); /* d0^2 < d1^2 <=> n0 d1 < n1 d0 */
-    mpq_mul(n1, n1, d0);
-    int c = mpq_cmp(n0, n1);
-    if (c != 0 && forbid[w] == VF_NONE) {
-      forbid[w] = c < 0 ? s1 : s0;
-      nforbid++;
+    uint32_t w = conf.v[i];
+    for (int k = 1; k <= 2; k++) {
+      uint32_t sn = conf.v[i + (size_t)k], so = forbid[w];
+      if (so == VF_NONE) {
+        forbid[w] = sn;
+        continue;
+      }
+      if (so == sn) continue;
+      line_d2(st, so, w, n0, d0);
+      line_d2(st, sn, w, n1, d1);
+      mpq_mul(n0, n0, d1); /* d0^2 < d1^2 <=> n0 d1 < n1 d0 */
+      mpq_mul(n1, n1, d0);
+      int c = mpq_cmp(n0, n1);
+      if (c > 0) forbid[w] = sn, tie[w] = 0; /* the new one is nearer */
+      else if (c == 0) tie[w] = 1;
     }
   }
+  for (uint32_t v = 0; v < m->npoints; v++)
+    if (tie[v]) forbid[v] = VF_NONE;
+  /* the mesher's claim, where it names exactly one of the segments */
+  uint64_t *ek = vf_alloc((size_t)m->nedges + 1, sizeof(uint64_t));
+  size_t nek = 0;
+  if (!ek) {
+    free(tie);
+    free(forbid);
+    vf_u32v_free(&conf);
+    return -1;
+  }
+  {
+    for (uint32_t e = 0; e < m->nedges; e++) {
+      uint32_t x = m->edge[2 * e], y = m->edge[2 * e + 1];
+      if (x == VF_BADID || y == VF_BADID) continue;
+      ek[nek++] = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
+    }
+    qsort(ek, nek, sizeof *ek, cmp_u64);
+  }
+  for (size_t i = 0; i + 2 < conf.n; i += 3) {
+    uint32_t w = conf.v[i];
+    if (tie[w] == 2) continue; /* decided */
+    uint32_t own = VF_NONE, nown = 0;
+    for (size_t j = 0; j + 2 < conf.n; j += 3) /* every segment that took w */
+      for (int k = 1; k <= 2 && conf.v[j] == w; k++) {
+        uint32_t sk = conf.v[j + (size_t)k];
+        if (sk != own && edge_claim(st, ek, nek, sk, w)) own = sk, nown++;
+      }
+    if (nown == 1) forbid[w] = own;
+    tie[w] = 2;
+  }
+  free(ek);
+  for (uint32_t v = 0; v < m->npoints; v++) nforbid += forbid[v] != VF_NONE;
+  free(tie);
   mpq_clears(n0, d0, n1, d1, NULL);
   vf_u32v_free(&conf);
-  if (nforbid) {
-    free(st->chain_off);
-    free(st->chain);
-    free(st->seg_state);
-    free(st->vseg);
-    free(st->sub_key);
-    free(st->sub_seg);
-    st->chain_off = st->chain = st->vseg = st->sub_seg = NULL;
-    st->seg_state = NULL;
-    st->sub_key = NULL;
-    st->nsub = 0;
-    st->nmerged = st->nmerged_present = st->nmerged_angle = st->nwalk_choices = 0;
-    st->seg_dev_abs = st->merge_dev_rel = st->merge_angle_dev = 0;
-    memset(&st->res[VF_CS], 0, sizeof st->res[VF_CS]);
-    st->res[VF_CS].status = VF_PASS;
-    rc = check_s_pass(st, forbid, &conf);
-    if (!rc) vf_info(&st->res[VF_CS], "second_pass_forbidden_points=%u", nforbid);
+  /* first the mesher's own claim: every chain along .edge rows only */
+  if (m->nedges) {
+    reset_s(st);
+    rc = check_s_pass(st, NULL, 1, &conf);
+    if (!rc && st->res[VF_CS].status == VF_PASS && !conf.n) {
+      vf_info(&st->res[VF_CS], "listed_edges_only=yes");
+      free(forbid);
+      vf_u32v_free(&conf);
+      return 0;
+    }
+    conf.n = 0;
+    if (rc) nforbid = 0;
+  }
+  if (!rc && (nforbid || m->nedges)) {
+    reset_s(st);
+    rc = check_s_pass(st, forbid, 0, &conf);
+    if (!rc && nforbid) vf_info(&st->res[VF_CS], "second_pass_forbidden_points=%u", nforbid);
   }
   free(forbid);
   vf_u32v_free(&conf);

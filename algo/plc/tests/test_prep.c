@@ -1,7 +1,9 @@
 /* test_prep.c -- PLC preparation: duplicates, segment derivation, one test
  * per kind of invalid PLC (message and CDT3_EINPUT), and facet merging
  * (coplanar soup -> one facet, a fold above the tolerance kept, a randomly
- * rotated soup still merges, merging off). */
+ * rotated soup still merges, merging off, facets the exact audit keeps out
+ * of merging: a folded sliver's edge inside a group, a fan wrapping past
+ * itself; a thin sliver never merged). */
 #include "delaunay/delaunay.h"
 #include "facets/cdt2d.h"
 #include "plc/prep.h"
@@ -364,6 +366,89 @@ int main(void) {
     uint32_t s = plc_prep_find_segment(pp, 0, 3);
     CHECK(s != PLC_NONE && (pp->seg_flags[s] & PLC_SEG_EXPLICIT));
     CHECK(pp->seg_fct_start[s + 1] - pp->seg_fct_start[s] == 2);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
+  { /* issue 7 (bad-stl-pcbvicebar jittered): a sliver 1 2 3 folded onto two
+       nearly coplanar triangles 0 1 3 and 0 3 2 (3 lies 1e-2 beyond line 1-2,
+       1e-13 above the plane): the PLC is valid (the planes meet only along
+       the shared edges), but merged, the two triangles would have the
+       sliver's edge 1-2 running through them in their projection. They stay
+       apart; without the 1e-13 lift the PLC is invalid and rejected. */
+    for (int lift = 0; lift < 2; lift++) {
+      cdt3_plc *plc = new_plc();
+      pt(plc, 0, 10, 0);
+      pt(plc, -1, 0, 0);
+      pt(plc, 1, 0, 0);
+      pt(plc, 0, -0.01, lift ? 1e-13 : 0);
+      tri(plc, 1, 0, 1, 3);
+      tri(plc, 1, 0, 3, 2);
+      tri(plc, 1, 1, 2, 3);
+      core_events_clear(ctx);
+      cdt3_status st = prepare(plc, NULL, lift ? &pp : NULL);
+      if (!lift) {
+        CHECKF(st == CDT3_EINPUT, "status %d", st);
+      } else {
+        REQUIRE(st == CDT3_OK);
+        CHECK(pp->nfacets == 3 && pp->merge_unsafe == 2 && pp->segs_removed == 0);
+        CHECK(plc_prep_find_segment(pp, 0, 3) != PLC_NONE);
+        CHECK(core_event_get(ctx, "plc.merge_unsafe_facets") == 2);
+        plc_prep_free(pp);
+        /* merging off: nothing to audit */
+        cdt3_options opt;
+        cdt3_options_default(&opt);
+        opt.merge = 0;
+        REQUIRE(prepare(plc, &opt, &pp) == CDT3_OK);
+        CHECK(pp->nfacets == 3 && pp->merge_unsafe == 0);
+        plc_prep_free(pp);
+      }
+      cdt3_plc_free(plc);
+    }
+  }
+  { /* a fan 0 1 2, 0 2 3, 0 3 4 whose last triangle wraps past the first
+       (4 inside 0 1 2 in projection, 1e-12 above it: valid in 3D); each
+       neighbour pair meets from opposite sides, so only the exact overlap
+       test of the audit keeps 0 1 2 and 0 3 4 apart */
+    cdt3_plc *plc = new_plc();
+    pt(plc, 0, 0, 0);
+    pt(plc, 1, 0, 0);
+    pt(plc, 0, 1, 0);
+    pt(plc, -1, -0.1, 0);
+    pt(plc, 0.5, 0.02, 1e-12);
+    tri(plc, 1, 0, 1, 2);
+    tri(plc, 1, 0, 2, 3);
+    tri(plc, 1, 0, 3, 4);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->merge_unsafe == 2 && pp->nfacets == 3);
+    CHECK(pp->in_fct[0] != pp->in_fct[2]);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
+  { /* issue 7 (issue945f rotated): a sliver 0 1 4 of relative height 1e-12
+       (< the tolerance) under a square tiled by three triangles at 4 is
+       thin: it stays apart, the three others merge (4 stays a vertex of
+       their polygon, which would otherwise pinch to the sliver's width) */
+    cdt3_plc *plc = new_plc();
+    pt(plc, 0, 0, 0);
+    pt(plc, 1, 0, 0);
+    pt(plc, 1, 1, 0);
+    pt(plc, 0, 1, 0);
+    pt(plc, 0.5, 1e-12, 0);
+    tri(plc, 1, 0, 1, 4);
+    tri(plc, 1, 0, 4, 3);
+    tri(plc, 1, 4, 2, 3);
+    tri(plc, 1, 4, 1, 2);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 2 && pp->merge_thin == 1 && pp->segs_removed == 2);
+    CHECK(pp->in_fct[0] != pp->in_fct[1] && pp->in_fct[1] == pp->in_fct[2] &&
+          pp->in_fct[2] == pp->in_fct[3]);
+    CHECK(core_event_get(ctx, "plc.merge_thin_facets") == 1);
+    plc_prep_free(pp);
+    /* raised to 1e-6 it is no longer thin: all four merge */
+    plc->xyz[3 * 4 + 1] = 1e-6;
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 1 && pp->merge_thin == 0);
     plc_prep_free(pp);
     cdt3_plc_free(plc);
   }
