@@ -101,6 +101,20 @@ static fr_res manifold(fr_state *st, work *w, uint32_t x, uint32_t y) {
   return why(st, FR_FAIL, "cavity boundary not a manifold");
 }
 
+/* Subface s has an edge on the region's boundary loop: giving it up would let
+ * the cavity wrap around that edge (then no longer on its boundary). */
+static int on_region_boundary(const fr_state *st, uint32_t s) {
+  const uint32_t *v = st->surf.v + 3 * (size_t)s;
+  for (size_t k = 0; k < st->bnd.n; k += 2) {
+    uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
+    for (int i = 0; i < 3; i++) {
+      uint32_t x = v[i], y = v[(i + 1) % 3];
+      if ((x == a && y == b) || (x == b && y == a)) return 1;
+    }
+  }
+  return 0;
+}
+
 static fr_res boundary(fr_state *st, work *w) {
   dt_tess *T = st->T;
   cdt3_ctx *ctx = st->ctx;
@@ -112,7 +126,21 @@ static fr_res boundary(fr_state *st, work *w) {
     for (int i = 0; i < 4; i++) {
       uint32_t u = dt_nbr(T, t, i);
       if (fr_tis(st, u)) {
-        if (dt_constraint(T, t, i)) return why(st, FR_FAIL, "a subface inside the cavity");
+        if (dt_constraint(T, t, i)) {
+          /* A subface of another facet that the growth took inside (a half's
+           * Delaunay tetrahedralization lacked it: warped neighbouring facets
+           * a thin layer apart). Refusing left only REFINEREGION, whose
+           * points do not remove the cause and cascade (stacked jittered
+           * slabs); instead the subface is given up and queued again, to be
+           * recovered after this region. Not one with an edge on the region's
+           * boundary: C would wrap around that edge. */
+          const uint32_t *tv = T->vert + 4 * (size_t)t;
+          uint32_t s = fr_surf_find(&st->surf, tv[dt_face_vert[i][0]], tv[dt_face_vert[i][1]], tv[dt_face_vert[i][2]]);
+          if (s == FR_NONE || st->surf.fct[s] == st->facet || on_region_boundary(st, s))
+            return why(st, FR_FAIL, "a subface inside the cavity");
+          if (fr_surf_unrecover(st, s)) return FR_ERROR;
+          st->n_cavity_unrecover++;
+        }
         continue;
       }
       if (w->nbf == w->cap_bf && core_grow(ctx, (void **)&w->bf, &w->cap_bf, w->nbf + 1, sizeof(bface)))
@@ -134,8 +162,13 @@ static fr_res boundary(fr_state *st, work *w) {
     }
   for (size_t k = 0; k < st->bnd.n; k += 2) {
     uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
-    if (frh_get(&st->h2, a, b, 0) == FR_NONE && frh_get(&st->h2, b, a, 0) == FR_NONE)
+    if (frh_get(&st->h2, a, b, 0) == FR_NONE && frh_get(&st->h2, b, a, 0) == FR_NONE) {
+      /* typically every tet around ab is in C: the facet goes on across
+       * ab with missing subfaces that C crosses too; the caller may retry
+       * with those subfaces in the region (st->wrapped) */
+      if (fr_segs_find(&st->segs, a, b) == FR_NONE) st->wrapped = 1;
       return why(st, FR_FAIL, "region boundary not on the cavity boundary");
+    }
     if (frh_put(ctx, &st->h3, a < b ? a : b, a < b ? b : a, 0, 1)) return FR_ERROR;
   }
   /* flood dC across edges not on L */

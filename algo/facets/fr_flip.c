@@ -37,6 +37,13 @@ static int orient(const dt_tess *T, uint32_t a, uint32_t b, uint32_t c, uint32_t
   return pred_orient3d(dt_point(T, a), dt_point(T, b), dt_point(T, c), dt_point(T, d));
 }
 
+/* p strictly inside the circumsphere of tet (a, b, c, d) (any orientation). */
+static int insph(const dt_tess *T, uint32_t a, uint32_t b, uint32_t c, uint32_t d, uint32_t p) {
+  int o = orient(T, a, b, c, d);
+  if (o == 0) return 0;
+  return o * pred_insphere(dt_point(T, a), dt_point(T, b), dt_point(T, c), dt_point(T, d), dt_point(T, p));
+}
+
 /* A positively oriented tet from four vertices. */
 static void put(const dt_tess *T, uint32_t *o, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
   if (orient(T, a, b, c, d) < 0) {
@@ -110,6 +117,132 @@ static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_
   return 1;
 }
 
+static int flip_done(fr_state *st, const uint32_t *old, uint32_t nold, const uint32_t *newv, uint32_t nnew,
+                     fr_vec *stack) {
+  uint32_t ids[16]; /* up to 2 (ER_MAX - 2) new tets */
+  char saved[CORE_ERRLEN];
+  memcpy(saved, st->ctx->err, sizeof saved);
+  cdt3_status r = dt_replace(st->T, old, nold, newv, nnew, NULL, ids);
+  if (r) {
+    memcpy(st->ctx->err, saved, sizeof saved);
+    return r == CDT3_ELIMIT ? -1 : 0;
+  }
+  for (uint32_t k = 0; k < nnew; k++)
+    for (int j = 0; j < 4; j++)
+      if (fr_push2(st->ctx, stack, ids[k], (uint32_t)j)) return -1;
+  return 1;
+}
+
+/* Edge removal (the 4-4 flip and its generalisation): de passes beside the
+ * edge ab of the non-Delaunay face between t and u, and ab has n = 4 .. 7
+ * tets, too many for a 3-2 flip. Without it Lawson's procedure gets stuck
+ * there (stacked thin slabs: rings of 4 to 6). ab is removed and its link
+ * polygon (the ring's apexes in order) triangulated; every triangle pqr
+ * gives tets (a, p, q, r) and (b, p, q, r). A triangulation is taken only
+ * when a and b lie strictly on opposite sides of each of its triangles, all
+ * on the same sides (the new tets then fill the ring's union), and when the
+ * new tets are locally Delaunay among themselves (the lower side of the
+ * points lifted to the paraboloid: Lawson's procedure cannot cycle). Never
+ * across a constraint face inside the ring, never removing a subsegment
+ * (the caller checks ab). */
+#define ER_MAX 7
+
+typedef struct er_search {
+  const dt_tess *T;
+  uint32_t a, b, ap[ER_MAX];
+  int n, side;          /* side: orientation of (p, q, r, a) for every triangle */
+  int tri[ER_MAX - 2][3]; /* triangles as apex indices, i < k < j */
+  int nt;
+  int pend[ER_MAX][2];  /* sub-polygons still to triangulate */
+  int np;
+} er_search;
+
+/* The triangulation in s->tri is locally Delaunay inside: across each
+ * triangle (the apex of the other tet outside the sphere) and across each
+ * diagonal shared by two triangles, on both sides. */
+static int er_delaunay(const er_search *s) {
+  const dt_tess *T = s->T;
+  for (int i = 0; i < s->nt; i++) {
+    uint32_t p = s->ap[s->tri[i][0]], q = s->ap[s->tri[i][1]], r = s->ap[s->tri[i][2]];
+    if (insph(T, p, q, r, s->a, s->b) > 0) return 0;
+    for (int j = i + 1; j < s->nt; j++) {
+      /* a shared edge: two common corners; the other corner of j */
+      int common = 0, other = -1;
+      for (int x = 0; x < 3; x++) {
+        int hit = 0;
+        for (int y = 0; y < 3; y++) hit |= s->tri[j][x] == s->tri[i][y];
+        if (hit) common++;
+        else other = s->tri[j][x];
+      }
+      if (common != 2) continue;
+      if (insph(T, p, q, r, s->a, s->ap[other]) > 0 || insph(T, p, q, r, s->b, s->ap[other]) > 0) return 0;
+    }
+  }
+  return 1;
+}
+
+/* Depth-first over the triangulations of the pending sub-polygons; 1 when
+ * s->tri holds an acceptable one. */
+static int er_rec(er_search *s) {
+  if (!s->np) return er_delaunay(s);
+  int i = s->pend[s->np - 1][0], j = s->pend[s->np - 1][1];
+  s->np--;
+  for (int k = i + 1; k < j; k++) {
+    uint32_t p = s->ap[i], q = s->ap[k], r = s->ap[j];
+    int oa = orient(s->T, p, q, r, s->a), ob = orient(s->T, p, q, r, s->b);
+    if (oa == 0 || ob != -oa || (s->side && oa != s->side)) continue;
+    int side0 = s->side, np0 = s->np;
+    s->side = oa;
+    s->tri[s->nt][0] = i, s->tri[s->nt][1] = k, s->tri[s->nt][2] = j;
+    s->nt++;
+    if (k - i >= 2) s->pend[s->np][0] = i, s->pend[s->np][1] = k, s->np++;
+    if (j - k >= 2) s->pend[s->np][0] = k, s->pend[s->np][1] = j, s->np++;
+    if (er_rec(s)) return 1;
+    s->nt--;
+    s->np = np0;
+    s->side = side0;
+  }
+  s->pend[s->np][0] = i, s->pend[s->np][1] = j;
+  s->np++;
+  return 0;
+}
+
+static int flip_remove_edge(fr_state *st, const uint32_t *ring, uint32_t n, uint32_t a, uint32_t b, fr_vec *stack) {
+  dt_tess *T = st->T;
+  er_search s;
+  memset(&s, 0, sizeof s);
+  s.T = T, s.a = a, s.b = b, s.n = (int)n;
+  /* the apexes in ring order: apex k is shared by ring[k - 1] and ring[k] */
+  for (uint32_t k = 0; k < n; k++) {
+    uint32_t r0 = ring[(k + n - 1) % n], r1 = ring[k];
+    if (dt_is_ghost(T, r1)) return 0;
+    s.ap[k] = FR_NONE;
+    for (int x = 0; x < 4; x++) {
+      uint32_t v = T->vert[4 * (size_t)r1 + x];
+      if (v != a && v != b && dt_local(T, r0, v) >= 0) s.ap[k] = v;
+    }
+    if (s.ap[k] == FR_NONE) return 0;
+  }
+  /* the faces around ab inside the ring are no constraints */
+  for (uint32_t k = 0; k < n; k++)
+    for (int j = 0; j < 4; j++) {
+      uint32_t nb = dt_nbr(T, ring[k], j);
+      for (uint32_t m = 0; m < n; m++)
+        if (nb == ring[m] && dt_constraint(T, ring[k], j)) return 0;
+    }
+  s.pend[0][0] = 0, s.pend[0][1] = (int)n - 1, s.np = 1;
+  if (!er_rec(&s)) return 0;
+  uint32_t newv[4 * 2 * (ER_MAX - 2)];
+  for (int k = 0; k < s.nt; k++) {
+    uint32_t p = s.ap[s.tri[k][0]], q = s.ap[s.tri[k][1]], r = s.ap[s.tri[k][2]];
+    put(T, newv + 8 * k, p, q, r, a);
+    put(T, newv + 8 * k + 4, p, q, r, b);
+  }
+  int f = flip_done(st, ring, n, newv, 2 * (uint32_t)s.nt, stack);
+  if (f > 0) st->n_flip_er++;
+  return f;
+}
+
 /* Tries to flip face i of t (non-Delaunay, not a constraint). Pushes the
  * faces of the new tets on the stack. 1 flipped, 0 not flippable, -1 error
  * (*err: the status, which need not be CDT3_ELIMIT). */
@@ -158,8 +291,9 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack, int phase3, cdt3
     uint32_t tt;
     int ia, ib;
     if (!dt_find_edge(T, a, b, &tt, &ia, &ib)) return 0;
-    uint32_t ring[4];
-    if (dt_edge_ring(T, tt, ia, ib, ring, 4) != 3) return 0;
+    uint32_t ring[ER_MAX], nring = dt_edge_ring(T, tt, ia, ib, ring, ER_MAX);
+    if (nring >= 4 && nring <= ER_MAX) return flip_remove_edge(st, ring, nring, a, b, stack);
+    if (nring != 3) return 0;
     uint32_t w = FR_NONE;
     for (int r = 0; r < 3; r++)
       if (ring[r] != t && ring[r] != u) w = ring[r];

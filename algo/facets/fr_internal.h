@@ -105,10 +105,12 @@ void fr_segs_free(cdt3_ctx *ctx, fr_segs *G);
 static inline uint32_t fr_segs_find(const fr_segs *G, uint32_t a, uint32_t b) {
   return a < b ? frh_get(&G->h, a, b, 0) : frh_get(&G->h, b, a, 0);
 }
-/* Splits live subsegment i at its midpoint: the point goes into T (Bowyer-
+/* Splits live subsegment i at the point phase 2's rules take from reference
+ * point ref (its projection, or the sphere rule at an acute end; ref NULL or
+ * a point too near an end: the midpoint): the point goes into T (Bowyer-
  * Watson blocked at subfaces, after unmarking the subfaces it splits) and into
  * every facet of its segment; the halves replace i. *q the new vertex. */
-cdt3_status fr_split_subseg(fr_state *st, uint32_t i, uint32_t *q);
+cdt3_status fr_split_subseg(fr_state *st, uint32_t i, const double *ref, uint32_t *q);
 /* After the insertion of q: queues (st->missing) every subsegment between two
  * neighbours of q that is no edge of T any more. */
 cdt3_status fr_check_lost(fr_state *st, uint32_t q);

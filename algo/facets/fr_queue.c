@@ -70,6 +70,13 @@ cdt3_status fr_init(fr_state *st, const plc_prep *pp, const fct_set *fs, const s
     if (core_grow(st->ctx, (void **)&st->kind, &st->cap_kind, nk, 1)) r = CDT3_ELIMIT;
     else memset(st->kind, CDT3_POINT_SEGMENT, st->cap_kind);
   }
+  if (!r && ss->acute && pp->npoints) {
+    /* phase 3 splits subsegments by phase 2's rules, the sphere rule at
+     * acute vertices included */
+    st->acute = core_malloc(st->ctx, pp->npoints);
+    if (!st->acute) r = CDT3_ELIMIT;
+    else memcpy(st->acute, ss->acute, pp->npoints);
+  }
   if (!r && !T->vtet) r = dt_vmap_build(T);
   if (!r) r = fr_segs_init(st, ss);
   if (!r) r = fr_surf_init(st, fs);
@@ -93,6 +100,7 @@ void fr_free(fr_state *st) {
   fr_surf_free(ctx, &st->surf);
   fr_segs_free(ctx, &st->segs);
   core_free(ctx, st->kind);
+  core_free(ctx, st->acute);
   fr_vec *v[] = {&st->queue, &st->missing, &st->unsafe, &st->reg, &st->bnd, &st->inner, &st->rverts,
                  &st->cav, &st->xedge, &st->xflat, &st->tmp, &st->tmp2};
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) fr_vec_free(ctx, v[i]);
@@ -129,6 +137,9 @@ static void report(fr_state *st) {
   core_event_set(ctx, "facets.steiner_segment", st->n_steiner_segment);
   core_event_set(ctx, "facets.segments_rerecovered", st->n_seg_rerecovered);
   if (st->n_seg_unsafe) core_event_set(ctx, "facets.nondelaunay_segment_splits", st->n_seg_unsafe);
+  core_event_set(ctx, "facets.split_projection", st->n_split_proj);
+  core_event_set(ctx, "facets.split_sphere", st->n_split_sphere);
+  core_event_set(ctx, "facets.split_midpoint", st->n_split_mid);
   core_event_set(ctx, "facets.subfaces_retriangulated", st->n_replaced_tri);
   core_event_set(ctx, "facets.remeshregion_flat_tets", st->n_flat_upper);
   core_event_set(ctx, "facets.coplanar_crossings", st->n_flat_cross);
@@ -136,6 +147,10 @@ static void report(fr_state *st) {
   core_event_set(ctx, "facets.insert_unblocked_subfaces", st->n_unblocked);
   core_event_set(ctx, "facets.flips23", st->n_flip23);
   core_event_set(ctx, "facets.flips32", st->n_flip32);
+  core_event_set(ctx, "facets.flips_edge_removal", st->n_flip_er);
+  core_event_set(ctx, "facets.cavity_gave_up_subfaces", st->n_cavity_unrecover);
+  core_event_set(ctx, "facets.region_absorbed", st->n_absorb);
+  core_event_set(ctx, "facets.region_absorbed_ok", st->n_absorb_ok);
   core_event_set(ctx, "facets.unflippable", st->n_unflippable);
   core_event_set(ctx, "facets.flat_tet_switches", st->n_flat_switch);
   core_event_set(ctx, "facets.cavity_rounds_exhausted", st->n_rounds_out);
@@ -191,7 +206,27 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
   res = fr_find_crossing(st);
   size_t ncross = st->cav.n;
   st->why = NULL;
+  st->wrapped = 0;
   if (res == FR_OK) res = st->cav.n ? fr_remesh_cavity(st) : fr_remesh_region(st);
+  if (res == FR_FAIL && st->wrapped) {
+    /* the cavity wrapped around a boundary edge of the region: the facet's
+     * missing subfaces beyond it are crossed too, so recover them with the
+     * region in one cavity (else REFINEREGION adds points that do not
+     * remove the cause: stacked jittered slabs) */
+    st->n_absorb++;
+    st->absorb = 1;
+    res = fr_form_region(st, s);
+    st->absorb = 0;
+    if (res == FR_ERROR) return CDT3_ELIMIT;
+    if (res == FR_LOST_SEGMENT) {
+      cdt3_status r = fr_segs_recover(st);
+      return r ? r : fr_queue_push(st, s);
+    }
+    res = fr_find_crossing(st);
+    ncross = st->cav.n;
+    if (res == FR_OK) res = st->cav.n ? fr_remesh_cavity(st) : fr_remesh_region(st);
+    if (res == FR_OK) st->n_absorb_ok++;
+  }
   if (res == FR_ERROR) return CDT3_ELIMIT;
   if (res == FR_FLAT_CROSSING) st->n_flat_cross++;
   static const char *const what[] = {"ok",         "failed",          "halves disagree", "wrong side",
@@ -226,7 +261,7 @@ static cdt3_status split_unsafe(fr_state *st) {
     st->n_seg_unsafe++;
     core_log(st->ctx, 2, "facets: subsegment %u-%u beside a face that is not locally Delaunay: split",
              st->segs.ab[2 * (size_t)g], st->segs.ab[2 * (size_t)g + 1]);
-    r = fr_split_subseg(st, g, NULL);
+    r = fr_split_subseg(st, g, NULL, NULL);
     if (!r) r = fr_segs_recover(st);
   }
   return r;

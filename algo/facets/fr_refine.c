@@ -3,8 +3,10 @@
  * step failed), a Steiner point: the midpoint of the longest missing edge of
  * the region (or, for a region of one subface whose edges all exist, its
  * centroid). If that point encroaches a subsegment of the facet (lies strictly
- * inside its diametral sphere), the subsegment is split at its midpoint
- * instead, so that facet points never come close to segments. Subsegments the
+ * inside its diametral sphere), the subsegment is split instead, at the
+ * projection of that point (fr_split_subseg: then the point encroaches
+ * neither half, and splits of stacked segments line up), so that facet
+ * points never come close to segments. Subsegments the
  * insertion destroyed are recovered again; the region's subfaces go back to
  * the queue. */
 #include "fr_internal.h"
@@ -144,7 +146,7 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
       for (int d = 0; d < 3; d++) p[d] = A[d] + 0.5 * (B[d] - A[d]);
     uint32_t g = fr_segs_find(&st->segs, a, b);
     if (g != FR_NONE) {
-      cdt3_status r = fr_split_subseg(st, g, NULL);
+      cdt3_status r = fr_split_subseg(st, g, NULL, NULL);
       if (!r) r = fr_segs_recover(st);
       return r ? r : requeue(st);
     }
@@ -157,7 +159,8 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
   if (er) return er;
   if (g != FR_NONE) {
     st->n_encroach++;
-    cdt3_status r = fr_split_subseg(st, g, NULL);
+    /* at p's projection: p then encroaches neither half */
+    cdt3_status r = fr_split_subseg(st, g, p, NULL);
     if (!r) r = fr_segs_recover(st);
     return r ? r : requeue(st);
   }

@@ -34,7 +34,18 @@ fr_res fr_form_region(fr_state *st, uint32_t s0) {
     for (int i = 0; i < 3; i++) {
       uint32_t a = S->v[3 * (size_t)s + (i + 1) % 3], b = S->v[3 * (size_t)s + (i + 2) % 3];
       if (fr_has_edge(st, a, b)) {
-        if (fr_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
+        uint32_t t = st->absorb && fr_segs_find(&st->segs, a, b) == FR_NONE ? fr_surf_dedge(S, f, b, a) : FR_NONE;
+        if (t == FR_NONE || (S->fl[t] & FR_S_DONE)) {
+          if (fr_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
+          continue;
+        }
+        /* st->absorb: the missing subface across joins; ab is an inner edge
+         * that happens to exist */
+        if (a < b && fr_push2(ctx, &st->inner, a, b)) return FR_ERROR;
+        if (st->sstamp[t] != st->sreg_epoch) {
+          st->sstamp[t] = st->sreg_epoch;
+          if (fr_push(ctx, &st->reg, t)) return FR_ERROR;
+        }
         continue;
       }
       uint32_t g = fr_segs_find(&st->segs, a, b);

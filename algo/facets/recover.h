@@ -82,6 +82,7 @@ typedef struct fr_state {
   fr_segs segs;
   uint8_t *kind;   /* per point id >= T->ninput: cdt3_point_kind */
   size_t cap_kind;
+  uint8_t *acute;  /* per input point: phase 2's acute vertices (a copy), or NULL */
   fr_vec queue;    /* FIFO of subfaces from queue_head */
   size_t queue_head;
   fr_vec missing;  /* subsegments to re-recover */
@@ -95,7 +96,9 @@ typedef struct fr_state {
       n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,
       n_encroach, n_steiner_facet, n_steiner_segment, n_seg_rerecovered, n_replaced_tri,
       n_merge_dropped, n_flat_upper, n_flat_cross, n_shrunk, n_flip23, n_flip32, n_unflippable,
-      n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe;
+      n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe, n_split_proj,
+      n_split_sphere, n_split_mid, n_flip_er, n_cavity_unrecover,
+      n_absorb, n_absorb_ok;
   /* scratch: stamps (marked = equal to the epoch) of tets, vertices, region
    * vertices and region subfaces; vloc[v]: a local id, valid while v is
    * marked in vstamp */
@@ -116,6 +119,10 @@ typedef struct fr_state {
   fr_vec xedge;    /* 2 per crossing edge: top end, bottom end */
   fr_vec xflat;    /* 2 per edge crossing the region in its plane */
   const char *why;  /* why the last REMESHCAVITY / REMESHREGION attempt stopped */
+  int wrapped;      /* the last REMESHCAVITY found a region boundary edge (no
+                       subsegment) inside the cavity */
+  int absorb;       /* fr_form_region also crosses existing edges (no
+                       subsegment) to missing subfaces */
   fr_vec tmp, tmp2; /* scratch of single calls: never kept across calls */
   fr_hash h1, h2, h3; /* scratch hashes of the region and cavity steps */
   fr_hash hk;         /* scratch of the facet cavities of Steiner points */

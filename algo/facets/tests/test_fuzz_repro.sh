@@ -1,26 +1,48 @@
 #!/usr/bin/env bash
 # test_fuzz_repro.sh -- facet-recovery bugs found by scripts/fuzz, on their
-# reproducers in tests/fuzz/ (stacked thin slabs jittered by 4.5e-7, and a
-# jittered truncated icosahedron):
+# reproducers in tests/fuzz/ (stacked thin slabs jittered by 4.5e-7 .. 1e-6,
+# and a jittered truncated icosahedron):
 #   slab_rounds.poly       REMESHCAVITY used up its enlargement rounds right
 #                          after a growth and returned success with nothing
 #                          glued; the queue believed the region recovered and,
 #                          on the full case, formed the same region forever
-#                          (a 60 s fuzz timeout). Now: the rounds run out
-#                          (event facets.cavity_rounds_exhausted > 0: the path
-#                          is exercised), no route reports success without
+#                          (a 60 s fuzz timeout). Then it ended at the internal
+#                          Steiner bound (exit 4); since issue 6 it meshes and
+#                          must be certified.
+#   rounds_exhausted.poly  slab_stack_10_thin jittered by 4.5e-7 (seed 25): still
+#                          runs out of rounds (event
+#                          facets.cavity_rounds_exhausted > 0: the path is
+#                          exercised); no route may report success without
 #                          recovering its subface (facets.ok_without_recovery
-#                          absent), and the run ends cleanly: a certified mesh,
-#                          or exit 1/4 with a message (today: the internal
-#                          Steiner bound, exit 4).
-#   slab_small.poly        a 6-facet reduction of the same case; with the false
+#                          absent), and the run must end cleanly: a certified
+#                          mesh, or exit 1/4 with a message.
+#   slab_small.poly        a 6-facet reduction of slab_rounds; with the false
 #                          success it ended in "facet recovery left subface
-#                          ... missing". Must end cleanly, never with that.
+#                          ... missing". Must be certified.
+#   issue6_j2.poly, issue6_j6.poly  issue 6: slab_stack_10_thin jittered by
+#                          4.5e-7 (seeds 2, 6). Subsegment splits at midpoints
+#                          cascaded between the stacked segments, cavities
+#                          refused subfaces of the neighbouring level, and
+#                          Lawson flips got stuck where only an edge removal
+#                          (4-4 flip or larger) helps:
+#                          exit 4 at the internal Steiner bound (2110 points;
+#                          TetGen 1.5: 634). Must be certified; j2 must have
+#                          cavities give up subfaces of neighbouring levels
+#                          (facets.cavity_gave_up_subfaces > 0); j6 must use
+#                          projection splits (facets.split_projection > 0) and
+#                          edge-removal flips (4-4 and larger;
+#                          facets.flips_edge_removal > 0).
 #   truncated_jitter.poly  phase 3 left interior faces that are not locally
 #                          Delaunay (Lawson flips at insertion time could not
 #                          repair them) and the verifier rejected the output
-#                          (D). Now repaired before carving (event
-#                          carve.delaunay_repair_rounds > 0) and certified.
+#                          (D). Must be certified.
+#   repair_round.poly      slab_stack_10_thin jittered by 1e-6 (seed 32): the
+#                          faces are repaired before carving (event
+#                          carve.delaunay_repair_rounds > 0: the path that
+#                          truncated_jitter used to exercise) and certified;
+#                          it also recovers a region only after absorbing the
+#                          missing subfaces beyond an edge its cavity wrapped
+#                          (facets.region_absorbed_ok > 0).
 #   degtri_leak.poly, fan_leak.poly  a merged facet with a member triangle
 #                          whose corners are collinear in projection (zero-area
 #                          triangles of fetched models, perturbed by 1e-7):
@@ -92,19 +114,38 @@ clean() {
   fi
 }
 
-run slab_rounds
-ex=$(event "$tmp/slab_rounds.json" facets.cavity_rounds_exhausted)
-fok=$(event "$tmp/slab_rounds.json" facets.ok_without_recovery)
-echo "slab_rounds: exit $rc, rounds exhausted $ex times, false successes $fok: $msg"
-[ "$ex" -gt 0 ] || { echo "FAIL slab_rounds: the rounds never ran out: the case no longer exercises the fix"; fail=1; }
-[ "$fok" = 0 ] || { echo "FAIL slab_rounds: a route reported success without recovering its subface"; fail=1; }
-clean slab_rounds
+# must_certify NAME: exit 0 and a certified mesh
+must_certify() {
+  if [ "$rc" != 0 ]; then
+    echo "FAIL $1: exit $rc: $msg"; fail=1
+  else
+    certified "$1" || fail=1
+  fi
+}
 
-run slab_small
-echo "slab_small: exit $rc: $msg"
-[ "$(event "$tmp/slab_small.json" facets.ok_without_recovery)" = 0 ] ||
-  { echo "FAIL slab_small: a route reported success without recovering its subface"; fail=1; }
-clean slab_small
+run rounds_exhausted
+ex=$(event "$tmp/rounds_exhausted.json" facets.cavity_rounds_exhausted)
+fok=$(event "$tmp/rounds_exhausted.json" facets.ok_without_recovery)
+echo "rounds_exhausted: exit $rc, rounds exhausted $ex times, false successes $fok: $msg"
+[ "$ex" -gt 0 ] || { echo "FAIL rounds_exhausted: the rounds never ran out: the case no longer exercises the fix"; fail=1; }
+[ "$fok" = 0 ] || { echo "FAIL rounds_exhausted: a route reported success without recovering its subface"; fail=1; }
+clean rounds_exhausted
+
+for name in slab_rounds slab_small issue6_j2 issue6_j6 truncated_jitter; do
+  run $name
+  echo "$name: exit $rc: $msg"
+  [ "$(event "$tmp/$name.json" facets.ok_without_recovery)" = 0 ] ||
+    { echo "FAIL $name: a route reported success without recovering its subface"; fail=1; }
+  must_certify $name
+done
+gu=$(event "$tmp/issue6_j2.json" facets.cavity_gave_up_subfaces)
+echo "issue6_j2: subfaces of neighbouring facets given up by cavities: $gu"
+[ "$gu" -gt 0 ] || { echo "FAIL issue6_j2: no subface given up: the case no longer exercises the fix"; fail=1; }
+pr=$(event "$tmp/issue6_j6.json" facets.split_projection)
+f44=$(event "$tmp/issue6_j6.json" facets.flips_edge_removal)
+echo "issue6_j6: projection splits $pr, edge-removal flips $f44"
+[ "$pr" -gt 0 ] || { echo "FAIL issue6_j6: no projection split: the case no longer exercises the fix"; fail=1; }
+[ "$f44" -gt 0 ] || { echo "FAIL issue6_j6: no edge-removal flip: the case no longer exercises the fix"; fail=1; }
 
 # fixed NAME EVENT WHAT: NAME must mesh and be certified, with EVENT > 0
 # (WHAT happened: the case still exercises its fix).
@@ -113,15 +154,18 @@ fixed() {
   local n
   n=$(event "$tmp/$1.json" "$2")
   echo "$1: exit $rc, $3 $n $msg"
-  if [ "$rc" != 0 ]; then
-    echo "FAIL $1: exit $rc"; fail=1
-  else
-    [ "$n" -gt 0 ] || { echo "FAIL $1: no $3: the case no longer exercises the fix"; fail=1; }
-    certified "$1" || fail=1
-  fi
+  [ "$n" -gt 0 ] || { echo "FAIL $1: no $3: the case no longer exercises the fix"; fail=1; }
+  must_certify "$1"
 }
 
-fixed truncated_jitter carve.delaunay_repair_rounds "repair rounds"
+run repair_round
+rep=$(event "$tmp/repair_round.json" carve.delaunay_repair_rounds)
+echo "repair_round: exit $rc, repair rounds $rep $msg"
+[ "$rep" -gt 0 ] || { echo "FAIL repair_round: no repair round: the case no longer exercises the fix"; fail=1; }
+ab=$(event "$tmp/repair_round.json" facets.region_absorbed_ok)
+echo "repair_round: regions recovered after absorbing missing neighbours: $ab"
+[ "$ab" -gt 0 ] || { echo "FAIL repair_round: no absorbed region recovered: the case no longer exercises the fix"; fail=1; }
+must_certify repair_round
 for name in degtri_leak fan_leak; do
   run $name
   echo "$name: exit $rc: $msg"
