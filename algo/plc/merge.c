@@ -102,32 +102,27 @@ static void facet_verts(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, ui
     }
 }
 
-/* 1 when facet f is thin: all its vertices within tol * L of one line (L the
- * diagonal of its bounding box). Such a facet (a nearly zero-area sliver) is
- * within the tolerance of every plane through that line, so the coplanarity
- * test says nothing about it: merged, it can fold onto its group or pinch the
- * group's polygon to a width below the tolerance, and the later exact steps
- * then see a region that is not what the members tile. Never merged. The
- * line runs through v0's farthest vertex p and p's farthest vertex q (a
- * diameter within a factor 2); rounding only moves the threshold a little,
- * and either answer is safe: not merging is always allowed. */
-static int thin_facet(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, double tol) {
+/* How far facet f's vertices are from one line: the largest distance to
+ * the line through v0's farthest vertex p and p's farthest vertex q (a
+ * diameter within a factor 2). A facet that is thin at the scale of a merge
+ * test -- within twice that test's tolerance of a line -- is a nearly
+ * zero-area sliver within the tolerance of every plane through that line,
+ * so the coplanarity test says nothing about it: merged, it can fold onto its
+ * group or pinch the group's polygon to a width below the tolerance, and the
+ * later exact steps then see a region that is not what the members tile.
+ * Never merged. Rounding only moves the threshold a little, and either answer
+ * is safe: not merging is always allowed. */
+static double line_dev(const cdt3_plc *plc, const uint32_t *rep, uint32_t f) {
   const uint32_t *v = plc->vert + plc->poly_vert[plc->facet_poly[f]];
   uint32_t n = plc->poly_vert[plc->facet_poly[f + 1]] - plc->poly_vert[plc->facet_poly[f]];
-  if (n < 3) return 0;
+  if (n < 3) return INFINITY;
 #define X(i) (plc->xyz + 3 * (size_t)rep[v[i]])
-  double lo[3], hi[3];
-  for (int d = 0; d < 3; d++) lo[d] = hi[d] = X(0)[d];
   uint32_t ip = 0, iq = 0;
   double best = -1;
   for (uint32_t i = 0; i < n; i++) {
     const double *x = X(i);
     double e[3] = {x[0] - X(0)[0], x[1] - X(0)[1], x[2] - X(0)[2]};
     if (dot3(e, e) > best) best = dot3(e, e), ip = i;
-    for (int d = 0; d < 3; d++) {
-      if (x[d] < lo[d]) lo[d] = x[d];
-      if (x[d] > hi[d]) hi[d] = x[d];
-    }
   }
   best = -1;
   for (uint32_t i = 0; i < n; i++) {
@@ -137,9 +132,8 @@ static int thin_facet(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, doub
   }
   const double *p = X(ip), *q = X(iq);
   double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
-  double diag[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
-  double lu = sqrt(dot3(u, u)), L = sqrt(dot3(diag, diag));
-  if (!(lu > 0)) return 1;
+  double lu = sqrt(dot3(u, u));
+  if (!(lu > 0)) return 0;
   double dev = 0;
   for (uint32_t i = 0; i < n; i++) {
     const double *x = X(i);
@@ -149,13 +143,15 @@ static int thin_facet(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, doub
     if (dl > dev) dev = dl;
   }
 #undef X
-  return dev <= tol * L;
+  return dev;
 }
 
-/* The coplanarity test of F u G; returns 1 to merge and the relative deviation. */
+/* The coplanarity test of F u G; returns 1 to merge and the relative
+ * deviation; *thin: bit 0 (1) when F, bit 1 (2) when G is thin at the scale
+ * of this test (line deviations lf, lg; then 0 is returned). */
 static int coplanar_pair(const cdt3_plc *plc, const uint32_t *rep, const double *normals, uint32_t f,
-                         uint32_t g, double tol, uint32_t *stamp, uint32_t mark, uint32_t *vs,
-                         double *rel) {
+                         uint32_t g, double lf, double lg, double tol, uint32_t *stamp, uint32_t mark,
+                         uint32_t *vs, double *rel, int *thin) {
   uint32_t nv = 0;
   facet_verts(plc, rep, f, stamp, mark, vs, &nv);
   facet_verts(plc, rep, g, stamp, mark, vs, &nv);
@@ -176,6 +172,8 @@ static int coplanar_pair(const cdt3_plc *plc, const uint32_t *rep, const double 
   for (int d = 0; d < 3; d++) c[d] /= nv;
   double diag[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
   double L = sqrt(dot3(diag, diag));
+  *thin = (lf <= 2 * tol * L) | (lg <= 2 * tol * L) << 1;
+  if (*thin) return 0;
   double dev = 0;
   for (uint32_t i = 0; i < nv; i++) {
     const double *p = plc->xyz + 3 * (size_t)vs[i];
@@ -243,8 +241,11 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     nc++;
   }
   qsort(c, nc, sizeof *c, cand_cmp);
-  uint8_t *have_normal = core_calloc(ctx, nf, 1); /* bit 0 normal, bit 1 thin known, bit 2 thin */
-  if (!have_normal) {
+  uint8_t *have_normal = core_calloc(ctx, nf, 1); /* bit 0 normal, bit 1 line deviation known, bit 2 thin */
+  double *ldev = core_malloc(ctx, (size_t)nf * sizeof(double));
+  if (!have_normal || !ldev) {
+    core_free(ctx, have_normal);
+    core_free(ctx, ldev);
     core_free(ctx, c);
     core_free(ctx, normals);
     core_free(ctx, stamp);
@@ -257,27 +258,24 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     while (e < nc && c[e].f == c[i].f && c[e].g == c[i].g) e++;
     uint32_t f = c[i].f, g = c[i].g;
     uint32_t fg[2] = {f, g};
-    int thin = 0;
     for (int k = 0; k < 2; k++) {
       uint32_t h = fg[k];
       if (!(have_normal[h] & 1)) facet_normal(plc, pp->rep, h, normals + 3 * (size_t)h), have_normal[h] |= 1;
-      if (!(have_normal[h] & 2))
-        have_normal[h] |= (uint8_t)(2 | (thin_facet(plc, pp->rep, h, opt->merge_tol) ? 4 : 0));
-      thin |= have_normal[h] & 4;
-    }
-    if (thin) {
-      i = e;
-      continue;
+      if (!(have_normal[h] & 2)) ldev[h] = line_dev(plc, pp->rep, h), have_normal[h] |= 2;
     }
     double rel = 0, sf[3], sg[3];
+    int thin = 0;
     /* Merged facets must meet from opposite sides of their common segment:
      * two on the same side overlap (a doubled or folded-back triangle), and
      * left apart, the facet checks report them. */
     const uint32_t *sab = ab + 2 * (size_t)c[i].s;
     edge_side(plc, pp->rep, f, sab[0], sab[1], sf);
     edge_side(plc, pp->rep, g, sab[0], sab[1], sg);
-    if (dot3(sf, sg) < 0 &&
-        coplanar_pair(plc, pp->rep, normals, f, g, opt->merge_tol, stamp, ++mark, vs, &rel)) {
+    int merge = dot3(sf, sg) < 0 && coplanar_pair(plc, pp->rep, normals, f, g, ldev[f], ldev[g], opt->merge_tol,
+                                                  stamp, ++mark, vs, &rel, &thin);
+    for (int k = 0; k < 2; k++)
+      if (thin >> k & 1) have_normal[fg[k]] |= 4;
+    if (merge) {
       for (size_t k = i; k < e; k++) removed[c[k].s] = 1;
       pp->segs_removed += (uint32_t)(e - i);
       if (rel > pp->merge_max_dev) pp->merge_max_dev = rel;
@@ -292,6 +290,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
   for (uint32_t f = 0; f < nf; f++) group[f] = uf_find(group, f);
   for (uint32_t f = 0; f < nf; f++) pp->merge_thin += (have_normal[f] & 4) != 0;
   core_free(ctx, have_normal);
+  core_free(ctx, ldev);
   core_free(ctx, c);
   core_free(ctx, normals);
   core_free(ctx, stamp);
