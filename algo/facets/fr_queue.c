@@ -267,9 +267,32 @@ static cdt3_status split_unsafe(fr_state *st) {
   return r;
 }
 
-/* Final state: every live subface recovered, every subsegment an edge. */
+/* Final state: every live subface recovered, every subsegment an edge, and no
+ * triangle a subface of two facets. The last happens on a valid but nearly
+ * folded input: two facets sharing a segment lie on the same side of it in
+ * their common projection (a dihedral angle near 0, e.g. a jittered sliver
+ * folded onto its neighbour), and the segment's Steiner points, rounded off
+ * its line, make a flat triangle of three consecutive ones that both facets'
+ * CDTs contain. Both would then write it (once per orientation) and the mesh
+ * would not be a valid surface; refuse instead. The face hash keeps the last
+ * subface added per vertex triple, so a live subface that finds another live
+ * one there has a twin. */
 static cdt3_status check_done(fr_state *st) {
   char nm[400];
+  const plc_prep *pp = st->pp;
+  uint32_t base = (uint32_t)pp->plc->firstnumber;
+  for (uint32_t s = 0; s < st->surf.n; s++) {
+    if (st->surf.fl[s] & FR_S_DEAD) continue;
+    const uint32_t *v = st->surf.v + 3 * (size_t)s;
+    uint32_t g = fr_surf_find(&st->surf, v[0], v[1], v[2]);
+    if (g == FR_NONE || g == s || (st->surf.fl[g] & FR_S_DEAD)) continue;
+    uint32_t f = st->surf.fct[s], f2 = st->surf.fct[g];
+    return core_error(st->ctx, CDT3_EFAIL,
+                      "%s: facet recovery: subface %u-%u-%u is also one of facet %u (line %u): the two "
+                      "facets fold onto each other closer than the rounding of their Steiner points",
+                      fr_facet_name(st, f, nm, sizeof nm), v[0] + base, v[1] + base, v[2] + base,
+                      pp->fct_in[pp->fct_in_start[f2]] + base, pp->fct_line[f2]);
+  }
   for (uint32_t s = 0; s < st->surf.n; s++) {
     uint8_t fl = st->surf.fl[s];
     if (fl & FR_S_DEAD) continue;

@@ -13,6 +13,12 @@
 #   issue7_945f_jitter.poly        issue945f jittered by 3.21e-9: facet recovery
 #     loses a subface of the closed surface; carving must refuse (exit 1,
 #     "enclose no volume") instead of writing the convex hull as the mesh
+#   issue7_adns2610_jitter.poly    adns2610_dev_circuit_inv jittered by 1.21e-15,
+#     minimized (fuzz case 9783): a sliver (facet 34 here, 687 in the model)
+#     folded onto its neighbour along their shared segment, valid in exact
+#     3D; three rounded Steiner points of that segment made one flat triangle
+#     that both facets' CDTs held, written twice; facet recovery must refuse
+#     (exit 1, "fold onto each other") instead
 # Exit 1 is accepted only with the message named in the call (a clean refusal).
 # A mesh of the kept convex hull (stats event carve.no_volume) is verified in
 # --hull mode, as scripts/fuzz and cdt3-bench do. Each file must also show
@@ -59,8 +65,9 @@ run issue7_pcbvicebar_jitter.poly plc.merge_unsafe_facets
 run issue7_945f_rotate.poly plc.merge_thin_facets
 run issue7_degtri_jitter.poly ""
 run issue7_945f_jitter.poly "" "enclose no volume"
-# Unperturbed, the two fetched bases are invalid PLCs: still a clean exit 3.
-for b in openscad/bad-stl-pcbvicebar openscad/issue945f cgal/degtri_sliding; do
+run issue7_adns2610_jitter.poly "" "fold onto each other"
+# Unperturbed, the fetched bases are invalid PLCs: still a clean exit 3.
+for b in openscad/bad-stl-pcbvicebar openscad/issue945f cgal/degtri_sliding openscad/adns2610_dev_circuit_inv; do
   f=${CDT3_SRC:-.}/corpora/fetched/$b.poly
   [ -f "$f" ] || continue
   "$bin/cdt3" mesh "$f" -o "$tmp/base" -q > "$tmp/log" 2>&1
