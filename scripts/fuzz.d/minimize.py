@@ -116,11 +116,12 @@ def bisect_eps(fails_at, lo, hi, steps=8):
     if fails_at(lo):
         return lo, probes
     a, b = math.log10(lo), math.log10(hi)
+    best = hi  # the smallest magnitude seen failing: 10 ** log10(hi) need not be hi
     for _ in range(steps):
         m = 0.5 * (a + b)
         probes += 1
         if fails_at(10 ** m):
-            b = m
+            b, best = m, 10 ** m
         else:
             a = m
-    return 10 ** b, probes
+    return best, probes
