@@ -58,15 +58,19 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
 }
 
 /* Phase 3 (facet recovery), carving and the output mesh, on the phase-2
- * result. Times and Steiner counts go to st. */
+ * result. Times and Steiner counts go to st. proj: REFINEREGION's second
+ * route (fr_state.refine_proj); *p3fail = 1 when facet recovery failed or
+ * left faces that are not locally Delaunay. */
 static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct_set *fs,
                                     const seg_state *ss, dt_tess *T, const cdt3_options *opt,
-                                    cdt3_mesh **out, cdt3_stats *st) {
+                                    cdt3_mesh **out, cdt3_stats *st, int proj, int *p3fail) {
   fr_state fr;
   double t3 = core_now();
   cdt3_status status = fr_init(&fr, pp, fs, ss, T, opt);
   if (status) return status;
+  fr.refine_proj = proj;
   status = fr_recover(&fr);
+  *p3fail = status != CDT3_OK;
   st->time_facets = core_now() - t3;
   st->steiner_segment = ss->nsteiner + fr.n_steiner_segment;
   st->steiner_facet = fr.n_steiner_facet;
@@ -75,6 +79,9 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
     double t4 = core_now();
     cv_result cv;
     status = cv_carve(&fr, opt, &cv);
+    /* carving's last check: faces facet recovery left not locally Delaunay
+     * (carve.non_delaunay_faces) are a phase-3 outcome too */
+    if (status == CDT3_EFAIL && core_event_get(ctx, "carve.non_delaunay_faces")) *p3fail = 1;
     if (!status) {
       status = cv_output(&fr, &cv, out, st);
       cv_result_free(ctx, &cv);
@@ -89,7 +96,7 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
  * merging, facet CDTs), phase 1, phase 2 (segment recovery), then phase 3,
  * carving and the output (facets_and_carve). */
 static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
-                            cdt3_mesh **out, cdt3_stats *st) {
+                            cdt3_mesh **out, cdt3_stats *st, int proj, int *p3fail) {
   plc_prep *pp = NULL;
   fct_set *fs = NULL;
   dt_tess T;
@@ -125,7 +132,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
     st->steiner_segment = st->steiner_total = ss.nsteiner;
   }
   if (!status) status = fct_set_complete(fs); /* phase 3 reads every facet's CDT */
-  if (!status) status = facets_and_carve(ctx, pp, fs, &ss, &T, opt, out, st);
+  if (!status) status = facets_and_carve(ctx, pp, fs, &ss, &T, opt, out, st, proj, p3fail);
   seg_state_free(&ss);
   if (have_dt) dt_free(&T);
   fct_set_free(fs);
@@ -149,12 +156,33 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
     opt = &dflt;
   }
   cdt3_status status;
+  int p3fail = 0;
   if (plc->nfacets == 0 && plc->nsegments == 0)
     status = points_only(ctx, plc, opt, out, st);
   else if (opt->algo == CDT3_ALGO_CLASSIC)
     status = cl_tetrahedralize(ctx, plc, opt, out, st); /* the TetGen 1.4.2 baseline */
-  else
-    status = plc_path(ctx, plc, opt, out, st);
+  else {
+    status = plc_path(ctx, plc, opt, out, st, 0, &p3fail);
+    /* Facet recovery failed (its internal bound, a step it cannot take, or
+     * faces left not locally Delaunay):
+     * once more from the input with REFINEREGION's other split point (the
+     * projection of the crossing vertex, fr_refine.c). Jittered stacked thin
+     * slabs show that neither point is better everywhere: the two routes
+     * fail on different inputs. The first run's state is gone, so the second
+     * starts from the input; everything is deterministic, so it repeats
+     * phases 1 and 2 exactly. The first route stays the default: inputs it
+     * meshes keep their meshes. Not under --max-steiner: a user bound would
+     * stop the second run as well. */
+    if (status && p3fail && !*out && opt->max_steiner == 0 && (status == CDT3_EFAIL || status == CDT3_ELIMIT)) {
+      core_log(ctx, 1, "facet recovery failed (%s); again with REFINEREGION at vertex projections", ctx->err);
+      core_events_clear(ctx);
+      memset(st, 0, sizeof *st);
+      st->points_in = plc->npoints;
+      st->facets_in = st->facets_merged = plc->nfacets;
+      status = plc_path(ctx, plc, opt, out, st, 1, &p3fail);
+      core_event_set(ctx, "facets.second_route", 1);
+    }
+  }
   stats_finish(ctx, st, t0);
   return status;
 }

@@ -2,7 +2,10 @@
  * (the halves disagree, the cavity pulled in a vertex on the wrong side, or a
  * step failed), a Steiner point: the midpoint of the longest missing edge of
  * the region (or, for a region of one subface whose edges all exist, its
- * centroid). If that point encroaches a subsegment of the facet (lies strictly
+ * centroid). On the pipeline's second route (st->refine_proj) the point on
+ * that edge is the projection of the crossing vertex that sees it under the
+ * largest angle, as phase 2 splits segments. If that point encroaches a
+ * subsegment of the facet (lies strictly
  * inside its diametral sphere), the subsegment is split instead, at the
  * projection of that point (fr_split_subseg: then the point encroaches
  * neither half, and splits of stacked segments line up), so that facet
@@ -16,6 +19,10 @@
 void fr_debug_hook(fr_state *st, const char *when);
 #define FR_DEBUG_HOOK(st, w) fr_debug_hook(st, w)
 #endif
+
+/* A projection point closer than this fraction of the edge to an end falls
+ * back to the midpoint (short new edges cascade). */
+#define FR_REFINE_END_T 0.2
 
 static double dist2(const double *a, const double *b) {
   double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
@@ -139,11 +146,31 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
         if (l > best) best = l, a = v[i], b = v[(i + 1) % 3];
       }
   }
+  int at_proj = 0;
   if (!centroid) {
     const double *A = dt_point(T, a), *B = dt_point(T, b);
     int at_end = (p[0] == A[0] && p[1] == A[1] && p[2] == A[2]) || (p[0] == B[0] && p[1] == B[1] && p[2] == B[2]);
-    if (!at_cross || at_end)
+    if (!at_cross || at_end) {
       for (int d = 0; d < 3; d++) p[d] = A[d] + 0.5 * (B[d] - A[d]);
+      /* second route: like the segment rule, at the projection of the
+       * crossing vertex that sees ab under the largest angle. On stacked
+       * thin layers that vertex is on the neighbouring level; a midpoint
+       * lands beside it, off its vertical, and its new conflicts there
+       * start the next refinement */
+      double bestc = 0, L = dist2(A, B);
+      for (size_t k = 0; st->refine_proj && k < st->xedge.n; k++) {
+        uint32_t v = st->xedge.a[k];
+        if (v == a || v == b || v == DT_INF) continue;
+        const double *V = dt_point(T, v);
+        double enc = 0, dot = 0;
+        for (int d = 0; d < 3; d++) enc += (V[d] - A[d]) * (V[d] - B[d]), dot += (V[d] - A[d]) * (B[d] - A[d]);
+        double t = dot / L, c = enc / sqrt(dist2(V, A) * dist2(V, B));
+        if (!(enc < 0) || !(c < bestc) || !(t >= FR_REFINE_END_T && t <= 1 - FR_REFINE_END_T)) continue;
+        bestc = c;
+        for (int d = 0; d < 3; d++) p[d] = A[d] + t * (B[d] - A[d]);
+      }
+      at_proj = bestc < 0;
+    }
     uint32_t g = fr_segs_find(&st->segs, a, b);
     if (g != FR_NONE) {
       cdt3_status r = fr_split_subseg(st, g, NULL, NULL);
@@ -151,8 +178,9 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
       return r ? r : requeue(st);
     }
   }
+  st->n_refine_proj += (uint64_t)at_proj;
   core_log(st->ctx, 2, "facets: refineregion on facet %u: %s %u-%u", f,
-           centroid ? "centroid of subface with" : at_cross ? "crossing on" : "midpoint of",
+           centroid ? "centroid of subface with" : at_cross ? "crossing on" : at_proj ? "vertex projection on" : "midpoint of",
            centroid ? S->v[3 * (size_t)s0] : a, centroid ? S->v[3 * (size_t)s0 + 1] : b);
   cdt3_status er;
   uint32_t g = encroached(st, p, T->vtet[centroid ? S->v[3 * (size_t)s0] : a], &er);

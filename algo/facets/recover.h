@@ -91,6 +91,9 @@ typedef struct fr_state {
   uint64_t steiner_before; /* Steiner points made before phase 3 */
   uint64_t bound;          /* internal bound on phase-3 Steiner points */
   uint64_t seed;
+  int refine_proj; /* REFINEREGION splits a missing edge at the projection of a
+                      crossing vertex instead of its midpoint (the pipeline's
+                      second route, see pipeline.c) */
   /* counters reported as events facets.* */
   uint64_t n_subfaces, n_present, n_regions, n_postponed, n_cavity, n_cavity_ok, n_enlarged,
       n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,
@@ -98,7 +101,7 @@ typedef struct fr_state {
       n_merge_dropped, n_flat_upper, n_flat_cross, n_shrunk, n_flip23, n_flip32, n_unflippable,
       n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe, n_split_proj,
       n_split_sphere, n_split_mid, n_flip_er, n_cavity_unrecover,
-      n_absorb, n_absorb_ok;
+      n_absorb, n_absorb_ok, n_refine_proj;
   /* scratch: stamps (marked = equal to the epoch) of tets, vertices, region
    * vertices and region subfaces; vloc[v]: a local id, valid while v is
    * marked in vstamp */
