@@ -16,7 +16,10 @@
  * counterclockwise); no directed edge twice (no fold, no overlap across an
  * edge); every edge used on one side only is a subsegment of a group segment;
  * and along every subsegment the sides covered are exactly the sides of that
- * segment that are in the facet region (vf_region). Then the boundary chain of
+ * segment that are in the facet region (vf_region; for a group of several
+ * facets the union of its facets' regions, vf_fg_region: a cell its segments
+ * enclose that none of its facets covers, e.g. the footprint of a post inside
+ * a ring of merged triangles, is not part of it). Then the boundary chain of
  * the triangles equals the boundary chain of the region, so their winding
  * numbers agree: every point of the region is covered exactly once and no
  * point outside it (all triangles being counterclockwise). Vertices of facet
@@ -1019,7 +1022,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     free(fill);
   }
 
-  uint64_t n_region = 0, n_subset = 0;
+  uint64_t n_region = 0, n_subset = 0, n_uncov = 0;
   fcount k;
   memset(&k, 0, sizeof k);
   w.c = &c;
@@ -1040,7 +1043,9 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     inr = vf_alloc(gs.n + 1, 1);
     if (!inl || !inr) goto out;
     vf_region rg;
+    uint64_t unc0 = c.nuncovered;
     int brc = vf_fg_region(&c, g, &gs, ax, ay, &rg, inl, inr, msg, sizeof msg);
+    n_uncov += c.nuncovered - unc0;
     if (brc != 0) vf_region_free(&rg);
     if (brc < 0) goto out;
     if (brc > 0) {
@@ -1187,6 +1192,8 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
           (unsigned long long)k.flat, (unsigned long long)k.fold, (unsigned long long)k.offseg,
           (unsigned long long)k.cover, (unsigned long long)n_region);
   if (k.absent) vf_info(r, "outside_domain_subsegment_sides=%llu", (unsigned long long)k.absent);
+  if (n_uncov)
+    vf_info(r, "enclosed_cells_outside_member_facets=%llu", (unsigned long long)n_uncov);
   if (n_byplane) vf_info(r, "attributed_by_plane=%llu", (unsigned long long)n_byplane);
   if (n_bymarker || n_bydist)
     vf_info(r, "attributed_by_marker=%llu attributed_by_nearest_plane=%llu",

@@ -92,6 +92,152 @@ int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out) {
   return 0;
 }
 
+/* The third vertex of member facet f when it is a triangle (one polygon of
+ * three vertices, no holes) with edge a-b (PLC ids), else VF_NONE. */
+static uint32_t tri_apex(const vf_plc *p, uint32_t f, uint32_t a, uint32_t b) {
+  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return VF_NONE;
+  uint32_t q = p->fpoly[f];
+  if (p->pvert[q + 1] - p->pvert[q] != 3) return VF_NONE;
+  const uint32_t *v = p->vert + p->pvert[q];
+  int na = 0, nb = 0;
+  uint32_t w = VF_NONE;
+  for (int k = 0; k < 3; k++) {
+    if (v[k] == a)
+      na++;
+    else if (v[k] == b)
+      nb++;
+    else
+      w = v[k];
+  }
+  return na == 1 && nb == 1 ? w : VF_NONE;
+}
+
+/* A group of several facets covers the union of its facets' regions: a cell
+ * of the arrangement of its segments that no member facet covers is not part
+ * of it, though the segments enclose it (a ring of coplanar triangles around
+ * the footprint of a post). Cells are kept in the region unless this is
+ * certain, exactly: every side of a group segment next to a cell that a member
+ * may cover marks the cell (the side of a member triangle's apex; both sides
+ * for any other member polygon, a degenerate triangle or a segment of no
+ * member: an in-facet constraint); a cell no side marks is still kept when
+ * the centroid of a member triangle lies in it, or when the group has a
+ * member that is no triangle. The rest leave the region (rg->cin, inl, inr).
+ * Returns the number of cells removed, -1 out of memory. */
+static int64_t union_cells(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, int ay,
+                           vf_region *rg, uint8_t *inl, uint8_t *inr) {
+  const vf_plc *p = c->p;
+  vf_state *st = c->st;
+  if (c->goff[g + 1] - c->goff[g] < 2 || !rg->ncyc) return 0;
+  uint32_t ncell = rg->ncyc + 1;
+  uint8_t *mark = vf_zalloc(ncell, 1);
+  if (!mark) return -1;
+  for (size_t i = 0; i < gs->n; i++) {
+    uint32_t s = gs->v[i], a = p->seg[2 * s], b = p->seg[2 * s + 1];
+    uint32_t cl = rg->ccell[rg->hcyc[2 * i]], cr = rg->ccell[rg->hcyc[2 * i + 1]];
+    int members = 0;
+    for (uint32_t k = p->sfoff[s]; k < p->sfoff[s + 1]; k++) {
+      uint32_t f = p->sf[k];
+      if (c->gid[f] != g) continue;
+      members++;
+      uint32_t w = tri_apex(p, f, a, b);
+      int o = w == VF_NONE ? 0
+                           : vf_orient2d(&st->num, st->mesh->xyz + 3 * (size_t)st->plc2mesh[a],
+                                         st->mesh->xyz + 3 * (size_t)st->plc2mesh[b],
+                                         st->mesh->xyz + 3 * (size_t)st->plc2mesh[w], ax, ay);
+      if (o >= 0) mark[cl] = 1;
+      if (o <= 0) mark[cr] = 1;
+    }
+    if (!members) mark[cl] = mark[cr] = 1;
+  }
+  int open = 0;
+  for (uint32_t k = 0; k < rg->ncyc && !open; k++) open = rg->cin[k] && !mark[rg->ccell[k]];
+  /* the open cells' boxes in the projection (of their bounded cycles), widened:
+   * a member triangle whose centroid lies in none is not located exactly */
+  double *box = NULL;
+  uint32_t *openc = NULL, nopen = 0;
+  if (open) {
+    openc = vf_alloc(ncell, sizeof(uint32_t));
+    box = vf_alloc(4 * (size_t)ncell, sizeof(double));
+    if (!openc || !box) {
+      free(openc);
+      free(box);
+      free(mark);
+      return -1;
+    }
+    for (uint32_t k = 0; k < ncell; k++) openc[k] = VF_NONE;
+    for (uint32_t h = 0; h < 2 * rg->ns; h++) {
+      uint32_t k = rg->hcyc[h], cell = rg->ccell[k];
+      if (!rg->cin[k] || mark[cell] || rg->csign[k] <= 0) continue;
+      const double *x = rg->xyz + 3 * (size_t)rg->vid[rg->sv[h]];
+      if (openc[cell] == VF_NONE) {
+        openc[cell] = nopen++;
+        double *b = box + 4 * (size_t)openc[cell];
+        b[0] = b[1] = x[ax];
+        b[2] = b[3] = x[ay];
+      }
+      double *b = box + 4 * (size_t)openc[cell];
+      if (x[ax] < b[0]) b[0] = x[ax];
+      if (x[ax] > b[1]) b[1] = x[ax];
+      if (x[ay] < b[2]) b[2] = x[ay];
+      if (x[ay] > b[3]) b[3] = x[ay];
+    }
+    for (uint32_t k = 0; k < nopen; k++) {
+      double *b = box + 4 * (size_t)k;
+      double w = 1e-6 * (fabs(b[0]) + fabs(b[1]) + fabs(b[2]) + fabs(b[3]) + (b[1] - b[0]) +
+                         (b[3] - b[2])) + 1e-300;
+      b[0] -= w;
+      b[1] += w;
+      b[2] -= w;
+      b[3] += w;
+    }
+  }
+  for (uint32_t j = c->goff[g]; j < c->goff[g + 1] && open; j++) {
+    uint32_t f = c->gfac[j];
+    if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f] ||
+        p->pvert[p->fpoly[f] + 1] - p->pvert[p->fpoly[f]] != 3) {
+      free(openc);
+      free(box);
+      free(mark);
+      return 0; /* a member polygon that is no triangle: keep the region */
+    }
+    const uint32_t *v = p->vert + p->pvert[p->fpoly[f]];
+    const double *x0 = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[0]];
+    const double *x1 = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[1]];
+    const double *x2 = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[2]];
+    double cx = (x0[ax] + x1[ax] + x2[ax]) / 3, cy = (x0[ay] + x1[ay] + x2[ay]) / 3;
+    int near = 0;
+    for (uint32_t k = 0; k < nopen && !near; k++) {
+      const double *b = box + 4 * (size_t)k;
+      near = b[0] <= cx && cx <= b[1] && b[2] <= cy && cy <= b[3];
+    }
+    if (!near) continue;
+    if (vf_orient2d(&st->num, x0, x1, x2, ax, ay) == 0) continue; /* no area */
+    int in;
+    uint32_t cell = vf_region_cell(rg, x0, x1, x2, &in);
+    if (in && !mark[cell]) {
+      mark[cell] = 1;
+      open = 0;
+      for (uint32_t k = 0; k < rg->ncyc && !open; k++) open = rg->cin[k] && !mark[rg->ccell[k]];
+    }
+  }
+  int64_t removed = 0;
+  if (open) {
+    for (uint32_t k = 0; k < rg->ncyc; k++)
+      if (rg->cin[k] && !mark[rg->ccell[k]]) {
+        rg->cin[k] = 0;
+        if (rg->ccell[k] == k) removed++;
+      }
+    for (size_t i = 0; i < gs->n; i++) {
+      inl[i] = rg->cin[rg->hcyc[2 * i]];
+      inr[i] = rg->cin[rg->hcyc[2 * i + 1]];
+    }
+  }
+  free(openc);
+  free(box);
+  free(mark);
+  return removed;
+}
+
 int vf_fg_region(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, int ay, vf_region *rg,
                  uint8_t *inl, uint8_t *inr, char *err, size_t errlen) {
   const vf_plc *p = c->p;
@@ -121,6 +267,11 @@ int vf_fg_region(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, int ay, vf_r
                            inr, err, errlen);
   free(sg);
   free(holes);
+  if (rc == 0) {
+    int64_t nu = union_cells(c, g, gs, ax, ay, rg, inl, inr);
+    if (nu < 0) return -1;
+    c->nuncovered += (uint64_t)nu;
+  }
   return rc;
 }
 

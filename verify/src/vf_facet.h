@@ -27,6 +27,7 @@ typedef struct vf_fctx {
   uint32_t *xoff, *xg;    /* per segment: the groups it lies inside */
   uint32_t *gxoff, *gxs;  /* per group: those segments, ascending */
   uint64_t nextra, nextra_tested;
+  uint64_t nuncovered;     /* enclosed cells no member facet covers (vf_fg_region) */
   int merge_present;      /* which of S's mergeable chains (state 3) are joined:
                              0 none, 1 those the tiling ignores, 2 all */
   uint8_t *joined;        /* per segment: its facets are joined across it */
@@ -48,7 +49,9 @@ void vf_fg_axes(const vf_fctx *c, uint32_t g, int *ax, int *ay);
  * merged away, nor mergeable chains with merge_present) and its in-facet
  * constraints. 0 ok, -1 out of memory. */
 int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out);
-/* The region of group g with segments gs (see vf_region_build). */
+/* The region of group g with segments gs (see vf_region_build); for a group
+ * of several facets, without the enclosed cells that none of its facets
+ * covers (the region is the union of its facets' regions). */
 int vf_fg_region(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, int ay, vf_region *rg,
                  uint8_t *inl, uint8_t *inr, char *err, size_t errlen);
 /* Finds the in-facet constraints (called by vf_fctx_build). 0 ok, -1 oom. */

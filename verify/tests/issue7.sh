@@ -18,6 +18,7 @@ D="${CDT3_SRC:-.}/verify/tests/data"
 W=$(mktemp -d /tmp/cdt3-vf-issue7.XXXXXX)
 trap 'rm -rf "$W"' EXIT
 fails=0
+. "${CDT3_SRC:-.}/verify/tests/lib.sh"
 pass=0
 for m in flat_fan5 flat_pocket6; do
   "$V" --plc "$D/$m.poly" "$D/$m" --hull > "$W/out" 2>&1
@@ -32,13 +33,7 @@ for m in flat_fan5 flat_pocket6; do
     for e in node ele edge; do cp "$D/$m.$e" "$W/m.$e"; done
     awk -v r="$v" 'NR>1 && !($2==r||$3==r||$4==r)' "$D/$m.face" > "$W/body"
     { echo "$(grep -c . "$W/body") 1"; cat "$W/body"; } > "$W/m.face"
-    "$V" --plc "$D/$m.poly" "$W/m" --hull > "$W/out" 2>&1
-    rc=$?
-    if [ $rc -eq 1 ] && grep -q '^F FAIL' "$W/out"; then
-      pass=$((pass + 1))
-    else
-      echo "FAIL: $m without the .face rows at vertex $v: exit $rc (want 1, F FAIL)"; fails=$((fails + 1))
-    fi
+    want_reject "$m without the .face rows at vertex $v" "^F FAIL" "$D/$m.poly" "$W/m" --hull
   done
 done
 
@@ -61,13 +56,7 @@ for e in ele face edge; do cp "$D/$m.$e" "$W/n.$e"; done
 for p in 10 11 13; do
   awk -v P=$p 'BEGIN { OFMT = "%.17g"; CONVFMT = "%.17g" } !/^#/ && $1 == P && NF >= 4 { $2 = $2 + 3e-11 } { print }' \
     "$D/$m.node" > "$W/n.node"
-  "$V" --plc "$D/$m.poly" "$W/n" > "$W/out" 2>&1
-  rc=$?
-  if [ $rc -eq 1 ] && grep -q '^NOT CERTIFIED' "$W/out"; then
-    pass=$((pass + 1))
-  else
-    echo "FAIL: $m with point $p moved 3e-11: exit $rc (want 1)"; fails=$((fails + 1))
-  fi
+  want_reject "$m with point $p moved 3e-11" "^NOT CERTIFIED" "$D/$m.poly" "$W/n"
 done
 echo "issue7: $pass passed, $fails failed"
 [ $fails -eq 0 ]
