@@ -58,17 +58,19 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
 }
 
 /* Phase 3 (facet recovery), carving and the output mesh, on the phase-2
- * result. Times and Steiner counts go to st. proj: REFINEREGION's second
- * route (fr_state.refine_proj); *p3fail = 1 when facet recovery failed or
+ * result. Times and Steiner counts go to st. route: bit 0 REFINEREGION at
+ * vertex projections (fr_state.refine_proj), bit 1 subsegment splits at the
+ * midpoint near either end (fr_state.split_near_mid); *p3fail = 1 when facet recovery failed or
  * left faces that are not locally Delaunay. */
 static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct_set *fs,
                                     const seg_state *ss, dt_tess *T, const cdt3_options *opt,
-                                    cdt3_mesh **out, cdt3_stats *st, int proj, int *p3fail) {
+                                    cdt3_mesh **out, cdt3_stats *st, int route, int *p3fail) {
   fr_state fr;
   double t3 = core_now();
   cdt3_status status = fr_init(&fr, pp, fs, ss, T, opt);
   if (status) return status;
-  fr.refine_proj = proj;
+  fr.refine_proj = route & 1;
+  fr.split_near_mid = (route & 2) != 0;
   status = fr_recover(&fr);
   *p3fail = status != CDT3_OK;
   st->time_facets = core_now() - t3;
@@ -96,7 +98,7 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
  * merging, facet CDTs), phase 1, phase 2 (segment recovery), then phase 3,
  * carving and the output (facets_and_carve). */
 static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
-                            cdt3_mesh **out, cdt3_stats *st, int proj, int *p3fail) {
+                            cdt3_mesh **out, cdt3_stats *st, int route, int *p3fail) {
   plc_prep *pp = NULL;
   fct_set *fs = NULL;
   dt_tess T;
@@ -132,7 +134,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
     st->steiner_segment = st->steiner_total = ss.nsteiner;
   }
   if (!status) status = fct_set_complete(fs); /* phase 3 reads every facet's CDT */
-  if (!status) status = facets_and_carve(ctx, pp, fs, &ss, &T, opt, out, st, proj, p3fail);
+  if (!status) status = facets_and_carve(ctx, pp, fs, &ss, &T, opt, out, st, route, p3fail);
   seg_state_free(&ss);
   if (have_dt) dt_free(&T);
   fct_set_free(fs);
@@ -172,15 +174,26 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
      * starts from the input; everything is deterministic, so it repeats
      * phases 1 and 2 exactly. The first route stays the default: inputs it
      * meshes keep their meshes. Not under --max-steiner: a user bound would
-     * stop the second run as well. */
-    if (status && p3fail && !*out && opt->max_steiner == 0 && (status == CDT3_EFAIL || status == CDT3_ELIMIT)) {
-      core_log(ctx, 1, "facet recovery failed (%s); again with REFINEREGION at vertex projections", ctx->err);
+     * stop the second run as well.
+     * When both fail, the third and fourth routes repeat the first two with
+     * phase 3's subsegment splits falling back to the midpoint near the near
+     * end too (fr_segs.c): on the same slabs, the projection of a vertex of
+     * the neighbouring level left pieces a jitter long that the facets
+     * refine around without end. Inputs the first two routes mesh keep
+     * their meshes. */
+    for (int route = 1; route < 4 && status && p3fail && !*out && opt->max_steiner == 0 &&
+                        (status == CDT3_EFAIL || status == CDT3_ELIMIT);
+         route++) {
+      core_log(ctx, 1, "facet recovery failed (%s); again with %s%s", ctx->err,
+               route & 1 ? "REFINEREGION at vertex projections" : "REFINEREGION at midpoints",
+               route & 2 ? ", subsegment splits at midpoints near either end" : "");
       core_events_clear(ctx);
       memset(st, 0, sizeof *st);
       st->points_in = plc->npoints;
       st->facets_in = st->facets_merged = plc->nfacets;
-      status = plc_path(ctx, plc, opt, out, st, 1, &p3fail);
+      status = plc_path(ctx, plc, opt, out, st, route, &p3fail);
       core_event_set(ctx, "facets.second_route", 1);
+      if (route > 1) core_event_set(ctx, "facets.route", (uint64_t)route + 1);
     }
   }
   stats_finish(ctx, st, t0);

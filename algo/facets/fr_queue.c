@@ -152,6 +152,7 @@ static void report(fr_state *st) {
   core_event_set(ctx, "facets.region_absorbed", st->n_absorb);
   core_event_set(ctx, "facets.region_absorbed_ok", st->n_absorb_ok);
   if (st->refine_proj) core_event_set(ctx, "facets.refine_at_projection", st->n_refine_proj);
+  if (st->split_near_mid) core_event_set(ctx, "facets.split_near_end_midpoint", st->n_split_near_mid);
   core_event_set(ctx, "facets.unflippable", st->n_unflippable);
   core_event_set(ctx, "facets.flat_tet_switches", st->n_flat_switch);
   core_event_set(ctx, "facets.cavity_rounds_exhausted", st->n_rounds_out);

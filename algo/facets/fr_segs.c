@@ -125,6 +125,14 @@ static void split_point(fr_state *st, uint32_t a, uint32_t b, const double *V, d
     /* FR_SEG_MIN_T: below it the point's rounding (relative 1e-16 of the
      * coordinates) is no longer small against its distance to the end */
     if (!(t >= FR_SEG_MIN_T) || t > 1 - FR_SEG_TOO_CLOSE) t = 0.5, rule = 2;
+    /* st->split_near_mid: near the near end too. A V on a neighbouring
+     * level of stacked thin layers, beside the end by the jitter, sits
+     * inside the ball and projects a jitter's length from that end: the
+     * piece is far shorter than the level spacing and the facets on both
+     * sides of the segment refine around it without end (jittered
+     * slab_stack_10_thin); the midpoint halves towards V instead, until V
+     * no longer encroaches. */
+    else if (st->split_near_mid && t < FR_SEG_TOO_CLOSE) t = 0.5, rule = 2, st->n_split_near_mid++;
     for (int k = 0; k < 3; k++) p[k] = E0[k] + t * (F0[k] - E0[k]);
     if (rule != 2 && (same3(p, A) || same3(p, B))) rule = 2;
   }

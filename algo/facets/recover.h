@@ -94,6 +94,10 @@ typedef struct fr_state {
   int refine_proj; /* REFINEREGION splits a missing edge at the projection of a
                       crossing vertex instead of its midpoint (the pipeline's
                       second route, see pipeline.c) */
+  int split_near_mid; /* a subsegment split point closer than FR_SEG_TOO_CLOSE
+                         of the subsegment to its near end falls back to the
+                         midpoint too (as at the far end); the pipeline's
+                         third and fourth routes, see fr_segs.c */
   /* counters reported as events facets.* */
   uint64_t n_subfaces, n_present, n_regions, n_postponed, n_cavity, n_cavity_ok, n_enlarged,
       n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,
@@ -101,7 +105,7 @@ typedef struct fr_state {
       n_merge_dropped, n_flat_upper, n_flat_cross, n_shrunk, n_flip23, n_flip32, n_unflippable,
       n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe, n_split_proj,
       n_split_sphere, n_split_mid, n_flip_er, n_cavity_unrecover,
-      n_absorb, n_absorb_ok, n_refine_proj;
+      n_absorb, n_absorb_ok, n_refine_proj, n_split_near_mid;
   /* scratch: stamps (marked = equal to the epoch) of tets, vertices, region
    * vertices and region subfaces; vloc[v]: a local id, valid while v is
    * marked in vstamp */

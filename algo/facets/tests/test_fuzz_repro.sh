@@ -43,6 +43,17 @@
 #                          it also recovers a region only after absorbing the
 #                          missing subfaces beyond an edge its cavity wrapped
 #                          (facets.region_absorbed_ok > 0).
+#   slab_near_end.poly     slab_stack_10_thin jittered by 4.5e-7 (seed 37): both
+#                          first routes ended at the internal Steiner bound
+#                          (exit 4, 2190 points): phase 3 split stacked
+#                          subsegments at the projection of a vertex of the
+#                          neighbouring level a jitter's length from the near
+#                          end, and the facets refined around those short
+#                          pieces without end. The third route (pipeline.c)
+#                          splits at the midpoint near either end
+#                          (facets.split_near_end_midpoint > 0, facets.route
+#                          3 or 4) and meshes it with about 60 Steiner points.
+#                          Must be certified.
 #   degtri_leak.poly, fan_leak.poly  a merged facet with a member triangle
 #                          whose corners are collinear in projection (zero-area
 #                          triangles of fetched models, perturbed by 1e-7):
@@ -166,6 +177,13 @@ ab=$(event "$tmp/repair_round.json" facets.region_absorbed_ok)
 echo "repair_round: regions recovered after absorbing missing neighbours: $ab"
 [ "$ab" -gt 0 ] || { echo "FAIL repair_round: no absorbed region recovered: the case no longer exercises the fix"; fail=1; }
 must_certify repair_round
+run slab_near_end
+rt=$(event "$tmp/slab_near_end.json" facets.route)
+nm=$(event "$tmp/slab_near_end.json" facets.split_near_end_midpoint)
+echo "slab_near_end: exit $rc, route $rt, midpoint splits near an end $nm $msg"
+[ "$rt" -ge 3 ] || { echo "FAIL slab_near_end: meshed by route $rt: the case no longer exercises the fix"; fail=1; }
+[ "$nm" -gt 0 ] || { echo "FAIL slab_near_end: no midpoint split near an end: the case no longer exercises the fix"; fail=1; }
+must_certify slab_near_end
 for name in degtri_leak fan_leak; do
   run $name
   echo "$name: exit $rc: $msg"
