@@ -19,6 +19,7 @@ struct cdt3_ctx {
   char err[CORE_ERRLEN];
   cdt3_log_fn log;
   void *log_ud;
+  int mute_warnings;           /* drop level-0 lines (a rerun repeating phases that warned) */
   size_t nevents;              /* counters, kept sorted by name */
   cdt3_event events[CORE_MAXEVENTS];
 };

@@ -106,6 +106,9 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   seg_state ss;
   memset(&ss, 0, sizeof ss);
   *out = NULL;
+  /* a later route repeats preparation and phases 1-2 exactly: their warnings
+   * were printed by the first route */
+  ctx->mute_warnings = route > 0;
   cdt3_status status = plc_prep_build(ctx, plc, opt, &pp);
   if (!status) status = plc_check_segments(pp);
   if (!status) status = fct_set_build(pp, opt->seed, &fs);
@@ -134,6 +137,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
     st->steiner_segment = st->steiner_total = ss.nsteiner;
   }
   if (!status) status = fct_set_complete(fs); /* phase 3 reads every facet's CDT */
+  ctx->mute_warnings = 0;
   if (!status) status = facets_and_carve(ctx, pp, fs, &ss, &T, opt, out, st, route, p3fail);
   seg_state_free(&ss);
   if (have_dt) dt_free(&T);

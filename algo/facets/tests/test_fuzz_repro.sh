@@ -184,6 +184,15 @@ echo "slab_near_end: exit $rc, route $rt, midpoint splits near an end $nm $msg"
 [ "$rt" -ge 3 ] || { echo "FAIL slab_near_end: meshed by route $rt: the case no longer exercises the fix"; fail=1; }
 [ "$nm" -gt 0 ] || { echo "FAIL slab_near_end: no midpoint split near an end: the case no longer exercises the fix"; fail=1; }
 must_certify slab_near_end
+# the same with its last point doubled, not quiet: later routes repeat the
+# preparation exactly, and its warning (the duplicate point) is printed once
+awk 'd == 0 && !/^#/ && NF == 4 {n = $1; $1 = n + 1; d = 1; print; next}
+     d == 1 && $1 == n && NF == 4 {print; $1 = n + 1; d = 2} {print}' "$d/slab_near_end.poly" > "$tmp/dup.poly"
+"$bin/cdt3" mesh "$tmp/dup.poly" -o "$tmp/dup" 2> "$tmp/dup.err"
+rc=$?
+nw=$(grep -c 'same coordinates' "$tmp/dup.err")
+echo "slab_near_end with a doubled point: exit $rc, duplicate-point warnings $nw"
+[ "$nw" = 1 ] || { echo "FAIL slab_near_end doubled: the warning printed $nw times (want 1)"; sed 's/^/    /' "$tmp/dup.err" | head -8; fail=1; }
 for name in degtri_leak fan_leak; do
   run $name
   echo "$name: exit $rc: $msg"
