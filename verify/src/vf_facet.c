@@ -92,13 +92,19 @@ int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out) {
   return 0;
 }
 
-/* The third vertex of member facet f when it is a triangle (one polygon of
- * three vertices, no holes) with edge a-b (PLC ids), else VF_NONE. */
-static uint32_t tri_apex(const vf_plc *p, uint32_t f, uint32_t a, uint32_t b) {
-  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return VF_NONE;
+/* The 3 vertices (PLC ids) of facet f when it is a triangle (one polygon of
+ * three vertices, no holes), else NULL. */
+static const uint32_t *tri_verts(const vf_plc *p, uint32_t f) {
+  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return NULL;
   uint32_t q = p->fpoly[f];
-  if (p->pvert[q + 1] - p->pvert[q] != 3) return VF_NONE;
-  const uint32_t *v = p->vert + p->pvert[q];
+  return p->pvert[q + 1] - p->pvert[q] == 3 ? p->vert + p->pvert[q] : NULL;
+}
+
+/* The third vertex of member facet f when it is a triangle with edge a-b
+ * (PLC ids), else VF_NONE. */
+static uint32_t tri_apex(const vf_plc *p, uint32_t f, uint32_t a, uint32_t b) {
+  const uint32_t *v = tri_verts(p, f);
+  if (!v) return VF_NONE;
   int na = 0, nb = 0;
   uint32_t w = VF_NONE;
   for (int k = 0; k < 3; k++) {
@@ -110,6 +116,13 @@ static uint32_t tri_apex(const vf_plc *p, uint32_t f, uint32_t a, uint32_t b) {
       w = v[k];
   }
   return na == 1 && nb == 1 ? w : VF_NONE;
+}
+
+/* 1 when a cycle of rg is in the region and its cell is not marked. */
+static int any_open(const vf_region *rg, const uint8_t *mark) {
+  for (uint32_t k = 0; k < rg->ncyc; k++)
+    if (rg->cin[k] && !mark[rg->ccell[k]]) return 1;
+  return 0;
 }
 
 /* A group of several facets covers the union of its facets' regions: a cell
@@ -149,10 +162,11 @@ static int64_t union_cells(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, in
     }
     if (!members) mark[cl] = mark[cr] = 1;
   }
-  int open = 0;
-  for (uint32_t k = 0; k < rg->ncyc && !open; k++) open = rg->cin[k] && !mark[rg->ccell[k]];
-  /* the open cells' boxes in the projection (of their bounded cycles), widened:
-   * a member triangle whose centroid lies in none is not located exactly */
+  int open = any_open(rg, mark);
+  /* the open cells' boxes in the projection (of their bounded cycles): a
+   * member triangle's centroid lies in its own vertices' box, so a triangle
+   * whose box meets none of them has its centroid in no open cell (exact:
+   * comparisons of input doubles) */
   double *box = NULL;
   uint32_t *openc = NULL, nopen = 0;
   if (open) {
@@ -181,43 +195,35 @@ static int64_t union_cells(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, in
       if (x[ay] < b[2]) b[2] = x[ay];
       if (x[ay] > b[3]) b[3] = x[ay];
     }
-    for (uint32_t k = 0; k < nopen; k++) {
-      double *b = box + 4 * (size_t)k;
-      double w = 1e-6 * (fabs(b[0]) + fabs(b[1]) + fabs(b[2]) + fabs(b[3]) + (b[1] - b[0]) +
-                         (b[3] - b[2])) + 1e-300;
-      b[0] -= w;
-      b[1] += w;
-      b[2] -= w;
-      b[3] += w;
-    }
   }
   for (uint32_t j = c->goff[g]; j < c->goff[g + 1] && open; j++) {
-    uint32_t f = c->gfac[j];
-    if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f] ||
-        p->pvert[p->fpoly[f] + 1] - p->pvert[p->fpoly[f]] != 3) {
-      free(openc);
-      free(box);
-      free(mark);
-      return 0; /* a member polygon that is no triangle: keep the region */
+    const uint32_t *v = tri_verts(p, c->gfac[j]);
+    if (!v) { /* a member polygon that is no triangle: keep the region */
+      open = 0;
+      break;
     }
-    const uint32_t *v = p->vert + p->pvert[p->fpoly[f]];
-    const double *x0 = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[0]];
-    const double *x1 = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[1]];
-    const double *x2 = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[2]];
-    double cx = (x0[ax] + x1[ax] + x2[ax]) / 3, cy = (x0[ay] + x1[ay] + x2[ay]) / 3;
+    const double *x[3];
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (int t = 0; t < 3; t++) {
+      x[t] = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[t]];
+      for (int d = 0; d < 2; d++) {
+        double u = x[t][d ? ay : ax];
+        if (u < lo[d]) lo[d] = u;
+        if (u > hi[d]) hi[d] = u;
+      }
+    }
     int near = 0;
     for (uint32_t k = 0; k < nopen && !near; k++) {
       const double *b = box + 4 * (size_t)k;
-      near = b[0] <= cx && cx <= b[1] && b[2] <= cy && cy <= b[3];
+      near = lo[0] <= b[1] && b[0] <= hi[0] && lo[1] <= b[3] && b[2] <= hi[1];
     }
     if (!near) continue;
-    if (vf_orient2d(&st->num, x0, x1, x2, ax, ay) == 0) continue; /* no area */
+    if (vf_orient2d(&st->num, x[0], x[1], x[2], ax, ay) == 0) continue; /* no area */
     int in;
-    uint32_t cell = vf_region_cell(rg, x0, x1, x2, &in);
+    uint32_t cell = vf_region_cell(rg, x[0], x[1], x[2], &in);
     if (in && !mark[cell]) {
       mark[cell] = 1;
-      open = 0;
-      for (uint32_t k = 0; k < rg->ncyc && !open; k++) open = rg->cin[k] && !mark[rg->ccell[k]];
+      open = any_open(rg, mark);
     }
   }
   int64_t removed = 0;
