@@ -196,8 +196,7 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
       st->points_in = plc->npoints;
       st->facets_in = st->facets_merged = plc->nfacets;
       status = plc_path(ctx, plc, opt, out, st, route, &p3fail);
-      core_event_set(ctx, "facets.second_route", 1);
-      if (route > 1) core_event_set(ctx, "facets.route", (uint64_t)route + 1);
+      core_event_set(ctx, "facets.route", (uint64_t)route + 1); /* 2-4; absent: the first */
     }
   }
   stats_finish(ctx, st, t0);
