@@ -188,10 +188,12 @@ must_certify slab_near_end
 # preparation exactly, and its warning (the duplicate point) is printed once
 awk 'd == 0 && !/^#/ && NF == 4 {n = $1; $1 = n + 1; d = 1; print; next}
      d == 1 && $1 == n && NF == 4 {print; $1 = n + 1; d = 2} {print}' "$d/slab_near_end.poly" > "$tmp/dup.poly"
-"$bin/cdt3" mesh "$tmp/dup.poly" -o "$tmp/dup" 2> "$tmp/dup.err"
+"$bin/cdt3" mesh "$tmp/dup.poly" -o "$tmp/dup" --stats "$tmp/dup.json" 2> "$tmp/dup.err"
 rc=$?
 nw=$(grep -c 'same coordinates' "$tmp/dup.err")
-echo "slab_near_end with a doubled point: exit $rc, duplicate-point warnings $nw"
+rt=$(event "$tmp/dup.json" facets.route)
+echo "slab_near_end with a doubled point: exit $rc, route $rt, duplicate-point warnings $nw"
+[ "$rt" -ge 2 ] || { echo "FAIL slab_near_end doubled: meshed by the first route: no rerun to repeat the warning"; fail=1; }
 [ "$nw" = 1 ] || { echo "FAIL slab_near_end doubled: the warning printed $nw times (want 1)"; sed 's/^/    /' "$tmp/dup.err" | head -8; fail=1; }
 for name in degtri_leak fan_leak; do
   run $name
