@@ -60,8 +60,9 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
 /* Phase 3 (facet recovery), carving and the output mesh, on the phase-2
  * result. Times and Steiner counts go to st. route: bit 0 REFINEREGION at
  * vertex projections (fr_state.refine_proj), bit 1 subsegment splits at the
- * midpoint near either end (fr_state.split_near_mid); *p3fail = 1 when facet recovery failed or
- * left faces that are not locally Delaunay. */
+ * midpoint near either end (fr_state.split_near_mid) with REMESHCAVITY's
+ * rules at region boundary segments (fr_state.seg_rules); *p3fail = 1 when
+ * facet recovery failed or left faces that are not locally Delaunay. */
 static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct_set *fs,
                                     const seg_state *ss, dt_tess *T, const cdt3_options *opt,
                                     cdt3_mesh **out, cdt3_stats *st, int route, int *p3fail) {
@@ -71,6 +72,7 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
   if (status) return status;
   fr.refine_proj = route & 1;
   fr.split_near_mid = (route & 2) != 0;
+  fr.seg_rules = (route & 2) != 0;
   status = fr_recover(&fr);
   *p3fail = status != CDT3_OK;
   st->time_facets = core_now() - t3;
@@ -183,8 +185,13 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
      * phase 3's subsegment splits falling back to the midpoint near the near
      * end too (fr_segs.c): on the same slabs, the projection of a vertex of
      * the neighbouring level left pieces a jitter long that the facets
-     * refine around without end. Inputs the first two routes mesh keep
-     * their meshes. */
+     * refine around without end. These two routes also treat a region's
+     * boundary segment that its cavity misses (fr_state.seg_rules): a
+     * region whose cavity wraps around the segment waits for the other
+     * facets' missing subfaces there (fr_queue.c), and a cavity that no tet
+     * around it touches grows by the tets on the region's side
+     * (fr_cavity.c); on the same slabs a Steiner point does not remove
+     * either cause. Inputs the first two routes mesh keep their meshes. */
     for (int route = 1; route < 4 && status && p3fail && !*out && opt->max_steiner == 0 &&
                         (status == CDT3_EFAIL || status == CDT3_ELIMIT);
          route++) {

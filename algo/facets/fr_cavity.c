@@ -115,6 +115,73 @@ static int on_region_boundary(const fr_state *st, uint32_t s) {
   return 0;
 }
 
+/* Is a tet around the edge ab in C (stamped)? */
+static int touches_cavity(fr_state *st, uint32_t a, uint32_t b) {
+  uint32_t t;
+  int ia, ib;
+  if (!dt_find_edge(st->T, a, b, &t, &ia, &ib)) return 0;
+  uint32_t n = dt_edge_ring(st->T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
+  if (n > st->tmp.cap) return 1; /* a ring this large: leave it to the old rule */
+  for (uint32_t k = 0; k < n; k++)
+    if (fr_tis(st, st->tmp.a[k])) return 1;
+  return 0;
+}
+
+/* Region boundary subsegment ab touches no tet of C: no edge crosses the
+ * region near ab, yet the region's subface there is missing (thin layers
+ * along a warped side: the tets around ab are flat and straddle the facet
+ * with their faces through ab). The tets around ab from the one that holds
+ * the subface's direction out to the constraint faces on either side join C
+ * (half 2: either), so that ab lies on C's boundary. Returns FR_FAIL with the
+ * growth queued, or FR_OK when there is none to queue. */
+static fr_res grow_sector(fr_state *st, work *w, uint32_t a, uint32_t b) {
+  dt_tess *T = st->T;
+  uint32_t s = fr_surf_dedge(&st->surf, st->facet, a, b), t;
+  int ia, ib;
+  if (s == FR_NONE || !dt_find_edge(T, a, b, &t, &ia, &ib)) return FR_OK;
+  const uint32_t *sv = st->surf.v + 3 * (size_t)s;
+  uint32_t c = sv[0] != a && sv[0] != b ? sv[0] : sv[1] != a && sv[1] != b ? sv[1] : sv[2];
+  uint32_t n = dt_edge_ring(T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
+  if (n > st->tmp.cap) {
+    if (core_grow(st->ctx, (void **)&st->tmp.a, &st->tmp.cap, n, sizeof(uint32_t))) return FR_ERROR;
+    n = dt_edge_ring(T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
+  }
+  const uint32_t *ring = st->tmp.a;
+  const double *A = dt_point(T, a), *B = dt_point(T, b), *C = dt_point(T, c);
+  uint32_t k0 = n;
+  for (uint32_t k = 0; k < n && k0 == n; k++) {
+    if (dt_is_ghost(T, ring[k])) continue;
+    const uint32_t *v = T->vert + 4 * (size_t)ring[k];
+    uint32_t o[2], m = 0;
+    for (int j = 0; j < 4; j++)
+      if (v[j] != a && v[j] != b) o[m++] = v[j];
+    const double *X = dt_point(T, o[0]), *Y = dt_point(T, o[1]);
+    if (pred_orient3d(A, B, X, C) * pred_orient3d(A, B, X, Y) >= 0 &&
+        pred_orient3d(A, B, Y, C) * pred_orient3d(A, B, Y, X) >= 0)
+      k0 = k;
+  }
+  if (k0 == n) return FR_OK;
+  /* from ring[k0] both ways, each tet up to the constraint face that ends
+   * the sector (the other facets of ab); ring[k0] itself once */
+  size_t before = w->grow.n;
+  for (int dir = 0; dir < 2; dir++)
+    for (uint32_t j = 0; j < n; j++) {
+      uint32_t k = dir ? (k0 + n - j) % n : (k0 + j) % n, u = ring[k];
+      if (dt_is_ghost(T, u)) {
+        w->grow.n = before; /* the sector reaches the hull: leave it */
+        return FR_OK;
+      }
+      if ((dir == 0 || j > 0) && !fr_tis(st, u) && fr_push2(st->ctx, &w->grow, u, 2)) return FR_ERROR;
+      uint32_t u2 = ring[dir ? (k + n - 1) % n : (k + 1) % n];
+      int i = 0;
+      while (i < 4 && dt_nbr(T, u, i) != u2) i++;
+      if (i == 4 || dt_constraint(T, u, i)) break;
+    }
+  if (w->grow.n == before) return FR_OK;
+  st->n_sector++;
+  return why(st, FR_FAIL, "region boundary segment beside the cavity");
+}
+
 static fr_res boundary(fr_state *st, work *w) {
   dt_tess *T = st->T;
   cdt3_ctx *ctx = st->ctx;
@@ -166,7 +233,13 @@ static fr_res boundary(fr_state *st, work *w) {
       /* typically every tet around ab is in C: the facet goes on across
        * ab with missing subfaces that C crosses too; the caller may retry
        * with those subfaces in the region (st->wrapped) */
-      if (fr_segs_find(&st->segs, a, b) == FR_NONE) st->wrapped = 1;
+      int seg = fr_segs_find(&st->segs, a, b) != FR_NONE;
+      if (!seg) st->wrapped = 1;
+      else st->wrap_a = a, st->wrap_b = b; /* kept when the cavity grows on */
+      if (seg && st->seg_rules && !touches_cavity(st, a, b)) {
+        fr_res g = grow_sector(st, w, a, b);
+        if (g != FR_OK) return g;
+      }
       return why(st, FR_FAIL, "region boundary not on the cavity boundary");
     }
     if (frh_put(ctx, &st->h3, a < b ? a : b, a < b ? b : a, 0, 1)) return FR_ERROR;

@@ -91,6 +91,10 @@ int fr_orient2d(const fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t
 cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int nseeds, const double *p,
                            fr_vec *K, int *kseeds);
 cdt3_status fr_surf_fill(fr_state *st, uint32_t f, fr_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b);
+/* Would point p, splitting the edge {a, b} of subface s of facet f, turn s's
+ * halves over in projection (p not strictly left of s's other two edges)?
+ * Exact on p as rounded; 0 when s is FR_NONE. */
+int fr_surf_folds(const fr_state *st, uint32_t f, uint32_t s, uint32_t a, uint32_t b, const double p[3]);
 /* Queues subface s (live, not recovered, not queued). */
 cdt3_status fr_queue_push(fr_state *st, uint32_t s);
 /* Clears the recovered state of s (and its constraint bit in T) and queues it. */

@@ -6,7 +6,9 @@
  *
  * Termination: every pass through the queue either marks subfaces recovered
  * (they never return unless a split or flip replaces them), postpones a
- * subface once, or inserts a Steiner point; Steiner points are bounded by
+ * subface once (none of its edges exists) or defers it once (its cavity
+ * missed a segment whose other facets miss subfaces there), or inserts a
+ * Steiner point; Steiner points are bounded by
  * --max-steiner and an internal bound, so the loop ends. */
 #include "fr_internal.h"
 
@@ -153,6 +155,9 @@ static void report(fr_state *st) {
   core_event_set(ctx, "facets.region_absorbed_ok", st->n_absorb_ok);
   if (st->refine_proj) core_event_set(ctx, "facets.refine_at_projection", st->n_refine_proj);
   if (st->split_near_mid) core_event_set(ctx, "facets.split_near_end_midpoint", st->n_split_near_mid);
+  if (st->seg_rules) core_event_set(ctx, "facets.deferred_behind_segment", st->n_deferred);
+  if (st->n_split_unfold) core_event_set(ctx, "facets.split_moved_unfold", st->n_split_unfold);
+  if (st->n_sector) core_event_set(ctx, "facets.cavity_grown_at_segment", st->n_sector);
   core_event_set(ctx, "facets.unflippable", st->n_unflippable);
   core_event_set(ctx, "facets.flat_tet_switches", st->n_flat_switch);
   core_event_set(ctx, "facets.cavity_rounds_exhausted", st->n_rounds_out);
@@ -196,6 +201,35 @@ void fr_debug_hook(fr_state *st, const char *when);
 void fr_debug_hook(fr_state *st, const char *when) { FR_CHECK(st, when); }
 #endif
 
+/* The cavity of a region missed its boundary subsegment ab in some round
+ * (typically every tet around ab crosses the region: the cavity wrapped
+ * around it), and the cavity failed. When
+ * another facet of ab still misses its subface there, that is the cause: the
+ * tets reach around ab through the missing subface. A Steiner point in the
+ * region (REFINEREGION) does not remove it, and on stacked jittered thin slabs
+ * each one refines the facets of the neighbouring levels in turn. Instead the
+ * region waits behind those subfaces (queued first); *n counts them, 0: none
+ * is missing and the region refines as before. */
+static cdt3_status defer_behind(fr_state *st, uint32_t a, uint32_t b, int *n) {
+  const plc_prep *pp = st->pp;
+  uint32_t g = fr_segs_find(&st->segs, a, b);
+  *n = 0;
+  if (g == FR_NONE) return CDT3_OK;
+  uint32_t sg = st->segs.seg[g];
+  cdt3_status r = CDT3_OK;
+  for (uint32_t k = pp->seg_fct_start[sg]; !r && k < pp->seg_fct_start[sg + 1]; k++) {
+    uint32_t f = pp->seg_fct[k];
+    if (f == st->facet) continue;
+    for (int d = 0; !r && d < 2; d++) {
+      uint32_t s2 = d ? fr_surf_dedge(&st->surf, f, b, a) : fr_surf_dedge(&st->surf, f, a, b);
+      if (s2 == FR_NONE || (st->surf.fl[s2] & (FR_S_DONE | FR_S_DEAD))) continue;
+      (*n)++;
+      r = fr_queue_push(st, s2);
+    }
+  }
+  return r;
+}
+
 /* One missing subface s: its region and the route that recovers it. */
 static cdt3_status recover_one(fr_state *st, uint32_t s) {
   fr_res res = fr_form_region(st, s);
@@ -209,6 +243,7 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
   size_t ncross = st->cav.n;
   st->why = NULL;
   st->wrapped = 0;
+  st->wrap_a = st->wrap_b = FR_NONE;
   if (res == FR_OK) res = st->cav.n ? fr_remesh_cavity(st) : fr_remesh_region(st);
   if (res == FR_FAIL && st->wrapped) {
     /* the cavity wrapped around a boundary edge of the region: the facet's
@@ -245,6 +280,15 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
     res = FR_FAIL;
   }
   if (res == FR_OK) return CDT3_OK;
+  if (res == FR_FAIL && st->seg_rules && st->wrap_a != FR_NONE && !(st->surf.fl[s] & FR_S_DEFERRED)) {
+    int n = 0;
+    cdt3_status r = defer_behind(st, st->wrap_a, st->wrap_b, &n);
+    if (r || n) {
+      st->surf.fl[s] |= FR_S_DEFERRED;
+      st->n_deferred++;
+      return r ? r : fr_queue_push(st, s);
+    }
+  }
   cdt3_status r = fr_refine_region(st, s);
   FR_CHECK(st, "refineregion");
   return r ? r : fr_queue_push(st, s);

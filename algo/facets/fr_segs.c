@@ -143,6 +143,22 @@ static void split_point(fr_state *st, uint32_t a, uint32_t b, const double *V, d
   else st->n_split_mid++;
 }
 
+/* Would p, splitting subsegment a-b, turn over a subface at a-b in one of
+ * segment sg's facets? Its rounding can: three consecutive points of a
+ * segment, bent by their own rounding, make a subface whose height is a few
+ * ulps (jittered stacked slabs), and p, off the line by its rounding too,
+ * falls outside it. */
+static int split_folds(const fr_state *st, uint32_t sg, uint32_t a, uint32_t b, const double p[3]) {
+  const plc_prep *pp = st->pp;
+  for (uint32_t k = pp->seg_fct_start[sg]; k < pp->seg_fct_start[sg + 1]; k++) {
+    uint32_t f = pp->seg_fct[k];
+    if (fr_surf_folds(st, f, fr_surf_dedge(&st->surf, f, a, b), a, b, p) ||
+        fr_surf_folds(st, f, fr_surf_dedge(&st->surf, f, b, a), a, b, p))
+      return 1;
+  }
+  return 0;
+}
+
 cdt3_status fr_split_subseg(fr_state *st, uint32_t i, const double *ref, uint32_t *out) {
   fr_segs *G = &st->segs;
   const plc_prep *pp = st->pp;
@@ -151,6 +167,14 @@ cdt3_status fr_split_subseg(fr_state *st, uint32_t i, const double *ref, uint32_
   const double *A = dt_point(st->T, a), *B = dt_point(st->T, b);
   double p[3];
   split_point(st, a, b, ref, p);
+  /* a point that would turn a subface over: the first of a few others near
+   * the midpoint whose rounding does not (the split point is free along the
+   * subsegment); if none, the error below */
+  static const double alt[] = {0.5, 0.45, 0.55, 0.4, 0.6, 0.35, 0.65, 0.3, 0.7};
+  for (size_t k = 0; k < sizeof alt / sizeof alt[0] && split_folds(st, sg, a, b, p); k++) {
+    for (int d = 0; d < 3; d++) p[d] = A[d] + alt[k] * (B[d] - A[d]);
+    st->n_split_unfold++;
+  }
   if (same3(p, A) || same3(p, B)) {
     char nm[400];
     return core_error(st->ctx, CDT3_EFAIL,

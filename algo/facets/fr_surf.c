@@ -30,6 +30,21 @@ int fr_orient2d(const fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t
   return pred_orient2d(A, B, C);
 }
 
+int fr_surf_folds(const fr_state *st, uint32_t f, uint32_t s, uint32_t a, uint32_t b, const double p[3]) {
+  if (s == FR_NONE) return 0;
+  const uint32_t *v = st->surf.v + 3 * (size_t)s;
+  double P[2] = {p[st->surf.ku[f]], p[st->surf.kv[f]]};
+  for (int i = 0; i < 3; i++) {
+    uint32_t x = v[i], y = v[(i + 1) % 3];
+    if ((x == a && y == b) || (x == b && y == a)) continue;
+    double X[2], Y[2];
+    uv(st, f, x, X);
+    uv(st, f, y, Y);
+    if (pred_orient2d(X, Y, P) <= 0) return 1;
+  }
+  return 0;
+}
+
 cdt3_status fr_queue_push(fr_state *st, uint32_t s) {
   uint8_t *fl = st->surf.fl;
   if (fl[s] & (FR_S_DEAD | FR_S_DONE | FR_S_QUEUED)) return CDT3_OK;

@@ -39,7 +39,8 @@ enum {
   FR_S_DEAD = 1,      /* replaced (split, flipped or remeshed) */
   FR_S_QUEUED = 2,    /* in the queue */
   FR_S_DONE = 4,      /* a face of T with its constraint bit set */
-  FR_S_POSTPONED = 8  /* requeued once because none of its edges existed */
+  FR_S_POSTPONED = 8, /* requeued once because none of its edges existed */
+  FR_S_DEFERRED = 16  /* requeued once behind another facet's missing subfaces (fr_queue.c) */
 };
 typedef struct fr_surf {
   uint32_t n;
@@ -98,6 +99,13 @@ typedef struct fr_state {
                          of the subsegment to its near end falls back to the
                          midpoint too (as at the far end); the pipeline's
                          third and fourth routes, see fr_segs.c */
+  int seg_rules;   /* REMESHCAVITY at the region's boundary segments: a
+                      region whose cavity wraps around one waits (once per
+                      subface) for the other facets' missing subfaces there
+                      instead of refining (fr_queue.c), and a cavity that no
+                      tet around one touches grows by the tets on the
+                      region's side of it (fr_cavity.c); the third and
+                      fourth routes */
   /* counters reported as events facets.* */
   uint64_t n_subfaces, n_present, n_regions, n_postponed, n_cavity, n_cavity_ok, n_enlarged,
       n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,
@@ -105,7 +113,7 @@ typedef struct fr_state {
       n_merge_dropped, n_flat_upper, n_flat_cross, n_shrunk, n_flip23, n_flip32, n_unflippable,
       n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe, n_split_proj,
       n_split_sphere, n_split_mid, n_flip_er, n_cavity_unrecover,
-      n_absorb, n_absorb_ok, n_refine_proj, n_split_near_mid;
+      n_absorb, n_absorb_ok, n_refine_proj, n_split_near_mid, n_deferred, n_split_unfold, n_sector;
   /* scratch: stamps (marked = equal to the epoch) of tets, vertices, region
    * vertices and region subfaces; vloc[v]: a local id, valid while v is
    * marked in vstamp */
@@ -128,6 +136,8 @@ typedef struct fr_state {
   const char *why;  /* why the last REMESHCAVITY / REMESHREGION attempt stopped */
   int wrapped;      /* the last REMESHCAVITY found a region boundary edge (no
                        subsegment) inside the cavity */
+  uint32_t wrap_a, wrap_b; /* ... or this boundary subsegment, in any round of
+                              the last REMESHCAVITY (FR_NONE: none) */
   int absorb;       /* fr_form_region also crosses existing edges (no
                        subsegment) to missing subfaces */
   fr_vec tmp, tmp2; /* scratch of single calls: never kept across calls */

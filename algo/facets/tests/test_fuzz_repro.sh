@@ -9,13 +9,15 @@
 #                          (a 60 s fuzz timeout). Then it ended at the internal
 #                          Steiner bound (exit 4); since issue 6 it meshes and
 #                          must be certified.
-#   rounds_exhausted.poly  slab_stack_10_thin jittered by 4.5e-7 (seed 25): still
-#                          runs out of rounds (event
-#                          facets.cavity_rounds_exhausted > 0: the path is
-#                          exercised); no route may report success without
-#                          recovering its subface (facets.ok_without_recovery
-#                          absent), and the run must end cleanly: a certified
-#                          mesh, or exit 1/4 with a message.
+#   rounds_exhausted.poly  slab_stack_10_thin jittered by 4.5e-7 (seed 25): its
+#                          first route (alone under --max-steiner) still runs
+#                          out of rounds (event facets.cavity_rounds_exhausted
+#                          > 0: the path is exercised); no route may report
+#                          success without recovering its subface
+#                          (facets.ok_without_recovery absent), and the run
+#                          must end cleanly: a certified mesh, or exit 1/4
+#                          with a message. (With every route it is certified:
+#                          test_slab_routes.sh.)
 #   slab_small.poly        a 6-facet reduction of slab_rounds; with the false
 #                          success it ended in "facet recovery left subface
 #                          ... missing". Must be certified.
@@ -76,19 +78,7 @@
 #                          facets.nondelaunay_segment_splits > 0): certified.
 # Meshes of the convex hull (facets that enclose no volume) are verified with
 # --hull, as cdt3 reports them (event carve.no_volume).
-set -uo pipefail
-src=${CDT3_SRC:-$(pwd)}
-bin=${CDT3_BIN:-build/bin}
-d=$src/algo/facets/tests/fuzz
-[ -x "$bin/cdt3" ] || { echo "FAIL: $bin/cdt3 not built"; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-PY=/usr/bin/python3
-
-event() { # event STATS NAME: its value (0 when absent)
-  "$PY" -c 'import json,sys; print(json.load(open(sys.argv[1])).get("events", {}).get(sys.argv[2], 0))' "$1" "$2"
-}
+. "${CDT3_SRC:-$(pwd)}/algo/facets/tests/lib.sh"
 
 # run NAME [cdt3 options]: meshes tests/fuzz/NAME.poly; sets rc, msg.
 run() {
@@ -134,7 +124,7 @@ must_certify() {
   fi
 }
 
-run rounds_exhausted
+run rounds_exhausted --max-steiner 1000000
 ex=$(event "$tmp/rounds_exhausted.json" facets.cavity_rounds_exhausted)
 fok=$(event "$tmp/rounds_exhausted.json" facets.ok_without_recovery)
 echo "rounds_exhausted: exit $rc, rounds exhausted $ex times, false successes $fok: $msg"

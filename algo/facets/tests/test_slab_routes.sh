@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# test_slab_routes.sh -- issue 6: stacked thin slabs (slab_stack_10_thin of
+# corpora/generate) jittered, where all four facet-recovery routes used to end
+# at the internal Steiner bound (exit 4) and the third and fourth routes now
+# mesh (pipeline.c). Each must be certified, by route 3 or 4, with the event
+# of the fix it needs (the case still exercises it):
+#   rounds_exhausted.poly  jitter 4.5e-7, seed 25 (2190 points at the bound;
+#                          TetGen 1.5 -pO0 still ran after 120 s): a region's cavity missed a
+#                          boundary segment whose ring holds no crossing tet,
+#                          and now grows by the ring's sector on the region's
+#                          side (facets.cavity_grown_at_segment > 0).
+#   slab_deferred.poly     jitter 2e-6, seed 33 (2010 points at the bound): a
+#                          region's cavity wrapped a boundary segment whose
+#                          other facets still missed subfaces there; the
+#                          region now waits behind them instead of refining
+#                          (facets.deferred_behind_segment > 0).
+#                          Its first route alone (under --max-steiner) used
+#                          to stop with "Steiner point 1212 turns a subface
+#                          over in projection": three consecutive points of a
+#                          segment, bent by their rounding, made a subface a
+#                          few ulps high, and a split point rounded outside
+#                          it. Split points that would do so move along the
+#                          subsegment (facets.split_moved_unfold > 0); that
+#                          route now ends at the internal Steiner bound
+#                          (exit 4), not at a fold.
+# Release only (label slow): about 25 s.
+. "${CDT3_SRC:-$(pwd)}/algo/facets/tests/lib.sh"
+
+# check NAME EVENT: NAME meshes by route 3 or 4 with EVENT > 0 and is certified
+check() {
+  local name=$1 ev=$2
+  "$bin/cdt3" mesh "$d/$name.poly" -o "$tmp/$name" -q --stats "$tmp/$name.json" 2> "$tmp/$name.err"
+  local rc=$?
+  if [ $rc != 0 ]; then
+    echo "FAIL $name: exit $rc: $(tail -1 "$tmp/$name.err")"; fail=1; return
+  fi
+  local rt n
+  rt=$(event "$tmp/$name.json" facets.route)
+  n=$(event "$tmp/$name.json" "$ev")
+  echo "$name: exit 0, route $rt, $ev $n"
+  [ "$rt" -ge 3 ] || { echo "FAIL $name: meshed by route $rt: the case no longer exercises the later routes"; fail=1; }
+  [ "$n" -gt 0 ] || { echo "FAIL $name: no $ev: the case no longer exercises the fix"; fail=1; }
+  [ -x "$bin/cdt3-verify" ] || return
+  if "$bin/cdt3-verify" --plc "$d/$name.poly" "$tmp/$name" > "$tmp/$name.v" 2>&1; then
+    echo "$name: $(tail -1 "$tmp/$name.v")"
+  else
+    echo "FAIL $name: exit 0 but not certified:"; grep -v PASS "$tmp/$name.v" | cut -c1-300; fail=1
+  fi
+}
+
+check rounds_exhausted facets.cavity_grown_at_segment
+check slab_deferred facets.deferred_behind_segment
+
+"$bin/cdt3" mesh "$d/slab_deferred.poly" -o "$tmp/r1" -q --max-steiner 1000000 --stats "$tmp/r1.json" 2> "$tmp/r1.err"
+rc=$?
+mv=$(event "$tmp/r1.json" facets.split_moved_unfold)
+echo "slab_deferred, first route only: exit $rc, split points moved $mv: $(tail -1 "$tmp/r1.err")"
+[ "$mv" -gt 0 ] || { echo "FAIL slab_deferred first route: no split point moved: the case no longer exercises the fix"; fail=1; }
+if grep -q "turns a subface over" "$tmp/r1.err"; then echo "FAIL slab_deferred first route: stopped at a fold"; fail=1; fi
+case $rc in 0 | 4) ;; *) echo "FAIL slab_deferred first route: exit $rc (want 0 or 4)"; fail=1 ;; esac
+exit $fail
