@@ -87,14 +87,10 @@ static int flat3(const fr_state *st, const uint32_t v[3]) {
 /* dC uses the edge xy twice: C meets itself along it (arcs of its ring
  * outside C). The rest of the ring joins C (grow, half 2 = either). */
 static fr_res manifold(fr_state *st, work *w, uint32_t x, uint32_t y) {
-  uint32_t t;
-  int ix, iy;
-  if (!dt_find_edge(st->T, x, y, &t, &ix, &iy)) return why(st, FR_FAIL, "cavity boundary not a manifold");
-  uint32_t n = dt_edge_ring(st->T, t, ix, iy, st->tmp.a, (uint32_t)st->tmp.cap);
-  if (n > st->tmp.cap) {
-    if (core_grow(st->ctx, (void **)&st->tmp.a, &st->tmp.cap, n, sizeof(uint32_t))) return FR_ERROR;
-    n = dt_edge_ring(st->T, t, ix, iy, st->tmp.a, (uint32_t)st->tmp.cap);
-  }
+  uint32_t n;
+  int g = fr_ring(st, x, y, &n);
+  if (g < 0) return FR_ERROR;
+  if (!g) return why(st, FR_FAIL, "cavity boundary not a manifold");
   for (uint32_t k = 0; k < n; k++)
     if (!fr_tis(st, st->tmp.a[k]) && fr_push2(st->ctx, &w->grow, st->tmp.a[k], 2)) return FR_ERROR;
   st->n_manifold++;
@@ -115,18 +111,6 @@ static int on_region_boundary(const fr_state *st, uint32_t s) {
   return 0;
 }
 
-/* Is a tet around the edge ab in C (stamped)? */
-static int touches_cavity(fr_state *st, uint32_t a, uint32_t b) {
-  uint32_t t;
-  int ia, ib;
-  if (!dt_find_edge(st->T, a, b, &t, &ia, &ib)) return 0;
-  uint32_t n = dt_edge_ring(st->T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
-  if (n > st->tmp.cap) return 1; /* a ring this large: leave it to the old rule */
-  for (uint32_t k = 0; k < n; k++)
-    if (fr_tis(st, st->tmp.a[k])) return 1;
-  return 0;
-}
-
 /* Region boundary subsegment ab touches no tet of C: no edge crosses the
  * region near ab, yet the region's subface there is missing (thin layers
  * along a warped side: the tets around ab are flat and straddle the facet
@@ -136,17 +120,16 @@ static int touches_cavity(fr_state *st, uint32_t a, uint32_t b) {
  * growth queued, or FR_OK when there is none to queue. */
 static fr_res grow_sector(fr_state *st, work *w, uint32_t a, uint32_t b) {
   dt_tess *T = st->T;
-  uint32_t s = fr_surf_dedge(&st->surf, st->facet, a, b), t;
-  int ia, ib;
-  if (s == FR_NONE || !dt_find_edge(T, a, b, &t, &ia, &ib)) return FR_OK;
+  uint32_t s = fr_surf_dedge(&st->surf, st->facet, a, b), n;
+  if (s == FR_NONE) return FR_OK;
+  int g = fr_ring(st, a, b, &n);
+  if (g < 0) return FR_ERROR;
+  if (!g) return FR_OK;
+  const uint32_t *ring = st->tmp.a;
+  for (uint32_t k = 0; k < n; k++)
+    if (fr_tis(st, ring[k])) return FR_OK; /* C wraps around ab: not this case */
   const uint32_t *sv = st->surf.v + 3 * (size_t)s;
   uint32_t c = sv[0] != a && sv[0] != b ? sv[0] : sv[1] != a && sv[1] != b ? sv[1] : sv[2];
-  uint32_t n = dt_edge_ring(T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
-  if (n > st->tmp.cap) {
-    if (core_grow(st->ctx, (void **)&st->tmp.a, &st->tmp.cap, n, sizeof(uint32_t))) return FR_ERROR;
-    n = dt_edge_ring(T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
-  }
-  const uint32_t *ring = st->tmp.a;
   const double *A = dt_point(T, a), *B = dt_point(T, b), *C = dt_point(T, c);
   uint32_t k0 = n;
   for (uint32_t k = 0; k < n && k0 == n; k++) {
@@ -236,7 +219,7 @@ static fr_res boundary(fr_state *st, work *w) {
       int seg = fr_segs_find(&st->segs, a, b) != FR_NONE;
       if (!seg) st->wrapped = 1;
       else st->wrap_a = a, st->wrap_b = b; /* kept when the cavity grows on */
-      if (seg && st->seg_rules && !touches_cavity(st, a, b)) {
+      if (seg && st->seg_rules) {
         fr_res g = grow_sector(st, w, a, b);
         if (g != FR_OK) return g;
       }

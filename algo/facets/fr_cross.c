@@ -97,8 +97,7 @@ static fr_res try_edge(fr_state *st, uint32_t p, uint32_t q) {
   return FR_OK;
 }
 
-/* The ring of the edge ab into st->tmp; 0 when ab is no edge of T. */
-static int ring(fr_state *st, uint32_t a, uint32_t b, uint32_t *n) {
+int fr_ring(fr_state *st, uint32_t a, uint32_t b, uint32_t *n) {
   uint32_t t;
   int ia, ib;
   if (!dt_find_edge(st->T, a, b, &t, &ia, &ib)) return 0;
@@ -123,7 +122,7 @@ fr_res fr_find_crossing(fr_state *st) {
   /* seeds around the boundary edges */
   for (size_t k = 0; r == FR_OK && k < st->bnd.n; k += 2) {
     uint32_t n;
-    int g = ring(st, st->bnd.a[k], st->bnd.a[k + 1], &n);
+    int g = fr_ring(st, st->bnd.a[k], st->bnd.a[k + 1], &n);
     if (g < 0) return FR_ERROR;
     for (uint32_t j = 0; g && r == FR_OK && j < n; j++) {
       const uint32_t *tv = T->vert + 4 * (size_t)st->tmp.a[j];
@@ -153,7 +152,7 @@ fr_res fr_find_crossing(fr_state *st) {
    * among the edges of the tets added */
   for (size_t k = 0; r == FR_OK && k < st->xedge.n; k += 2) {
     uint32_t n;
-    int g = ring(st, st->xedge.a[k], st->xedge.a[k + 1], &n);
+    int g = fr_ring(st, st->xedge.a[k], st->xedge.a[k + 1], &n);
     if (g < 0) return FR_ERROR;
     if (!g) return FR_FAIL;
     size_t first = st->cav.n;

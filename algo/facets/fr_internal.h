@@ -91,6 +91,9 @@ int fr_orient2d(const fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t
 cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int nseeds, const double *p,
                            fr_vec *K, int *kseeds);
 cdt3_status fr_surf_fill(fr_state *st, uint32_t f, fr_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b);
+/* The ring of tets around the edge ab of T into st->tmp (grown as needed),
+ * *n of them: 1; 0 when ab is no edge of T; -1 when out of memory. */
+int fr_ring(fr_state *st, uint32_t a, uint32_t b, uint32_t *n);
 /* Would point p, splitting the edge {a, b} of subface s of facet f, turn s's
  * halves over in projection (p not strictly left of s's other two edges)?
  * Exact on p as rounded; 0 when s is FR_NONE. */
