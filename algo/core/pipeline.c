@@ -197,7 +197,8 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
          route++) {
       core_log(ctx, 1, "facet recovery failed (%s); again with %s%s", ctx->err,
                route & 1 ? "REFINEREGION at vertex projections" : "REFINEREGION at midpoints",
-               route & 2 ? ", subsegment splits at midpoints near either end" : "");
+               route & 2 ? ", subsegment splits at midpoints near either end, cavity rules at region boundary segments"
+                         : "");
       core_events_clear(ctx);
       memset(st, 0, sizeof *st);
       st->points_in = plc->npoints;

@@ -216,12 +216,12 @@ static fr_res boundary(fr_state *st, work *w) {
       /* typically every tet around ab is in C: the facet goes on across
        * ab with missing subfaces that C crosses too; the caller may retry
        * with those subfaces in the region (st->wrapped) */
-      int seg = fr_segs_find(&st->segs, a, b) != FR_NONE;
-      if (!seg) st->wrapped = 1;
-      else st->wrap_a = a, st->wrap_b = b; /* kept when the cavity grows on */
-      if (seg && st->seg_rules) {
-        fr_res g = grow_sector(st, w, a, b);
-        if (g != FR_OK) return g;
+      uint32_t g = fr_segs_find(&st->segs, a, b);
+      if (g == FR_NONE) st->wrapped = 1;
+      else st->wrap_seg = g; /* kept when the cavity grows on */
+      if (g != FR_NONE && st->seg_rules) {
+        fr_res gr = grow_sector(st, w, a, b);
+        if (gr != FR_OK) return gr;
       }
       return why(st, FR_FAIL, "region boundary not on the cavity boundary");
     }

@@ -156,8 +156,8 @@ static void report(fr_state *st) {
   if (st->refine_proj) core_event_set(ctx, "facets.refine_at_projection", st->n_refine_proj);
   if (st->split_near_mid) core_event_set(ctx, "facets.split_near_end_midpoint", st->n_split_near_mid);
   if (st->seg_rules) core_event_set(ctx, "facets.deferred_behind_segment", st->n_deferred);
+  if (st->seg_rules) core_event_set(ctx, "facets.cavity_grown_at_segment", st->n_sector);
   if (st->n_split_unfold) core_event_set(ctx, "facets.split_moved_unfold", st->n_split_unfold);
-  if (st->n_sector) core_event_set(ctx, "facets.cavity_grown_at_segment", st->n_sector);
   core_event_set(ctx, "facets.unflippable", st->n_unflippable);
   core_event_set(ctx, "facets.flat_tet_switches", st->n_flat_switch);
   core_event_set(ctx, "facets.cavity_rounds_exhausted", st->n_rounds_out);
@@ -209,13 +209,11 @@ void fr_debug_hook(fr_state *st, const char *when) { FR_CHECK(st, when); }
  * region (REFINEREGION) does not remove it, and on stacked jittered thin slabs
  * each one refines the facets of the neighbouring levels in turn. Instead the
  * region waits behind those subfaces (queued first); *n counts them, 0: none
- * is missing and the region refines as before. */
-static cdt3_status defer_behind(fr_state *st, uint32_t a, uint32_t b, int *n) {
+ * is missing and the region refines as before. g: the subsegment ab. */
+static cdt3_status defer_behind(fr_state *st, uint32_t g, int *n) {
   const plc_prep *pp = st->pp;
-  uint32_t g = fr_segs_find(&st->segs, a, b);
+  uint32_t a = st->segs.ab[2 * (size_t)g], b = st->segs.ab[2 * (size_t)g + 1], sg = st->segs.seg[g];
   *n = 0;
-  if (g == FR_NONE) return CDT3_OK;
-  uint32_t sg = st->segs.seg[g];
   cdt3_status r = CDT3_OK;
   for (uint32_t k = pp->seg_fct_start[sg]; !r && k < pp->seg_fct_start[sg + 1]; k++) {
     uint32_t f = pp->seg_fct[k];
@@ -243,7 +241,7 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
   size_t ncross = st->cav.n;
   st->why = NULL;
   st->wrapped = 0;
-  st->wrap_a = st->wrap_b = FR_NONE;
+  st->wrap_seg = FR_NONE;
   if (res == FR_OK) res = st->cav.n ? fr_remesh_cavity(st) : fr_remesh_region(st);
   if (res == FR_FAIL && st->wrapped) {
     /* the cavity wrapped around a boundary edge of the region: the facet's
@@ -280,9 +278,9 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
     res = FR_FAIL;
   }
   if (res == FR_OK) return CDT3_OK;
-  if (res == FR_FAIL && st->seg_rules && st->wrap_a != FR_NONE && !(st->surf.fl[s] & FR_S_DEFERRED)) {
+  if (res == FR_FAIL && st->seg_rules && st->wrap_seg != FR_NONE && !(st->surf.fl[s] & FR_S_DEFERRED)) {
     int n = 0;
-    cdt3_status r = defer_behind(st, st->wrap_a, st->wrap_b, &n);
+    cdt3_status r = defer_behind(st, st->wrap_seg, &n);
     if (r || n) {
       st->surf.fl[s] |= FR_S_DEFERRED;
       st->n_deferred++;

@@ -136,8 +136,8 @@ typedef struct fr_state {
   const char *why;  /* why the last REMESHCAVITY / REMESHREGION attempt stopped */
   int wrapped;      /* the last REMESHCAVITY found a region boundary edge (no
                        subsegment) inside the cavity */
-  uint32_t wrap_a, wrap_b; /* ... or this boundary subsegment, in any round of
-                              the last REMESHCAVITY (FR_NONE: none) */
+  uint32_t wrap_seg; /* ... or this boundary subsegment, in any round of the
+                        last REMESHCAVITY (FR_NONE: none) */
   int absorb;       /* fr_form_region also crosses existing edges (no
                        subsegment) to missing subfaces */
   fr_vec tmp, tmp2; /* scratch of single calls: never kept across calls */

@@ -80,29 +80,6 @@
 # --hull, as cdt3 reports them (event carve.no_volume).
 . "${CDT3_SRC:-$(pwd)}/algo/facets/tests/lib.sh"
 
-# run NAME [cdt3 options]: meshes tests/fuzz/NAME.poly; sets rc, msg.
-run() {
-  local name=$1
-  shift
-  "$bin/cdt3" mesh "$d/$name.poly" -o "$tmp/$name" -q --stats "$tmp/$name.json" "$@" 2> "$tmp/$name.err"
-  rc=$?
-  msg=$(tail -1 "$tmp/$name.err")
-}
-
-# certified NAME: 0 when cdt3-verify certifies the output (skips, 0, without a verifier)
-certified() {
-  [ -x "$bin/cdt3-verify" ] || return 0
-  local hull=()
-  [ "$(event "$tmp/$1.json" carve.no_volume)" = 1 ] && hull=(--hull)
-  if "$bin/cdt3-verify" "${hull[@]}" --plc "$d/$1.poly" "$tmp/$1" > "$tmp/$1.v" 2>&1; then
-    echo "$1: $(tail -1 "$tmp/$1.v")"
-    return 0
-  fi
-  echo "FAIL $1: exit 0 but not certified:"
-  grep -v PASS "$tmp/$1.v" | cut -c1-300
-  return 1
-}
-
 # clean NAME: exit 0 certified, or exit 1/4 with a message; never a subface left missing
 clean() {
   case $rc in
@@ -112,15 +89,6 @@ clean() {
   esac
   if grep -q "left subface" "$tmp/$1.err"; then
     echo "FAIL $1: a subface was left missing (a false success upstream)"; fail=1
-  fi
-}
-
-# must_certify NAME: exit 0 and a certified mesh
-must_certify() {
-  if [ "$rc" != 0 ]; then
-    echo "FAIL $1: exit $rc: $msg"; fail=1
-  else
-    certified "$1" || fail=1
   fi
 }
 

@@ -28,34 +28,25 @@
 
 # check NAME EVENT: NAME meshes by route 3 or 4 with EVENT > 0 and is certified
 check() {
-  local name=$1 ev=$2
-  "$bin/cdt3" mesh "$d/$name.poly" -o "$tmp/$name" -q --stats "$tmp/$name.json" 2> "$tmp/$name.err"
-  local rc=$?
-  if [ $rc != 0 ]; then
-    echo "FAIL $name: exit $rc: $(tail -1 "$tmp/$name.err")"; fail=1; return
+  run "$1"
+  if [ "$rc" = 0 ]; then
+    local rt n
+    rt=$(event "$tmp/$1.json" facets.route)
+    n=$(event "$tmp/$1.json" "$2")
+    echo "$1: exit 0, route $rt, $2 $n"
+    [ "$rt" -ge 3 ] || { echo "FAIL $1: meshed by route $rt: the case no longer exercises the later routes"; fail=1; }
+    [ "$n" -gt 0 ] || { echo "FAIL $1: no $2: the case no longer exercises the fix"; fail=1; }
   fi
-  local rt n
-  rt=$(event "$tmp/$name.json" facets.route)
-  n=$(event "$tmp/$name.json" "$ev")
-  echo "$name: exit 0, route $rt, $ev $n"
-  [ "$rt" -ge 3 ] || { echo "FAIL $name: meshed by route $rt: the case no longer exercises the later routes"; fail=1; }
-  [ "$n" -gt 0 ] || { echo "FAIL $name: no $ev: the case no longer exercises the fix"; fail=1; }
-  [ -x "$bin/cdt3-verify" ] || return
-  if "$bin/cdt3-verify" --plc "$d/$name.poly" "$tmp/$name" > "$tmp/$name.v" 2>&1; then
-    echo "$name: $(tail -1 "$tmp/$name.v")"
-  else
-    echo "FAIL $name: exit 0 but not certified:"; grep -v PASS "$tmp/$name.v" | cut -c1-300; fail=1
-  fi
+  must_certify "$1"
 }
 
 check rounds_exhausted facets.cavity_grown_at_segment
 check slab_deferred facets.deferred_behind_segment
 
-"$bin/cdt3" mesh "$d/slab_deferred.poly" -o "$tmp/r1" -q --max-steiner 1000000 --stats "$tmp/r1.json" 2> "$tmp/r1.err"
-rc=$?
-mv=$(event "$tmp/r1.json" facets.split_moved_unfold)
-echo "slab_deferred, first route only: exit $rc, split points moved $mv: $(tail -1 "$tmp/r1.err")"
+run slab_deferred --max-steiner 1000000
+mv=$(event "$tmp/slab_deferred.json" facets.split_moved_unfold)
+echo "slab_deferred, first route only: exit $rc, split points moved $mv: $msg"
 [ "$mv" -gt 0 ] || { echo "FAIL slab_deferred first route: no split point moved: the case no longer exercises the fix"; fail=1; }
-if grep -q "turns a subface over" "$tmp/r1.err"; then echo "FAIL slab_deferred first route: stopped at a fold"; fail=1; fi
+if grep -q "turns a subface over" "$tmp/slab_deferred.err"; then echo "FAIL slab_deferred first route: stopped at a fold"; fail=1; fi
 case $rc in 0 | 4) ;; *) echo "FAIL slab_deferred first route: exit $rc (want 0 or 4)"; fail=1 ;; esac
 exit $fail
