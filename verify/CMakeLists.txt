@@ -42,5 +42,6 @@ vf_test(test_vf_gaps_many_parts EXE test_vf_gaps ARGS --many-parts LABELS slow)
 cdt3_script_test(verify_cli verify/tests/cli.sh)
 cdt3_script_test(verify_issue7 verify/tests/issue7.sh)
 cdt3_script_test(verify_enclosed_ring verify/tests/enclosed_ring.sh)
+cdt3_script_test(verify_open_faces verify/tests/open_faces.sh)
 # Runs the TetGen peer and Python: Release pass only.
 cdt3_script_test(verify_tetgen_foreign verify/tests/tetgen_foreign.sh LABELS nosan)

@@ -753,6 +753,43 @@ static int hull_grown(vf_state *st, const uint32_t *fl, uint32_t nfl, const vf_u
   return 0;
 }
 
+/* Attribution spread across the edges that are no subsegments: from the
+ * faces queue->v[from..] (attributed) to the unattributed faces across whose
+ * candidates allow it (open_only: only those with no restriction at all,
+ * cand count 255), which join the queue. 0 ok, -1 out of memory. */
+static int spread(vf_state *st, const dedge *fe, size_t nfe, const uint32_t *cand, uint32_t *attr, vf_u32v *queue,
+                  size_t from, int open_only) {
+  const vf_mesh *m = st->mesh;
+  for (size_t qi = from; qi < queue->n; qi++) {
+    uint32_t f = queue->v[qi], g = attr[f];
+    for (int k = 0; k < 3; k++) {
+      uint32_t a = m->face[3 * f + k], b = m->face[3 * f + (k + 1) % 3], sgid;
+      if (is_subseg(st, a, b, &sgid)) continue;
+      uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
+      size_t l = 0, h = nfe;
+      while (l < h) {
+        size_t mid = (l + h) / 2;
+        if (fe[mid].key < key)
+          l = mid + 1;
+        else
+          h = mid;
+      }
+      for (; l < nfe && fe[l].key == key; l++) {
+        uint32_t o = fe[l].tri;
+        if (attr[o] != VF_NONE) continue;
+        uint32_t nc = cand[4 * o + 3];
+        if (open_only && nc != 255) continue;
+        int ok = nc == 255 || nc > 3;
+        for (uint32_t q = 0; q < (nc & 0xff) && q < 3 && !ok; q++) ok = cand[4 * o + q] == g;
+        if (!ok) continue;
+        attr[o] = g;
+        if (vf_u32v_push(queue, o)) return -1;
+      }
+    }
+  }
+  return 0;
+}
+
 /* The check with S's mergeable chains as constraints (merge_present 0) or
  * with their facets joined (1), into r. */
 static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
@@ -835,34 +872,9 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
       free(cand);
       goto out;
     }
-  for (size_t qi = 0; qi < queue.n; qi++) {
-    uint32_t f = queue.v[qi], g = attr[f];
-    for (int k = 0; k < 3; k++) {
-      uint32_t a = m->face[3 * f + k], b = m->face[3 * f + (k + 1) % 3], sgid;
-      if (is_subseg(st, a, b, &sgid)) continue;
-      uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
-      size_t l = 0, h = nfe;
-      while (l < h) {
-        size_t mid = (l + h) / 2;
-        if (fe[mid].key < key)
-          l = mid + 1;
-        else
-          h = mid;
-      }
-      for (; l < nfe && fe[l].key == key; l++) {
-        uint32_t o = fe[l].tri;
-        if (attr[o] != VF_NONE) continue;
-        uint32_t nc = cand[4 * o + 3];
-        int ok = nc == 255 || nc > 3;
-        for (uint32_t q = 0; q < (nc & 0xff) && q < 3 && !ok; q++) ok = cand[4 * o + q] == g;
-        if (!ok) continue;
-        attr[o] = g;
-        if (vf_u32v_push(&queue, o)) {
-          free(cand);
-          goto out;
-        }
-      }
-    }
+  if (spread(st, fe, nfe, cand, attr, &queue, 0, 0)) {
+    free(cand);
+    goto out;
   }
   /* still open: several candidates -> centroid location; none -> hull face or failure */
   for (uint32_t f = 0; f < NF; f++) {
@@ -881,14 +893,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
               vf_pt(st, v[2], b3, sizeof b3));
       continue;
     }
-    if (nc == 255) {
-      n_open++;
-      vf_fail(r, ".face row %u (%s, %s, %s): its vertices are all Steiner points off segments and "
-                 "no neighbouring subface tells its facet",
-              f + m->base, vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
-              vf_pt(st, v[2], b3, sizeof b3));
-      continue;
-    }
+    if (nc == 255) continue; /* after the located ones, below */
     /* candidates again in full, located exactly */
     uint32_t *set = gset, *tmp = gtmp;
     int nset = -1;
@@ -998,6 +1003,34 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
               f + m->base, vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
               vf_pt(st, v[2], b3, sizeof b3), nhit, nset);
     }
+  }
+  /* Faces whose vertices are all facet Steiner points, which no face
+   * attributed by its vertices reached: across from the faces just located
+   * (a facet all of whose subfaces touch its boundary or lie inside, none
+   * with a unique facet by its vertices, e.g. stacked slabs whose every
+   * boundary subface is shared between the level and a side wall by its
+   * vertices). The attribution is a guess either way: the tiling below
+   * checks it. */
+  queue.n = 0;
+  for (uint32_t f = 0; f < NF; f++)
+    if (attr[f] != VF_NONE && vf_u32v_push(&queue, f)) {
+      free(cand);
+      goto out;
+    }
+  size_t nattr = queue.n;
+  if (spread(st, fe, nfe, cand, attr, &queue, 0, 1)) {
+    free(cand);
+    goto out;
+  }
+  uint64_t n_bylocated = queue.n - nattr;
+  for (uint32_t f = 0; f < NF; f++) {
+    if (attr[f] != VF_NONE || cand[4 * f + 3] != 255) continue;
+    const uint32_t *v = m->face + 3 * (size_t)f;
+    n_open++;
+    vf_fail(r, ".face row %u (%s, %s, %s): its vertices are all Steiner points off segments and "
+               "no neighbouring subface tells its facet",
+            f + m->base, vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
+            vf_pt(st, v[2], b3, sizeof b3));
   }
   free(cand);
 
@@ -1192,6 +1225,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
           (unsigned long long)k.flat, (unsigned long long)k.fold, (unsigned long long)k.offseg,
           (unsigned long long)k.cover, (unsigned long long)n_region);
   if (k.absent) vf_info(r, "outside_domain_subsegment_sides=%llu", (unsigned long long)k.absent);
+  if (n_bylocated) vf_info(r, "attributed_across_located_faces=%llu", (unsigned long long)n_bylocated);
   if (n_uncov)
     vf_info(r, "enclosed_cells_outside_member_facets=%llu", (unsigned long long)n_uncov);
   if (n_byplane) vf_info(r, "attributed_by_plane=%llu", (unsigned long long)n_byplane);
