@@ -61,7 +61,8 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
  * result. Times and Steiner counts go to st. route: bit 0 REFINEREGION at
  * vertex projections (fr_state.refine_proj), bit 1 subsegment splits at the
  * midpoint near either end (fr_state.split_near_mid) with REMESHCAVITY's
- * rules at region boundary segments (fr_state.seg_rules); *p3fail = 1 when
+ * rules at region boundary segments (fr_state.seg_rules), bit 2 edges split
+ * at FR_SPLIT_OFF_CENTRE instead of midpoints (fr_state.split_t); *p3fail = 1 when
  * facet recovery failed or left faces that are not locally Delaunay. */
 static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct_set *fs,
                                     const seg_state *ss, dt_tess *T, const cdt3_options *opt,
@@ -73,6 +74,7 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
   fr.refine_proj = route & 1;
   fr.split_near_mid = (route & 2) != 0;
   fr.seg_rules = (route & 2) != 0;
+  if (route & 4) fr.split_t = FR_SPLIT_OFF_CENTRE;
   status = fr_recover(&fr);
   *p3fail = status != CDT3_OK;
   st->time_facets = core_now() - t3;
@@ -191,20 +193,25 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
      * facets' missing subfaces there (fr_queue.c), and a cavity that no tet
      * around it touches grows by the tets on the region's side
      * (fr_cavity.c); on the same slabs a Steiner point does not remove
-     * either cause. Inputs the first two routes mesh keep their meshes. */
-    for (int route = 1; route < 4 && status && p3fail && !*out && opt->max_steiner == 0 &&
+     * either cause. Inputs the first two routes mesh keep their meshes.
+     * When all four fail, the fifth to eighth repeat them with the edges
+     * that no rule steers split at FR_SPLIT_OFF_CENTRE of the way instead
+     * of their midpoints (recover.h): on the slabs the midpoints made
+     * cocircular quadrilaterals that those routes could not get past. */
+    for (int route = 1; route < 8 && status && p3fail && !*out && opt->max_steiner == 0 &&
                         (status == CDT3_EFAIL || status == CDT3_ELIMIT);
          route++) {
-      core_log(ctx, 1, "facet recovery failed (%s); again with %s%s", ctx->err,
+      core_log(ctx, 1, "facet recovery failed (%s); again with %s%s%s", ctx->err,
                route & 1 ? "REFINEREGION at vertex projections" : "REFINEREGION at midpoints",
                route & 2 ? ", subsegment splits at midpoints near either end, cavity rules at region boundary segments"
-                         : "");
+                         : "",
+               route & 4 ? ", edges split at 0.4 instead of their midpoints" : "");
       core_events_clear(ctx);
       memset(st, 0, sizeof *st);
       st->points_in = plc->npoints;
       st->facets_in = st->facets_merged = plc->nfacets;
       status = plc_path(ctx, plc, opt, out, st, route, &p3fail);
-      core_event_set(ctx, "facets.route", (uint64_t)route + 1); /* 2-4; absent: the first */
+      core_event_set(ctx, "facets.route", (uint64_t)route + 1); /* 2-8; absent: the first */
     }
   }
   stats_finish(ctx, st, t0);

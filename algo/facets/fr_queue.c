@@ -66,6 +66,7 @@ cdt3_status fr_init(fr_state *st, const plc_prep *pp, const fct_set *fs, const s
   st->seed = opt ? opt->seed : 1;
   st->max_steiner = opt ? opt->max_steiner : 0;
   st->steiner_before = ss->nsteiner;
+  st->split_t = 0.5;
   cdt3_status r = CDT3_OK;
   size_t nk = (size_t)(T->npoints - T->ninput);
   if (nk) {

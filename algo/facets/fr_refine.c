@@ -1,8 +1,8 @@
 /* fr_refine.c -- REFINEREGION: when the region cannot be recovered as it is
  * (the halves disagree, the cavity pulled in a vertex on the wrong side, or a
  * step failed), a Steiner point: the midpoint of the longest missing edge of
- * the region (or, for a region of one subface whose edges all exist, its
- * centroid). On the pipeline's second route (st->refine_proj) the point on
+ * the region (on the later routes, st->split_t of the way along it; for a
+ * region of one subface whose edges all exist, its centroid). On the pipeline's second route (st->refine_proj) the point on
  * that edge is the projection of the crossing vertex that sees it under the
  * largest angle, as phase 2 splits segments. If that point encroaches a
  * subsegment of the facet (lies strictly
@@ -151,7 +151,7 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
     const double *A = dt_point(T, a), *B = dt_point(T, b);
     int at_end = (p[0] == A[0] && p[1] == A[1] && p[2] == A[2]) || (p[0] == B[0] && p[1] == B[1] && p[2] == B[2]);
     if (!at_cross || at_end) {
-      for (int d = 0; d < 3; d++) p[d] = A[d] + 0.5 * (B[d] - A[d]);
+      for (int d = 0; d < 3; d++) p[d] = A[d] + st->split_t * (B[d] - A[d]);
       /* second route: like the segment rule, at the projection of the
        * crossing vertex that sees ab under the largest angle. On stacked
        * thin layers that vertex is on the neighbouring level; a midpoint

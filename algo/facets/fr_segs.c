@@ -137,7 +137,7 @@ static void split_point(fr_state *st, uint32_t a, uint32_t b, const double *V, d
     if (rule != 2 && (same3(p, A) || same3(p, B))) rule = 2;
   }
   if (rule == 2)
-    for (int k = 0; k < 3; k++) p[k] = A[k] + 0.5 * (B[k] - A[k]);
+    for (int k = 0; k < 3; k++) p[k] = A[k] + st->split_t * (B[k] - A[k]);
   if (rule == 0) st->n_split_proj++;
   else if (rule == 1) st->n_split_sphere++;
   else st->n_split_mid++;

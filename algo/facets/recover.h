@@ -75,6 +75,19 @@ typedef struct fr_vec {
   size_t n, cap;
 } fr_vec;
 
+/* The later routes' split point: the midpoints of a square's edges and its
+ * centre are cocircular, so midpoint refinement of the jittered slab levels
+ * (squares) makes quadrilaterals of two subfaces whose four corners are
+ * cocircular up to the jitter. Either diagonal folds the level against the
+ * next one, and one side of the fold then keeps a face that is not locally
+ * Delaunay and that no flip repairs (seen at such a quadrilateral: corners
+ * (0.5, 0.5), (0.5, 1), (1, 1), (1, 0.5) of a level), or the refinement
+ * around it does not converge (jittered slab_stack_10_thin). Splitting at
+ * 0.4 of the way does not make such squares. It is not better everywhere:
+ * on the same slabs it fails on other inputs than the midpoint, so it is
+ * a retry route (pipeline.c). */
+#define FR_SPLIT_OFF_CENTRE 0.4
+
 typedef struct fr_state {
   cdt3_ctx *ctx;
   const plc_prep *pp;
@@ -106,6 +119,10 @@ typedef struct fr_state {
                       tet around one touches grows by the tets on the
                       region's side of it (fr_cavity.c); the third and
                       fourth routes */
+  double split_t;  /* where an edge is split when no rule steers the point
+                      (a subsegment's midpoint rule, REFINEREGION's midpoint):
+                      at split_t of the way from its first end. 0.5, or
+                      FR_SPLIT_OFF_CENTRE on the fifth to eighth routes */
   /* counters reported as events facets.* */
   uint64_t n_subfaces, n_present, n_regions, n_postponed, n_cavity, n_cavity_ok, n_enlarged,
       n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,

@@ -3,7 +3,7 @@
 # corpora/generate) jittered, where all four facet-recovery routes used to end
 # at the internal Steiner bound (exit 4) and the third and fourth routes now
 # mesh (pipeline.c). Each must be certified, by route 3 or 4, with the event
-# of the fix it needs (the case still exercises it):
+# of the fix it needs (the case still exercises it), except slab_off_centre:
 #   rounds_exhausted.poly  jitter 4.5e-7, seed 25 (2190 points at the bound;
 #                          TetGen 1.5 -pO0 still ran after 120 s): a region's cavity missed a
 #                          boundary segment whose ring holds no crossing tet,
@@ -23,25 +23,35 @@
 #                          subsegment (facets.split_moved_unfold > 0); that
 #                          route now ends at the internal Steiner bound
 #                          (exit 4), not at a fold.
-# Release only (label slow): about 25 s.
+#   slab_off_centre.poly   jitter 1e-6, seed 7: routes 1-4 end at the internal
+#                          bound or (route 1) with a face that is not locally
+#                          Delaunay, at a quadrilateral of a level whose
+#                          corners midpoint refinement made cocircular. The
+#                          fifth to eighth routes split at 0.4 instead
+#                          (FR_SPLIT_OFF_CENTRE); it must be certified by one
+#                          of them.
+# Release only (label slow): about 45 s.
 . "${CDT3_SRC:-$(pwd)}/algo/facets/tests/lib.sh"
 
-# check NAME EVENT: NAME meshes by route 3 or 4 with EVENT > 0 and is certified
+# check NAME EVENT LOW HIGH: NAME meshes by a route LOW..HIGH with EVENT > 0
+# (EVENT -: none asked) and is certified
 check() {
   run "$1"
   if [ "$rc" = 0 ]; then
-    local rt n
+    local rt n=1
     rt=$(event "$tmp/$1.json" facets.route)
-    n=$(event "$tmp/$1.json" "$2")
+    [ "$2" = - ] || n=$(event "$tmp/$1.json" "$2")
     echo "$1: exit 0, route $rt, $2 $n"
-    [ "$rt" -ge 3 ] || { echo "FAIL $1: meshed by route $rt: the case no longer exercises the later routes"; fail=1; }
+    [ "$rt" -ge "$3" ] && [ "$rt" -le "$4" ] ||
+      { echo "FAIL $1: meshed by route $rt, not $3-$4: the case no longer exercises those routes"; fail=1; }
     [ "$n" -gt 0 ] || { echo "FAIL $1: no $2: the case no longer exercises the fix"; fail=1; }
   fi
   must_certify "$1"
 }
 
-check rounds_exhausted facets.cavity_grown_at_segment
-check slab_deferred facets.deferred_behind_segment
+check rounds_exhausted facets.cavity_grown_at_segment 3 4
+check slab_deferred facets.deferred_behind_segment 3 4
+check slab_off_centre - 5 8
 
 run slab_deferred --max-steiner 1000000
 mv=$(event "$tmp/slab_deferred.json" facets.split_moved_unfold)
