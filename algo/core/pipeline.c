@@ -57,12 +57,18 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
   return status;
 }
 
+/* The last route's internal bound on Steiner points, in phase 2 and in phase
+ * 3 each (cdt3_tetrahedralize). */
+#define ROUTE_LAST_BOUND 2000
+
 /* Phase 3 (facet recovery), carving and the output mesh, on the phase-2
  * result. Times and Steiner counts go to st. route: bit 0 REFINEREGION at
  * vertex projections (fr_state.refine_proj), bit 1 subsegment splits at the
  * midpoint near either end (fr_state.split_near_mid) with REMESHCAVITY's
  * rules at region boundary segments (fr_state.seg_rules), bit 2 edges split
- * at FR_SPLIT_OFF_CENTRE instead of midpoints (fr_state.split_t); *p3fail = 1 when
+ * at FR_SPLIT_OFF_CENTRE instead of midpoints (fr_state.split_t), bit 3 phase
+ * 2's near-end midpoint rule (seg_state.near_mid, set in plc_path) with
+ * ROUTE_LAST_BOUND on either phase's Steiner points; *p3fail = 1 when
  * facet recovery failed or left faces that are not locally Delaunay. */
 static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct_set *fs,
                                     const seg_state *ss, dt_tess *T, const cdt3_options *opt,
@@ -75,6 +81,7 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
   fr.split_near_mid = (route & 2) != 0;
   fr.seg_rules = (route & 2) != 0;
   if (route & 4) fr.split_t = FR_SPLIT_OFF_CENTRE;
+  if (route & 8) fr.bound = ROUTE_LAST_BOUND;
   status = fr_recover(&fr);
   *p3fail = status != CDT3_OK;
   st->time_facets = core_now() - t3;
@@ -136,6 +143,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   if (!status) {
     double t2 = core_now();
     status = seg_state_init(&ss, pp, fs, &T, opt);
+    if (route & 8) ss.near_mid = 1, ss.bound = ROUTE_LAST_BOUND;
     if (!status) status = seg_recover(&ss);
     st->time_segments = core_now() - t2;
     st->steiner_segment = st->steiner_total = ss.nsteiner;
@@ -197,21 +205,32 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
      * When all four fail, the fifth to eighth repeat them with the edges
      * that no rule steers split at FR_SPLIT_OFF_CENTRE of the way instead
      * of their midpoints (recover.h): on the slabs the midpoints made
-     * cocircular quadrilaterals that those routes could not get past. */
-    for (int route = 1; route < 8 && status && p3fail && !*out && opt->max_steiner == 0 &&
-                        (status == CDT3_EFAIL || status == CDT3_ELIMIT);
-         route++) {
-      core_log(ctx, 1, "facet recovery failed (%s); again with %s%s%s", ctx->err,
+     * cocircular quadrilaterals that those routes could not get past.
+     * The last route is the sixth with phase 2's split points falling back
+     * to the midpoint near the near end too (seg_state.near_mid): on the
+     * slabs its projections left pieces a jitter long at a corner. That
+     * costs many phase-2 points where it does not help, so this route has
+     * an internal bound of ROUTE_LAST_BOUND Steiner points per phase: a
+     * last try that ends in seconds. */
+    static const int routes[] = {1, 2, 3, 4, 5, 6, 7, 13};
+    for (int k = 0; k < (int)(sizeof routes / sizeof routes[0]) && status && p3fail && !*out &&
+                    opt->max_steiner == 0 && (status == CDT3_EFAIL || status == CDT3_ELIMIT);
+         k++) {
+      int route = routes[k];
+      core_log(ctx, 1, "facet recovery failed (%s); again with %s%s%s%s", ctx->err,
                route & 1 ? "REFINEREGION at vertex projections" : "REFINEREGION at midpoints",
                route & 2 ? ", subsegment splits at midpoints near either end, cavity rules at region boundary segments"
                          : "",
-               route & 4 ? ", edges split at 0.4 instead of their midpoints" : "");
+               route & 4 ? ", edges split at 0.4 instead of their midpoints" : "",
+               route & 8 ? ", segment recovery's splits at midpoints near either end (at most 2000 Steiner points "
+                           "in each phase)"
+                         : "");
       core_events_clear(ctx);
       memset(st, 0, sizeof *st);
       st->points_in = plc->npoints;
       st->facets_in = st->facets_merged = plc->nfacets;
       status = plc_path(ctx, plc, opt, out, st, route, &p3fail);
-      core_event_set(ctx, "facets.route", (uint64_t)route + 1); /* 2-8; absent: the first */
+      core_event_set(ctx, "facets.route", (uint64_t)k + 2); /* 2-9; absent: the first */
     }
   }
   stats_finish(ctx, st, t0);

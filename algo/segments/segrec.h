@@ -54,6 +54,13 @@ typedef struct seg_state {
   uint32_t *stack;  /* subsegments to (re)check */
   size_t nstack, cap_stack;
   uint64_t max_steiner;
+  uint64_t bound;   /* internal bound on Steiner points (0: none; the
+                       pipeline's last route) */
+  int near_mid;     /* a projection split point closer than SEG_TOO_CLOSE of
+                       the subsegment to its near end falls back to the
+                       midpoint too (as at the far end); the pipeline's last
+                       route, see segrec.c */
+  uint64_t n_near_mid; /* splits near_mid moved to the midpoint */
   uint64_t nsteiner;            /* Steiner points inserted on segments */
   uint64_t rule[SEG_NRULES];
   uint64_t missing_initially;   /* subsegments not edges of D0 */

@@ -30,7 +30,14 @@
 #                          fifth to eighth routes split at 0.4 instead
 #                          (FR_SPLIT_OFF_CENTRE); it must be certified by one
 #                          of them.
-# Release only (label slow): about 45 s.
+#   slab_corner_piece.poly jitter 1e-6, seed 45: routes 1-8 end at the bound or
+#                          with a face that is not locally Delaunay at a slab
+#                          corner where phase 2 left a piece 1.4e-6 long (the
+#                          projection of the next level's corner). The ninth
+#                          route's phase 2 halves there instead
+#                          (segments.split_near_end_midpoint > 0); it must be
+#                          certified by that route.
+# Release only (label slow): about 60 s.
 . "${CDT3_SRC:-$(pwd)}/algo/facets/tests/lib.sh"
 
 # check NAME EVENT LOW HIGH: NAME meshes by a route LOW..HIGH with EVENT > 0
@@ -52,6 +59,7 @@ check() {
 check rounds_exhausted facets.cavity_grown_at_segment 3 4
 check slab_deferred facets.deferred_behind_segment 3 4
 check slab_off_centre - 5 8
+check slab_corner_piece segments.split_near_end_midpoint 9 9
 
 run slab_deferred --max-steiner 1000000
 mv=$(event "$tmp/slab_deferred.json" facets.split_moved_unfold)
