@@ -211,8 +211,11 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
      * slabs its projections left pieces a jitter long at a corner. That
      * costs many phase-2 points where it does not help, so this route has
      * an internal bound of ROUTE_LAST_BOUND Steiner points per phase: a
-     * last try that ends in seconds. */
+     * last try that ends in seconds. When it fails too, the eighth route's
+     * error is the one reported (its own, often that bound, says less about
+     * the input); the stats are the last route's. */
     static const int routes[] = {1, 2, 3, 4, 5, 6, 7, 13};
+    char prev_err[CORE_ERRLEN];
     for (int k = 0; k < (int)(sizeof routes / sizeof routes[0]) && status && p3fail && !*out &&
                     opt->max_steiner == 0 && (status == CDT3_EFAIL || status == CDT3_ELIMIT);
          k++) {
@@ -229,8 +232,14 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
       memset(st, 0, sizeof *st);
       st->points_in = plc->npoints;
       st->facets_in = st->facets_merged = plc->nfacets;
+      cdt3_status before = status;
+      memcpy(prev_err, ctx->err, sizeof prev_err);
       status = plc_path(ctx, plc, opt, out, st, route, &p3fail);
       core_event_set(ctx, "facets.route", (uint64_t)k + 2); /* 2-9; absent: the first */
+      if (status && (route & 8)) {
+        status = before;
+        memcpy(ctx->err, prev_err, sizeof prev_err);
+      }
     }
   }
   stats_finish(ctx, st, t0);
