@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # test_slab_routes.sh -- issue 6: stacked thin slabs (slab_stack_10_thin of
-# corpora/generate) jittered, where all four facet-recovery routes used to end
-# at the internal Steiner bound (exit 4) and the third and fourth routes now
-# mesh (pipeline.c). Each must be certified, by route 3 or 4, with the event
-# of the fix it needs (the case still exercises it), except slab_off_centre:
+# corpora/generate) jittered, where all the facet-recovery routes of their
+# time ended at the internal Steiner bound (exit 4) or left a face that is not
+# locally Delaunay, and a later route now meshes (pipeline.c). Each must be
+# certified by the routes named below, with the event of the fix it needs
+# where there is one (the case still exercises it):
 #   rounds_exhausted.poly  jitter 4.5e-7, seed 25 (2190 points at the bound;
 #                          TetGen 1.5 -pO0 still ran after 120 s): a region's cavity missed a
 #                          boundary segment whose ring holds no crossing tet,
