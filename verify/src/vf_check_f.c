@@ -94,7 +94,8 @@ static int dedge_cmp(const void *a, const void *b) {
   return (x->tri > y->tri) - (x->tri < y->tri);
 }
 
-static int has_dedge(const dedge *d, size_t n, uint64_t key) {
+/* The first of the n sorted d with key key or above. */
+static size_t dedge_lower(const dedge *d, size_t n, uint64_t key) {
   size_t l = 0, h = n;
   while (l < h) {
     size_t mid = (l + h) / 2;
@@ -103,6 +104,11 @@ static int has_dedge(const dedge *d, size_t n, uint64_t key) {
     else
       h = mid;
   }
+  return l;
+}
+
+static int has_dedge(const dedge *d, size_t n, uint64_t key) {
+  size_t l = dedge_lower(d, n, key);
   return l < n && d[l].key == key;
 }
 
@@ -766,15 +772,7 @@ static int spread(vf_state *st, const dedge *fe, size_t nfe, const uint32_t *can
       uint32_t a = m->face[3 * f + k], b = m->face[3 * f + (k + 1) % 3], sgid;
       if (is_subseg(st, a, b, &sgid)) continue;
       uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
-      size_t l = 0, h = nfe;
-      while (l < h) {
-        size_t mid = (l + h) / 2;
-        if (fe[mid].key < key)
-          l = mid + 1;
-        else
-          h = mid;
-      }
-      for (; l < nfe && fe[l].key == key; l++) {
+      for (size_t l = dedge_lower(fe, nfe, key); l < nfe && fe[l].key == key; l++) {
         uint32_t o = fe[l].tri;
         if (attr[o] != VF_NONE) continue;
         uint32_t nc = cand[4 * o + 3];

@@ -15,14 +15,7 @@
 #     and accepted) it is rejected by F.
 #  3. With the footprint added to the PLC as two facets it is rejected by F.
 #  4. With any one .face row dropped it is rejected.
-set -u
-V="${CDT3_BIN:?}/cdt3-verify"
-D="${CDT3_SRC:-.}/verify/tests/data"
 m=post_ring
-W=$(mktemp -d /tmp/cdt3-vf-ring.XXXXXX)
-trap 'rm -rf "$W"' EXIT
-fails=0
-pass=0
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 "$V" --plc "$D/$m.poly" "$D/$m" > "$W/out" 2>&1
 rc=$?

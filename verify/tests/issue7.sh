@@ -12,14 +12,7 @@
 # fuzzer's minimized reproducers (scripts/fuzz on bad-stl-pcbvicebar). They
 # must be CERTIFIED; and with every .face row at one vertex dropped (no
 # subset can tile the facet there) each must be rejected by F.
-set -u
-V="${CDT3_BIN:?}/cdt3-verify"
-D="${CDT3_SRC:-.}/verify/tests/data"
-W=$(mktemp -d /tmp/cdt3-vf-issue7.XXXXXX)
-trap 'rm -rf "$W"' EXIT
-fails=0
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
-pass=0
 for m in flat_fan5 flat_pocket6; do
   "$V" --plc "$D/$m.poly" "$D/$m" --hull > "$W/out" 2>&1
   rc=$?

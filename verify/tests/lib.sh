@@ -1,5 +1,13 @@
-# lib.sh -- sourced by the verifier's script tests. Needs V (cdt3-verify),
-# W (a scratch folder) and the counters pass and fails.
+# lib.sh -- sourced by the verifier's script tests. Sets V (cdt3-verify), D
+# (verify/tests/data), W (a scratch folder, removed on exit) and the counters
+# pass and fails.
+set -u
+V="${CDT3_BIN:?}/cdt3-verify"
+D="${CDT3_SRC:-.}/verify/tests/data"
+W=$(mktemp -d /tmp/cdt3-vf.XXXXXX)
+trap 'rm -rf "$W"' EXIT
+fails=0
+pass=0
 # want_reject LABEL PATTERN PLC PREFIX [ARGS...]: cdt3-verify --plc PLC PREFIX
 # ARGS must reject the mesh: exit 1 and an output line matching PATTERN.
 want_reject() {

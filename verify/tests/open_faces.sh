@@ -12,14 +12,7 @@
 #  1. The mesh is CERTIFIED, one face attributed across located faces.
 #  2. With row 561 or any of its three neighbours (555, 560, 563) dropped it
 #     is rejected.
-set -u
-V="${CDT3_BIN:?}/cdt3-verify"
-D="${CDT3_SRC:-.}/verify/tests/data"
 m=slab_open
-W=$(mktemp -d /tmp/cdt3-vf-open.XXXXXX)
-trap 'rm -rf "$W"' EXIT
-fails=0
-pass=0
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 "$V" --plc "$D/$m.poly" "$D/$m" > "$W/out" 2>&1
 rc=$?
