@@ -1,5 +1,6 @@
 /* pipeline.c -- cdt3_tetrahedralize: runs the phases in order and fills the
  * stats. Each phase lives in its own module; this file only sequences them. */
+#include <stdio.h>
 #include "core.h"
 #include "mesh.h"
 #include "../delaunay/delaunay.h"
@@ -57,19 +58,26 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
   return status;
 }
 
+/* A route (cdt3_tetrahedralize): the rules one run of plc_path uses, as bits;
+ * 0 is the first route. */
+enum {
+  ROUTE_REFINE_PROJ = 1, /* REFINEREGION at vertex projections (fr_state.refine_proj) */
+  ROUTE_SEG_RULES = 2,   /* subsegment splits at the midpoint near either end
+                            (fr_state.split_near_mid) with REMESHCAVITY's rules
+                            at region boundary segments (fr_state.seg_rules) */
+  ROUTE_OFF_CENTRE = 4,  /* edges split at FR_SPLIT_OFF_CENTRE instead of
+                            their midpoints (fr_state.split_t) */
+  ROUTE_PHASE2_MID = 8   /* phase 2's near-end midpoint rule (seg_state.near_mid),
+                            with ROUTE_LAST_BOUND on either phase's Steiner points */
+};
 /* The last route's internal bound on Steiner points, in phase 2 and in phase
- * 3 each (cdt3_tetrahedralize). */
+ * 3 each. */
 #define ROUTE_LAST_BOUND 2000
 
 /* Phase 3 (facet recovery), carving and the output mesh, on the phase-2
- * result. Times and Steiner counts go to st. route: bit 0 REFINEREGION at
- * vertex projections (fr_state.refine_proj), bit 1 subsegment splits at the
- * midpoint near either end (fr_state.split_near_mid) with REMESHCAVITY's
- * rules at region boundary segments (fr_state.seg_rules), bit 2 edges split
- * at FR_SPLIT_OFF_CENTRE instead of midpoints (fr_state.split_t), bit 3 phase
- * 2's near-end midpoint rule (seg_state.near_mid, set in plc_path) with
- * ROUTE_LAST_BOUND on either phase's Steiner points; *p3fail = 1 when
- * facet recovery failed or left faces that are not locally Delaunay. */
+ * result, by route's rules (ROUTE_*). Times and Steiner counts go to st;
+ * *p3fail = 1 when facet recovery failed or left faces that are not locally
+ * Delaunay. */
 static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct_set *fs,
                                     const seg_state *ss, dt_tess *T, const cdt3_options *opt,
                                     cdt3_mesh **out, cdt3_stats *st, int route, int *p3fail) {
@@ -77,11 +85,11 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
   double t3 = core_now();
   cdt3_status status = fr_init(&fr, pp, fs, ss, T, opt);
   if (status) return status;
-  fr.refine_proj = route & 1;
-  fr.split_near_mid = (route & 2) != 0;
-  fr.seg_rules = (route & 2) != 0;
-  if (route & 4) fr.split_t = FR_SPLIT_OFF_CENTRE;
-  if (route & 8) fr.bound = ROUTE_LAST_BOUND;
+  fr.refine_proj = (route & ROUTE_REFINE_PROJ) != 0;
+  fr.split_near_mid = (route & ROUTE_SEG_RULES) != 0;
+  fr.seg_rules = (route & ROUTE_SEG_RULES) != 0;
+  if (route & ROUTE_OFF_CENTRE) fr.split_t = FR_SPLIT_OFF_CENTRE;
+  if (route & ROUTE_PHASE2_MID) fr.bound = ROUTE_LAST_BOUND;
   status = fr_recover(&fr);
   *p3fail = status != CDT3_OK;
   st->time_facets = core_now() - t3;
@@ -143,7 +151,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   if (!status) {
     double t2 = core_now();
     status = seg_state_init(&ss, pp, fs, &T, opt);
-    if (route & 8) ss.near_mid = 1, ss.bound = ROUTE_LAST_BOUND;
+    if (route & ROUTE_PHASE2_MID) ss.near_mid = 1, ss.bound = ROUTE_LAST_BOUND;
     if (!status) status = seg_recover(&ss);
     st->time_segments = core_now() - t2;
     st->steiner_segment = st->steiner_total = ss.nsteiner;
@@ -214,29 +222,33 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
      * last try that ends in seconds. When it fails too, the eighth route's
      * error is the one reported (its own, often that bound, says less about
      * the input); the stats are the last route's. */
-    static const int routes[] = {1, 2, 3, 4, 5, 6, 7, 13};
+    enum { P = ROUTE_REFINE_PROJ, S = ROUTE_SEG_RULES, O = ROUTE_OFF_CENTRE };
+    static const int routes[] = {P, S, S | P, O, O | P, O | S, O | S | P, O | P | ROUTE_PHASE2_MID};
     char prev_err[CORE_ERRLEN];
     for (int k = 0; k < (int)(sizeof routes / sizeof routes[0]) && status && p3fail && !*out &&
                     opt->max_steiner == 0 && (status == CDT3_EFAIL || status == CDT3_ELIMIT);
          k++) {
-      int route = routes[k];
+      int route = routes[k], last = (route & ROUTE_PHASE2_MID) != 0;
+      char off[160] = "", mid2[200] = "";
+      if (route & O) snprintf(off, sizeof off, ", edges split at %g instead of their midpoints", FR_SPLIT_OFF_CENTRE);
+      if (last)
+        snprintf(mid2, sizeof mid2,
+                 ", segment recovery's splits at midpoints near either end (at most %d Steiner points in each phase)",
+                 ROUTE_LAST_BOUND);
       core_log(ctx, 1, "facet recovery failed (%s); again with %s%s%s%s", ctx->err,
-               route & 1 ? "REFINEREGION at vertex projections" : "REFINEREGION at midpoints",
-               route & 2 ? ", subsegment splits at midpoints near either end, cavity rules at region boundary segments"
+               route & P ? "REFINEREGION at vertex projections" : "REFINEREGION at midpoints",
+               route & S ? ", subsegment splits at midpoints near either end, cavity rules at region boundary segments"
                          : "",
-               route & 4 ? ", edges split at 0.4 instead of their midpoints" : "",
-               route & 8 ? ", segment recovery's splits at midpoints near either end (at most 2000 Steiner points "
-                           "in each phase)"
-                         : "");
+               off, mid2);
       core_events_clear(ctx);
       memset(st, 0, sizeof *st);
       st->points_in = plc->npoints;
       st->facets_in = st->facets_merged = plc->nfacets;
       cdt3_status before = status;
-      memcpy(prev_err, ctx->err, sizeof prev_err);
+      if (last) memcpy(prev_err, ctx->err, sizeof prev_err);
       status = plc_path(ctx, plc, opt, out, st, route, &p3fail);
       core_event_set(ctx, "facets.route", (uint64_t)k + 2); /* 2-9; absent: the first */
-      if (status && (route & 8)) {
+      if (status && last) {
         status = before;
         memcpy(ctx->err, prev_err, sizeof prev_err);
       }

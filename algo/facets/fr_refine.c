@@ -2,8 +2,9 @@
  * (the halves disagree, the cavity pulled in a vertex on the wrong side, or a
  * step failed), a Steiner point: the midpoint of the longest missing edge of
  * the region (on the later routes, st->split_t of the way along it; for a
- * region of one subface whose edges all exist, its centroid). On the pipeline's second route (st->refine_proj) the point on
- * that edge is the projection of the crossing vertex that sees it under the
+ * region of one subface whose edges all exist, its centroid). With
+ * st->refine_proj (a pipeline route's rule) the point on that edge is the
+ * projection of the crossing vertex that sees it under the
  * largest angle, as phase 2 splits segments. If that point encroaches a
  * subsegment of the facet (lies strictly
  * inside its diametral sphere), the subsegment is split instead, at the
@@ -152,7 +153,7 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
     int at_end = (p[0] == A[0] && p[1] == A[1] && p[2] == A[2]) || (p[0] == B[0] && p[1] == B[1] && p[2] == B[2]);
     if (!at_cross || at_end) {
       for (int d = 0; d < 3; d++) p[d] = A[d] + st->split_t * (B[d] - A[d]);
-      /* second route: like the segment rule, at the projection of the
+      /* st->refine_proj: like the segment rule, at the projection of the
        * crossing vertex that sees ab under the largest angle. On stacked
        * thin layers that vertex is on the neighbouring level; a midpoint
        * lands beside it, off its vertical, and its new conflicts there

@@ -106,23 +106,24 @@ typedef struct fr_state {
   uint64_t bound;          /* internal bound on phase-3 Steiner points */
   uint64_t seed;
   int refine_proj; /* REFINEREGION splits a missing edge at the projection of a
-                      crossing vertex instead of its midpoint (the pipeline's
-                      second route, see pipeline.c) */
+                      crossing vertex instead of its midpoint (routes with
+                      ROUTE_REFINE_PROJ, see pipeline.c) */
   int split_near_mid; /* a subsegment split point closer than FR_SEG_TOO_CLOSE
                          of the subsegment to its near end falls back to the
-                         midpoint too (as at the far end); the pipeline's
-                         third and fourth routes, see fr_segs.c */
+                         midpoint too (as at the far end); routes with
+                         ROUTE_SEG_RULES (pipeline.c), see fr_segs.c */
   int seg_rules;   /* REMESHCAVITY at the region's boundary segments: a
                       region whose cavity wraps around one waits (once per
                       subface) for the other facets' missing subfaces there
                       instead of refining (fr_queue.c), and a cavity that no
                       tet around one touches grows by the tets on the
-                      region's side of it (fr_cavity.c); the third and
-                      fourth routes */
+                      region's side of it (fr_cavity.c); routes with
+                      ROUTE_SEG_RULES (pipeline.c) */
   double split_t;  /* where an edge is split when no rule steers the point
                       (a subsegment's midpoint rule, REFINEREGION's midpoint):
                       at split_t of the way from its first end. 0.5, or
-                      FR_SPLIT_OFF_CENTRE on the fifth to eighth routes */
+                      FR_SPLIT_OFF_CENTRE on routes with ROUTE_OFF_CENTRE
+                      (pipeline.c) */
   /* counters reported as events facets.* */
   uint64_t n_subfaces, n_present, n_regions, n_postponed, n_cavity, n_cavity_ok, n_enlarged,
       n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,

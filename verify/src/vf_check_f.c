@@ -760,13 +760,13 @@ static int hull_grown(vf_state *st, const uint32_t *fl, uint32_t nfl, const vf_u
 }
 
 /* Attribution spread across the edges that are no subsegments: from the
- * faces queue->v[from..] (attributed) to the unattributed faces across whose
+ * faces in queue (attributed) to the unattributed faces across whose
  * candidates allow it (open_only: only those with no restriction at all,
  * cand count 255), which join the queue. 0 ok, -1 out of memory. */
 static int spread(vf_state *st, const dedge *fe, size_t nfe, const uint32_t *cand, uint32_t *attr, vf_u32v *queue,
-                  size_t from, int open_only) {
+                  int open_only) {
   const vf_mesh *m = st->mesh;
-  for (size_t qi = from; qi < queue->n; qi++) {
+  for (size_t qi = 0; qi < queue->n; qi++) {
     uint32_t f = queue->v[qi], g = attr[f];
     for (int k = 0; k < 3; k++) {
       uint32_t a = m->face[3 * f + k], b = m->face[3 * f + (k + 1) % 3], sgid;
@@ -870,7 +870,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
       free(cand);
       goto out;
     }
-  if (spread(st, fe, nfe, cand, attr, &queue, 0, 0)) {
+  if (spread(st, fe, nfe, cand, attr, &queue, 0)) {
     free(cand);
     goto out;
   }
@@ -1016,7 +1016,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
       goto out;
     }
   size_t nattr = queue.n;
-  if (spread(st, fe, nfe, cand, attr, &queue, 0, 1)) {
+  if (spread(st, fe, nfe, cand, attr, &queue, 1)) {
     free(cand);
     goto out;
   }
