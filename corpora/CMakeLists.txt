@@ -1,6 +1,7 @@
 # PLC corpora: corpora/generate (Python 3, stdlib) writes the generated set;
 # corpora/manifest lists real models that scripts/fetch-corpora downloads.
 cdt3_script_test(corpora_generate corpora/tests/test_generate.sh)
+cdt3_script_test(corpora_generate_large corpora/tests/test_generate_large.sh)
 cdt3_script_test(corpora_fetch corpora/tests/test_fetch.sh)
 # The perturbed-coplanar fuzzer (scripts/fuzz) on a short budget; many subprocesses.
 cdt3_script_test(fuzz_smoke scripts/fuzz.d/tests/test_fuzz.sh LABELS nosan)
