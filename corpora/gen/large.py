@@ -76,12 +76,11 @@ def bumpy_sphere(k):
     return pts, faces
 
 
-def write_off(path, pts, tris, comment=None):
-    """An OFF file: coordinates with 17 significant digits (they read back bit-identically)."""
+def write_off(path, pts, tris):
+    """An OFF file: coordinates with 17 significant digits (they read back bit-identically).
+    No comment line: TetGen's OFF reader takes none."""
     with open(path, "w", newline="\n") as fh:
         fh.write("OFF\n")
-        if comment:
-            fh.write("# %s\n" % comment)
         fh.write("%d %d 0\n" % (len(pts), len(tris)))
         for p in pts:
             fh.write("%.17g %.17g %.17g\n" % p)

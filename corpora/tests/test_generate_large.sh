@@ -3,7 +3,7 @@
 # identical bytes), the counts of the series (10*4^k+2 points, 20*4^k
 # triangles), every surface a closed, consistently outward oriented 2-manifold
 # (each directed edge once, its reverse once; positive volume), read by
-# `cdt3 convert`. Only k = 4 and 5 here: the larger ones take the same code.
+# `cdt3 convert` and by tetgen. Only k = 4 and 5 here: the larger ones take the same code.
 set -euo pipefail
 PY=/usr/bin/python3
 src=${CDT3_SRC:-$(pwd)}
@@ -47,4 +47,12 @@ for k in 4 5; do
   "$bin/cdt3" convert "$tmp/a/bumpy_sphere_$k.off" "$tmp/b$k.poly" 2>"$tmp/err" ||
     fail "cdt3 convert bumpy_sphere_$k.off: $(head -1 "$tmp/err")"
 done
+# TetGen's OFF reader (no comment lines) must take it too: it is the bench's peer.
+if command -v tetgen >/dev/null; then
+  ln -s "$tmp/a/bumpy_sphere_4.off" "$tmp/t4.off"
+  (cd "$tmp" && tetgen -pO0Q t4.off >/dev/null 2>&1) || fail "tetgen -pO0 bumpy_sphere_4.off"
+  [ -s "$tmp/t4.1.ele" ] || fail "tetgen wrote no mesh of bumpy_sphere_4.off"
+else
+  echo "note: tetgen not installed; its reading of the files not checked"
+fi
 echo "test_generate_large: deterministic, counts, closed and outward, read by cdt3"
