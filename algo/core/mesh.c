@@ -15,6 +15,7 @@ cdt3_mesh *mesh_new(cdt3_ctx *ctx, uint32_t npoints, uint32_t ntets, uint32_t nf
   /* +1 keeps every allocation non-empty, so NULL always means failure. */
   m->xyz = core_calloc(ctx, 3 * (size_t)npoints + 1, sizeof(double));
   m->kind = core_calloc(ctx, (size_t)npoints + 1, 1);
+  m->carrier = core_malloc(ctx, (2 * (size_t)npoints + 1) * sizeof(uint32_t));
   m->point_marker = core_calloc(ctx, (size_t)npoints + 1, sizeof(int32_t));
   m->tet = core_calloc(ctx, 4 * (size_t)ntets + 1, sizeof(uint32_t));
   m->tet_region = with_regions ? core_calloc(ctx, (size_t)ntets + 1, sizeof(double)) : NULL;
@@ -23,18 +24,19 @@ cdt3_mesh *mesh_new(cdt3_ctx *ctx, uint32_t npoints, uint32_t ntets, uint32_t nf
   m->face_marker = core_calloc(ctx, (size_t)nfaces + 1, sizeof(int32_t));
   m->edge = core_calloc(ctx, 2 * (size_t)nedges + 1, sizeof(uint32_t));
   m->edge_marker = core_calloc(ctx, (size_t)nedges + 1, sizeof(int32_t));
-  if (!m->xyz || !m->kind || !m->point_marker || !m->tet || (with_regions && !m->tet_region) ||
+  if (!m->xyz || !m->kind || !m->carrier || !m->point_marker || !m->tet || (with_regions && !m->tet_region) ||
       !m->face || !m->face_facet || !m->face_marker || !m->edge || !m->edge_marker) {
     cdt3_mesh_free(m);
     return NULL;
   }
+  for (size_t i = 0; i < 2 * (size_t)npoints; i++) m->carrier[i] = CDT3_NONE;
   return m;
 }
 
 void cdt3_mesh_free(cdt3_mesh *m) {
   if (!m) return;
   cdt3_ctx *ctx = m->ctx;
-  void *arrays[] = {m->xyz,  m->kind,       m->point_marker, m->tet,  m->tet_region,
+  void *arrays[] = {m->xyz,  m->kind,       m->carrier,       m->point_marker, m->tet,  m->tet_region,
                     m->face, m->face_facet, m->face_marker,  m->edge, m->edge_marker};
   for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) core_free(ctx, arrays[i]);
   core_free(ctx, m);
@@ -43,6 +45,9 @@ void cdt3_mesh_free(cdt3_mesh *m) {
 uint32_t cdt3_mesh_npoints(const cdt3_mesh *m) { return m->npoints; }
 const double *cdt3_mesh_points(const cdt3_mesh *m) { return m->xyz; }
 const uint8_t *cdt3_mesh_point_kinds(const cdt3_mesh *m) { return m->kind; }
+const uint32_t *cdt3_mesh_point_carriers(const cdt3_mesh *m) {
+  return m->has_carriers ? m->carrier : NULL;
+}
 uint32_t cdt3_mesh_ntets(const cdt3_mesh *m) { return m->ntets; }
 const uint32_t *cdt3_mesh_tets(const cdt3_mesh *m) { return m->tet; }
 const double *cdt3_mesh_tet_regions(const cdt3_mesh *m) { return m->tet_region; }

@@ -11,6 +11,9 @@ struct cdt3_mesh {
   uint32_t npoints;
   double *xyz;          /* 3 per point */
   uint8_t *kind;        /* cdt3_point_kind per point */
+  uint32_t *carrier;    /* 2 per point: what a Steiner point was put on (cdt3.h,
+                           cdt3_mesh_point_carriers); CDT3_NONE when unknown */
+  int has_carriers;     /* the mesher filled carrier and face_facet */
   int32_t *point_marker;
   uint32_t ntets;
   uint32_t *tet;        /* 4 per tet, orient3d > 0 */

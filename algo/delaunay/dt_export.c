@@ -72,9 +72,11 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
   double *xyz = core_realloc(ctx, T->xyz, 3 * (size_t)np * sizeof(double) + 1);
   uint8_t *kind = core_malloc(ctx, (size_t)np + 1);
   int32_t *mark = core_malloc(ctx, ((size_t)np + 1) * sizeof(int32_t));
-  if (!xyz || !kind || !mark) {
+  uint32_t *car = core_malloc(ctx, (2 * (size_t)np + 1) * sizeof(uint32_t));
+  if (!xyz || !kind || !mark || !car) {
     core_free(ctx, kind);
     core_free(ctx, mark);
+    core_free(ctx, car);
     cdt3_mesh_free(m);
     return CDT3_ELIMIT;
   }
@@ -84,10 +86,14 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
     kind[v] = v < T->ninput ? CDT3_POINT_INPUT
                             : (uint8_t)(kinds ? kinds[v - T->ninput] : CDT3_POINT_INTERIOR);
     mark[v] = markers && v < T->ninput ? markers[v] : 0;
+    car[2 * (size_t)v] = car[2 * (size_t)v + 1] = CDT3_NONE; /* no segment or facet points */
   }
   core_free(ctx, m->xyz);
   core_free(ctx, m->kind);
   core_free(ctx, m->point_marker);
+  core_free(ctx, m->carrier);
+  m->carrier = car;
+  m->has_carriers = !kinds;
   m->xyz = xyz;
   m->kind = kind;
   m->point_marker = mark;

@@ -158,9 +158,20 @@ typedef enum cdt3_point_kind {
   CDT3_POINT_INTERIOR = 3 /* a Steiner point in a volume */
 } cdt3_point_kind;
 
+#define CDT3_NONE UINT32_MAX
+
 uint32_t cdt3_mesh_npoints(const cdt3_mesh *m);
 const double *cdt3_mesh_points(const cdt3_mesh *m);   /* 3 doubles per point */
 const uint8_t *cdt3_mesh_point_kinds(const cdt3_mesh *m);
+/* The mesher's claim of what each point was put on, 2 per point: for a
+ * CDT3_POINT_SEGMENT point the input segment's endpoints (input point ids, as
+ * the PLC's segments are pairs of points), for a CDT3_POINT_FACET point the
+ * input facet id in [0] (for facets merged with others: an input facet of the
+ * merged group, its lowest id) and CDT3_NONE in [1]; CDT3_NONE otherwise.
+ * Together with cdt3_mesh_face_facets these are the claims the verifier
+ * checks (written as PREFIX.claims, docs/formats.md). NULL when the mesh was
+ * not made by cdt3_tetrahedralize (read from files). */
+const uint32_t *cdt3_mesh_point_carriers(const cdt3_mesh *m);
 uint32_t cdt3_mesh_ntets(const cdt3_mesh *m);
 const uint32_t *cdt3_mesh_tets(const cdt3_mesh *m);   /* 4 per tet, positively oriented */
 const double *cdt3_mesh_tet_regions(const cdt3_mesh *m); /* region attribute per tet, or NULL */
@@ -173,7 +184,8 @@ const uint32_t *cdt3_mesh_edges(const cdt3_mesh *m);  /* 2 per edge */
 const int32_t *cdt3_mesh_edge_markers(const cdt3_mesh *m); /* marker of the segment it lies on */
 
 enum { CDT3_FMT_TETGEN = 1, CDT3_FMT_VTU = 2, CDT3_FMT_MEDIT = 4 };
-/* Writes PREFIX.node/.ele/.face/.edge (TETGEN), PREFIX.vtu, PREFIX.mesh; every
+/* Writes PREFIX.node/.ele/.face/.edge (TETGEN; with PREFIX.claims when the
+ * mesh has claims, cdt3_mesh_point_carriers), PREFIX.vtu, PREFIX.mesh; every
  * file first under a temporary name, renamed only when all were written. */
 cdt3_status cdt3_mesh_write(cdt3_ctx *ctx, const cdt3_mesh *m, const char *prefix,
                             unsigned formats);

@@ -1,5 +1,5 @@
 /* io_write_mesh.c -- mesh writers (docs/formats.md): TetGen .node/.ele/.face/
- * .edge (1-based), VTK XML .vtu (ASCII UnstructuredGrid of the tetrahedra,
+ * .edge (1-based) and the claims .claims, VTK XML .vtu (ASCII UnstructuredGrid of the tetrahedra,
  * point data "kind" and "marker", cell data "region"), Medit .mesh (ASCII,
  * double precision). All files of one call form one fileio group: they
  * appear together or not at all. Coordinates use %.17g (bit-exact). */
@@ -13,7 +13,10 @@
 
 static int body_node(FILE *f, void *arg) {
   const cdt3_mesh *m = arg;
-  fprintf(f, "# cdt3 mesh points; attribute: point kind (0 input, 1 segment, 2 facet, 3 volume)\n");
+  /* "with claims": PREFIX.claims belongs to this mesh (a reader ignores a
+   * .claims file beside a .node that does not say so: a stale one) */
+  fprintf(f, "# cdt3 mesh points%s; attribute: point kind (0 input, 1 segment, 2 facet, 3 volume)\n",
+          m->has_carriers ? " with claims" : "");
   fprintf(f, "%u 3 1 1\n", m->npoints);
   for (uint32_t i = 0; i < m->npoints; i++) {
     const double *x = m->xyz + 3 * (size_t)i;
@@ -52,6 +55,27 @@ static int body_edge(FILE *f, void *arg) {
     const uint32_t *e = m->edge + 2 * (size_t)i;
     fprintf(f, "%u %u %u %d\n", i + 1, e[0] + 1, e[1] + 1, (int)m->edge_marker[i]);
   }
+  return 0;
+}
+
+/* The mesher's claims (docs/formats.md): per Steiner point its kind and
+ * carrier (segment: its two input endpoints; facet: the input facet, 1-based),
+ * per .face row its input facet (0: a convex hull face). 0 = none. */
+static int body_claims(FILE *f, void *arg) {
+  const cdt3_mesh *m = arg;
+  uint32_t ns = 0;
+  for (uint32_t i = 0; i < m->npoints; i++) ns += m->kind[i] != CDT3_POINT_INPUT;
+  fprintf(f, "# cdt3 claims: carrier of every Steiner point, input facet of every .face row\n");
+  fprintf(f, "%u %u\n", ns, m->nfaces);
+  for (uint32_t i = 0; i < m->npoints; i++) {
+    if (m->kind[i] == CDT3_POINT_INPUT) continue;
+    const uint32_t *c = m->carrier + 2 * (size_t)i;
+    fprintf(f, "%u %u %llu %llu\n", i + 1, (unsigned)m->kind[i],
+            c[0] == CDT3_NONE ? 0ull : (unsigned long long)c[0] + 1,
+            c[1] == CDT3_NONE ? 0ull : (unsigned long long)c[1] + 1);
+  }
+  for (uint32_t i = 0; i < m->nfaces; i++)
+    fprintf(f, "%u %lld\n", i + 1, m->face_facet[i] < 0 ? 0ll : (long long)m->face_facet[i] + 1);
   return 0;
 }
 
@@ -164,6 +188,7 @@ cdt3_status cdt3_mesh_write(cdt3_ctx *ctx, const cdt3_mesh *m, const char *prefi
     if (!st) st = add(&g, prefix, ".ele", body_ele, m);
     if (!st) st = add(&g, prefix, ".face", body_face, m);
     if (!st) st = add(&g, prefix, ".edge", body_edge, m);
+    if (!st && m->has_carriers) st = add(&g, prefix, ".claims", body_claims, m);
   }
   if (!st && (formats & CDT3_FMT_VTU)) st = add(&g, prefix, ".vtu", body_vtu, m);
   if (!st && (formats & CDT3_FMT_MEDIT)) st = add(&g, prefix, ".mesh", body_medit, m);

@@ -282,6 +282,38 @@ static void test_mesh(void) {
     cdt3_mesh_free(m);
   }
 
+  /* claims: written only for a mesh that has them, with the .node saying so */
+  {
+    cdt3_mesh *m = small_mesh(0);
+    char path[300], line[200];
+    CHECK(cdt3_mesh_point_carriers(m) == NULL);
+    CHECK(cdt3_mesh_write(ctx, m, in_dir("nc"), CDT3_FMT_TETGEN) == CDT3_OK);
+    snprintf(path, sizeof path, "%s.claims", in_dir("nc"));
+    CHECK(!exists(path));
+    m->has_carriers = 1;
+    m->carrier[2] = 0, m->carrier[3] = 2; /* point 1: on segment 1-3 */
+    m->carrier[4] = 3;                    /* point 2: on facet 4 */
+    CHECK(cdt3_mesh_point_carriers(m) == m->carrier);
+    CHECK(cdt3_mesh_write(ctx, m, in_dir("wc"), CDT3_FMT_TETGEN) == CDT3_OK);
+    snprintf(path, sizeof path, "%s.claims", in_dir("wc"));
+    FILE *f = fopen(path, "r");
+    CHECKF(f != NULL, "%s missing", path);
+    if (f) {
+      static const char *const want[] = {
+          "# cdt3 claims: carrier of every Steiner point, input facet of every .face row\n",
+          "3 2\n", "2 1 1 3\n", "3 2 4 0\n", "4 3 0 0\n", "1 1\n", "2 4\n"};
+      for (int i = 0; i < 7; i++)
+        CHECKF(fgets(line, sizeof line, f) && !strcmp(line, want[i]), "claims line %d: %s", i + 1, line);
+      CHECK(!fgets(line, sizeof line, f));
+      fclose(f);
+    }
+    snprintf(path, sizeof path, "%s.node", in_dir("wc"));
+    f = fopen(path, "r");
+    CHECK(f && fgets(line, sizeof line, f) && !strncmp(line, "# cdt3 mesh points with claims", 30));
+    if (f) fclose(f);
+    cdt3_mesh_free(m);
+  }
+
   /* a group member that cannot be written: no file of the group is left */
   cdt3_mesh *m = small_mesh(0);
   CHECK(mkdir(in_dir("g.vtu.tmp"), 0700) == 0);
