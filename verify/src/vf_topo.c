@@ -148,7 +148,7 @@ static int grow(uint32_t **p, size_t n) {
 }
 
 static int reserve_star(chunk *c, size_t ns) {
-  if (ns <= c->scap) return 0;
+  if (ns <= c->scap && c->nb) return 0; /* allocated even for an empty star */
   size_t cap = 2 * ns + 16;
   if (grow(&c->nb, 4 * cap + 1) || grow(&c->slot, 4 * cap) || grow(&c->cnt, 4 * cap + 2) ||
       grow(&c->off, 4 * cap + 2) || grow(&c->lt, 5 * cap + 1) || grow(&c->big, 4 * cap + 1))
