@@ -434,6 +434,28 @@ static cdt3_status cav_push(seg_state *st, uint32_t t) {
   return CDT3_OK;
 }
 
+/* Is every tet around the edge (corners ia, ib of tet t) marked in the
+ * current epoch? Walks the ring and stops at the first unmarked tet. */
+static int ring_in_epoch(const seg_state *st, uint32_t t, int ia, int ib) {
+  const segdt *d = st->dt;
+  const uint32_t *tv = segdt_tet(d, t);
+  uint32_t a = tv[ia], b = tv[ib], cur = t;
+  int k = 0;
+  while (k == ia || k == ib) k++;
+  for (uint32_t n = 0; n <= segdt_ntet_slots(d); n++) {
+    if (st->tstamp[cur] != st->epoch) return 0;
+    /* cross the face opposite k (it holds a and b); in the next tet, cross
+     * the face opposite the vertex it did not share with cur */
+    uint32_t nx = segdt_adj_corner(d, cur, k), u = nx >> 2;
+    int j = (int)(nx & 3), ua = corner_of(segdt_tet(d, u), a), ub = corner_of(segdt_tet(d, u), b);
+    k = 0;
+    while (k == j || k == ua || k == ub) k++;
+    cur = u;
+    if (cur == t) return 1;
+  }
+  return 0; /* not a ring: never loop forever */
+}
+
 /* The cost of splitting live subsegment i at p, in subsegments that will
  * be missing afterwards (each needs at least one more point): the halves
  * whose far end is not a vertex of p's cavity (the new tets join p to the
@@ -450,64 +472,72 @@ static cdt3_status split_cost(seg_state *st, uint32_t i, const double *p, uint32
   segdt *d = st->dt;
   uint32_t pid = segdt_nverts(d), inf = segdt_inf(d);
   *count = *enc = 0;
+  /* Two fresh epochs: tets found not in conflict get the first (so each is
+   * tested once), the cavity's the second (the current epoch). */
   cdt3_status s = stamps_fit(st);
+  if (!s) s = stamps_fit(st);
+  if (!s && st->epoch == 1) s = stamps_fit(st); /* wrapped and cleared: keep 1 free */
+  if (s) return s;
+  const uint32_t rej = st->epoch - 1;
   st->ncav = 0;
-  for (size_t k = 0; !s && k < st->ntets; k++)
-    if (in_conflict(d, segdt_tet(d, st->tets[k]), p, pid)) s = cav_push(st, st->tets[k]);
+  for (size_t k = 0; !s && k < st->ntets; k++) {
+    uint32_t t = st->tets[k];
+    if (in_conflict(d, segdt_tet(d, t), p, pid))
+      s = cav_push(st, t);
+    else
+      st->tstamp[t] = rej;
+  }
   for (size_t k = 0; !s && k < st->ncav; k++)
     for (int f = 0; !s && f < 4; f++) {
       uint32_t n = segdt_adj(d, st->cav[k], f);
-      if (st->tstamp[n] != st->epoch && in_conflict(d, segdt_tet(d, n), p, pid)) s = cav_push(st, n);
+      if (st->tstamp[n] == st->epoch || st->tstamp[n] == rej) continue;
+      if (in_conflict(d, segdt_tet(d, n), p, pid))
+        s = cav_push(st, n);
+      else
+        st->tstamp[n] = rej;
     }
   if (s) return s;
-  /* The cavity's vertices once each (st->cand), then their subsegments with
-   * both ends among them: a removed subsegment is an edge of a cavity tet. */
+  /* The cavity's vertices (vstamp), then every subsegment that is an edge of
+   * a cavity tet, found from that tet: its corners' subsegment lists, the
+   * other end a corner too. A removed subsegment is such an edge. Each is
+   * taken once (SEG_SEEN, listed in st->cand to be cleared). */
   if (++st->vepoch == 0) {
     memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
     st->vepoch = 1;
   }
-  st->ncand = 0;
   for (size_t k = 0; k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
-    for (int c = 0; c < 4; c++) {
-      if (t[c] == inf || st->vstamp[t[c]] == st->vepoch) continue;
-      st->vstamp[t[c]] = st->vepoch;
-      if (core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t)))
-        return CDT3_ELIMIT;
-      st->cand[st->ncand++] = t[c];
-    }
+    for (int c = 0; c < 4; c++)
+      if (t[c] != inf) st->vstamp[t[c]] = st->vepoch;
   }
   *count = (st->vstamp[st->sub.ab[2 * (size_t)i]] != st->vepoch) +
            (st->vstamp[st->sub.ab[2 * (size_t)i + 1]] != st->vepoch);
-  for (size_t k = 0; k < st->ncand; k++) {
-    uint32_t x = st->cand[k];
-    for (uint32_t h = sub_first(&st->sub, x); h != NONE; h = st->sub.next[h]) {
-      uint32_t j = h / 2, y = st->sub.ab[2 * (size_t)j + 1 - h % 2];
-      if (y < x || j == i || st->vstamp[y] != st->vepoch) continue; /* each pair once */
-      size_t c = 0;
-      int ix = -1, iy = -1;
-      for (; c < st->ncav; c++) {
-        const uint32_t *t = segdt_tet(d, st->cav[c]);
-        if ((ix = corner_of(t, x)) >= 0 && (iy = corner_of(t, y)) >= 0) break;
+  st->ncand = 0;
+  for (size_t k = 0; !s && k < st->ncav; k++) {
+    const uint32_t *t = segdt_tet(d, st->cav[k]);
+    for (int ix = 0; !s && ix < 4; ix++) {
+      uint32_t x = t[ix];
+      if (x == inf) continue;
+      for (uint32_t h = sub_first(&st->sub, x); h != NONE; h = st->sub.next[h]) {
+        uint32_t j = h / 2, y = st->sub.ab[2 * (size_t)j + 1 - h % 2];
+        int iy;
+        if (j == i || (st->sub.flags[j] & SEG_SEEN) || (iy = corner_of(t, y)) < 0) continue;
+        if ((s = core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t))))
+          break;
+        st->cand[st->ncand++] = j;
+        st->sub.flags[j] |= SEG_SEEN;
+        if (ring_in_epoch(st, st->cav[k], ix, iy)) {
+          ++*count;
+          continue;
+        }
+        const double *X = XYZ(x), *Y = XYZ(y);
+        double dot = 0;
+        for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
+        if (dot < 0) ++*enc; /* strictly inside its diametral ball: a later split nearby may remove it */
       }
-      if (c == st->ncav) continue; /* not an edge of the cavity */
-      uint32_t len = dt_edge_ring(d, st->cav[c], ix, iy, st->ring, (uint32_t)st->cap_ring);
-      if (len > st->cap_ring) {
-        if (core_grow(st->ctx, (void **)&st->ring, &st->cap_ring, len, sizeof(uint32_t))) return CDT3_ELIMIT;
-        len = dt_edge_ring(d, st->cav[c], ix, iy, st->ring, (uint32_t)st->cap_ring);
-      }
-      uint32_t r = 0;
-      while (r < len && st->tstamp[st->ring[r]] == st->epoch) r++;
-      if (r == len) {
-        ++*count;
-        continue;
-      }
-      const double *X = XYZ(x), *Y = XYZ(y);
-      double dot = 0;
-      for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
-      if (dot < 0) ++*enc; /* strictly inside its diametral ball: a later split nearby may remove it */
     }
   }
+  for (size_t k = 0; k < st->ncand; k++) st->sub.flags[st->cand[k]] &= (uint8_t)~SEG_SEEN;
   return s;
 }
 

@@ -20,7 +20,8 @@
 #include "../plc/prep.h"
 #include "segdt.h"
 
-enum { SEG_DEAD = 1, SEG_QUEUED = 2 };
+/* SEG_SEEN: a mark of split_cost's scan, clear between calls. */
+enum { SEG_DEAD = 1, SEG_QUEUED = 2, SEG_SEEN = 4 };
 
 /* Subsegment store: flat arrays, a hash of sorted vertex pairs, and per
  * vertex the list of its subsegments (for re-checks after insertions). */
