@@ -1,18 +1,21 @@
 # cdt3-verify: the independent exact verifier (see verify/README.md). It links
-# libcdt3 only for its public PLC reader (cdt3.h); all geometry is its own, on GMP.
+# no code of algo/: its own PLC and mesh readers, all geometry its own, on GMP.
+# Tests may link libcdt3 too (the differential reader test, meshes made by cdt3).
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(cdt3verify STATIC
   src/vf_util.c src/vf_mem.c src/vf_num.c src/vf_par.c src/vf_hash.c src/vf_text.c
+  src/vf_rd.c src/vf_rd_tetgen.c src/vf_rd_surf.c src/vf_rd_stl.c src/vf_rd_ply.c
   src/vf_mesh.c src/vf_order.c src/vf_plc.c src/vf_input.c src/vf_json.c
   src/vf_topo.c src/vf_tedge.c src/vf_locate.c src/vf_geom.c src/vf_angle.c src/vf_region.c
   src/vf_facet.c src/vf_facet_extra.c src/vf_verify.c src/vf_check_v.c src/vf_check_t.c
   src/vf_check_s.c src/vf_check_f.c src/vf_check_d.c src/vf_check_n.c src/vf_check_r.c
   src/vf_report.c)
 target_include_directories(cdt3verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${GMP_INCLUDE_DIR})
-target_link_libraries(cdt3verify PUBLIC cdt3 ${GMP_LIBRARY} Threads::Threads m)
+target_link_libraries(cdt3verify PUBLIC ${GMP_LIBRARY} Threads::Threads m)
+target_compile_definitions(cdt3verify PUBLIC VF_VERSION="${PROJECT_VERSION}")
 
 add_executable(cdt3-verify src/main.c)
 target_link_libraries(cdt3-verify PRIVATE cdt3verify)
@@ -23,8 +26,9 @@ function(vf_test name)
   if(NOT T_EXE)
     set(T_EXE ${name})
     add_executable(${name} ${T_SOURCES})
-    target_link_libraries(${name} PRIVATE cdt3verify)
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/lib)
+    target_link_libraries(${name} PRIVATE cdt3verify cdt3)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/lib
+                               ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   endif()
   add_test(NAME ${name} COMMAND ${T_EXE} ${T_ARGS})
@@ -37,8 +41,13 @@ endfunction()
 vf_test(test_vf_mutation SOURCES tests/test_vf_mutation.c)
 vf_test(test_vf_num SOURCES tests/test_vf_num.c)
 vf_test(test_vf_gaps SOURCES tests/test_vf_gaps.c)
+# The verifier's PLC readers against libcdt3's: built-in cases here, every
+# corpus file in verify_plcread_corpus (the script passes the files).
+vf_test(test_vf_plcread SOURCES tests/test_vf_plcread.c)
+target_include_directories(test_vf_plcread PRIVATE ${PROJECT_SOURCE_DIR}/algo)
 # 65000 separate parts: more location work than the first version's cap allowed
 vf_test(test_vf_gaps_many_parts EXE test_vf_gaps ARGS --many-parts LABELS slow)
+cdt3_script_test(verify_plcread_corpus verify/tests/plcread_corpus.sh)
 cdt3_script_test(verify_cli verify/tests/cli.sh)
 cdt3_script_test(verify_issue7 verify/tests/issue7.sh)
 cdt3_script_test(verify_enclosed_ring verify/tests/enclosed_ring.sh)

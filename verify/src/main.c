@@ -1,7 +1,6 @@
-/* main.c -- the cdt3-verify command line: reads the PLC (through libcdt3's
- * public reader) and the mesh (own reader), runs the checks, prints one line
- * per check, optionally writes the JSON certificate. */
-#include "cdt3.h"
+/* main.c -- the cdt3-verify command line: reads the PLC and the mesh (the
+ * verifier's own readers), runs the checks, prints one line per check,
+ * optionally writes the JSON certificate. */
 #include "vf_json.h"
 #include "vf_mesh.h"
 #include "vf_input.h"
@@ -9,6 +8,7 @@
 #include "vf_plc.h"
 #include "vf_report.h"
 #include "vf_verify.h"
+#include "vf_util.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,8 +22,9 @@ static const char *HELP =
     "Certifies with exact arithmetic (GMP) that the TetGen-format mesh\n"
     "MESHPREFIX.node/.ele[/.face/.edge] (0- or 1-based, any attributes and markers)\n"
     "is a constrained Delaunay tetrahedralization of the PLC IN (.node .poly .smesh\n"
-    ".off .stl .ply .obj .mesh, read by libcdt3). MESHPREFIX may also be given as\n"
-    "PREFIX.node or PREFIX.ele.\n"
+    ".off .stl .ply .obj .mesh; the verifier's own readers, no code of cdt3's).\n"
+    "Points of IN with equal coordinates are one point; polygons that collapse\n"
+    "then are dropped. MESHPREFIX may also be given as PREFIX.node or PREFIX.ele.\n"
     "\n"
     "Checks, in order; each needs the earlier ones it builds on, else it is SKIP:\n"
     "  V  every input point is a mesh point with bit-identical coordinates; no two\n"
@@ -100,7 +101,7 @@ int main(int argc, char **argv) {
       fputs(HELP, stdout);
       return EXIT_PASS;
     } else if (!strcmp(a, "--version")) {
-      printf("cdt3-verify %s\n", CDT3_VERSION_STRING);
+      printf("cdt3-verify %s\n", VF_VERSION);
       return EXIT_PASS;
     } else if (!strcmp(a, "--plc")) {
       if (!more) return usage("--plc needs a file");
@@ -153,7 +154,7 @@ int main(int argc, char **argv) {
   if (pl > 5 && !strcmp(pfx + pl - 5, ".node")) pfx[pl - 5] = '\0';
   else if (pl > 4 && !strcmp(pfx + pl - 4, ".ele")) pfx[pl - 4] = '\0';
 
-  double t0 = cdt3_seconds();
+  double t0 = vf_seconds();
   char err[1024];
   int rc = EXIT_INTERNAL;
   vf_input inp;
@@ -182,14 +183,14 @@ int main(int argc, char **argv) {
     have_js = 1;
     opt.stats = &js;
   }
-  in.time_read = cdt3_seconds() - t0;
+  in.time_read = vf_seconds() - t0;
   have_st = 1;
   if (vf_run(&st, &opt, &inp.plc, &inp.mesh, err, sizeof err)) {
     fprintf(stderr, "cdt3-verify: %s\n", err);
     rc = EXIT_INTERNAL;
     goto out;
   }
-  in.time_total = cdt3_seconds() - t0;
+  in.time_total = vf_seconds() - t0;
   vf_report_text(stdout, &st, opt.quiet);
   rc = vf_all_pass(&st) ? EXIT_PASS : EXIT_CHECK;
   if (rc == EXIT_CHECK && have_js && !opt.hull) { /* a hint only: nothing is decided by it */

@@ -1,11 +1,9 @@
 /* vf_input.c -- the inputs of a run (see vf_input.h). */
 #include "vf_input.h"
 
-#include "cdt3.h"
 #include "vf_hash.h"
 #include "vf_order.h"
 #include "vf_par.h"
-#include "vf_text.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,59 +22,30 @@ typedef struct task {
   char mesh_err[1200];
 } task;
 
-static int ends_with(const char *s, const char *suf) {
-  size_t n = strlen(s), k = strlen(suf);
-  return n >= k && !strcmp(s + n - k, suf);
-}
-
-/* A .poly or .smesh whose point section is empty names its points' file:
- * the same path with .node. Looks at the first data line's first number. */
-static void sibling_node(vf_input *in, const char *path) {
-  size_t n = strlen(path);
-  size_t stem = ends_with(path, ".poly") ? n - 5 : ends_with(path, ".smesh") ? n - 6 : 0;
-  if (!stem || stem + 6 > sizeof in->node_path) return;
-  vf_text t;
-  char err[256];
-  long long np = -1;
-  if (vf_text_open(&t, path, err, sizeof err)) return;
-  if (vf_text_next(&t) > 0 && vf_text_int(&t, &np, "count") != 0) np = -1;
-  vf_text_close(&t);
-  if (np != 0) return;
-  memcpy(in->node_path, path, stem);
-  memcpy(in->node_path + stem, ".node", 6);
-  in->has_node = 1;
-}
-
 static void read_plc(task *tk) {
   vf_input *in = tk->in;
-  cdt3_ctx *ctx = cdt3_ctx_new(NULL, NULL);
-  cdt3_plc *cplc = NULL;
-  if (!ctx) {
-    tk->plc_rc = VF_IN_NOMEM;
-    snprintf(tk->plc_err, sizeof tk->plc_err, "cdt3-verify: out of memory");
-  } else if (cdt3_plc_read(ctx, tk->plc_path, &cplc) != CDT3_OK) {
-    tk->plc_rc = VF_IN_BAD;
-    snprintf(tk->plc_err, sizeof tk->plc_err, "%s", cdt3_ctx_error(ctx));
+  vf_plcfile pf;
+  int rc = vf_plcfile_read(&pf, tk->plc_path, tk->plc_err, sizeof tk->plc_err);
+  if (rc) {
+    tk->plc_rc = rc == VF_RD_BAD ? VF_IN_BAD : VF_IN_NOMEM;
   } else if (vf_fnv1a_file(tk->plc_path, &in->plc_hash)) {
     tk->plc_rc = VF_IN_BAD;
     snprintf(tk->plc_err, sizeof tk->plc_err, "%s: cannot read", tk->plc_path);
   } else {
-    sibling_node(in, tk->plc_path);
+    if (pf.points_from_node) {
+      snprintf(in->node_path, sizeof in->node_path, "%s", pf.node_path);
+      in->has_node = 1;
+    }
     if (in->has_node && vf_fnv1a_file(in->node_path, &in->node_hash)) {
       tk->plc_rc = VF_IN_BAD;
       snprintf(tk->plc_err, sizeof tk->plc_err, "%s: cannot read", in->node_path);
+    } else if (vf_plc_from_file(&in->plc, &pf, tk->plc_path, tk->plc_err, sizeof tk->plc_err)) {
+      tk->plc_rc = VF_IN_NOMEM;
     } else {
-      char err[900];
-      if (vf_plc_from_cdt3(&in->plc, cplc, err, sizeof err)) {
-        tk->plc_rc = VF_IN_BAD;
-        snprintf(tk->plc_err, sizeof tk->plc_err, "%s: %s", tk->plc_path, err);
-      } else {
-        in->have_plc = 1;
-      }
+      in->have_plc = 1;
     }
   }
-  if (cplc) cdt3_plc_free(cplc);
-  if (ctx) cdt3_ctx_free(ctx);
+  vf_plcfile_free(&pf);
   tk->mh_rc = vf_mesh_hash(tk->pfx, &tk->mh);
 }
 

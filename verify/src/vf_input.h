@@ -1,5 +1,5 @@
-/* vf_input.h -- reading the inputs of one run: the PLC (libcdt3's public
- * reader, then the verifier's copy), the mesh (own reader, then renumbered in
+/* vf_input.h -- reading the inputs of one run: the PLC (the verifier's own
+ * readers, vf_plcfile.h, then vf_plc.h), the mesh (own reader, then renumbered in
  * Morton order, vf_order.h) and the FNV-1a 64 hashes of every file read. With
  * two threads the PLC and the hashing run beside the mesh parser. Errors are
  * reported in a fixed order (PLC first), whatever finished first. */
@@ -17,7 +17,7 @@ typedef struct vf_input {
   vf_mesh mesh;
   int have_plc, have_mesh;
   uint64_t plc_hash;
-  char node_path[960]; /* a .poly/.smesh with no points reads them from this .node */
+  char node_path[1024]; /* a .poly/.smesh with no points reads them from this .node */
   int has_node;
   uint64_t node_hash;
 } vf_input;

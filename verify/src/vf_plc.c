@@ -1,7 +1,6 @@
 /* vf_plc.c -- the PLC as the verifier sees it (see vf_plc.h). */
 #include "vf_plc.h"
 
-#include "cdt3.h"
 #include "vf_util.h"
 
 #include <math.h>
@@ -23,15 +22,21 @@ static int cmp_u32(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-int vf_plc_from_cdt3(vf_plc *p, const cdt3_plc *src, char *err, size_t errlen) {
+int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, size_t errlen) {
   memset(p, 0, sizeof *p);
-  uint32_t n = cdt3_plc_npoints(src);
+  p->file = *pf;
+  memset(pf, 0, sizeof *pf);
+  p->path = path;
+  p->first_collapsed = p->first_empty = VF_NONE;
+  const vf_plcfile *src = &p->file;
+  uint32_t n = src->npoints;
   p->npoints = n;
   p->xyz = vf_alloc(n, 3 * sizeof(double));
   p->canon = vf_alloc(n, sizeof(uint32_t));
-  uint32_t *ord = vf_alloc((size_t)n + 1, sizeof(uint32_t)), *tmp = NULL;
-  if (!p->xyz || !p->canon || !ord) goto oom;
-  if (n) memcpy(p->xyz, cdt3_plc_points(src), (size_t)n * 3 * sizeof(double));
+  uint32_t *ord = vf_alloc((size_t)n + 1, sizeof(uint32_t));
+  double *key = vf_alloc((size_t)n + 1, 3 * sizeof(double));
+  if (!p->xyz || !p->canon || !ord || !key) goto oom;
+  if (n) memcpy(p->xyz, src->xyz, (size_t)n * 3 * sizeof(double));
   for (int k = 0; k < 3; k++) {
     p->bbox[k] = n ? INFINITY : 0;
     p->bbox[3 + k] = n ? -INFINITY : 0;
@@ -41,15 +46,16 @@ int vf_plc_from_cdt3(vf_plc *p, const cdt3_plc *src, char *err, size_t errlen) {
       double x = p->xyz[3 * (size_t)i + k];
       if (x < p->bbox[k]) p->bbox[k] = x;
       if (x > p->bbox[3 + k]) p->bbox[3 + k] = x;
+      key[3 * (size_t)i + k] = x == 0 ? 0.0 : x; /* -0 and +0 are one location */
     }
   }
   p->diag = sqrt((p->bbox[3] - p->bbox[0]) * (p->bbox[3] - p->bbox[0]) +
                  (p->bbox[4] - p->bbox[1]) * (p->bbox[4] - p->bbox[1]) +
                  (p->bbox[5] - p->bbox[2]) * (p->bbox[5] - p->bbox[2]));
-  if (vf_sort_points_bits(p->xyz, n, NULL, ord, NULL)) goto oom;
+  if (vf_sort_points_bits(key, n, NULL, ord, NULL)) goto oom;
   for (uint32_t i = 0; i < n; i++) {
-    /* bit-identical points are consecutive, by id: the first of a run is the smallest id */
-    if (i > 0 && same_xyz(&p->xyz[3 * (size_t)ord[i]], &p->xyz[3 * (size_t)ord[i - 1]])) {
+    /* equal locations are consecutive, by id: the first of a run is the smallest id */
+    if (i > 0 && same_xyz(&key[3 * (size_t)ord[i]], &key[3 * (size_t)ord[i - 1]])) {
       p->canon[ord[i]] = p->canon[ord[i - 1]];
       p->ndup++;
     } else {
@@ -57,56 +63,53 @@ int vf_plc_from_cdt3(vf_plc *p, const cdt3_plc *src, char *err, size_t errlen) {
     }
   }
   free(ord);
-  free(tmp);
-  ord = tmp = NULL;
+  free(key);
+  ord = NULL;
+  key = NULL;
 
-  /* facets */
-  uint32_t nf = cdt3_plc_nfacets(src);
+  /* facets: canonical corners, consecutive repeats and collapsed polygons dropped */
+  uint32_t nf = src->nfacets;
   p->nfacets = nf;
-  size_t npoly = 0, nvert = 0, nhole = 0;
-  for (uint32_t f = 0; f < nf; f++) {
-    uint32_t np = cdt3_plc_facet_npolygons(src, f);
-    npoly += np;
-    nhole += cdt3_plc_facet_nholes(src, f);
-    for (uint32_t i = 0; i < np; i++) {
-      uint32_t k;
-      (void)cdt3_plc_facet_polygon(src, f, i, &k);
-      nvert += k;
-    }
-  }
-  if (npoly >= UINT32_MAX || nvert >= UINT32_MAX || nhole >= UINT32_MAX) goto oom;
-  p->fpoly = vf_alloc(nf + 1, sizeof(uint32_t));
+  size_t npoly = src->npolys, nvert = src->nverts, nhole = src->nfholes;
+  p->fpoly = vf_alloc((size_t)nf + 1, sizeof(uint32_t));
   p->pvert = vf_alloc(npoly + 1, sizeof(uint32_t));
-  p->vert = vf_alloc(nvert, sizeof(uint32_t));
-  p->fmarker = vf_alloc(nf, sizeof(int32_t));
-  p->fhole = vf_alloc(nf + 1, sizeof(uint32_t));
-  p->fhole_xyz = vf_alloc(nhole, 3 * sizeof(double));
-  p->fvoff = vf_alloc(nf + 1, sizeof(uint32_t));
-  p->fv = vf_alloc(nvert, sizeof(uint32_t));
+  p->vert = vf_alloc(nvert + 1, sizeof(uint32_t));
+  p->fmarker = vf_alloc((size_t)nf + 1, sizeof(int32_t));
+  p->fhole = vf_alloc((size_t)nf + 1, sizeof(uint32_t));
+  p->fhole_xyz = vf_alloc(nhole + 1, 3 * sizeof(double));
+  p->fvoff = vf_alloc((size_t)nf + 1, sizeof(uint32_t));
+  p->fv = vf_alloc(nvert + 1, sizeof(uint32_t));
   if (!p->fpoly || !p->pvert || !p->vert || !p->fmarker || !p->fhole || !p->fhole_xyz ||
       !p->fvoff || !p->fv)
     goto oom;
-  uint32_t ip = 0, iv = 0, ih = 0, ifv = 0;
+  uint32_t ip = 0, iv = 0, ifv = 0;
   p->pvert[0] = 0;
   for (uint32_t f = 0; f < nf; f++) {
     p->fpoly[f] = ip;
-    p->fhole[f] = ih;
     p->fvoff[f] = ifv;
-    p->fmarker[f] = cdt3_plc_facet_marker(src, f);
-    uint32_t np = cdt3_plc_facet_npolygons(src, f);
-    for (uint32_t i = 0; i < np; i++) {
-      uint32_t k;
-      const uint32_t *v = cdt3_plc_facet_polygon(src, f, i, &k);
+    p->fmarker[f] = src->fmarker[f];
+    for (uint32_t q = src->fpoly[f]; q < src->fpoly[f + 1]; q++) {
+      uint32_t k = src->pvert[q + 1] - src->pvert[q], first = iv;
+      const uint32_t *v = src->vert + src->pvert[q];
       for (uint32_t j = 0; j < k; j++) {
-        if (v[j] >= n) {
-          snprintf(err, errlen, "PLC facet %u polygon %u: vertex id %u out of range (%u points)",
-                   f, i, v[j], n);
-          goto fail;
-        }
-        p->vert[iv++] = p->canon[v[j]];
-        p->fv[ifv++] = p->canon[v[j]];
+        uint32_t c = p->canon[v[j]];
+        if (iv > first && p->vert[iv - 1] == c) continue;
+        p->vert[iv++] = c;
       }
+      while (iv - first >= 2 && p->vert[iv - 1] == p->vert[first]) iv--; /* cyclic */
+      uint32_t kept = iv - first;
+      if (kept < k && ((k >= 3 && kept < 3) || (k == 2 && kept < 2))) {
+        iv = first; /* collapsed */
+        p->ncollapsed++;
+        if (p->first_collapsed == VF_NONE) p->first_collapsed = f;
+        continue;
+      }
+      for (uint32_t j = first; j < iv; j++) p->fv[ifv++] = p->vert[j];
       p->pvert[++ip] = iv;
+    }
+    if (ip == p->fpoly[f]) {
+      p->nempty++;
+      if (p->first_empty == VF_NONE) p->first_empty = f;
     }
     /* distinct sorted vertex set of the facet */
     uint32_t s = p->fvoff[f];
@@ -115,30 +118,21 @@ int vf_plc_from_cdt3(vf_plc *p, const cdt3_plc *src, char *err, size_t errlen) {
     for (uint32_t j = s; j < ifv; j++)
       if (j == s || p->fv[j] != p->fv[w - 1]) p->fv[w++] = p->fv[j];
     ifv = w;
-    uint32_t nh = cdt3_plc_facet_nholes(src, f);
-    if (nh) memcpy(p->fhole_xyz + 3 * (size_t)ih, cdt3_plc_facet_holes(src, f),
-                   (size_t)nh * 3 * sizeof(double));
-    ih += nh;
   }
   p->fpoly[nf] = ip;
-  p->fhole[nf] = ih;
   p->fvoff[nf] = ifv;
+  p->fhole[0] = 0;
+  if (nf) memcpy(p->fhole, src->fhole, ((size_t)nf + 1) * sizeof(uint32_t));
+  if (nhole) memcpy(p->fhole_xyz, src->fhole_xyz, nhole * 3 * sizeof(double));
 
   /* explicit segments */
-  uint32_t ne = cdt3_plc_nsegments(src);
+  uint32_t ne = src->nsegs;
   p->nexpl = ne;
-  p->expl = vf_alloc(ne, 2 * sizeof(uint32_t));
+  p->expl = vf_alloc((size_t)ne + 1, 2 * sizeof(uint32_t));
   if (!p->expl) goto oom;
   for (uint32_t s = 0; s < ne; s++) {
-    uint32_t a, b;
-    int32_t mk;
-    cdt3_plc_segment(src, s, &a, &b, &mk);
-    if (a >= n || b >= n) {
-      snprintf(err, errlen, "PLC segment %u: vertex id out of range (%u points)", s, n);
-      goto fail;
-    }
-    p->expl[2 * s] = p->canon[a];
-    p->expl[2 * s + 1] = p->canon[b];
+    p->expl[2 * s] = p->canon[src->seg[2 * s]];
+    p->expl[2 * s + 1] = p->canon[src->seg[2 * s + 1]];
   }
 
   /* derived segments: records (min << 32 | max) with the facet (or explicit
@@ -222,35 +216,29 @@ int vf_plc_from_cdt3(vf_plc *p, const cdt3_plc *src, char *err, size_t errlen) {
     free(rec);
   }
 
-  /* volume holes */
-  p->nvholes = cdt3_plc_nholes(src);
-  p->vhole_xyz = vf_alloc(p->nvholes, 3 * sizeof(double));
-  if (!p->vhole_xyz) goto oom;
-  if (p->nvholes)
-    memcpy(p->vhole_xyz, cdt3_plc_holes(src), (size_t)p->nvholes * 3 * sizeof(double));
-
-  /* regions */
-  p->nregions = cdt3_plc_nregions(src);
+  /* volume holes, regions */
+  p->nvholes = src->nvholes;
+  p->vhole_xyz = vf_alloc((size_t)p->nvholes + 1, 3 * sizeof(double));
+  p->nregions = src->nregions;
   p->region_xyz = vf_alloc((size_t)p->nregions + 1, 3 * sizeof(double));
   p->region_attr = vf_alloc((size_t)p->nregions + 1, sizeof(double));
-  if (!p->region_xyz || !p->region_attr) goto oom;
-  for (uint32_t i = 0; i < p->nregions; i++) {
-    double attr, maxvol;
-    const double *x = cdt3_plc_region(src, i, &attr, &maxvol);
-    memcpy(p->region_xyz + 3 * (size_t)i, x, 3 * sizeof(double));
-    p->region_attr[i] = attr;
+  if (!p->vhole_xyz || !p->region_xyz || !p->region_attr) goto oom;
+  if (p->nvholes) memcpy(p->vhole_xyz, src->vhole_xyz, (size_t)p->nvholes * 3 * sizeof(double));
+  if (p->nregions) {
+    memcpy(p->region_xyz, src->region_xyz, (size_t)p->nregions * 3 * sizeof(double));
+    memcpy(p->region_attr, src->region_attr, (size_t)p->nregions * sizeof(double));
   }
   return 0;
 oom:
-  snprintf(err, errlen, "out of memory while copying the PLC");
-fail:
+  snprintf(err, errlen, "out of memory while building the PLC");
   free(ord);
-  free(tmp);
+  free(key);
   vf_plc_free(p);
   return -1;
 }
 
 void vf_plc_free(vf_plc *p) {
+  vf_plcfile_free(&p->file);
   free(p->xyz);
   free(p->canon);
   free(p->fpoly);
@@ -285,4 +273,8 @@ uint32_t vf_plc_find_seg(const vf_plc *p, uint32_t a, uint32_t b) {
   }
   if (l < p->nsegs && p->seg[2 * l] == lo && p->seg[2 * l + 1] == hi) return (uint32_t)l;
   return UINT32_MAX;
+}
+
+const char *vf_plc_where(const vf_plc *p, char kind, uint32_t i, char *buf, size_t n) {
+  return vf_plcfile_where(&p->file, p->path ? p->path : "PLC", kind, i, buf, n);
 }

@@ -1,22 +1,36 @@
-/* vf_plc.h -- the verifier's copy of the input PLC, taken from libcdt3's
- * public accessors (parsing only; no geometry of libcdt3 is used), plus what
- * the checks derive from it: canonical point ids (points with bit-identical
- * coordinates share the smallest id), the segments as TetGen derives them
- * (every edge of every facet polygon with >= 2 vertices, plus the explicit
- * segments), each with the facets it bounds. All ids 0-based. */
+/* vf_plc.h -- the input PLC as the checks see it, built from the verifier's
+ * own reading of the file (vf_plcfile.h, kept inside for source locations),
+ * plus what the checks derive from it. All ids 0-based, facet ids are the
+ * file's facet order.
+ *
+ * Repeated points (the verifier's own rule, whatever a mesher does): points
+ * with equal coordinates (-0 = +0) are one point, the smallest id (its first
+ * occurrence): every facet, segment and check uses that canonical id. A
+ * polygon corner equal to the previous one (cyclically) after that is
+ * dropped; a polygon left with fewer than 3 distinct corners of the 3 or more
+ * it had, or a 2-corner polygon left with 1, has collapsed and is dropped; a
+ * facet all of whose polygons collapsed keeps its id with no polygons (it
+ * constrains nothing). Counted in ncollapsed / nempty, the first of each
+ * kept for messages. Facets whose vertices are all collinear (zero area) are
+ * decided by check P (vf_check_p.h). Segments are derived as TetGen derives
+ * them: every edge of every polygon with >= 2 vertices, plus the explicit
+ * segments, each with the facets it bounds. */
 #ifndef VF_PLC_H
 #define VF_PLC_H
 
+#include "vf_plcfile.h"
+
 #include <stddef.h>
 #include <stdint.h>
-
-struct cdt3_plc;
 
 typedef struct vf_plc {
   uint32_t npoints;
   double *xyz;          /* 3 per point */
   uint32_t *canon;      /* per point: smallest id with the same coordinates */
   uint32_t ndup;        /* points whose canon is not themselves */
+  uint32_t ncollapsed;  /* polygons dropped because they collapsed */
+  uint32_t nempty;      /* facets left with no polygon */
+  uint32_t first_collapsed, first_empty; /* facet ids, VF_NONE when none */
 
   uint32_t nfacets;
   uint32_t *fpoly;      /* nfacets+1: polygons fpoly[f] .. fpoly[f+1]-1 */
@@ -47,13 +61,20 @@ typedef struct vf_plc {
 
   double bbox[6];       /* min xyz, max xyz of the points */
   double diag;          /* bounding-box diagonal (double) */
+
+  const char *path;     /* the PLC file's name (not owned) */
+  vf_plcfile file;      /* as read: markers, source locations */
 } vf_plc;
 
-/* Copies src into p and derives canon, facet vertex sets and segments.
- * 0 ok; -1 with a message in err (invalid ids, out of memory). */
-int vf_plc_from_cdt3(vf_plc *p, const struct cdt3_plc *src, char *err, size_t errlen);
+/* Builds p from the file read into *pf (its arrays move into p->file; *pf is
+ * left empty): canonical ids, collapsed polygons dropped, facet vertex sets,
+ * segments. path names the file in messages. 0 ok; -1 out of memory (message
+ * in err). */
+int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, size_t errlen);
 void vf_plc_free(vf_plc *p);
 /* Segment id of the segment {a, b} (canonical ids, any order), or UINT32_MAX. */
 uint32_t vf_plc_find_seg(const vf_plc *p, uint32_t a, uint32_t b);
+/* "FILE:LINE" of point i / facet f / explicit segment s of the file. */
+const char *vf_plc_where(const vf_plc *p, char kind, uint32_t i, char *buf, size_t n);
 
 #endif

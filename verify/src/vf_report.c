@@ -1,7 +1,8 @@
 /* vf_report.c -- text lines and the JSON certificate (see vf_report.h). */
 #include "vf_report.h"
 
-#include "cdt3.h"
+#include "vf_util.h"
+
 
 #include <errno.h>
 #include <stdlib.h>
@@ -117,7 +118,7 @@ int vf_report_json(const char *path, const vf_state *st, const vf_inputs *in, ch
   }
   const vf_mesh *m = st->mesh;
   fprintf(f, "{\"verifier\": \"cdt3-verify\", \"version\": \"%s\", \"hash\": \"fnv1a64\",\n",
-          CDT3_VERSION_STRING);
+          VF_VERSION);
   fputs(" \"plc\": {\"path\": ", f);
   jstr(f, in->plc_path);
   fputs(", \"fnv1a64\": ", f);
@@ -132,6 +133,10 @@ int vf_report_json(const char *path, const vf_state *st, const vf_inputs *in, ch
   } else {
     fputs("null", f);
   }
+  const vf_plc *p = st->plc;
+  fprintf(f, ", \"points\": %u, \"facets\": %u, \"merged_points\": %u, "
+             "\"collapsed_polygons\": %u, \"empty_facets\": %u",
+          p->npoints, p->nfacets, p->ndup, p->ncollapsed, p->nempty);
   fputs("},\n \"mesh\": {\"prefix\": ", f);
   jstr(f, in->mesh_prefix);
   fputs(", \"node\": ", f);

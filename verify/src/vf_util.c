@@ -1,8 +1,16 @@
-/* vf_util.c -- allocation, union-find, arrays and sorting for the verifier. */
+/* vf_util.c -- allocation, union-find, arrays, sorting and the clock. */
+#define _POSIX_C_SOURCE 200809L
 #include "vf_util.h"
 
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+
+double vf_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 int vf_uf_init(vf_uf *u, uint32_t n) {
   u->n = n;

@@ -52,6 +52,14 @@ int vf_sort_points_bits(const double *xyz, uint32_t n, const uint32_t *tie, uint
  * < 0, 0 (bit-identical), > 0. */
 int vf_cmp_point_bits(uint64_t ka, const double *a, uint64_t kb, const double *b);
 
+/* Seconds of a monotonic clock (for the reported times only). */
+double vf_seconds(void);
+
+/* The verifier's version (the project's, set by the build). */
+#ifndef VF_VERSION
+#define VF_VERSION "unknown"
+#endif
+
 /* Sorts the three ids ascending. */
 void vf_sort3(uint32_t v[3]);
 

@@ -1,7 +1,6 @@
 /* vf_verify.c -- the run: order of the checks, prerequisites, timing, results. */
 #include "vf_verify.h"
 
-#include "cdt3.h"
 #include "vf_util.h"
 
 #include <math.h>
@@ -141,13 +140,13 @@ static int retry_finest_walk(vf_state *st) {
   st->walk_finest = 1;
   memset(&st->res[VF_CS], 0, sizeof st->res[VF_CS]);
   memset(&st->res[VF_CF], 0, sizeof st->res[VF_CF]);
-  double t0 = cdt3_seconds();
+  double t0 = vf_seconds();
   if (vf_check_s(st)) return -1;
-  st->res[VF_CS].seconds = cdt3_seconds() - t0;
+  st->res[VF_CS].seconds = vf_seconds() - t0;
   if (st->res[VF_CS].status == VF_PASS) {
-    t0 = cdt3_seconds();
+    t0 = vf_seconds();
     if (vf_check_f(st)) return -1;
-    st->res[VF_CF].seconds = cdt3_seconds() - t0;
+    st->res[VF_CF].seconds = vf_seconds() - t0;
   }
   if (st->res[VF_CS].status == VF_PASS && st->res[VF_CF].status == VF_PASS) {
     st->res[VF_CS].seconds += sv.rs.seconds;
@@ -223,13 +222,13 @@ int vf_run(vf_state *st, const vf_opts *opt, const vf_plc *plc, const vf_mesh *m
       if (n < sizeof r->skip) snprintf(r->skip + n, sizeof r->skip - n, " %s", "failed");
       continue;
     }
-    double t0 = cdt3_seconds();
+    double t0 = vf_seconds();
     r->status = VF_PASS;
     if (fn[c](st)) {
       snprintf(err, errlen, "check %c: out of memory", NAMES[c]);
       return -1;
     }
-    r->seconds = cdt3_seconds() - t0;
+    r->seconds = vf_seconds() - t0;
     if (c == VF_CF && r->status != VF_PASS && st->nwalk_choices && !st->walk_finest &&
         retry_finest_walk(st)) {
       snprintf(err, errlen, "check F: out of memory");

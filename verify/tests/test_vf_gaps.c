@@ -21,6 +21,7 @@
 #include "vf_mesh.h"
 #include "vf_order.h"
 #include "vf_plc.h"
+#include "vf_test_plc.h"
 #include "vf_util.h"
 #include "vf_verify.h"
 
@@ -68,7 +69,7 @@ static void make_plc(gcase *g, const pdesc *d) {
   for (uint32_t r = 0; r < d->nreg; r++)
     REQUIRE(cdt3_plc_add_region(plc, d->reg[r], d->reg[r][3], 0) == CDT3_OK);
   char err[256];
-  REQUIRE(vf_plc_from_cdt3(&g->plc, plc, err, sizeof err) == 0);
+  REQUIRE(vf_test_plc_from_cdt3(&g->plc, plc, err, sizeof err) == 0);
   cdt3_plc_free(plc);
   cdt3_ctx_free(ctx);
 }
@@ -219,7 +220,7 @@ static void case_facet_point(void) {
     for (uint32_t i = 0; i < d.npts; i++) REQUIRE(cdt3_plc_add_point(plc, X[i], 0, NULL) == CDT3_OK);
     REQUIRE(cdt3_plc_add_facet(plc, 2, fs, fv, 0, NULL, 1, NULL) == CDT3_OK);
     char err[256];
-    REQUIRE(vf_plc_from_cdt3(&g.plc, plc, err, sizeof err) == 0);
+    REQUIRE(vf_test_plc_from_cdt3(&g.plc, plc, err, sizeof err) == 0);
     cdt3_plc_free(plc);
     make_mesh(&g, 5, T, k ? 1 : 3, k ? bad : good);
     expect(&g, k ? VF_CF : -1, "not a vertex of its subfaces");

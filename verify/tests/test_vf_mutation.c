@@ -9,6 +9,7 @@
 #include "vf_mesh.h"
 #include "vf_order.h"
 #include "vf_plc.h"
+#include "vf_test_plc.h"
 #include "vf_topo.h"
 #include "vf_util.h"
 #include "vf_verify.h"
@@ -459,7 +460,7 @@ static void cube_base(base *b, int hull) {
     REQUIRE(cdt3_plc_add_facet(plc, 1, &four, F[f], 0, NULL, 1, NULL) == CDT3_OK);
   }
   char err[256];
-  REQUIRE(vf_plc_from_cdt3(&b->plc, plc, err, sizeof err) == 0);
+  REQUIRE(vf_test_plc_from_cdt3(&b->plc, plc, err, sizeof err) == 0);
   cdt3_plc_free(plc);
   cdt3_ctx_free(ctx);
   /* Kuhn triangulation around the diagonal 0-6 */
@@ -500,7 +501,7 @@ static int file_base(base *b, const char *name, const char *plcfile, const char 
     return -1;
   }
   char err[512];
-  REQUIRE(vf_plc_from_cdt3(&b->plc, plc, err, sizeof err) == 0);
+  REQUIRE(vf_test_plc_from_cdt3(&b->plc, plc, err, sizeof err) == 0);
   cdt3_plc_free(plc);
   cdt3_ctx_free(ctx);
   if (vf_mesh_read(&b->mesh, prefix, err, sizeof err)) {
