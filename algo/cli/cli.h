@@ -23,4 +23,34 @@ int cli_parse_double(const char *s, double *out);
 /* A context whose log sink prints to stderr at verbosity <= verbose (-1 quiet). */
 cdt3_ctx *cli_ctx(int verbose);
 
+/* ---- files (cli_files.c) */
+/* The output prefix for input in and option -o o (NULL: none): o as given;
+ * for o ending in '/', o + NAME.1 (in = .../NAME.ext); without o, in minus
+ * its extension plus ".1" (TetGen's naming). malloc'd; NULL out of memory. */
+char *cli_out_prefix(const char *in, const char *o);
+/* The files a command writes (malloc'd paths). */
+typedef struct cli_outputs {
+  char *path[9];
+  size_t n;
+} cli_outputs;
+/* PREFIX.ext of every format in formats (CDT3_FMT_*), and stats when not
+ * NULL; 0, or CDT3_ELIMIT (message printed). Free with cli_outputs_free even
+ * on failure. */
+int cli_outputs_mesh(cli_outputs *o, const char *prefix, unsigned formats, const char *stats);
+int cli_outputs_one(cli_outputs *o, const char *path);
+void cli_outputs_free(cli_outputs *o);
+/* CDT3_EUSAGE with "output X is the same file as input Y" when an existing
+ * output is the file in (same device and inode, so links and other spellings
+ * of the path count); 0 otherwise, also when in is NULL or does not exist. */
+int cli_check_clobber(const char *in, const cli_outputs *o);
+/* Installs the SIGINT/SIGTERM handler and the library's temporary-file
+ * observer on ctx: when interrupted, the temporaries still listed are
+ * removed and (after cli_interrupt_stats) the stats JSON is written with
+ * "status": "interrupted", then the signal ends the program as usual. */
+void cli_interrupt_init(cdt3_ctx *ctx);
+/* What the handler writes as stats: to stats_path (NULL: nothing), for
+ * input, with algo's name and the counts known so far. */
+void cli_interrupt_stats(const char *stats_path, const char *input, const char *algo,
+                         uint64_t points_in, uint64_t facets_in);
+
 #endif

@@ -8,7 +8,8 @@ static const char usage[] =
     "usage: cdt3 convert IN OUT\n"
     "Reads the PLC in IN and writes it to OUT; both formats come from the extensions\n"
     "(read: .node .poly .smesh .off .stl .ply .obj .mesh; write: .poly .smesh .off .node).\n"
-    "OUT appears only when written completely.\n";
+    "OUT appears only when written completely; it may not be IN or the .node file IN\n"
+    "takes its points from (exit 2).\n";
 
 int cli_convert(int argc, char **argv) {
   if (argc == 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
@@ -19,13 +20,26 @@ int cli_convert(int argc, char **argv) {
     fputs(usage, stderr);
     return CDT3_EUSAGE;
   }
-  cdt3_ctx *ctx = cli_ctx(0);
-  if (!ctx) return cli_fail(CDT3_ELIMIT, "out of memory");
+  cli_outputs outs;
+  int st = cli_outputs_one(&outs, argv[2]);
+  if (!st) st = cli_check_clobber(argv[1], &outs);
+  cdt3_ctx *ctx = st ? NULL : cli_ctx(0);
+  if (!ctx) {
+    cli_outputs_free(&outs);
+    return st ? st : cli_fail(CDT3_ELIMIT, "out of memory");
+  }
+  cli_interrupt_init(ctx);
   cdt3_plc *plc = NULL;
-  cdt3_status st = cdt3_plc_read(ctx, argv[1], &plc);
-  if (!st) st = cdt3_plc_write(ctx, plc, argv[2]);
-  if (st) fprintf(stderr, "%s\n", cdt3_ctx_error(ctx));
+  st = cdt3_plc_read(ctx, argv[1], &plc);
+  if (!st) st = cli_check_clobber(cdt3_plc_points_file(plc), &outs);
+  if (!st) {
+    st = cdt3_plc_write(ctx, plc, argv[2]);
+    if (st) fprintf(stderr, "%s\n", cdt3_ctx_error(ctx));
+  } else if (st != CDT3_EUSAGE) {
+    fprintf(stderr, "%s\n", cdt3_ctx_error(ctx));
+  }
   cdt3_plc_free(plc);
   cdt3_ctx_free(ctx);
-  return (int)st;
+  cli_outputs_free(&outs);
+  return st;
 }

@@ -11,7 +11,8 @@ static const char usage[] =
     "Builds the constrained Delaunay tetrahedralization of the PLC in IN and writes\n"
     "PREFIX.node/.ele/.face/.edge (default PREFIX: IN without its extension, plus .1).\n"
     "\n"
-    "  -o PREFIX           output prefix\n"
+    "  -o PREFIX           output prefix; one ending in / is a folder: DIR/NAME.1 for\n"
+    "                      IN = .../NAME.ext. No output may be an input file (exit 2)\n"
     "  --algo new|classic  facet recovery of Si 2008 (new, default) or the TetGen 1.4.2\n"
     "                      baseline (classic)\n"
     "  --merge-tol T       merge adjacent facets coplanar within relative tolerance T\n"
@@ -30,7 +31,8 @@ static const char usage[] =
     "  --threads N         accepted for scripts, not used yet: every phase runs on one\n"
     "                      thread (the result will not depend on N)\n"
     "  --format LIST       comma-separated: tetgen, vtu, mesh (default tetgen)\n"
-    "  --stats FILE.json   write run statistics (also on failure)\n"
+    "  --stats FILE.json   write run statistics (also on failure, and with status\n"
+    "                      \"interrupted\" on SIGINT or SIGTERM); - is standard output\n"
     "  -q, -v              quiet (errors only) / verbose\n"
     "\n"
     "exit codes: 0 done, 1 meshing failed, 2 usage, 3 bad input, 4 resource limit,\n"
@@ -53,19 +55,6 @@ static int parse_formats(const char *s, unsigned *out) {
   }
   *out = f;
   return f ? 0 : 1;
-}
-
-/* IN without its extension, plus ".1" (TetGen's naming). Caller frees. */
-static char *default_prefix(const char *in) {
-  size_t n = strlen(in);
-  const char *dot = strrchr(in, '.'), *slash = strrchr(in, '/');
-  if (dot && (!slash || dot > slash)) n = (size_t)(dot - in);
-  char *p = malloc(n + 3);
-  if (p) {
-    memcpy(p, in, n);
-    memcpy(p + n, ".1", 3);
-  }
-  return p;
 }
 
 int cli_mesh(int argc, char **argv) {
@@ -134,18 +123,21 @@ int cli_mesh(int argc, char **argv) {
     fputs(usage, stderr);
     return CDT3_EUSAGE;
   }
-  char *owned_prefix = NULL;
-  if (!prefix) {
-    owned_prefix = default_prefix(in);
-    if (!owned_prefix) return cli_fail(CDT3_ELIMIT, "out of memory");
-    prefix = owned_prefix;
-  }
-
-  cdt3_ctx *ctx = cli_ctx(verbose);
+  char *owned_prefix = cli_out_prefix(in, prefix);
+  if (!owned_prefix) return cli_fail(CDT3_ELIMIT, "out of memory");
+  prefix = owned_prefix;
+  cli_outputs outs;
+  int refused = cli_outputs_mesh(&outs, prefix, formats, stats_path);
+  if (!refused) refused = cli_check_clobber(in, &outs);
+  cdt3_ctx *ctx = refused ? NULL : cli_ctx(verbose);
   if (!ctx) {
+    cli_outputs_free(&outs);
     free(owned_prefix);
-    return cli_fail(CDT3_ELIMIT, "out of memory");
+    return refused ? refused : cli_fail(CDT3_ELIMIT, "out of memory");
   }
+  cli_interrupt_init(ctx);
+  const char *algo_name = opt.algo == CDT3_ALGO_CLASSIC ? "classic" : "new";
+  cli_interrupt_stats(stats_path, in, algo_name, 0, 0);
   cdt3_stats st;
   memset(&st, 0, sizeof st);
   cdt3_plc *plc = NULL;
@@ -153,6 +145,17 @@ int cli_mesh(int argc, char **argv) {
   double t0 = cdt3_seconds();
   cdt3_status status = cdt3_plc_read(ctx, in, &plc);
   double t_read = cdt3_seconds() - t0;
+  if (!status) {
+    int r = cli_check_clobber(cdt3_plc_points_file(plc), &outs);
+    if (r) {
+      cdt3_plc_free(plc);
+      cdt3_ctx_free(ctx);
+      cli_outputs_free(&outs);
+      free(owned_prefix);
+      return r;
+    }
+    cli_interrupt_stats(stats_path, in, algo_name, cdt3_plc_npoints(plc), cdt3_plc_nfacets(plc));
+  }
   if (!status) status = cdt3_tetrahedralize(ctx, plc, &opt, &mesh, &st);
   st.time_read = t_read;
   if (!status) {
@@ -169,6 +172,7 @@ int cli_mesh(int argc, char **argv) {
     char saved[512];
     snprintf(saved, sizeof saved, "%s", msg);
     cdt3_status s2 = cdt3_stats_write_json(ctx, &st, stats_path, in, opt.algo, status, saved);
+    cli_interrupt_stats(NULL, NULL, NULL, 0, 0); /* written: an interrupt now leaves it */
     if (s2) {
       fprintf(stderr, "%s\n", cdt3_ctx_error(ctx));
       if (!status) status = s2;
@@ -181,6 +185,7 @@ int cli_mesh(int argc, char **argv) {
   cdt3_mesh_free(mesh);
   cdt3_plc_free(plc);
   cdt3_ctx_free(ctx);
+  cli_outputs_free(&outs);
   free(owned_prefix);
   return (int)status;
 }

@@ -72,14 +72,28 @@ int cli_perturb(int argc, char **argv) {
     return cli_fail(CDT3_EUSAGE, "--mode %s needs --eps", ptb_mode_name(mode));
   if (mode == PTB_SNAP && eps == 0) return cli_fail(CDT3_EUSAGE, "--mode snap needs --eps > 0");
 
-  cdt3_ctx *ctx = cli_ctx(quiet ? -1 : 0);
-  if (!ctx) return cli_fail(CDT3_ELIMIT, "out of memory");
+  cli_outputs outs;
+  int refused = cli_outputs_one(&outs, files[1]);
+  if (!refused) refused = cli_check_clobber(files[0], &outs);
+  cdt3_ctx *ctx = refused ? NULL : cli_ctx(quiet ? -1 : 0);
+  if (!ctx) {
+    cli_outputs_free(&outs);
+    return refused ? refused : cli_fail(CDT3_ELIMIT, "out of memory");
+  }
+  cli_interrupt_init(ctx);
   cdt3_plc *plc = NULL;
   ptb_report rep;
   cdt3_status st = cdt3_plc_read(ctx, files[0], &plc);
+  if (!st && (refused = cli_check_clobber(cdt3_plc_points_file(plc), &outs))) {
+    cdt3_plc_free(plc);
+    cdt3_ctx_free(ctx);
+    cli_outputs_free(&outs);
+    return refused;
+  }
   /* Bad coordinates for the mode are a property of the input: exit 3. */
   if (!st) st = ptb_apply(plc, mode, have_eps ? eps : 0, seed, &rep);
   if (!st) st = cdt3_plc_write(ctx, plc, files[1]);
+  cli_outputs_free(&outs);
   if (st)
     fprintf(stderr, "%s\n", cdt3_ctx_error(ctx));
   else if (!quiet)

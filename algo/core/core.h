@@ -20,6 +20,8 @@ struct cdt3_ctx {
   cdt3_log_fn log;
   void *log_ud;
   int mute_warnings;           /* drop level-0 lines (a rerun repeating phases that warned) */
+  cdt3_tmpfile_fn tmp_hook;    /* observer of temporary output files (fileio.c) */
+  void *tmp_ud;
   size_t nevents;              /* counters, kept sorted by name */
   cdt3_event events[CORE_MAXEVENTS];
 };

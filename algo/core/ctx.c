@@ -46,6 +46,11 @@ void cdt3_ctx_set_log(cdt3_ctx *ctx, cdt3_log_fn fn, void *ud) {
   ctx->log_ud = ud;
 }
 
+void cdt3_ctx_set_tmpfile_hook(cdt3_ctx *ctx, cdt3_tmpfile_fn fn, void *ud) {
+  ctx->tmp_hook = fn;
+  ctx->tmp_ud = ud;
+}
+
 /* ------------------------------------------------------------------ memory */
 
 static size_t blk_size(const void *user) {

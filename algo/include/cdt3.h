@@ -60,6 +60,12 @@ void cdt3_ctx_reset_peak(cdt3_ctx *ctx);
  * 2 debug); default: none. */
 typedef void (*cdt3_log_fn)(void *ud, int level, const char *line);
 void cdt3_ctx_set_log(cdt3_ctx *ctx, cdt3_log_fn fn, void *ud);
+/* Optional observer of the temporary files the writers create next to their
+ * targets: fn(ud, path, 1) once one exists, fn(ud, path, 0) once it has been
+ * renamed into place or removed. A program that may be interrupted (a signal
+ * handler) keeps the list and removes what is left; default: none. */
+typedef void (*cdt3_tmpfile_fn)(void *ud, const char *path, int created);
+void cdt3_ctx_set_tmpfile_hook(cdt3_ctx *ctx, cdt3_tmpfile_fn fn, void *ud);
 /* Monotonic clock in seconds (for timing phases around library calls). */
 double cdt3_seconds(void);
 
@@ -84,8 +90,14 @@ void cdt3_options_default(cdt3_options *opt);
 /* Reads a PLC; the format comes from the extension: .node .poly .smesh .off
  * .stl .ply .obj .mesh. On error *out is NULL and the message is "FILE:LINE: what". */
 cdt3_status cdt3_plc_read(cdt3_ctx *ctx, const char *path, cdt3_plc **out);
+/* The file the points were read from when it is not the PLC's own file (a
+ * .poly or .smesh listing no points takes them from the .node beside it),
+ * else NULL. */
+const char *cdt3_plc_points_file(const cdt3_plc *plc);
 /* Writes a PLC as .poly, .smesh, .off or .node (by extension), atomically:
- * a temporary file renamed on success, so no partial file is ever left. */
+ * a temporary file renamed on success, so no partial file is ever left. A
+ * target that is not a regular file (a device, a FIFO, "-" for standard
+ * output) is written in place instead; a symbolic link is written through. */
 cdt3_status cdt3_plc_write(cdt3_ctx *ctx, const cdt3_plc *plc, const char *path);
 void cdt3_plc_free(cdt3_plc *plc);
 
@@ -186,14 +198,16 @@ const int32_t *cdt3_mesh_edge_markers(const cdt3_mesh *m); /* marker of the segm
 enum { CDT3_FMT_TETGEN = 1, CDT3_FMT_VTU = 2, CDT3_FMT_MEDIT = 4 };
 /* Writes PREFIX.node/.ele/.face/.edge (TETGEN; with PREFIX.claims when the
  * mesh has claims, cdt3_mesh_point_carriers), PREFIX.vtu, PREFIX.mesh; every
- * file first under a temporary name, renamed only when all were written. */
+ * file first under a temporary name, renamed only when all were written
+ * (targets that are not regular files: in place, see cdt3_plc_write). */
 cdt3_status cdt3_mesh_write(cdt3_ctx *ctx, const cdt3_mesh *m, const char *prefix,
                             unsigned formats);
 /* Reads a TetGen mesh PREFIX.node/.ele[/.face/.edge] (for tests and tools). */
 cdt3_status cdt3_mesh_read(cdt3_ctx *ctx, const char *prefix, cdt3_mesh **out);
 void cdt3_mesh_free(cdt3_mesh *m);
 
-/* Writes the stats as JSON (schema in docs/formats.md) to path, atomically. */
+/* Writes the stats as JSON (schema in docs/formats.md) to path, atomically
+ * (as cdt3_plc_write). */
 cdt3_status cdt3_stats_write_json(cdt3_ctx *ctx, const cdt3_stats *st, const char *path,
                                   const char *input, cdt3_algo algo, cdt3_status status,
                                   const char *message);

@@ -95,6 +95,7 @@ cdt3_status io_tg_load_node(io_text *t, const char *node_path, cdt3_plc *plc) {
     st = io_tg_points(&nt, plc, n, nattr, markers);
   }
   if (!st) st = io_tg_end(&nt, "the point list");
+  if (!st) st = plc_set_points_file(plc, node_path);
   core_free(t->ctx, data);
   return st;
 }

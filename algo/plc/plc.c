@@ -25,6 +25,7 @@ cdt3_status cdt3_plc_new(cdt3_ctx *ctx, cdt3_plc **out) {
 void cdt3_plc_free(cdt3_plc *p) {
   if (!p) return;
   cdt3_ctx *ctx = p->ctx;
+  core_free(ctx, p->points_file);
   void *arrays[] = {p->name,       p->xyz,         p->point_marker, p->point_line, p->facet_poly,
                     p->facet_hole, p->facet_marker, p->facet_line,  p->poly_vert,  p->vert,
                     p->fhole_xyz,  p->seg,          p->seg_marker,  p->seg_line,   p->hole_xyz,
@@ -33,15 +34,30 @@ void cdt3_plc_free(cdt3_plc *p) {
   core_free(ctx, p);
 }
 
+static char *copy_str(cdt3_ctx *ctx, const char *s) {
+  size_t n = strlen(s) + 1;
+  char *t = core_malloc(ctx, n);
+  if (t) memcpy(t, s, n);
+  return t;
+}
+
 cdt3_status plc_set_name(cdt3_plc *plc, const char *name) {
-  size_t n = strlen(name) + 1;
-  char *s = core_malloc(plc->ctx, n);
+  char *s = copy_str(plc->ctx, name);
   if (!s) return CDT3_ELIMIT;
-  memcpy(s, name, n);
   core_free(plc->ctx, plc->name);
   plc->name = s;
   return CDT3_OK;
 }
+
+cdt3_status plc_set_points_file(cdt3_plc *plc, const char *path) {
+  char *s = copy_str(plc->ctx, path);
+  if (!s) return CDT3_ELIMIT;
+  core_free(plc->ctx, plc->points_file);
+  plc->points_file = s;
+  return CDT3_OK;
+}
+
+const char *cdt3_plc_points_file(const cdt3_plc *plc) { return plc->points_file; }
 
 /* Grows the three per-point arrays together. */
 static cdt3_status grow_points(cdt3_plc *p, size_t need) {
@@ -225,6 +241,7 @@ cdt3_status plc_clone(const cdt3_plc *src, cdt3_plc **out) {
   cdt3_status st = cdt3_plc_new(src->ctx, &p);
   if (st) return st;
   st = plc_set_name(p, src->name);
+  if (!st && src->points_file) st = plc_set_points_file(p, src->points_file);
   p->firstnumber = src->firstnumber;
   for (uint32_t i = 0; !st && i < src->npoints; i++)
     st = plc_add_point_line(p, src->xyz + 3 * (size_t)i, src->point_marker[i], src->point_line[i],

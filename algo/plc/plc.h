@@ -22,6 +22,7 @@
 struct cdt3_plc {
   cdt3_ctx *ctx;
   char *name;          /* source file for messages ("" when built in memory) */
+  char *points_file;   /* the .node a .poly/.smesh took its points from, or NULL */
   int firstnumber;     /* index base the source file used (0 or 1); writers reuse it */
 
   uint32_t npoints;
@@ -78,6 +79,8 @@ cdt3_status plc_add_segment_line(cdt3_plc *plc, uint32_t a, uint32_t b, int mark
                                  uint32_t line);
 /* Sets the name used in messages (copied). */
 cdt3_status plc_set_name(cdt3_plc *plc, const char *name);
+/* Records the file the points were read from (copied; see cdt3_plc_points_file). */
+cdt3_status plc_set_points_file(cdt3_plc *plc, const char *path);
 /* Deep copy into *out (same context). */
 cdt3_status plc_clone(const cdt3_plc *plc, cdt3_plc **out);
 

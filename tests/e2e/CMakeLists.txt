@@ -3,6 +3,7 @@
 cdt3_test(test_carve SOURCES test_carve.c)
 cdt3_script_test(e2e_examples tests/e2e/examples.sh)
 cdt3_script_test(e2e_errors tests/e2e/errors.sh)
+cdt3_script_test(e2e_files tests/e2e/files.sh)
 cdt3_script_test(e2e_generated tests/e2e/generated.sh)
 cdt3_script_test(e2e_corpora tests/e2e/corpora.sh)
 cdt3_script_test(e2e_determinism tests/e2e/determinism.sh)

@@ -80,6 +80,16 @@ e2e_need_tools() {
   }
 }
 
+# e2e_begin: the tools and /usr/bin/python3 or skip (77); a scratch folder
+# $work removed on exit; fail=0.
+e2e_begin() {
+  e2e_need_tools
+  [ -x /usr/bin/python3 ] || { echo "SKIP: /usr/bin/python3 missing"; exit 77; }
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  fail=0
+}
+
 # e2e_classify IN PREFIX MESH_RC VERIFY_RC: the outcome of one run, one word:
 #   ok                  meshed and certified
 #   invalid-input       the (perturbed) input is no valid PLC: cdt3 said so

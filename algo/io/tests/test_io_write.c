@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -32,6 +33,21 @@ static int exists(const char *path) {
   return stat(path, &sb) == 0;
 }
 
+static int is_dir(const char *path) {
+  struct stat sb;
+  return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
+}
+
+/* Files of the test folder whose name holds ".tmp-" (the writers' temporaries). */
+static int temporaries_left(void) {
+  DIR *d = opendir(dir);
+  int n = 0;
+  if (!d) return -1;
+  for (struct dirent *e; (e = readdir(d));) n += strstr(e->d_name, ".tmp-") != NULL;
+  closedir(d);
+  return n;
+}
+
 static cdt3_plc *from_text(io_format fmt, const char *text) {
   cdt3_plc *p = NULL;
   cdt3_status st = io_read_mem(ctx, "src", fmt, text, strlen(text), &p);
@@ -45,7 +61,7 @@ static cdt3_plc *round_trip(const cdt3_plc *p, const char *name, int what) {
   cdt3_status st = cdt3_plc_write(ctx, p, path);
   CHECKF(st == CDT3_OK, "write %s: %s", name, cdt3_ctx_error(ctx));
   if (st) return NULL;
-  CHECK(!exists(in_dir("x.tmp")));
+  CHECK(temporaries_left() == 0);
   cdt3_plc *q = NULL;
   st = cdt3_plc_read(ctx, path, &q);
   CHECKF(st == CDT3_OK, "read back %s: %s", name, cdt3_ctx_error(ctx));
@@ -171,10 +187,10 @@ static void test_plc_round_trips(void) {
   REQUIRE(p);
   CHECK(cdt3_plc_write(ctx, p, in_dir("no/such/dir/x.poly")) == CDT3_EIO);
   CHECK(strstr(cdt3_ctx_error(ctx), "no/such/dir/x.poly") != NULL);
-  CHECK(mkdir(in_dir("blocked.poly.tmp"), 0700) == 0); /* the temporary name is taken */
+  CHECK(mkdir(in_dir("blocked.poly"), 0700) == 0); /* a folder is never replaced */
   CHECK(cdt3_plc_write(ctx, p, in_dir("blocked.poly")) == CDT3_EIO);
-  CHECK(!exists(in_dir("blocked.poly")));
-  rmdir(in_dir("blocked.poly.tmp"));
+  CHECK(is_dir(in_dir("blocked.poly")) && temporaries_left() == 0);
+  rmdir(in_dir("blocked.poly"));
   cdt3_plc_free(p);
 }
 
@@ -241,9 +257,8 @@ static void test_mesh(void) {
     for (int i = 0; i < 6; i++) {
       snprintf(path, sizeof path, "%s%s", prefix, ext[i]);
       CHECKF(exists(path), "%s missing", path);
-      snprintf(path, sizeof path, "%s%s.tmp", prefix, ext[i]);
-      CHECK(!exists(path));
     }
+    CHECK(temporaries_left() == 0);
     cdt3_mesh *r = NULL;
     st = cdt3_mesh_read(ctx, prefix, &r);
     CHECKF(st == CDT3_OK, "%s", cdt3_ctx_error(ctx));
@@ -316,12 +331,12 @@ static void test_mesh(void) {
 
   /* a group member that cannot be written: no file of the group is left */
   cdt3_mesh *m = small_mesh(0);
-  CHECK(mkdir(in_dir("g.vtu.tmp"), 0700) == 0);
+  CHECK(mkdir(in_dir("g.vtu"), 0700) == 0); /* a folder is never replaced */
   CHECK(cdt3_mesh_write(ctx, m, in_dir("g"), CDT3_FMT_TETGEN | CDT3_FMT_VTU) == CDT3_EIO);
-  static const char *const names[] = {"g.node", "g.ele", "g.face", "g.edge", "g.vtu",
-                                      "g.node.tmp", "g.ele.tmp", "g.face.tmp", "g.edge.tmp"};
-  for (int i = 0; i < 9; i++) CHECKF(!exists(in_dir(names[i])), "%s left behind", names[i]);
-  rmdir(in_dir("g.vtu.tmp"));
+  static const char *const names[] = {"g.node", "g.ele", "g.face", "g.edge"};
+  for (int i = 0; i < 4; i++) CHECKF(!exists(in_dir(names[i])), "%s left behind", names[i]);
+  CHECK(is_dir(in_dir("g.vtu")) && temporaries_left() == 0);
+  rmdir(in_dir("g.vtu"));
   CHECK(cdt3_mesh_write(ctx, m, in_dir("no/dir/g"), CDT3_FMT_TETGEN) == CDT3_EIO);
   CHECK(cdt3_mesh_write(ctx, m, in_dir("g"), 0) == CDT3_EUSAGE);
   cdt3_mesh_free(m);
