@@ -3,13 +3,14 @@
  * rule at acute vertices, projection otherwise, midpoint as fallback), the
  * point is inserted by Bowyer-Watson, both halves are queued again, and the
  * subsegments the insertion destroyed are queued too. Before inserting, the
- * would-be cavity of each candidate point is computed to count the
- * subsegments that would be missing after it (halves not yet edges,
- * recovered subsegments destroyed); another rule's point (or a point shifted
- * along the subsegment) replaces the rule's only when that count is lower,
- * since each missing subsegment costs at least one more point. All
- * geometric decisions are exact predicates; only the choice of split point
- * uses floating point. */
+ * would-be cavity of each candidate point is found to count the subsegments
+ * that would be missing after it (halves not yet edges, recovered
+ * subsegments destroyed): the rule's point alone, then the other candidates
+ * together, in one growth of the union of their cavities (split_costs).
+ * Another rule's point (or a point shifted along the subsegment) replaces
+ * the rule's only when that count is lower, since each missing subsegment
+ * costs at least one more point. All geometric decisions are exact
+ * predicates; only the choice of split point uses floating point. */
 #include "segrec.h"
 #include "../predicates/predicates.h"
 
@@ -158,6 +159,7 @@ void seg_state_free(seg_state *st) {
   core_free(ctx, st->ring);
   core_free(ctx, st->tstamp);
   core_free(ctx, st->vstamp);
+  core_free(ctx, st->tmask);
   memset(st, 0, sizeof *st);
 }
 
@@ -419,11 +421,13 @@ static cdt3_status crossing_tets(seg_state *st, uint32_t a, uint32_t b) {
 /* ------------------------------------------------------------ split point choice */
 
 /* p (to be vertex pid) is (perturbed-)inside the circumsphere of tet t, as
- * Bowyer-Watson will decide it: ties broken by vertex ids (delaunay.h). */
+ * Bowyer-Watson will decide it: ties broken by the points' ranks (dt_rank,
+ * delaunay.h), so a cavity predicted here is the insertion's, connected. */
 static int in_conflict(const segdt *d, const uint32_t *t, const double *p, uint32_t pid) {
+  uint32_t r0 = dt_rank(d, t[0]), r1 = dt_rank(d, t[1]), r2 = dt_rank(d, t[2]), rp = dt_rank(d, pid);
   if (t[3] == segdt_inf(d))
-    return pred_ghost_conflict_sos(NULL, XYZ(t[0]), XYZ(t[1]), XYZ(t[2]), p, t[0], t[1], t[2], pid) > 0;
-  return pred_insphere_sos(XYZ(t[0]), XYZ(t[1]), XYZ(t[2]), XYZ(t[3]), p, t[0], t[1], t[2], t[3], pid) > 0;
+    return pred_ghost_conflict_sos(NULL, XYZ(t[0]), XYZ(t[1]), XYZ(t[2]), p, r0, r1, r2, rp) > 0;
+  return pred_insphere_sos(XYZ(t[0]), XYZ(t[1]), XYZ(t[2]), XYZ(t[3]), p, r0, r1, r2, dt_rank(d, t[3]), rp) > 0;
 }
 
 static cdt3_status cav_push(seg_state *st, uint32_t t) {
@@ -434,16 +438,71 @@ static cdt3_status cav_push(seg_state *st, uint32_t t) {
   return CDT3_OK;
 }
 
-/* Is every tet around the edge (corners ia, ib of tet t) marked in the
- * current epoch? Walks the ring and stops at the first unmarked tet. */
-static int ring_in_epoch(const seg_state *st, uint32_t t, int ia, int ib) {
+/* The candidates of one split (recover_one): at most SEG_NCAND points. */
+#define SEG_NCAND 15
+
+/* Bit c set when candidate cand[c], c in [from, to), (to be vertex pid) is
+ * (perturbed-)inside the circumsphere of tet t, as in_conflict decides it.
+ * Finite tets: the circumcentre o of t in floating point, relative to its
+ * first vertex A, and for each candidate q = p - A,
+ *     delta = |q|^2 - 2 q.(o - A)  =  |p - o|^2 - r^2;
+ * the sign of delta decides unless |delta| is within a bound of its rounding
+ * error (relative error of o a few ulps times the condition |u||v||w| / |det|
+ * of the edge vectors, with a wide safety factor), and slivers (det below
+ * 1e-6 of that product) go to in_conflict whole. Ghost tets: in_conflict.
+ * The answers are in_conflict's wherever the bound holds; they only steer the
+ * choice of a split point. */
+static uint32_t conflict_mask(const segdt *d, uint32_t t, const double (*cand)[3], int from, int to,
+                              uint32_t pid) {
+  const uint32_t *tv = segdt_tet(d, t);
+  uint32_t mask = 0;
+  if (tv[3] != segdt_inf(d)) {
+    const double *A = XYZ(tv[0]), *B = XYZ(tv[1]), *C = XYZ(tv[2]), *D = XYZ(tv[3]);
+    double u[3], v[3], w[3];
+    for (int k = 0; k < 3; k++) u[k] = B[k] - A[k], v[k] = C[k] - A[k], w[k] = D[k] - A[k];
+    double vw[3] = {v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2], v[0] * w[1] - v[1] * w[0]};
+    double wu[3] = {w[1] * u[2] - w[2] * u[1], w[2] * u[0] - w[0] * u[2], w[0] * u[1] - w[1] * u[0]};
+    double uv[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    double det = u[0] * vw[0] + u[1] * vw[1] + u[2] * vw[2];
+    double lu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], lv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2],
+           lw = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    double K = sqrt(lu * lv * lw);
+    if (fabs(det) > 1e-6 * K) {
+      double o[3], cond = K / fabs(det);
+      for (int k = 0; k < 3; k++) o[k] = (lu * vw[k] + lv * wu[k] + lw * uv[k]) / (2 * det);
+      double lo = sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
+      for (int c = from; c < to; c++) {
+        double q[3] = {cand[c][0] - A[0], cand[c][1] - A[1], cand[c][2] - A[2]};
+        double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+        double delta = qq - 2 * (q[0] * o[0] + q[1] * o[1] + q[2] * o[2]);
+        double tol = 1e-10 * cond * (qq + 2 * sqrt(qq) * lo);
+        if (delta < -tol)
+          mask |= 1u << c;
+        else if (!(delta > tol) && in_conflict(d, tv, cand[c], pid))
+          mask |= 1u << c;
+      }
+      return mask;
+    }
+  }
+  for (int c = from; c < to; c++)
+    if (in_conflict(d, tv, cand[c], pid)) mask |= 1u << c;
+  return mask;
+}
+
+/* The candidate masks of the tets around the edge (corners ia, ib of tet t),
+ * ANDed into *all and ORed into *any (a tet outside the current epoch counts
+ * as 0). Stops early once *all is 0, unless want_any. */
+static void ring_masks(const seg_state *st, uint32_t t, int ia, int ib, int want_any, uint32_t *all,
+                       uint32_t *any) {
   const segdt *d = st->dt;
   const uint32_t *tv = segdt_tet(d, t);
   uint32_t a = tv[ia], b = tv[ib], cur = t;
   int k = 0;
   while (k == ia || k == ib) k++;
   for (uint32_t n = 0; n <= segdt_ntet_slots(d); n++) {
-    if (st->tstamp[cur] != st->epoch) return 0;
+    uint32_t mk = st->tstamp[cur] == st->epoch ? st->tmask[cur] : 0;
+    *all &= mk, *any |= mk;
+    if (!*all && !want_any) return;
     /* cross the face opposite k (it holds a and b); in the next tet, cross
      * the face opposite the vertex it did not share with cur */
     uint32_t nx = segdt_adj_corner(d, cur, k), u = nx >> 2;
@@ -451,67 +510,66 @@ static int ring_in_epoch(const seg_state *st, uint32_t t, int ia, int ib) {
     k = 0;
     while (k == j || k == ua || k == ub) k++;
     cur = u;
-    if (cur == t) return 1;
+    if (cur == t) return;
   }
-  return 0; /* not a ring: never loop forever */
+  *all = 0; /* not a ring: never loop forever */
 }
 
-/* The cost of splitting live subsegment i at p, in subsegments that will
- * be missing afterwards (each needs at least one more point): the halves
- * whose far end is not a vertex of p's cavity (the new tets join p to the
- * cavity's vertices only), and the other live subsegments that the
- * insertion removes (every tet around them is in the cavity). *enc: the
- * surviving ones whose diametral ball holds p strictly. The cavity is grown
- * from the crossing tets of i (st->tets) that conflict with p; every tet
- * whose closure holds p is among them, since p is on the open subsegment
- * and so strictly inside their circumspheres. Only steers the choice of a
- * split point: whatever it says, the insertion itself rechecks every
- * subsegment. */
-static cdt3_status split_cost(seg_state *st, uint32_t i, const double *p, uint32_t *count,
-                              uint32_t *enc) {
+/* The cost of splitting live subsegment i at each candidate cand[c], c in
+ * [from, to), in subsegments that will be missing afterwards (each needs at
+ * least one more point): cnt[c] counts the halves whose far end is not a
+ * vertex of the candidate's cavity (the new tets join it to the cavity's
+ * vertices only) and the other live subsegments that its insertion removes
+ * (every tet around them is in the cavity); enc[c] (when want_enc) the
+ * surviving edges of the cavity among the subsegments whose diametral ball
+ * holds the candidate strictly. One pass for all candidates: the union of
+ * their cavities is grown from the crossing tets of i (st->tets), every tet
+ * met gets the mask of the candidates it conflicts with (conflict_mask), and
+ * a candidate's cavity is the tets with its bit (a Delaunay cavity is
+ * connected and holds the crossing tets whose closure holds the point, so
+ * the union's growth reaches all of it). Only steers the choice of a split
+ * point: whatever it says, the insertion itself rechecks every subsegment. */
+static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3], int from, int to,
+                               int want_enc, uint32_t *cnt, uint32_t *enc) {
   segdt *d = st->dt;
   uint32_t pid = segdt_nverts(d), inf = segdt_inf(d);
-  *count = *enc = 0;
-  /* Two fresh epochs: tets found not in conflict get the first (so each is
-   * tested once), the cavity's the second (the current epoch). */
+  for (int c = from; c < to; c++) cnt[c] = enc[c] = 0;
   cdt3_status s = stamps_fit(st);
-  if (!s) s = stamps_fit(st);
-  if (!s && st->epoch == 1) s = stamps_fit(st); /* wrapped and cleared: keep 1 free */
+  if (!s && st->cap_tmask < st->cap_tstamp &&
+      core_grow(st->ctx, (void **)&st->tmask, &st->cap_tmask, st->cap_tstamp, sizeof(uint16_t)))
+    s = CDT3_ELIMIT;
   if (s) return s;
-  const uint32_t rej = st->epoch - 1;
   st->ncav = 0;
   for (size_t k = 0; !s && k < st->ntets; k++) {
     uint32_t t = st->tets[k];
-    if (in_conflict(d, segdt_tet(d, t), p, pid))
-      s = cav_push(st, t);
-    else
-      st->tstamp[t] = rej;
+    uint32_t mk = conflict_mask(d, t, cand, from, to, pid);
+    st->tstamp[t] = st->epoch, st->tmask[t] = (uint16_t)mk;
+    if (mk) s = cav_push(st, t);
   }
   for (size_t k = 0; !s && k < st->ncav; k++)
     for (int f = 0; !s && f < 4; f++) {
       uint32_t n = segdt_adj(d, st->cav[k], f);
-      if (st->tstamp[n] == st->epoch || st->tstamp[n] == rej) continue;
-      if (in_conflict(d, segdt_tet(d, n), p, pid))
-        s = cav_push(st, n);
-      else
-        st->tstamp[n] = rej;
+      if (st->tstamp[n] == st->epoch) continue;
+      uint32_t mk = conflict_mask(d, n, cand, from, to, pid);
+      st->tstamp[n] = st->epoch, st->tmask[n] = (uint16_t)mk;
+      if (mk) s = cav_push(st, n);
     }
   if (s) return s;
-  /* The cavity's vertices (vstamp), then every subsegment that is an edge of
-   * a cavity tet, found from that tet: its corners' subsegment lists, the
-   * other end a corner too. A removed subsegment is such an edge. Each is
-   * taken once (SEG_SEEN, listed in st->cand to be cleared). */
-  if (++st->vepoch == 0) {
-    memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
-    st->vepoch = 1;
-  }
+  /* The halves: is an end of i a vertex of the candidate's cavity? */
+  uint32_t a = st->sub.ab[2 * (size_t)i], b = st->sub.ab[2 * (size_t)i + 1], va = 0, vb = 0;
   for (size_t k = 0; k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
-    for (int c = 0; c < 4; c++)
-      if (t[c] != inf) st->vstamp[t[c]] = st->vepoch;
+    uint32_t mk = st->tmask[st->cav[k]];
+    for (int c = 0; c < 4; c++) {
+      if (t[c] == a) va |= mk;
+      if (t[c] == b) vb |= mk;
+    }
   }
-  *count = (st->vstamp[st->sub.ab[2 * (size_t)i]] != st->vepoch) +
-           (st->vstamp[st->sub.ab[2 * (size_t)i + 1]] != st->vepoch);
+  for (int c = from; c < to; c++) cnt[c] = !(va >> c & 1) + !(vb >> c & 1);
+  /* Every subsegment that is an edge of a tet of the union, found from that
+   * tet: its corners' subsegment lists, the other end a corner too. Each is
+   * taken once (SEG_SEEN, listed in st->cand to be cleared). */
+  uint32_t every = (uint32_t)((1u << to) - (1u << from));
   st->ncand = 0;
   for (size_t k = 0; !s && k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
@@ -526,14 +584,19 @@ static cdt3_status split_cost(seg_state *st, uint32_t i, const double *p, uint32
           break;
         st->cand[st->ncand++] = j;
         st->sub.flags[j] |= SEG_SEEN;
-        if (ring_in_epoch(st, st->cav[k], ix, iy)) {
-          ++*count;
-          continue;
-        }
+        uint32_t all = every, any = 0;
+        ring_masks(st, st->cav[k], ix, iy, want_enc, &all, &any);
         const double *X = XYZ(x), *Y = XYZ(y);
-        double dot = 0;
-        for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
-        if (dot < 0) ++*enc; /* strictly inside its diametral ball: a later split nearby may remove it */
+        for (int c = from; c < to; c++) {
+          if (all >> c & 1) {
+            cnt[c]++; /* removed by the insertion */
+          } else if (want_enc && (any >> c & 1)) {
+            const double *p = cand[c];
+            double dot = 0;
+            for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
+            if (dot < 0) enc[c]++; /* strictly inside its diametral ball: a later split nearby may remove it */
+          }
+        }
       }
     }
   }
@@ -729,7 +792,7 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
   /* Candidates: the rule's point first, then the midpoint and the
    * projection of ref (when it keeps SEG_TOO_CLOSE off both ends), then
    * points of the middle of the subsegment, nearest the midpoint first. */
-  enum { NPRIM = 3, NCAND = NPRIM + 12 };
+  enum { NPRIM = 3, NCAND = SEG_NCAND };
   static const double shifted[NCAND - NPRIM] = {0.45, 0.55, 0.4, 0.6, 0.35, 0.65,
                                                 0.3,  0.7,  0.25, 0.75, 0.2, 0.8};
   double cand[NCAND][3], tc[NCAND] = {t, 0.5, -1};
@@ -760,16 +823,17 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
    * sides, where the neighbours' splits later remove them; its midpoint is
    * on those circles only. */
   int pick = 0, use_enc = rule == SEG_RULE_SPHERE && t > 0.5;
-  uint32_t best_n, best_e;
-  cdt3_status s2 = split_cost(st, i, cand[0], &best_n, &best_e);
-  if (!use_enc) best_e = 0;
-  for (int c = 1; !s2 && c < m && (best_n || (best_e && c < nprim)); c++) {
-    uint32_t n, ne;
-    if ((s2 = split_cost(st, i, cand[c], &n, &ne))) break;
-    if (!use_enc || c >= nprim) ne = best_e;
+  uint32_t cn[SEG_NCAND], ce[SEG_NCAND];
+  /* The rule's point alone first: most splits stop there. */
+  cdt3_status s2 = split_costs(st, i, (const double(*)[3])cand, 0, 1, use_enc, cn, ce);
+  uint32_t best_n = cn[0], best_e = use_enc ? ce[0] : 0;
+  if (!s2 && m > 1 && (best_n || (best_e && 1 < nprim)))
+    s2 = split_costs(st, i, (const double(*)[3])cand, 1, m, use_enc, cn, ce);
+  if (s2) return s2;
+  for (int c = 1; c < m && (best_n || (best_e && c < nprim)); c++) {
+    uint32_t n = cn[c], ne = use_enc && c < nprim ? ce[c] : best_e;
     if (n < best_n || (n == best_n && ne < best_e)) best_n = n, best_e = ne, pick = c;
   }
-  if (s2) return s2;
   if (pick) st->alternative++;
   st->rule[crule[pick]]++;
   return split_at(st, i, cand[pick], st->tets[0], NULL);

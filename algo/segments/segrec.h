@@ -76,6 +76,8 @@ typedef struct seg_state {
   size_t ncav, cap_cav, cap_ring;
   uint32_t *tstamp, *vstamp;
   size_t cap_tstamp, cap_vstamp;
+  uint16_t *tmask;  /* per tet slot: split candidates it conflicts with (valid in the current epoch) */
+  size_t cap_tmask;
   uint32_t epoch, vepoch;
 } seg_state;
 
