@@ -15,4 +15,6 @@ if(CDT3_PEERS)
   # the C++ peers need the C++ runtime at link time
   set_target_properties(cdt3-bench PROPERTIES LINKER_LANGUAGE CXX)
 endif()
-add_subdirectory(tests)
+if(CDT3_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -24,6 +24,9 @@ set(CDT3_SHARED_CORPORA "${PROJECT_SOURCE_DIR}/../shared/corpora" CACHE PATH
 # cdt3_test(NAME SOURCES... [LABELS l...]) -- a unit test executable linked with
 # libcdt3 that may use internal headers. Exit code 77 means "skipped".
 function(cdt3_test name)
+  if(NOT CDT3_TESTS)
+    return()
+  endif()
   cmake_parse_arguments(T "" "" "SOURCES;LABELS;LIBS;ARGS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE cdt3 ${T_LIBS})
@@ -39,6 +42,9 @@ endfunction()
 
 # cdt3_script_test(NAME SCRIPT [ARGS...]) -- a shell test run from the source tree.
 function(cdt3_script_test name script)
+  if(NOT CDT3_TESTS)
+    return()
+  endif()
   cmake_parse_arguments(T "" "" "ARGS;LABELS" ${ARGN})
   add_test(NAME ${name} COMMAND bash ${script} ${T_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77

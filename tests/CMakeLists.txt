@@ -1,4 +1,11 @@
 # Cross-module tests: installation, end-to-end runs.
-# Not under sanitizers: the consumer links the static library without their runtimes.
+# Not under sanitizers: the consumers link the library without their runtimes.
 cdt3_script_test(install_consumer tests/install/run.sh LABELS install nosan)
+# A second build with BUILD_SHARED_LIBS=ON (no tests, no peers), then its install.
+cdt3_script_test(shared_build tests/install/shared_build.sh ARGS ${CMAKE_BINARY_DIR}/shared-build
+                 LABELS install nosan)
+set_tests_properties(shared_build PROPERTIES FIXTURES_SETUP shared_build RESOURCE_LOCK shared_build)
+cdt3_script_test(install_shared tests/install/run.sh ARGS ${CMAKE_BINARY_DIR}/shared-build
+                 LABELS install nosan)
+set_tests_properties(install_shared PROPERTIES FIXTURES_REQUIRED shared_build RESOURCE_LOCK shared_build)
 add_subdirectory(e2e)

@@ -22,6 +22,9 @@ target_link_libraries(cdt3-verify PRIVATE cdt3verify)
 
 # Tests: exact predicates, the mutation suite, TetGen's outputs, the command line.
 function(vf_test name)
+  if(NOT CDT3_TESTS)
+    return()
+  endif()
   cmake_parse_arguments(T "" "EXE" "SOURCES;LABELS;ARGS" ${ARGN})
   if(NOT T_EXE)
     set(T_EXE ${name})

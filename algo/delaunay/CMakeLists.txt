@@ -9,7 +9,9 @@ cdt3_test(test_delaunay_big SOURCES tests/test_delaunay.c tests/dt_check.c ARGS 
 cdt3_test(test_dt_pipeline SOURCES tests/test_dt_pipeline.c)
 
 # dt_perf: a profiling driver (not a test): dt_perf N [DIST] [THREADS] [REPEAT] [SEED].
-add_executable(dt_perf tests/dt_perf.c)
-target_link_libraries(dt_perf PRIVATE cdt3)
-target_include_directories(dt_perf PRIVATE ${PROJECT_SOURCE_DIR}/algo)
-set_target_properties(dt_perf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+if(CDT3_TESTS)
+  add_executable(dt_perf tests/dt_perf.c)
+  target_link_libraries(dt_perf PRIVATE cdt3)
+  target_include_directories(dt_perf PRIVATE ${PROJECT_SOURCE_DIR}/algo)
+  set_target_properties(dt_perf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+endif()
