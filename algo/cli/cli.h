@@ -30,7 +30,7 @@ cdt3_ctx *cli_ctx(int verbose);
 char *cli_out_prefix(const char *in, const char *o);
 /* The files a command writes (malloc'd paths). */
 typedef struct cli_outputs {
-  char *path[9];
+  char *path[16];
   size_t n;
 } cli_outputs;
 /* PREFIX.ext of every format in formats (CDT3_FMT_*), and stats when not

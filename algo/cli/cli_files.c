@@ -38,9 +38,12 @@ char *cli_out_prefix(const char *in, const char *o) {
 }
 
 int cli_outputs_mesh(cli_outputs *o, const char *prefix, unsigned formats, const char *stats) {
-  static const char *const ext[] = {".node", ".ele", ".face", ".edge", ".claims", ".vtu", ".mesh"};
-  static const unsigned fmt[] = {CDT3_FMT_TETGEN, CDT3_FMT_TETGEN, CDT3_FMT_TETGEN, CDT3_FMT_TETGEN,
-                                 CDT3_FMT_TETGEN, CDT3_FMT_VTU,    CDT3_FMT_MEDIT};
+  static const char *const ext[] = {".node", ".ele", ".face", ".edge", ".claims", ".neigh",
+                                    ".vtu", ".face.vtu", ".mesh"};
+  const unsigned vtu = CDT3_FMT_VTU | CDT3_FMT_VTU_ASCII;
+  const unsigned fmt[] = {CDT3_FMT_TETGEN, CDT3_FMT_TETGEN, CDT3_FMT_TETGEN, CDT3_FMT_TETGEN,
+                          CDT3_FMT_TETGEN, CDT3_FMT_NEIGH,  vtu,             vtu,
+                          CDT3_FMT_MEDIT};
   memset(o, 0, sizeof *o);
   size_t n = strlen(prefix);
   for (size_t k = 0; k < sizeof ext / sizeof ext[0]; k++) {

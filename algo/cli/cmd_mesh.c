@@ -30,7 +30,17 @@ static const char usage[] =
     "                      constraints) instead of carving the domain\n"
     "  --threads N         accepted for scripts, not used yet: every phase runs on one\n"
     "                      thread (the result will not depend on N)\n"
-    "  --format LIST       comma-separated: tetgen, vtu, mesh (default tetgen)\n"
+    "  --format LIST       comma-separated (default tetgen):\n"
+    "                        tetgen     PREFIX.node/.ele/.face/.edge\n"
+    "                        neigh      PREFIX.neigh, each tet's neighbours (TetGen)\n"
+    "                        vtu        PREFIX.vtu (tetrahedra) and PREFIX.face.vtu\n"
+    "                                   (subfaces with their facet markers), binary\n"
+    "                                   (zlib, as VTK writes; ParaView, meshio)\n"
+    "                        vtu-ascii  the same two files as ASCII\n"
+    "                        mesh       PREFIX.mesh (Medit)\n"
+    "  -n, --neigh         also write PREFIX.neigh (as --format ...,neigh)\n"
+    "  -z, --zero-based    number the TetGen files' points, tets, faces and edges\n"
+    "                      from 0 (TetGen -z); .vtu is always 0-based, .mesh 1-based\n"
     "  --stats FILE.json   write run statistics (also on failure, and with status\n"
     "                      \"interrupted\" on SIGINT or SIGTERM); - is standard output\n"
     "  -q, -v              quiet (errors only) / verbose\n"
@@ -47,21 +57,25 @@ static int parse_formats(const char *s, unsigned *out) {
       f |= CDT3_FMT_TETGEN;
     else if (n == 3 && !strncmp(s, "vtu", 3))
       f |= CDT3_FMT_VTU;
+    else if (n == 9 && !strncmp(s, "vtu-ascii", 9))
+      f |= CDT3_FMT_VTU_ASCII;
     else if (n == 4 && !strncmp(s, "mesh", 4))
       f |= CDT3_FMT_MEDIT;
+    else if (n == 5 && !strncmp(s, "neigh", 5))
+      f |= CDT3_FMT_NEIGH;
     else
       return 1;
     s += n + (e ? 1 : 0);
   }
   *out = f;
-  return f ? 0 : 1;
+  return f && !((f & CDT3_FMT_VTU) && (f & CDT3_FMT_VTU_ASCII)) ? 0 : 1;
 }
 
 int cli_mesh(int argc, char **argv) {
   cdt3_options opt;
   cdt3_options_default(&opt);
   const char *in = NULL, *prefix = NULL, *stats_path = NULL;
-  unsigned formats = CDT3_FMT_TETGEN;
+  unsigned formats = CDT3_FMT_TETGEN, extra = 0;
   int verbose = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
@@ -102,8 +116,12 @@ int cli_mesh(int argc, char **argv) {
       opt.threads = (int)u, i++;
     } else if (!strcmp(a, "--format")) {
       if (!v || parse_formats(v, &formats))
-        return cli_fail(CDT3_EUSAGE, "--format takes a list of tetgen, vtu, mesh");
+        return cli_fail(CDT3_EUSAGE, "--format takes a list of tetgen, neigh, vtu or vtu-ascii, mesh");
       i++;
+    } else if (!strcmp(a, "-n") || !strcmp(a, "--neigh")) {
+      extra |= CDT3_FMT_NEIGH;
+    } else if (!strcmp(a, "-z") || !strcmp(a, "--zero-based")) {
+      extra |= CDT3_WRITE_ZERO_BASED;
     } else if (!strcmp(a, "--stats")) {
       if (!v) return cli_fail(CDT3_EUSAGE, "--stats needs a file name");
       stats_path = v, i++;
@@ -127,7 +145,7 @@ int cli_mesh(int argc, char **argv) {
   if (!owned_prefix) return cli_fail(CDT3_ELIMIT, "out of memory");
   prefix = owned_prefix;
   cli_outputs outs;
-  int refused = cli_outputs_mesh(&outs, prefix, formats, stats_path);
+  int refused = cli_outputs_mesh(&outs, prefix, formats | extra, stats_path);
   if (!refused) refused = cli_check_clobber(in, &outs);
   cdt3_ctx *ctx = refused ? NULL : cli_ctx(verbose);
   if (!ctx) {
@@ -160,7 +178,7 @@ int cli_mesh(int argc, char **argv) {
   st.time_read = t_read;
   if (!status) {
     double t1 = cdt3_seconds();
-    status = cdt3_mesh_write(ctx, mesh, prefix, formats);
+    status = cdt3_mesh_write(ctx, mesh, prefix, formats | extra);
     st.time_write = cdt3_seconds() - t1;
   }
   st.time_total = cdt3_seconds() - t0;

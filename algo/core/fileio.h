@@ -26,7 +26,7 @@ cdt3_status fileio_write_atomic(cdt3_ctx *ctx, const char *path, fileio_body_fn 
 /* A group of files committed together: each member is written under its
  * temporary name (members written in place, see above, are written at once);
  * commit renames all of them, abort removes the temporaries. */
-#define FILEIO_GROUP_MAX 8
+#define FILEIO_GROUP_MAX 16
 typedef struct fileio_group {
   cdt3_ctx *ctx;
   size_t n;

@@ -166,6 +166,21 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   return status;
 }
 
+/* A region's maximum volume asks for quality refinement, which cdt3 does not
+ * do: a warning (never silence) and event plc.region_max_volume_ignored. */
+static void warn_region_volumes(cdt3_ctx *ctx, const cdt3_plc *plc) {
+  uint32_t n = 0, first = 0;
+  for (uint32_t r = plc->nregions; r-- > 0;)
+    if (plc->region_maxvol[r] > 0) n++, first = r;
+  if (!n) return;
+  core_event_set(ctx, "plc.region_max_volume_ignored", n);
+  core_log(ctx, 0,
+           "%s%s%u region%s ask%s for a maximum tetrahedron volume (region %u: %g), ignored: cdt3 does "
+           "no quality refinement; use tetgen -rq on the output (see README, \"Quality meshes\")",
+           plc->name && plc->name[0] ? plc->name : "", plc->name && plc->name[0] ? ": " : "", n,
+           n == 1 ? "" : "s", n == 1 ? "s" : "", first + 1, plc->region_maxvol[first]);
+}
+
 cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
                                 cdt3_mesh **out, cdt3_stats *stats) {
   cdt3_stats local;
@@ -181,6 +196,7 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
     cdt3_options_default(&dflt);
     opt = &dflt;
   }
+  warn_region_volumes(ctx, plc);
   cdt3_status status;
   int p3fail = 0;
   if (plc->nfacets == 0 && plc->nsegments == 0)

@@ -113,6 +113,9 @@ cdt3_status cdt3_plc_add_facet(cdt3_plc *plc, uint32_t npolys, const uint32_t *s
 /* An explicit segment (an edge constraint that is not a facet boundary). */
 cdt3_status cdt3_plc_add_segment(cdt3_plc *plc, uint32_t a, uint32_t b, int marker);
 cdt3_status cdt3_plc_add_hole(cdt3_plc *plc, const double xyz[3]);
+/* A region point with its attribute. max_volume (> 0) is kept for the PLC
+ * writers, but cdt3 does no quality refinement: cdt3_tetrahedralize warns
+ * that it ignores it (event plc.region_max_volume_ignored). */
 cdt3_status cdt3_plc_add_region(cdt3_plc *plc, const double xyz[3], double attribute,
                                 double max_volume);
 
@@ -195,11 +198,20 @@ uint32_t cdt3_mesh_nedges(const cdt3_mesh *m);        /* subsegments */
 const uint32_t *cdt3_mesh_edges(const cdt3_mesh *m);  /* 2 per edge */
 const int32_t *cdt3_mesh_edge_markers(const cdt3_mesh *m); /* marker of the segment it lies on */
 
-enum { CDT3_FMT_TETGEN = 1, CDT3_FMT_VTU = 2, CDT3_FMT_MEDIT = 4 };
-/* Writes PREFIX.node/.ele/.face/.edge (TETGEN; with PREFIX.claims when the
- * mesh has claims, cdt3_mesh_point_carriers), PREFIX.vtu, PREFIX.mesh; every
- * file first under a temporary name, renamed only when all were written
- * (targets that are not regular files: in place, see cdt3_plc_write). */
+enum {
+  CDT3_FMT_TETGEN = 1,     /* PREFIX.node .ele .face .edge, with PREFIX.claims when the
+                              mesh has claims (cdt3_mesh_point_carriers) */
+  CDT3_FMT_VTU = 2,        /* PREFIX.vtu (tets) and PREFIX.face.vtu (subfaces, markers):
+                              binary, zlib-compressed, as VTK writes */
+  CDT3_FMT_MEDIT = 4,      /* PREFIX.mesh */
+  CDT3_FMT_NEIGH = 8,      /* PREFIX.neigh (TetGen): the neighbours of each tet */
+  CDT3_FMT_VTU_ASCII = 16, /* the two .vtu files as ASCII (instead of CDT3_FMT_VTU) */
+  CDT3_WRITE_ZERO_BASED = 256 /* not a file: TetGen files number from 0 (TetGen -z) */
+};
+/* Writes the files that formats names (an OR of the values above); every file
+ * first under a temporary name, renamed only when all were written
+ * (targets that are not regular files: in place, see cdt3_plc_write).
+ * CDT3_EUSAGE for no format, an unknown bit, or both VTU and VTU_ASCII. */
 cdt3_status cdt3_mesh_write(cdt3_ctx *ctx, const cdt3_mesh *m, const char *prefix,
                             unsigned formats);
 /* Reads a TetGen mesh PREFIX.node/.ele[/.face/.edge] (for tests and tools). */

@@ -15,6 +15,7 @@
 #define CDT3_IO_H
 
 #include "../core/core.h"
+#include "../core/fileio.h"
 #include "../plc/plc.h"
 
 #include <stddef.h>
@@ -81,6 +82,19 @@ cdt3_status io_write_poly(cdt3_ctx *ctx, const cdt3_plc *plc, const char *path);
 cdt3_status io_write_smesh(cdt3_ctx *ctx, const cdt3_plc *plc, const char *path);
 cdt3_status io_write_off(cdt3_ctx *ctx, const cdt3_plc *plc, const char *path);
 cdt3_status io_write_node(cdt3_ctx *ctx, const cdt3_plc *plc, const char *path);
+
+/* ---- mesh writers' parts (cdt3_mesh_write in io_write_mesh.c). */
+
+/* Adds the two VTK XML files of m to the group: tets_path (the tetrahedra)
+ * and faces_path (the subfaces over the same points), binary (zlib blocks,
+ * raw appended, as VTK writes) or ascii. On failure the group is aborted. */
+cdt3_status io_vtu_add(fileio_group *g, const cdt3_mesh *m, const char *tets_path,
+                       const char *faces_path, int ascii);
+/* Neighbours of every tet of m: (*out)[4t+i] is the tet across the face
+ * opposite vertex i of tet t, UINT32_MAX on the boundary. *out is the
+ * caller's (core_free). CDT3_ELIMIT out of memory; CDT3_EFAIL when a
+ * triangle bounds three tets. */
+cdt3_status io_tet_neighbours(cdt3_ctx *ctx, const cdt3_mesh *m, uint32_t **out);
 
 /* ---- small shared helpers. */
 

@@ -1,8 +1,8 @@
 /* io_write_mesh.c -- mesh writers (docs/formats.md): TetGen .node/.ele/.face/
- * .edge (1-based) and the claims .claims, VTK XML .vtu (ASCII UnstructuredGrid of the tetrahedra,
- * point data "kind" and "marker", cell data "region"), Medit .mesh (ASCII,
- * double precision). All files of one call form one fileio group: they
- * appear together or not at all. Coordinates use %.17g (bit-exact). */
+ * .edge/.neigh (1-based, or 0-based as TetGen's -z) and the claims .claims
+ * (always 1-based), VTK XML .vtu (io_vtu.c), Medit .mesh (ASCII, double
+ * precision). All files of one call form one fileio group: they appear
+ * together or not at all. Coordinates use %.17g (bit-exact). */
 #include "../core/fileio.h"
 #include "../core/mesh.h"
 #include "io.h"
@@ -11,8 +11,17 @@
 #include <stdio.h>
 #include <string.h>
 
+/* What the TetGen bodies read: the mesh, the first index, the neighbours. */
+typedef struct wr_arg {
+  const cdt3_mesh *m;
+  unsigned base;       /* 1, or 0 with CDT3_WRITE_ZERO_BASED */
+  const uint32_t *nb;  /* io_tet_neighbours, for .neigh */
+} wr_arg;
+
 static int body_node(FILE *f, void *arg) {
-  const cdt3_mesh *m = arg;
+  const wr_arg *w = arg;
+  const cdt3_mesh *m = w->m;
+  unsigned b = w->base;
   /* "with claims": PREFIX.claims belongs to this mesh (a reader ignores a
    * .claims file beside a .node that does not say so: a stale one) */
   fprintf(f, "# cdt3 mesh points%s; attribute: point kind (0 input, 1 segment, 2 facet, 3 volume)\n",
@@ -20,18 +29,20 @@ static int body_node(FILE *f, void *arg) {
   fprintf(f, "%u 3 1 1\n", m->npoints);
   for (uint32_t i = 0; i < m->npoints; i++) {
     const double *x = m->xyz + 3 * (size_t)i;
-    fprintf(f, "%u %.17g %.17g %.17g %u %d\n", i + 1, x[0], x[1], x[2], (unsigned)m->kind[i],
+    fprintf(f, "%u %.17g %.17g %.17g %u %d\n", i + b, x[0], x[1], x[2], (unsigned)m->kind[i],
             (int)m->point_marker[i]);
   }
   return 0;
 }
 
 static int body_ele(FILE *f, void *arg) {
-  const cdt3_mesh *m = arg;
+  const wr_arg *w = arg;
+  const cdt3_mesh *m = w->m;
+  unsigned b = w->base;
   fprintf(f, "%u 4 %d\n", m->ntets, m->tet_region ? 1 : 0);
   for (uint32_t i = 0; i < m->ntets; i++) {
     const uint32_t *t = m->tet + 4 * (size_t)i;
-    fprintf(f, "%u %u %u %u %u", i + 1, t[0] + 1, t[1] + 1, t[2] + 1, t[3] + 1);
+    fprintf(f, "%u %u %u %u %u", i + b, t[0] + b, t[1] + b, t[2] + b, t[3] + b);
     if (m->tet_region) fprintf(f, " %.17g", m->tet_region[i]);
     fputc('\n', f);
   }
@@ -39,30 +50,36 @@ static int body_ele(FILE *f, void *arg) {
 }
 
 static int body_face(FILE *f, void *arg) {
-  const cdt3_mesh *m = arg;
+  const wr_arg *w = arg;
+  const cdt3_mesh *m = w->m;
+  unsigned b = w->base;
   fprintf(f, "%u 1\n", m->nfaces);
   for (uint32_t i = 0; i < m->nfaces; i++) {
     const uint32_t *t = m->face + 3 * (size_t)i;
-    fprintf(f, "%u %u %u %u %d\n", i + 1, t[0] + 1, t[1] + 1, t[2] + 1, (int)m->face_marker[i]);
+    fprintf(f, "%u %u %u %u %d\n", i + b, t[0] + b, t[1] + b, t[2] + b, (int)m->face_marker[i]);
   }
   return 0;
 }
 
 static int body_edge(FILE *f, void *arg) {
-  const cdt3_mesh *m = arg;
+  const wr_arg *w = arg;
+  const cdt3_mesh *m = w->m;
+  unsigned b = w->base;
   fprintf(f, "%u 1\n", m->nedges);
   for (uint32_t i = 0; i < m->nedges; i++) {
     const uint32_t *e = m->edge + 2 * (size_t)i;
-    fprintf(f, "%u %u %u %d\n", i + 1, e[0] + 1, e[1] + 1, (int)m->edge_marker[i]);
+    fprintf(f, "%u %u %u %d\n", i + b, e[0] + b, e[1] + b, (int)m->edge_marker[i]);
   }
   return 0;
 }
 
 /* The mesher's claims (docs/formats.md): per Steiner point its kind and
  * carrier (segment: its two input endpoints; facet: the input facet, 1-based),
- * per .face row its input facet (0: a convex hull face). 0 = none. */
+ * per .face row its input facet (0: a convex hull face). 0 = none. Always
+ * 1-based: row k of .node is point k, whatever the .node's first index. */
 static int body_claims(FILE *f, void *arg) {
-  const cdt3_mesh *m = arg;
+  const wr_arg *w = arg;
+  const cdt3_mesh *m = w->m;
   uint32_t ns = 0;
   for (uint32_t i = 0; i < m->npoints; i++) ns += m->kind[i] != CDT3_POINT_INPUT;
   fprintf(f, "# cdt3 claims: carrier of every Steiner point, input facet of every .face row\n");
@@ -79,46 +96,24 @@ static int body_claims(FILE *f, void *arg) {
   return 0;
 }
 
-static int body_vtu(FILE *f, void *arg) {
-  const cdt3_mesh *m = arg;
-  fprintf(f, "<?xml version=\"1.0\"?>\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-             "  <UnstructuredGrid>\n"
-             "    <Piece NumberOfPoints=\"%u\" NumberOfCells=\"%u\">\n",
-          m->npoints, m->ntets);
-  fprintf(f, "      <PointData Scalars=\"kind\">\n"
-             "        <DataArray type=\"UInt8\" Name=\"kind\" format=\"ascii\">\n");
-  for (uint32_t i = 0; i < m->npoints; i++) fprintf(f, "%u\n", (unsigned)m->kind[i]);
-  fprintf(f, "        </DataArray>\n"
-             "        <DataArray type=\"Int32\" Name=\"marker\" format=\"ascii\">\n");
-  for (uint32_t i = 0; i < m->npoints; i++) fprintf(f, "%d\n", (int)m->point_marker[i]);
-  fprintf(f, "        </DataArray>\n      </PointData>\n");
-  if (m->tet_region) {
-    fprintf(f, "      <CellData Scalars=\"region\">\n"
-               "        <DataArray type=\"Float64\" Name=\"region\" format=\"ascii\">\n");
-    for (uint32_t i = 0; i < m->ntets; i++) fprintf(f, "%.17g\n", m->tet_region[i]);
-    fprintf(f, "        </DataArray>\n      </CellData>\n");
-  }
-  fprintf(f, "      <Points>\n"
-             "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-  for (uint32_t i = 0; i < m->npoints; i++) {
-    const double *x = m->xyz + 3 * (size_t)i;
-    fprintf(f, "%.17g %.17g %.17g\n", x[0], x[1], x[2]);
-  }
-  fprintf(f, "        </DataArray>\n      </Points>\n      <Cells>\n"
-             "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+/* TetGen's .neigh: per tet, the neighbour opposite each of its 4 vertices,
+ * -1 where that face is on the boundary. */
+static int body_neigh(FILE *f, void *arg) {
+  const wr_arg *w = arg;
+  const cdt3_mesh *m = w->m;
+  unsigned b = w->base;
+  fprintf(f, "%u 4\n", m->ntets);
   for (uint32_t i = 0; i < m->ntets; i++) {
-    const uint32_t *t = m->tet + 4 * (size_t)i;
-    fprintf(f, "%u %u %u %u\n", t[0], t[1], t[2], t[3]);
+    fprintf(f, "%u", i + b);
+    for (int j = 0; j < 4; j++) {
+      uint32_t n = w->nb[4 * (size_t)i + (size_t)j];
+      if (n == UINT32_MAX)
+        fputs(" -1", f);
+      else
+        fprintf(f, " %u", n + b);
+    }
+    fputc('\n', f);
   }
-  fprintf(f, "        </DataArray>\n"
-             "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (uint32_t i = 0; i < m->ntets; i++) fprintf(f, "%llu\n", 4ULL * (i + 1));
-  fprintf(f, "        </DataArray>\n"
-             "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-  for (uint32_t i = 0; i < m->ntets; i++) fputs("10\n", f); /* VTK_TETRA */
-  fprintf(f, "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
-             "</VTKFile>\n");
   return 0;
 }
 
@@ -128,7 +123,8 @@ static int region_ref(double a) {
 }
 
 static int body_medit(FILE *f, void *arg) {
-  const cdt3_mesh *m = arg;
+  const wr_arg *w = arg;
+  const cdt3_mesh *m = w->m;
   fprintf(f, "MeshVersionFormatted 2\nDimension 3\nVertices\n%u\n", m->npoints);
   for (uint32_t i = 0; i < m->npoints; i++) {
     const double *x = m->xyz + 3 * (size_t)i;
@@ -154,44 +150,73 @@ static int body_medit(FILE *f, void *arg) {
   return 0;
 }
 
+/* PREFIX + ext, from the context allocator (NULL: out of memory). */
+static char *join(cdt3_ctx *ctx, const char *prefix, const char *ext) {
+  size_t n = strlen(prefix), e = strlen(ext);
+  char *path = core_malloc(ctx, n + e + 1);
+  if (path) {
+    memcpy(path, prefix, n);
+    memcpy(path + n, ext, e + 1);
+  }
+  return path;
+}
+
 /* Adds PREFIX.ext to the group. */
 static cdt3_status add(fileio_group *g, const char *prefix, const char *ext, fileio_body_fn body,
-                       const cdt3_mesh *m) {
-  size_t n = strlen(prefix), e = strlen(ext);
-  char *path = core_malloc(g->ctx, n + e + 1);
+                       wr_arg *w) {
+  char *path = join(g->ctx, prefix, ext);
   if (!path) {
     fileio_group_abort(g);
     return CDT3_ELIMIT;
   }
-  memcpy(path, prefix, n);
-  memcpy(path + n, ext, e + 1);
-  /* The bodies only read the mesh; fileio's callback type is not const. */
-  union {
-    const cdt3_mesh *c;
-    void *v;
-  } arg = {m};
-  cdt3_status st = fileio_group_add(g, path, body, arg.v);
+  cdt3_status st = fileio_group_add(g, path, body, w);
   core_free(g->ctx, path);
+  return st;
+}
+
+static cdt3_status add_vtu(fileio_group *g, const cdt3_mesh *m, const char *prefix, int ascii) {
+  char *tets = join(g->ctx, prefix, ".vtu"), *faces = join(g->ctx, prefix, ".face.vtu");
+  cdt3_status st = CDT3_ELIMIT;
+  if (tets && faces)
+    st = io_vtu_add(g, m, tets, faces, ascii);
+  else
+    fileio_group_abort(g);
+  core_free(g->ctx, tets);
+  core_free(g->ctx, faces);
   return st;
 }
 
 cdt3_status cdt3_mesh_write(cdt3_ctx *ctx, const cdt3_mesh *m, const char *prefix,
                             unsigned formats) {
-  if (!formats || (formats & ~(unsigned)(CDT3_FMT_TETGEN | CDT3_FMT_VTU | CDT3_FMT_MEDIT)))
+  const unsigned known = CDT3_FMT_TETGEN | CDT3_FMT_VTU | CDT3_FMT_MEDIT | CDT3_FMT_NEIGH |
+                         CDT3_FMT_VTU_ASCII | CDT3_WRITE_ZERO_BASED;
+  if (!(formats & ~(unsigned)CDT3_WRITE_ZERO_BASED) || (formats & ~known))
     return core_error(ctx, CDT3_EUSAGE, "%s: no or unknown mesh output formats (0x%x)", prefix,
                       formats);
+  if ((formats & CDT3_FMT_VTU) && (formats & CDT3_FMT_VTU_ASCII))
+    return core_error(ctx, CDT3_EUSAGE, "%s: the .vtu is binary or ASCII, not both", prefix);
+  wr_arg w = {m, (formats & CDT3_WRITE_ZERO_BASED) ? 0u : 1u, NULL};
+  uint32_t *nb = NULL;
+  if (formats & CDT3_FMT_NEIGH) {
+    cdt3_status s = io_tet_neighbours(ctx, m, &nb);
+    if (s) return s;
+    w.nb = nb;
+  }
   fileio_group g;
   fileio_group_init(&g, ctx);
   cdt3_status st = CDT3_OK;
   if (formats & CDT3_FMT_TETGEN) {
-    st = add(&g, prefix, ".node", body_node, m);
-    if (!st) st = add(&g, prefix, ".ele", body_ele, m);
-    if (!st) st = add(&g, prefix, ".face", body_face, m);
-    if (!st) st = add(&g, prefix, ".edge", body_edge, m);
-    if (!st && m->has_carriers) st = add(&g, prefix, ".claims", body_claims, m);
+    st = add(&g, prefix, ".node", body_node, &w);
+    if (!st) st = add(&g, prefix, ".ele", body_ele, &w);
+    if (!st) st = add(&g, prefix, ".face", body_face, &w);
+    if (!st) st = add(&g, prefix, ".edge", body_edge, &w);
+    if (!st && m->has_carriers) st = add(&g, prefix, ".claims", body_claims, &w);
   }
-  if (!st && (formats & CDT3_FMT_VTU)) st = add(&g, prefix, ".vtu", body_vtu, m);
-  if (!st && (formats & CDT3_FMT_MEDIT)) st = add(&g, prefix, ".mesh", body_medit, m);
+  if (!st && (formats & CDT3_FMT_NEIGH)) st = add(&g, prefix, ".neigh", body_neigh, &w);
+  if (!st && (formats & (CDT3_FMT_VTU | CDT3_FMT_VTU_ASCII)))
+    st = add_vtu(&g, m, prefix, (formats & CDT3_FMT_VTU_ASCII) != 0);
+  if (!st && (formats & CDT3_FMT_MEDIT)) st = add(&g, prefix, ".mesh", body_medit, &w);
+  core_free(ctx, nb);
   if (st) return st; /* fileio_group_add aborted the group */
   return fileio_group_commit(&g);
 }

@@ -45,6 +45,23 @@ static int test_failures_, test_checks_;
     exit(77);                                                                         \
   } while (0)
 
+/* An allocator (cdt3_alloc_fn) that refuses every allocation after the
+ * first `budget` ones, for out-of-memory sweeps: ud is a test_budget. */
+typedef struct test_budget {
+  long budget;
+} test_budget;
+
+static inline void *test_budgeted(void *ud, void *p, size_t old, size_t n) {
+  test_budget *b = (test_budget *)ud;
+  (void)old;
+  if (n == 0) {
+    free(p);
+    return NULL;
+  }
+  if (b->budget-- <= 0) return NULL;
+  return realloc(p, n);
+}
+
 static inline int test_done(const char *name) {
   printf("%s: %d checks, %d failed\n", name, test_checks_, test_failures_);
   return test_failures_ ? 1 : 0;

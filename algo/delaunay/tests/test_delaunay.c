@@ -467,27 +467,13 @@ static void test_big(void) {
 
 /* Out of memory anywhere in dt_build and dt_insert: a clean CDT3_ELIMIT, no
  * leak, no crash (every allocation budget until one run succeeds). */
-typedef struct {
-  long budget;
-} fail_alloc;
-static void *failing(void *ud, void *p, size_t old, size_t n) {
-  fail_alloc *fa = ud;
-  (void)old;
-  if (n == 0) {
-    free(p);
-    return NULL;
-  }
-  if (fa->budget-- <= 0) return NULL;
-  return realloc(p, n);
-}
-
 static void test_oom(void) {
   uint32_t n = 3000;
   double *p = gen_uniform(n);
   int ok_runs = 0, fail_runs = 0, clean = 1;
   for (long budget = 0; budget < 400 && !ok_runs; budget++) {
-    fail_alloc fa = {budget};
-    cdt3_ctx *c = cdt3_ctx_new(failing, &fa);
+    test_budget fa = {budget};
+    cdt3_ctx *c = cdt3_ctx_new(test_budgeted, &fa);
     if (!c) continue;
     dt_tess T;
     cdt3_status st = dt_init(&T, c, p, n, 1);

@@ -485,28 +485,13 @@ static void test_ply(void) {
 
 /* ------------------------------------------------------------ OOM */
 
-typedef struct {
-  long budget;
-} budget_alloc;
-
-static void *budgeted(void *ud, void *p, size_t old, size_t n) {
-  budget_alloc *b = ud;
-  (void)old;
-  if (n == 0) {
-    free(p);
-    return NULL;
-  }
-  if (b->budget-- <= 0) return NULL;
-  return realloc(p, n);
-}
-
 static void test_oom(void) {
   const char *poly = "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n2 0\n1 1\n3 1 2 3\n"
                      "1 0.1 0.1 0\n2\n3 1 2 4\n1 4\n0\n1\n1 .1 .1 .1 1 1\n";
   int ok = 0, limits = 0;
   for (long k = 0; k < 200 && !ok; k++) {
-    budget_alloc b = {k};
-    cdt3_ctx *c = cdt3_ctx_new(budgeted, &b);
+    test_budget b = {k};
+    cdt3_ctx *c = cdt3_ctx_new(test_budgeted, &b);
     if (!c) continue;
     cdt3_plc *p = NULL;
     cdt3_status st = io_read_mem(c, "m.poly", IO_FMT_POLY, poly, strlen(poly), &p);

@@ -250,11 +250,12 @@ static void test_mesh(void) {
   for (int regions = 0; regions < 2; regions++) {
     cdt3_mesh *m = small_mesh(regions);
     const char *prefix = in_dir(regions ? "mr" : "m");
-    cdt3_status st = cdt3_mesh_write(ctx, m, prefix, CDT3_FMT_TETGEN | CDT3_FMT_VTU | CDT3_FMT_MEDIT);
+    cdt3_status st = cdt3_mesh_write(ctx, m, prefix, CDT3_FMT_TETGEN | CDT3_FMT_VTU | CDT3_FMT_MEDIT |
+                                                         CDT3_FMT_NEIGH);
     CHECKF(st == CDT3_OK, "%s", cdt3_ctx_error(ctx));
-    static const char *const ext[] = {".node", ".ele", ".face", ".edge", ".vtu", ".mesh"};
+    static const char *const ext[] = {".node", ".ele", ".face", ".edge", ".vtu", ".mesh", ".neigh", ".face.vtu"};
     char path[300];
-    for (int i = 0; i < 6; i++) {
+    for (int i = 0; i < 8; i++) {
       snprintf(path, sizeof path, "%s%s", prefix, ext[i]);
       CHECKF(exists(path), "%s missing", path);
     }
@@ -339,6 +340,9 @@ static void test_mesh(void) {
   rmdir(in_dir("g.vtu"));
   CHECK(cdt3_mesh_write(ctx, m, in_dir("no/dir/g"), CDT3_FMT_TETGEN) == CDT3_EIO);
   CHECK(cdt3_mesh_write(ctx, m, in_dir("g"), 0) == CDT3_EUSAGE);
+  CHECK(cdt3_mesh_write(ctx, m, in_dir("g"), CDT3_WRITE_ZERO_BASED) == CDT3_EUSAGE);
+  CHECK(cdt3_mesh_write(ctx, m, in_dir("g"), CDT3_FMT_VTU | CDT3_FMT_VTU_ASCII) == CDT3_EUSAGE);
+  CHECK(cdt3_mesh_write(ctx, m, in_dir("g"), 1u << 20) == CDT3_EUSAGE);
   cdt3_mesh_free(m);
 
   /* bad mesh files: message with FILE:LINE:, nothing returned */
@@ -371,6 +375,38 @@ static void test_mesh(void) {
   CHECK(cdt3_mesh_read(ctx, in_dir("b"), &r) == CDT3_EINPUT && strstr(cdt3_ctx_error(ctx), "cannot open"));
 }
 
+/* Out of memory anywhere in cdt3_mesh_write (the neighbours, the zlib
+ * blocks, the subfaces' point map, the paths): CDT3_ELIMIT, no file left,
+ * nothing leaked; with enough memory every file. */
+static void test_write_oom(void) {
+  static const char *const ext[] = {".node", ".ele", ".face", ".edge", ".neigh", ".vtu", ".face.vtu", ".mesh"};
+  const unsigned all = CDT3_FMT_TETGEN | CDT3_FMT_NEIGH | CDT3_FMT_VTU | CDT3_FMT_MEDIT;
+  cdt3_mesh *m = small_mesh(1);
+  int ok = 0, limits = 0;
+  for (long k = 0; k < 400 && !ok; k++) {
+    test_budget b = {k};
+    cdt3_ctx *c = cdt3_ctx_new(test_budgeted, &b);
+    if (!c) continue;
+    cdt3_status st = cdt3_mesh_write(c, m, in_dir("oom"), all);
+    char path[300];
+    if (st == CDT3_OK) {
+      ok = 1;
+    } else {
+      CHECKF(st == CDT3_ELIMIT, "budget %ld: status %d (%s)", k, (int)st, cdt3_ctx_error(c));
+      limits++;
+      for (int i = 0; i < 8; i++) {
+        snprintf(path, sizeof path, "%s%s", in_dir("oom"), ext[i]);
+        CHECKF(!exists(path), "budget %ld: %s left behind", k, path);
+      }
+      CHECKF(temporaries_left() == 0, "budget %ld: temporaries left behind", k);
+    }
+    CHECKF(cdt3_ctx_bytes(c) == 0, "budget %ld: %zu bytes leaked", k, cdt3_ctx_bytes(c));
+    cdt3_ctx_free(c);
+  }
+  CHECK(ok && limits > 10);
+  cdt3_mesh_free(m);
+}
+
 int main(void) {
   ctx = cdt3_ctx_new(NULL, NULL);
   REQUIRE(ctx);
@@ -378,6 +414,7 @@ int main(void) {
   REQUIRE(mkdtemp(dir));
   test_plc_round_trips();
   test_mesh();
+  test_write_oom();
   CHECKF(cdt3_ctx_bytes(ctx) == 0, "%zu bytes leaked", cdt3_ctx_bytes(ctx));
   cdt3_ctx_free(ctx);
   char cmd[128];
