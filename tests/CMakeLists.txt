@@ -8,4 +8,8 @@ set_tests_properties(shared_build PROPERTIES FIXTURES_SETUP shared_build RESOURC
 cdt3_script_test(install_shared tests/install/run.sh ARGS ${CMAKE_BINARY_DIR}/shared-build
                  LABELS install nosan)
 set_tests_properties(install_shared PROPERTIES FIXTURES_REQUIRED shared_build RESOURCE_LOCK shared_build)
+# The Python package: pip install ./python into a fresh venv (reusing the
+# shared build), then its pytest suite.
+cdt3_script_test(python_package python/tests/run.sh LABELS install nosan python)
+set_tests_properties(python_package PROPERTIES FIXTURES_REQUIRED shared_build RESOURCE_LOCK shared_build)
 add_subdirectory(e2e)
