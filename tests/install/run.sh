@@ -51,10 +51,13 @@ if [ $shared = 0 ]; then
   check "pkg-config consumer (static)" "$("$tmp/consumer2")"
   exit 0
 fi
-readelf -d "$tmp/consumer2" | grep -q 'NEEDED.*\[libcdt3\.so\.0\]' \
+# (grep on saved output: grep -q ending a pipe early is a SIGPIPE under pipefail)
+readelf -d "$tmp/consumer2" > "$tmp/dyn2"
+grep -q 'NEEDED.*\[libcdt3\.so\.0\]' "$tmp/dyn2" \
   || { echo "FAIL: the pkg-config consumer did not link libcdt3.so"; readelf -d "$tmp/consumer2"; exit 1; }
 check "pkg-config consumer (shared)" "$(LD_LIBRARY_PATH=$p/lib "$tmp/consumer2")"
-LD_LIBRARY_PATH=$p/lib ldd "$tmp/consumer2" | grep -q "libcdt3.so.0 => $p/lib/libcdt3.so.0" \
+LD_LIBRARY_PATH=$p/lib ldd "$tmp/consumer2" > "$tmp/ldd2"
+grep -q "libcdt3.so.0 => $p/lib/libcdt3.so.0" "$tmp/ldd2" \
   || { echo "FAIL: libcdt3.so.0 not taken from the prefix"; exit 1; }
 # the exported symbols: the functions cdt3.h declares, nothing else
 nm -D --defined-only "$p/lib/libcdt3.so" | awk '{print $3}' | sort -u > "$tmp/exported"
@@ -67,5 +70,6 @@ echo "libcdt3.so exports the $(wc -l < "$tmp/declared") functions of cdt3.h only
 # static linking from the same prefix: -Bstatic picks libcdt3.a, --static adds its dependencies
 cc "$src/tests/install/consumer.c" -o "$tmp/consumer3" $(pkg-config --cflags cdt3) \
   -L"$p/lib" -Wl,-Bstatic -lcdt3 -Wl,-Bdynamic $(pkg-config --libs-only-other --libs-only-l --static cdt3 | sed 's/-lcdt3//')
-readelf -d "$tmp/consumer3" | grep -q 'NEEDED.*libcdt3' && { echo "FAIL: consumer3 is not static in libcdt3"; exit 1; }
+readelf -d "$tmp/consumer3" > "$tmp/dyn3"
+grep -q 'NEEDED.*libcdt3' "$tmp/dyn3" && { echo "FAIL: consumer3 is not static in libcdt3"; exit 1; }
 check "pkg-config --static consumer" "$("$tmp/consumer3")"
