@@ -67,7 +67,7 @@ inputs=("$tmp/two.poly" "$tmp/cloud.node" examples/cube.poly)
 [ -f /usr/share/doc/tetgen/examples/example.poly ] && inputs+=(/usr/share/doc/tetgen/examples/example.poly)
 for in in "${inputs[@]}"; do
   name=$(basename "${in%.*}")
-  o=$tmp/$name
+  o=$tmp/out-$name
   if ! "$bin/cdt3" mesh "$in" -o "$o" --format tetgen,vtu,neigh -q \
      || ! "$bin/cdt3" mesh "$in" -o "$o.z" --format tetgen --neigh -z -q \
      || ! "$bin/cdt3" mesh "$in" -o "$o.a" --format vtu-ascii -q; then
@@ -76,7 +76,7 @@ for in in "${inputs[@]}"; do
   echo "== $name"
   "$py" tests/e2e/outputs.py "$o" "$o.z" "$o.a" || fail=1
 done
-b=$(stat -c %s "$tmp/cloud.vtu") a=$(stat -c %s "$tmp/cloud.a.vtu")
+b=$(stat -c %s "$tmp/out-cloud.vtu") a=$(stat -c %s "$tmp/out-cloud.a.vtu")
 echo "cloud: binary .vtu $b bytes, ASCII $a bytes"
 [ $((b * 2)) -lt "$a" ] || { echo "FAIL: the binary .vtu is not under half the ASCII one"; fail=1; }
 # usage errors
