@@ -47,7 +47,9 @@ vf_test(test_vf_gaps SOURCES tests/test_vf_gaps.c)
 # The verifier's PLC readers against libcdt3's: built-in cases here, every
 # corpus file in verify_plcread_corpus (the script passes the files).
 vf_test(test_vf_plcread SOURCES tests/test_vf_plcread.c)
-target_include_directories(test_vf_plcread PRIVATE ${PROJECT_SOURCE_DIR}/algo)
+if(TARGET test_vf_plcread) # not with CDT3_TESTS=OFF
+  target_include_directories(test_vf_plcread PRIVATE ${PROJECT_SOURCE_DIR}/algo)
+endif()
 # 65000 separate parts: more location work than the first version's cap allowed
 vf_test(test_vf_gaps_many_parts EXE test_vf_gaps ARGS --many-parts LABELS slow)
 cdt3_script_test(verify_plcread_corpus verify/tests/plcread_corpus.sh)
