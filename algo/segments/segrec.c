@@ -295,7 +295,8 @@ static cdt3_status stamps_fit(seg_state *st) {
 }
 
 static cdt3_status tets_push(seg_state *st, uint32_t t) {
-  if (core_grow(st->ctx, (void **)&st->tets, &st->cap_tets, st->ntets + 1, sizeof(uint32_t)))
+  if (st->ntets == st->cap_tets &&
+      core_grow(st->ctx, (void **)&st->tets, &st->cap_tets, st->ntets + 1, sizeof(uint32_t)))
     return CDT3_ELIMIT;
   st->tets[st->ntets++] = t;
   st->tstamp[t] = st->epoch;
@@ -326,13 +327,30 @@ static cdt3_status star(seg_state *st, uint32_t v) {
   return CDT3_OK;
 }
 
-/* Is {a, b} an edge of the tetrahedralization? Uses a fresh epoch. */
+/* Is {a, b} an edge of the tetrahedralization? Walks a's star (into
+ * st->tets, in a fresh epoch) and stops at the first tet holding b. */
 static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes) {
-  cdt3_status s = stamps_fit(st);
-  if (!s) s = star(st, a);
+  segdt *d = st->dt;
   *yes = 0;
-  for (size_t k = 0; !s && k < st->ntets && !*yes; k++)
-    if (corner_of(segdt_tet(st->dt, st->tets[k]), b) >= 0) *yes = 1;
+  cdt3_status s = stamps_fit(st);
+  st->ntets = 0;
+  if (!s) s = tets_push(st, segdt_vertex_tet(d, a));
+  for (size_t k = 0; !s && k < st->ntets; k++) {
+    const uint32_t *t = segdt_tet(d, st->tets[k]);
+    int c = -1;
+    for (int i = 0; i < 4; i++) {
+      if (t[i] == b) {
+        *yes = 1;
+        return CDT3_OK;
+      }
+      if (t[i] == a) c = i;
+    }
+    for (int i = 0; !s && i < 4; i++) {
+      if (i == c) continue; /* the face opposite a does not contain it */
+      uint32_t n = segdt_adj(d, st->tets[k], i);
+      if (st->tstamp[n] != st->epoch) s = tets_push(st, n);
+    }
+  }
   return s;
 }
 
@@ -431,7 +449,7 @@ static int in_conflict(const segdt *d, const uint32_t *t, const double *p, uint3
 }
 
 static cdt3_status cav_push(seg_state *st, uint32_t t) {
-  if (core_grow(st->ctx, (void **)&st->cav, &st->cap_cav, st->ncav + 1, sizeof(uint32_t)))
+  if (st->ncav == st->cap_cav && core_grow(st->ctx, (void **)&st->cav, &st->cap_cav, st->ncav + 1, sizeof(uint32_t)))
     return CDT3_ELIMIT;
   st->cav[st->ncav++] = t;
   st->tstamp[t] = st->epoch;
