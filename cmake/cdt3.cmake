@@ -12,6 +12,14 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     add_compile_options(-Werror)
   endif()
 endif()
+# Self-checks of invariants that input must never break (e.g. a merged
+# duplicate point referenced again): on in Debug and sanitizer builds, where
+# they end the run with an internal error instead of passing silently.
+if(CDT3_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_compile_definitions(CDT3_CHECKS=1)
+else()
+  add_compile_definitions(CDT3_CHECKS=0)
+endif()
 if(CDT3_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)

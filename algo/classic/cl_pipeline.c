@@ -108,6 +108,7 @@ cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_opt
     double t1 = core_now();
     status = dt_init(&T, ctx, plc->xyz, plc->npoints, o.seed);
     have_dt = !status;
+    if (!status && pp->ndup) status = dt_set_skip(&T, pp->rep); /* merged points are no vertex */
     dt_build_opt bo = {o.threads > 0 ? o.threads : 1};
     if (!status) status = dt_build(&T, &bo);
     if (!status) status = dt_vmap_build(&T);

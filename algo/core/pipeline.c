@@ -39,7 +39,11 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
                                cdt3_mesh **out, cdt3_stats *st) {
   dt_tess T;
   double t1 = core_now();
+  uint32_t *rep = NULL, ndup = 0;
   cdt3_status status = dt_init(&T, ctx, plc->xyz, plc->npoints, opt->seed);
+  if (!status) status = plc_point_reps(plc, &rep, &ndup); /* the one rule for duplicates */
+  if (!status && ndup) status = dt_set_skip(&T, rep);
+  core_free(ctx, rep);
   dt_build_opt bo = {opt->threads > 0 ? opt->threads : 1};
   if (!status) status = dt_build(&T, &bo);
   if (!status) {
@@ -113,6 +117,22 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
   return status;
 }
 
+#if CDT3_CHECKS
+/* Self-check: no tetrahedron, face or edge of the output uses a point merged
+ * into another (it is never a vertex of any phase). */
+static cdt3_status check_merged_unused(cdt3_ctx *ctx, const plc_prep *pp, const cdt3_mesh *m) {
+  const uint32_t *lists[3] = {m->tet, m->face, m->edge};
+  const size_t lens[3] = {4 * (size_t)m->ntets, 3 * (size_t)m->nfaces, 2 * (size_t)m->nedges};
+  for (int k = 0; k < 3; k++)
+    for (size_t i = 0; i < lens[k]; i++) {
+      uint32_t v = lists[k][i];
+      if (v < pp->npoints && pp->rep[v] != v)
+        return core_error(ctx, CDT3_EFAIL, "internal error: the mesh uses merged point %u", v);
+    }
+  return CDT3_OK;
+}
+#endif
+
 /* A PLC with facets or segments: preparation (validity checks, facet
  * merging, facet CDTs), phase 1, phase 2 (segment recovery), then phase 3,
  * carving and the output (facets_and_carve). */
@@ -142,6 +162,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
     if (!status) status = plc_tiebreak_rank(pp, &rank, NULL);
     if (!status && rank) status = dt_set_rank(&T, rank);
     core_free(ctx, rank);
+    if (!status && pp->ndup) status = dt_set_skip(&T, pp->rep); /* merged points are no vertex */
     dt_build_opt bo = {opt->threads > 0 ? opt->threads : 1};
     if (!status) status = dt_build(&T, &bo);
     if (!status) status = dt_vmap_build(&T);
@@ -159,6 +180,12 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   if (!status) status = fct_set_complete(fs); /* phase 3 reads every facet's CDT */
   ctx->mute_warnings = 0;
   if (!status) status = facets_and_carve(ctx, pp, fs, &ss, &T, opt, out, st, route, p3fail);
+#if CDT3_CHECKS
+  if (!status && pp->ndup && (status = check_merged_unused(ctx, pp, *out))) {
+    cdt3_mesh_free(*out);
+    *out = NULL;
+  }
+#endif
   seg_state_free(&ss);
   if (have_dt) dt_free(&T);
   fct_set_free(fs);

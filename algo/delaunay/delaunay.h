@@ -95,6 +95,9 @@ typedef struct dt_tess {
   /* duplicates met by dt_build: pairs (point, the vertex it coincides with) */
   uint32_t ndups;
   uint32_t *dups;
+  /* input points dt_build leaves out (skip[v] != 0: merged into another
+   * point by the caller); NULL: none. Owned by T, set by dt_set_skip. */
+  uint8_t *skip;
   /* tie-break rank of each input point (ninput entries; NULL: rank = id).
    * Owned by T, set only by dt_set_rank before dt_build. */
   uint32_t *rank;
@@ -121,6 +124,11 @@ void dt_free(dt_tess *T);
  * permutation of 0..ninput-1; call before dt_build (no tets, no appended
  * points). CDT3_EFAIL (nothing changed) otherwise; CDT3_ELIMIT out of memory. */
 cdt3_status dt_set_rank(dt_tess *T, const uint32_t *rank);
+/* Leaves out the input points v with rep[v] != v (duplicates the caller
+ * merged into point rep[v]): dt_build never inserts them, so they are never a
+ * vertex; meeting a coincident point then is an internal error. Call before
+ * dt_build. CDT3_EFAIL when already built, CDT3_ELIMIT out of memory. */
+cdt3_status dt_set_skip(dt_tess *T, const uint32_t *rep);
 /* The tie-break rank of point v (see "Symbolic perturbation" above). */
 static inline uint32_t dt_rank(const dt_tess *T, uint32_t v) {
   return T->rank && v < T->ninput ? T->rank[v] : v;
@@ -132,10 +140,11 @@ typedef struct dt_build_opt {
   int threads;     /* >= 1; the result does not depend on it (reserved: 1 is used) */
 } dt_build_opt;
 
-/* Delaunay tetrahedralization of all points of T (which has no tets yet):
- * BRIO rounds with Hilbert order inside each, walk from the last new tet.
- * Points that coincide with an earlier one are not inserted (recorded in
- * T->dups, warned through core_log, event dt.duplicate_points). CDT3_EFAIL
+/* Delaunay tetrahedralization of all points of T (which has no tets yet)
+ * but those dt_set_skip leaves out: BRIO rounds with Hilbert order inside
+ * each, walk from the last new tet. Without dt_set_skip, points that
+ * coincide with an earlier one are not inserted (recorded in T->dups, warned
+ * through core_log, event dt.duplicate_points). CDT3_EFAIL
  * with a clear message when fewer than 4 distinct points or all coplanar /
  * collinear; CDT3_ELIMIT when out of memory. Reports its events (dt.*, pred.*)
  * to the context. opt may be NULL. */

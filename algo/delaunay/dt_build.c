@@ -53,17 +53,18 @@ static cdt3_status first_simplex(dt_tess *T, const double *xyz, uint32_t *order,
   } while (0)
   for (i = 1; i < n && same_point(PT(i), p0); i++) {
   }
-  if (i == n) return core_error(T->ctx, CDT3_EFAIL, "all %u points coincide: no tetrahedralization", n);
+  const char *what = T->skip ? "distinct points" : "points"; /* skip: duplicates were merged */
+  if (i == n) return core_error(T->ctx, CDT3_EFAIL, "all %u %s coincide: no tetrahedralization", n, what);
   SWAP(1, i);
   for (i = 2; i < n && pred_collinear3d(p0, PT(1), PT(i)); i++) {
   }
   if (i == n)
-    return core_error(T->ctx, CDT3_EFAIL, "all %u points are collinear: no tetrahedralization", n);
+    return core_error(T->ctx, CDT3_EFAIL, "all %u %s are collinear: no tetrahedralization", n, what);
   SWAP(2, i);
   for (i = 3; i < n && pred_orient3d_st(&T->pst, p0, PT(1), PT(2), PT(i)) == 0; i++) {
   }
   if (i == n)
-    return core_error(T->ctx, CDT3_EFAIL, "all %u points are coplanar: no tetrahedralization", n);
+    return core_error(T->ctx, CDT3_EFAIL, "all %u %s are coplanar: no tetrahedralization", n, what);
   SWAP(3, i);
   if (pred_orient3d_st(&T->pst, p0, PT(1), PT(2), PT(3)) < 0) SWAP(1, 2);
 #undef PT
@@ -129,17 +130,41 @@ static cdt3_status add_dup(dt_tess *T, uint32_t p, uint32_t v, size_t *cap) {
 cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   (void)opt;
   cdt3_ctx *ctx = T->ctx;
-  uint32_t n = T->npoints;
+  uint32_t n = T->npoints, nact = n; /* points to insert: order[0..nact) */
   if (T->ntets) return core_error(ctx, CDT3_EFAIL, "dt_build: already built");
-  if (n < 4)
+  if (T->skip) {
+    nact = 0;
+    for (uint32_t v = 0; v < n; v++) nact += !T->skip[v];
+  }
+  if (nact < 4)
     return core_error(ctx, CDT3_EFAIL,
-                      "%u points: a tetrahedralization needs at least 4 points not in one plane", n);
+                      "%u %spoints: a tetrahedralization needs at least 4 points not in one plane",
+                      nact, T->skip ? "distinct " : "");
   cdt3_status st = dt_scratch_init(T);
   if (st) return st;
   uint32_t *order = core_malloc(ctx, (size_t)n * sizeof(uint32_t));
   if (!order) return CDT3_ELIMIT;
-  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, order)) ||
-      (st = first_simplex(T, T->xyz, order, n))) {
+  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, order))) {
+    core_free(ctx, order);
+    return st;
+  }
+  if (T->skip) { /* the points left out go last, the others keep their order */
+    uint32_t *tail = core_malloc(ctx, ((size_t)(n - nact) + 1) * sizeof(uint32_t));
+    if (!tail) {
+      core_free(ctx, order);
+      return CDT3_ELIMIT;
+    }
+    uint32_t a = 0, b = 0;
+    for (uint32_t r = 0; r < n; r++) {
+      if (T->skip[order[r]])
+        tail[b++] = order[r];
+      else
+        order[a++] = order[r];
+    }
+    memcpy(order + nact, tail, (size_t)b * sizeof(uint32_t));
+    core_free(ctx, tail);
+  }
+  if ((st = first_simplex(T, T->xyz, order, nact))) {
     core_free(ctx, order);
     return st;
   }
@@ -169,15 +194,16 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
    * extrapolation. (Uniform points give about 6.75 tets per point, points on
    * a sphere about 3.) In between, the arrays grow by 1/8 if needed. */
   size_t cap_dups = 0;
-  uint32_t next_check = n / 16 > 4 ? n / 16 : 4;
+  uint32_t next_check = nact / 16 > 4 ? nact / 16 : 4;
   if ((st = dt_reserve_total(T, (size_t)next_check * 7 + 1024)) || (st = make_first(T))) goto done;
-  for (uint32_t r = 4; r < n; r++) {
+  for (uint32_t r = 4; r < nact; r++) {
     if (r == next_check) {
       size_t used = (size_t)T->ntets - T->nfree;
-      size_t est = (size_t)((double)used * ((double)n / (double)r) * 1.01) + 1024;
+      size_t est = (size_t)((double)used * ((double)nact / (double)r) * 1.01) + 1024;
       if ((st = dt_reserve_total(T, est))) goto done;
-      next_check = r < n / 8 ? n / 8 : r < n / 4 ? n / 4 : r < n / 2 ? n / 2 : r < n / 4 * 3 ? n / 4 * 3 : n;
-      if (next_check <= r) next_check = n;
+      uint32_t m = nact;
+      next_check = r < m / 8 ? m / 8 : r < m / 4 ? m / 4 : r < m / 2 ? m / 2 : r < m / 4 * 3 ? m / 4 * 3 : m;
+      if (next_check <= r) next_check = m;
     }
     const double *p = xs + 3 * (size_t)r;
     uint32_t t = dt_walk(T, p, T->last, T->seps3);
@@ -187,6 +213,11 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
       for (int k = 0; k < 4; k++)
         if (same_point(xs + 3 * (size_t)tv[k], p)) dup = k;
       if (dup >= 0) {
+        if (T->skip) { /* the caller merged every duplicate */
+          st = core_error(ctx, CDT3_EFAIL, "internal error: point %u coincides with point %u, which were not merged",
+                          order[r], order[tv[dup]]);
+          goto done;
+        }
         if ((st = add_dup(T, order[r], order[tv[dup]], &cap_dups))) goto done;
         continue;
       }

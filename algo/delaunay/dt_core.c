@@ -58,6 +58,18 @@ cdt3_status dt_set_rank(dt_tess *T, const uint32_t *rank) {
   return CDT3_OK;
 }
 
+cdt3_status dt_set_skip(dt_tess *T, const uint32_t *rep) {
+  uint32_t n = T->ninput;
+  if (T->ntets || T->npoints != n)
+    return core_error(T->ctx, CDT3_EFAIL, "dt_set_skip: the tetrahedralization is already built");
+  uint8_t *s = core_malloc(T->ctx, (size_t)n + 1);
+  if (!s) return CDT3_ELIMIT;
+  for (uint32_t v = 0; v < n; v++) s[v] = rep[v] != v;
+  core_free(T->ctx, T->skip);
+  T->skip = s;
+  return CDT3_OK;
+}
+
 void dt_box_update(dt_tess *T) {
   double ext[3];
   for (int k = 0; k < 3; k++) ext[k] = T->box_hi[k] - T->box_lo[k]; /* inf: bound disabled */
@@ -90,6 +102,7 @@ void dt_free(dt_tess *T) {
   core_free(ctx, T->flags);
   core_free(ctx, T->vtet);
   core_free(ctx, T->dups);
+  core_free(ctx, T->skip);
   core_free(ctx, T->gid);
   core_free(ctx, T->rank);
   memset(T, 0, sizeof *T);

@@ -1,6 +1,6 @@
-/* prep.c -- builds the prepared PLC: duplicate points, structural checks of
- * polygons and segments, segment derivation, and the merged facets' polygons
- * (the merging decision itself is in merge.c). */
+/* prep.c -- builds the prepared PLC: duplicate points and what collapses
+ * (clean.c), structural checks of polygons, segment derivation, and the
+ * merged facets' polygons (the merging decision itself is in merge.c). */
 #include "prep.h"
 #include "../predicates/predicates.h"
 
@@ -21,6 +21,7 @@ const char *plc_where(const cdt3_plc *plc, uint32_t line, char *buf, size_t n) {
 void plc_prep_free(plc_prep *pp) {
   if (!pp) return;
   cdt3_ctx *ctx = pp->ctx;
+  cdt3_plc_free(pp->own_plc);
   void *a[] = {pp->rep,      pp->seg,        pp->seg_marker,    pp->seg_line,   pp->seg_flags,
                pp->seg_fct_start, pp->seg_fct, pp->fct_poly,  pp->poly_vert,  pp->vert,
                pp->fct_hole, pp->hole_xyz,   pp->fct_marker,    pp->fct_line,   pp->fct_in_start,
@@ -47,131 +48,84 @@ uint32_t plc_prep_find_segment(const plc_prep *pp, uint32_t a, uint32_t b) {
   return PLC_NONE;
 }
 
-/* ------------------------------------------------------------ duplicates */
-
-typedef struct pt_rec {
-  double x[3];
-  uint32_t i;
-} pt_rec;
-
-static int pt_cmp(const void *pa, const void *pb) {
-  const pt_rec *a = pa, *b = pb;
-  for (int d = 0; d < 3; d++) {
-    if (a->x[d] < b->x[d]) return -1;
-    if (a->x[d] > b->x[d]) return 1;
-  }
-  return a->i < b->i ? -1 : a->i > b->i;
-}
-
-static cdt3_status find_duplicates(plc_prep *pp) {
-  cdt3_ctx *ctx = pp->ctx;
-  const cdt3_plc *plc = pp->plc;
-  uint32_t n = plc->npoints;
-  pp->rep = core_malloc(ctx, (n ? n : 1) * sizeof(uint32_t));
-  pt_rec *r = core_malloc(ctx, (n ? n : 1) * sizeof(pt_rec));
-  if (!pp->rep || !r) {
-    core_free(ctx, r);
-    return CDT3_ELIMIT;
-  }
-  for (uint32_t i = 0; i < n; i++) {
-    memcpy(r[i].x, plc->xyz + 3 * (size_t)i, sizeof r[i].x);
-    r[i].i = i;
-  }
-  qsort(r, n, sizeof *r, pt_cmp);
-  uint32_t first_dup = PLC_NONE, first_rep = 0;
-  for (uint32_t k = 0; k < n;) {
-    uint32_t e = k + 1;
-    while (e < n && r[e].x[0] == r[k].x[0] && r[e].x[1] == r[k].x[1] && r[e].x[2] == r[k].x[2]) e++;
-    for (uint32_t j = k; j < e; j++) pp->rep[r[j].i] = r[k].i; /* r[k].i is the lowest id */
-    for (uint32_t j = k + 1; j < e; j++)
-      if (first_dup == PLC_NONE || r[j].i < first_dup) first_dup = r[j].i, first_rep = r[k].i;
-    pp->ndup += e - k - 1;
-    k = e;
-  }
-  core_free(ctx, r);
-  pp->npoints = n;
-  pp->nunique = n - pp->ndup;
-  if (pp->ndup) {
-    char w[300];
-    int base = plc->firstnumber;
-    core_log(ctx, 0, "%s: point %u has the same coordinates as point %u; merged (%u duplicate point%s in all)",
-             plc_where(plc, plc->point_line[first_dup], w, sizeof w), first_dup + base,
-             first_rep + base, pp->ndup, pp->ndup == 1 ? "" : "s");
-    core_event_add(ctx, "plc.points_duplicate", pp->ndup);
-  }
-  return CDT3_OK;
-}
-
 /* ------------------------------------------------------------ polygons */
 
-/* Exact: are three points collinear? (orient2d == 0 in all three coordinate
- * projections.) */
-static int collinear3(const double *a, const double *b, const double *c) {
-  for (int d = 0; d < 3; d++) {
-    int u = (d + 1) % 3, v = (d + 2) % 3;
-    double pa[2] = {a[u], a[v]}, pb[2] = {b[u], b[v]}, pc[2] = {c[u], c[v]};
-    if (pred_orient2d(pa, pb, pc) != 0) return 0;
-  }
-  return 1;
-}
-
-/* A facet is a line facet when none of its polygons has >= 3 vertices. */
+/* A facet is a line facet when none of its polygons has >= 3 vertices (so
+ * is a facet that collapsed, which has no polygon left: it adds nothing). */
 static int is_line_facet(const cdt3_plc *plc, uint32_t f) {
   for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++)
     if (plc_poly_nverts(plc, p) >= 3) return 0;
   return 1;
 }
 
-static cdt3_status check_polygons(plc_prep *pp, uint32_t *stamp) {
+/* Before merging: a facet must have a polygon. */
+static cdt3_status check_facets_in(const cdt3_plc *plc) {
+  char w[300];
+  for (uint32_t f = 0; f < plc->nfacets; f++)
+    if (plc_facet_npolys(plc, f) == 0)
+      return core_error(plc->ctx, CDT3_EINPUT, "%s: facet %u has no polygon",
+                        plc_where(plc, plc->facet_line[f], w, sizeof w), f + plc->firstnumber);
+  return CDT3_OK;
+}
+
+/* 1 when plc_collapse is needed: some polygon or segment uses a point
+ * merged into another, or a polygon visits a point twice or an explicit
+ * segment has coincident ends. stamp: npoints zeros, left as zeros. */
+static int needs_collapse(const cdt3_plc *plc, const uint32_t *rep, uint32_t *stamp) {
+  int need = 0;
+  for (uint32_t i = 0; i < plc->nverts && !need; i++) need = rep[plc->vert[i]] != plc->vert[i];
+  for (uint32_t i = 0; i < 2 * plc->nsegments && !need; i++) need = rep[plc->seg[i]] != plc->seg[i];
+  for (uint32_t p = 0; p < plc->npolys && !need; p++) {
+    uint32_t n = plc_poly_nverts(plc, p);
+    const uint32_t *v = plc_poly_verts(plc, p);
+    for (uint32_t i = 0; i < n; i++) {
+      if (stamp[v[i]]) need = 1;
+      stamp[v[i]] = 1;
+    }
+    for (uint32_t i = 0; i < n; i++) stamp[v[i]] = 0;
+  }
+  for (uint32_t s = 0; s < plc->nsegments && !need; s++) need = plc->seg[2 * (size_t)s] == plc->seg[2 * (size_t)s + 1];
+  return need;
+}
+
+static int lex_less(const double *a, const double *b) {
+  for (int d = 0; d < 3; d++)
+    if (a[d] != b[d]) return a[d] < b[d];
+  return 0;
+}
+
+/* After plc_collapse no polygon repeats a point; what is left to reject is
+ * a polygon of >= 3 distinct points that are all collinear. */
+static cdt3_status check_polygons(plc_prep *pp) {
   const cdt3_plc *plc = pp->plc;
   cdt3_ctx *ctx = pp->ctx;
   int base = plc->firstnumber;
   char w[300];
-  for (uint32_t f = 0; f < plc->nfacets; f++) {
-    if (plc_facet_npolys(plc, f) == 0)
-      return core_error(ctx, CDT3_EINPUT, "%s: facet %u has no polygon",
-                        plc_where(plc, plc->facet_line[f], w, sizeof w), f + base);
+  for (uint32_t f = 0; f < plc->nfacets; f++)
     for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++) {
       uint32_t n = plc_poly_nverts(plc, p);
       const uint32_t *v = plc_poly_verts(plc, p);
-      for (uint32_t i = 0; i < n; i++) {
-        uint32_t r = pp->rep[v[i]];
-        if (stamp[r] == p + 1) {
-          uint32_t j = 0;
-          while (pp->rep[v[j]] != r) j++;
-          if (v[j] == v[i])
-            return core_error(ctx, CDT3_EINPUT, "%s: facet %u repeats vertex %u in polygon %u",
-                              plc_where(plc, plc->facet_line[f], w, sizeof w), f + base,
-                              v[i] + base, p - plc->facet_poly[f] + 1);
-          return core_error(ctx, CDT3_EINPUT,
-                            "%s: facet %u uses points %u and %u, which coincide, in polygon %u",
-                            plc_where(plc, plc->facet_line[f], w, sizeof w), f + base,
-                            v[j] + base, v[i] + base, p - plc->facet_poly[f] + 1);
-        }
-        stamp[r] = p + 1;
-      }
       if (n < 3) continue;
       const double *x0 = plc->xyz + 3 * (size_t)v[0], *x1 = plc->xyz + 3 * (size_t)v[1];
       uint32_t i = 2;
-      while (i < n && collinear3(x0, x1, plc->xyz + 3 * (size_t)v[i])) i++;
-      if (i == n)
-        return core_error(ctx, CDT3_EINPUT,
-                          "%s: facet %u has zero area (the %u vertices of polygon %u are collinear)",
-                          plc_where(plc, plc->facet_line[f], w, sizeof w), f + base, n,
-                          p - plc->facet_poly[f] + 1);
-    }
-  }
-  for (uint32_t s = 0; s < plc->nsegments; s++) {
-    uint32_t a = plc->seg[2 * (size_t)s], b = plc->seg[2 * (size_t)s + 1];
-    if (pp->rep[a] == pp->rep[b]) {
-      if (a == b)
-        return core_error(ctx, CDT3_EINPUT, "%s: segment %u has zero length (both ends are point %u)",
-                          plc_where(plc, plc->seg_line[s], w, sizeof w), s + base, a + base);
+      while (i < n && plc_collinear3(x0, x1, plc->xyz + 3 * (size_t)v[i])) i++;
+      if (i < n) continue;
+      /* name a vertex inside the segment between two others: the extreme
+       * points in the lexicographic order of the line are its ends */
+      uint32_t lo = 0, hi = 0;
+      for (uint32_t k = 1; k < n; k++) {
+        const double *x = plc->xyz + 3 * (size_t)v[k];
+        if (lex_less(x, plc->xyz + 3 * (size_t)v[lo])) lo = k;
+        if (lex_less(plc->xyz + 3 * (size_t)v[hi], x)) hi = k;
+      }
+      uint32_t mid = 0;
+      while (mid == lo || mid == hi) mid++;
       return core_error(ctx, CDT3_EINPUT,
-                        "%s: segment %u has zero length (points %u and %u coincide)",
-                        plc_where(plc, plc->seg_line[s], w, sizeof w), s + base, a + base, b + base);
+                        "%s: facet %u has zero area: its %u vertices are collinear (point %u lies "
+                        "on segment %u-%u)",
+                        plc_where(plc, plc->facet_line[f], w, sizeof w), f + base, n,
+                        v[mid] + base, v[lo] + base, v[hi] + base);
     }
-  }
   return CDT3_OK;
 }
 
@@ -642,17 +596,28 @@ cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_option
   memset(&rs, 0, sizeof rs);
   uint8_t *line_facet = NULL, *removed = NULL, *keep = NULL;
   uint32_t *stamp = NULL, *group = NULL;
-  cdt3_status st = find_duplicates(pp);
+  cdt3_status st = plc_point_reps(plc, &pp->rep, &pp->ndup);
+  pp->npoints = plc->npoints;
+  pp->nunique = plc->npoints - pp->ndup;
+  if (!st) st = check_facets_in(plc);
   if (!st) {
     stamp = core_calloc(ctx, pp->npoints ? pp->npoints : 1, sizeof(uint32_t));
     line_facet = core_malloc(ctx, plc->nfacets ? plc->nfacets : 1);
     group = core_malloc(ctx, (plc->nfacets ? plc->nfacets : 1) * sizeof(uint32_t));
     if (!stamp || !line_facet || !group) st = CDT3_ELIMIT;
   }
-  if (!st) st = check_polygons(pp, stamp);
+  /* From here on every phase sees the collapsed PLC: same points and ids,
+   * polygons and segments over representatives only. */
+  if (!st && needs_collapse(plc, pp->rep, stamp)) {
+    st = plc_collapse(plc, pp->rep, &pp->own_plc);
+    if (!st) pp->plc = plc = pp->own_plc;
+  }
+  if (!st) st = check_polygons(pp);
   for (uint32_t f = 0; !st && f < plc->nfacets; f++) {
     line_facet[f] = (uint8_t)is_line_facet(plc, f);
-    pp->nline_facets += line_facet[f];
+    int gone = plc_facet_npolys(plc, f) == 0;
+    pp->nline_facets += line_facet[f] && !gone;
+    pp->nfacets_dropped += gone;
   }
   if (!st) st = derive_segments(pp, line_facet, &rs);
   if (!st) {
@@ -676,6 +641,9 @@ cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_option
   }
   if (!st) st = build_facets(pp, &rs, line_facet, removed, group);
   if (!st) st = build_segments(pp, &rs, removed);
+#if CDT3_CHECKS
+  if (!st) st = plc_check_merged_unused(pp);
+#endif
   core_free(ctx, stamp);
   core_free(ctx, line_facet);
   core_free(ctx, group);

@@ -5,7 +5,12 @@
  * Prepared PLC (plc_prep), all ids 0-based:
  *   points    the input's points, unchanged (plc->xyz). rep[i] is the
  *             representative of point i: the lowest id whose coordinates are
- *             exactly equal (-0 == +0). Every other array uses representatives.
+ *             exactly equal (-0 == +0). Every other array uses representatives:
+ *             a point merged into another is never referenced again, by any
+ *             phase (the Delaunay phase leaves it out: dt_set_skip).
+ *   the PLC   pp->plc is the input, or when points coincide its collapsed copy
+ *             (plc_collapse: the same points and facet ids, polygons and
+ *             segments over representatives, what collapsed dropped).
  *   segments  the unordered pairs {a < b} that are an edge of a polygon of >= 2
  *             vertices of some input facet, or an explicit segment, minus those
  *             removed by facet merging; sorted by (a, b). Each knows the merged
@@ -58,7 +63,9 @@ enum {
 
 typedef struct plc_prep {
   cdt3_ctx *ctx;
-  const cdt3_plc *plc; /* not owned; must outlive the prepared PLC */
+  const cdt3_plc *plc; /* the input (not owned; must outlive the prepared PLC),
+                          or own_plc when something collapsed */
+  cdt3_plc *own_plc;   /* plc_collapse's copy of the input, or NULL */
 
   uint32_t npoints; /* == plc->npoints */
   uint32_t *rep;    /* npoints */
@@ -91,6 +98,7 @@ typedef struct plc_prep {
 
   uint32_t nfacets_in;     /* input facets (line facets included) */
   uint32_t nline_facets;   /* input facets that are line facets */
+  uint32_t nfacets_dropped; /* input facets that collapsed (plc_collapse) */
   uint32_t nsegs_derived;  /* segments before merging */
   uint32_t segs_removed;   /* by merging */
   uint32_t facets_grouped; /* input facets that ended up in a group of >= 2 */
@@ -101,10 +109,9 @@ typedef struct plc_prep {
 
 /* Builds the prepared PLC of plc with opt's merge settings (opt NULL = the
  * defaults). Rejects with CDT3_EINPUT and "NAME:LINE: ..." a facet with no
- * polygon, a polygon repeating a vertex (also through duplicate points), a
- * polygon of >= 3 vertices whose vertices are all collinear (zero area) and a
- * zero-length explicit segment. Duplicate points are not an error: one
- * warning, event plc.points_duplicate. Events plc.segments,
+ * polygon and a polygon of >= 3 distinct vertices that are all collinear
+ * (zero area). Duplicate points and what collapses with them are not an
+ * error (plc_point_reps, plc_collapse: one warning each). Events plc.segments,
  * plc.segments_removed, plc.facets_merged_groups, plc.merge_max_dev_e15
  * (merge_max_dev * 1e15, rounded). On failure *out is NULL. */
 cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
@@ -149,6 +156,34 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
 cdt3_status plc_tiebreak_rank(const plc_prep *pp, uint32_t **rank, uint32_t *nquads);
 
 /* ---- shared with the preparation's own files */
+
+/* The one rule for duplicates (clean.c). *rep (npoints entries, caller frees
+ * with core_free): the representative of each point, the lowest id of the
+ * points with exactly its coordinates (-0 == +0); *ndup points are not their
+ * own. One warning naming the first duplicate (FILE:LINE) and the count,
+ * event plc.points_duplicate. */
+cdt3_status plc_point_reps(const cdt3_plc *plc, uint32_t **rep, uint32_t *ndup);
+/* The PLC with every reference to a point replaced by its representative and
+ * what collapses then dropped: a polygon edge whose ends coincide (a polygon
+ * of n corners loses it); a polygon that passes twice through a point is
+ * split there into simple closed loops (a loop of two points is kept as a
+ * segment in the facet: that edge has length); a polygon left with fewer
+ * than 3 points, or with all its points collinear after an edge collapsed,
+ * is dropped; a facet left with no polygon of area (it had one) is dropped
+ * (it keeps its id, with no polygon and no hole points); an explicit segment
+ * whose ends coincide is dropped. One warning counts them and names the
+ * first (FILE:LINE); events plc.facets_collapsed, plc.polygons_collapsed,
+ * plc.edges_collapsed, plc.segments_collapsed. *out has the same points
+ * (ids and coordinates), facet ids, markers, lines, holes and regions. */
+cdt3_status plc_collapse(const cdt3_plc *plc, const uint32_t *rep, cdt3_plc **out);
+/* Exact: the three points are collinear. */
+int plc_collinear3(const double *a, const double *b, const double *c);
+#if CDT3_CHECKS
+/* Self-check (debug and sanitizer builds): no polygon, segment or merged
+ * facet of pp refers to a point that is not its own representative;
+ * CDT3_EFAIL "internal error ..." otherwise. */
+cdt3_status plc_check_merged_unused(const plc_prep *pp);
+#endif
 
 /* "NAME:LINE" (or "NAME" when line is 0, "<plc>" when NAME is empty) in buf. */
 const char *plc_where(const cdt3_plc *plc, uint32_t line, char *buf, size_t n);

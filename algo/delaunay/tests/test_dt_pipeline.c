@@ -81,7 +81,8 @@ int main(void) {
   /* Euler: V - E + F - T = 1 is checked by test_delaunay; here the face count
    * of a closed triangulated sphere: F = 2V_hull - 4, i.e. even */
   CHECK(m->nfaces % 2 == 0);
-  CHECK(event(&st, "dt.duplicate_points") == 1);
+  /* the duplicate is merged before phase 1, which never sees it */
+  CHECK(event(&st, "plc.points_duplicate") == 1 && event(&st, "dt.duplicate_points") == 0);
   CHECK(event(&st, "pred.insphere_filter") != UINT64_MAX);
   CHECK(event(&st, "pred.orient3d_filter") != UINT64_MAX);
   uint64_t bpt = event(&st, "dt.peak_bytes_per_tet_x100");
@@ -105,7 +106,7 @@ int main(void) {
   plc = make_plc(ctx, p, 200);
   m = (cdt3_mesh *)p; /* must be reset to NULL */
   CHECK(cdt3_tetrahedralize(ctx, plc, NULL, &m, &st) == CDT3_EFAIL && m == NULL);
-  CHECKF(strstr(cdt3_ctx_error(ctx), "all 200 points are coplanar: no tetrahedralization") != NULL,
+  CHECKF(strstr(cdt3_ctx_error(ctx), "all 199 distinct points are coplanar: no tetrahedralization") != NULL,
          "%s", cdt3_ctx_error(ctx));
   CHECK(st.points_in == 200 && st.tets == 0);
   cdt3_plc_free(plc);

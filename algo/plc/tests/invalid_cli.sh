@@ -44,14 +44,26 @@ expect() { # name file pattern
   echo "ok   $name: $msg"
 }
 
+# what collapses when coincident points merge is dropped (one warning), and
+# what is left is checked like any PLC
+collapsed() { # name file pattern: exit 0, the warning matches
+  local name=$1 f=$2 pat=$3
+  "$bin" mesh "$f" -o "$tmp/col" > "$tmp/log" 2>&1
+  local rc=$?
+  if [ $rc -ne 0 ] || ! grep -qE "$pat" "$tmp/log"; then
+    echo "FAIL $name: exit $rc (want 0 and '$pat'): $(cat "$tmp/log")"; fail=$((fail + 1)); return
+  fi
+  rm -f "$tmp"/col.*
+  echo "ok   $name: $(grep warning "$tmp/log")"
+}
 cube "" $'1\n3 1 2 1\n' 1 > "$tmp/rep.poly"
-expect "repeated vertex" "$tmp/rep.poly" 'rep\.poly:24: .*repeats vertex 1'
+expect "repeated vertex (a malformed record)" "$tmp/rep.poly" 'rep\.poly:24: .*repeats vertex 1'
 cube $'9 1 1 1\n' $'1\n4 8 4 3 9\n' 1 > "$tmp/coinc.poly"
-expect "coinciding vertices" "$tmp/coinc.poly" 'coinc\.poly:24: facet 7 uses points 8 and 9, which coincide'
+expect "coinciding vertices: a triangle on a face" "$tmp/coinc.poly" 'coinc\.poly:24: facets 7 and 4 intersect'
 cube $'9 2 2 2\n' $'1\n3 1 8 9\n' 1 > "$tmp/area.poly"
 expect "zero area" "$tmp/area.poly" 'area\.poly:24: facet 7 has zero area'
 cube $'9 0 1 1\n' $'1\n2 7 9\n' 1 > "$tmp/zlen.poly"
-expect "zero-length segment" "$tmp/zlen.poly" 'zlen\.poly:24: facet 7 uses points 7 and 9, which coincide'
+collapsed "zero-length segment" "$tmp/zlen.poly" 'zlen\.poly:24: facet 7 collapses and is dropped \(its points 7 and 9 coincide\)'
 cube $'9 0.5 0 0\n' "" 0 > "$tmp/vseg.poly"
 expect "vertex in a segment" "$tmp/vseg.poly" 'vseg\.poly:10: point 9 lies in the interior of segment 1-2'
 cube $'9 0.25 0.5 1\n' "" 0 > "$tmp/vfac.poly"

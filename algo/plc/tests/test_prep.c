@@ -198,18 +198,37 @@ int main(void) {
   }
 
   /* ---- one invalid PLC per kind */
-  { /* a polygon using two coinciding points */
+  /* What collapses with coincident points is dropped, the rest is checked. */
+  { /* a quad using two coinciding points: a triangle on the cube's face */
     cdt3_plc *plc = cube();
     pt(plc, 1, 1, 1);
     uint32_t v[4] = {7, 3, 2, 8};
     poly(plc, 2, 4, v);
-    expect_invalid(plc, "t.poly:206: facet 6 uses points 7 and 8, which coincide", NULL);
+    expect_invalid(plc, "t.poly:206: facets 6 and ", "intersect");
   }
-  { /* a polygon repeating a vertex */
+  { /* a quad repeating a vertex: two edges back and forth, no area: dropped */
     cdt3_plc *plc = cube();
     uint32_t v[4] = {0, 1, 3, 1};
     poly(plc, 2, 4, v);
-    expect_invalid(plc, "t.poly:206: facet 6 repeats vertex 1", NULL);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 6 && pp->nfacets_dropped == 1 && pp->in_fct[6] == PLC_NONE);
+    CHECK(core_event_get(ctx, "plc.facets_collapsed") == 1 && pp->own_plc != NULL);
+    CHECK(pp->plc->facet_poly[7] == pp->plc->facet_poly[6]); /* no polygon left */
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
+  { /* a triangle through a duplicate point: dropped, the duplicate never used */
+    cdt3_plc *plc = cube();
+    pt(plc, 1, 1, 1);
+    tri(plc, 2, 0, 7, 8);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 6 && pp->nsegs == 12 && pp->rep[8] == 7);
+    for (uint32_t i = 0; i < 2 * pp->nsegs; i++) CHECK(pp->seg[i] != 8);
+    for (uint32_t i = 0; i < pp->nverts; i++) CHECK(pp->vert[i] != 8);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
   }
   { /* zero area */
     cdt3_plc *plc = cube();
@@ -217,11 +236,15 @@ int main(void) {
     tri(plc, 2, 0, 7, 8);
     expect_invalid(plc, "t.poly:206: facet 6 has zero area", NULL);
   }
-  { /* zero-length explicit segment */
+  { /* an explicit segment between coinciding points: dropped */
     cdt3_plc *plc = cube();
     pt(plc, 0, 1, 1);
     REQUIRE(plc_add_segment_line(plc, 6, 8, 0, 77) == CDT3_OK);
-    expect_invalid(plc, "t.poly:77: segment 0 has zero length (points 6 and 8 coincide)", NULL);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nsegs == 12 && core_event_get(ctx, "plc.segments_collapsed") == 1);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
   }
   { /* a vertex in the interior of a segment */
     cdt3_plc *plc = cube();

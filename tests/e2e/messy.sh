@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# messy.sh -- duplicates, one rule everywhere: points with identical
+# coordinates are one point, what collapses then is dropped with one warning,
+# and the rest is meshed and certified:
+#   the unit cube whose vertex 6 is repeated (two faces use the copy)   0 Steiner points, one warning
+#   a UV sphere whose poles are repeated per meridian                    the collapsed triangles counted
+#   a face naming one vertex twice (OFF "3 4 4 5")                       exit 3 (a malformed record)
+#   a pinched .poly polygon (it passes twice through one point)          its loops, the spike a segment
+#   a triangle with three distinct collinear corners                     exit 3, the point on the segment named
+set -u
+source "$(dirname "$0")/lib.sh"
+e2e_begin
+S=$CDT3_SRC/corpora/gen/surfaces.py
+# certified IN NAME [RE]: mesh (the log matching grep -E RE) and certify
+certified() {
+  local in=$1 name=$2 re=${3:-}
+  e2e_pair "$in" "$work/$name"
+  local warn
+  warn=$(grep -c "warning" "$work/$name.log")
+  if [ "$E2E_MRC" = 0 ] && [ "$E2E_VRC" = 0 ] && { [ -z "$re" ] || grep -q -E "$re" "$work/$name.log"; }; then
+    echo "ok: $name: certified, steiner $(e2e_steiner "$work/$name" | cut -d' ' -f1), $warn warning line(s): $(grep warning "$work/$name.log" | tr '\n' ' ' | head -c 300)"
+  else
+    echo "FAILED: $name: mesh exit $E2E_MRC, verify $E2E_VRC, want /$re/: $(tail -3 "$work/$name.log") $(tail -3 "$work/$name.vlog" 2>/dev/null)"
+    fail=1
+  fi
+}
+/usr/bin/python3 "$S" cube_dup "$work/cube_dup.off" || exit 1
+certified "$work/cube_dup.off" cube_dup "cube_dup.off:11: point 8 has the same coordinates as point 6; merged \(1 duplicate point in all\)"
+set -- $(e2e_steiner "$work/cube_dup")
+[ "${1:-x}" = 0 ] || { echo "FAILED: cube_dup: $1 Steiner points (want 0)"; fail=1; }
+[ "$(grep -c warning "$work/cube_dup.log")" = 1 ] || { echo "FAILED: cube_dup: not one warning"; fail=1; }
+/usr/bin/python3 "$S" uv 16 8 "$work/uv.off" || exit 1
+certified "$work/uv.off" uv "uv.off:[0-9]+: facet 1 collapses and is dropped \\(its points 0 and 1 coincide\\); in all 32 facets dropped"
+[ "$(grep -c warning "$work/uv.log")" = 2 ] || { echo "FAILED: uv: want two warnings (duplicates, collapsed)"; fail=1; }
+# refused IN NAME RE: exit 3 and the message matching grep RE
+refused() {
+  local rc=0
+  "$CDT3_BIN/cdt3" mesh "$1" -o "$work/$2" >"$work/$2.log" 2>&1 || rc=$?
+  if [ $rc = 3 ] && grep -q "$3" "$work/$2.log"; then
+    echo "ok: $2: exit 3: $(cat "$work/$2.log")"
+  else
+    echo "FAILED: $2: exit $rc: $(cat "$work/$2.log")"
+    fail=1
+  fi
+}
+# a face naming one vertex twice is a malformed record: the reader refuses it
+printf 'OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 1 1 2\n' >"$work/rep.off"
+refused "$work/rep.off" rep_index "rep.off:11: face 4 repeats vertex 1"
+# a pinched square face: the cube's bottom as one polygon through point 1
+# twice, with a spike to point 9 inside it: 1 3 4 2 1 9 is the loops 1 3 4 2
+# and 1 9 (a segment in the facet); nothing collapses, no warning
+{ sed -n '1,2p' examples/cube.poly; echo "9 3 0 1"; sed -n '4,11p' examples/cube.poly; echo "9 0.5 0.5 0 0"
+  sed -n '12,$p' examples/cube.poly | sed 's/^4 1 3 4 2$/6 1 3 4 2 1 9/'; } >"$work/pinch.poly"
+certified "$work/pinch.poly" pinched
+[ "$(grep -c warning "$work/pinched.log")" = 0 ] || { echo "FAILED: pinched: a warning"; fail=1; }
+# three distinct collinear corners: exit 3 naming the point and the segment
+printf 'OFF\n5 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.5 0 0\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 1\n' >"$work/flat.off"
+refused "$work/flat.off" collinear "flat.off:12: facet 4 has zero area: its 3 vertices are collinear (point 4 lies on segment 0-1)"
+exit $fail
