@@ -67,14 +67,7 @@ static uint32_t intersect(uint32_t *a, uint32_t na, const uint32_t *b, uint32_t 
 
 static int is_subseg(const vf_state *st, uint32_t a, uint32_t b, uint32_t *seg) {
   uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
-  size_t l = 0, h = st->nsub;
-  while (l < h) {
-    size_t mid = (l + h) / 2;
-    if (st->sub_key[mid] < key)
-      l = mid + 1;
-    else
-      h = mid;
-  }
+  size_t l = vf_sub_lower(st, key);
   if (l < st->nsub && st->sub_key[l] == key) {
     *seg = st->sub_seg[l];
     return 1;
@@ -201,6 +194,14 @@ static int group_plane(const vf_fctx *c, uint32_t g, vf_plane *pl) {
       if (q == 0 || gv.v[q] != gv.v[w - 1]) gv.v[w++] = gv.v[q];
     vf_plane_init(pl);
     vf_plane_fit(pl, p, gv.v, (uint32_t)w, n);
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (size_t q = 0; q < w; q++)
+      for (int d = 0; d < 3; d++) {
+        double x = p->xyz[3 * (size_t)gv.v[q] + d];
+        if (q == 0 || x < lo[d]) lo[d] = x;
+        if (q == 0 || x > hi[d]) hi[d] = x;
+      }
+    pl->tol = vf_carrier_tol(c->st, lo, hi);
   }
   vf_u32v_free(&gv);
   for (int d = 0; d < 3; d++) mpq_clear(n[d]);
@@ -223,17 +224,6 @@ static int det3_sign(mpq_t u[3], mpq_t v[3], mpq_t w[3]) {
   int r = mpq_sgn(s);
   mpq_clears(a, b, s, NULL);
   return r;
-}
-
-static void q3_diff(mpq_t out[3], const double *x, const double *y) {
-  mpq_t t;
-  mpq_init(t);
-  for (int k = 0; k < 3; k++) {
-    mpq_set_d(out[k], x[k]);
-    mpq_set_d(t, y[k]);
-    mpq_sub(out[k], out[k], t);
-  }
-  mpq_clear(t);
 }
 
 /* A .face row f whose centroid lies in the regions of several candidate
@@ -333,7 +323,7 @@ static int absent_side_ok(vf_fctx *c, uint32_t g, int ax, int ay, uint32_t x, ui
   }
   mpq_inits(a, b, NULL);
   group_normal(c, g, n);
-  q3_diff(u, P(y), P(x));
+  vf_q3_sub(u, P(y), P(x));
   for (int k = 0; k < 3; k++) { /* d = n x u */
     int i = (k + 1) % 3, j = (k + 2) % 3;
     mpq_mul(a, n[i], u[j]);
@@ -365,9 +355,9 @@ static int absent_side_ok(vf_fctx *c, uint32_t g, int ax, int ay, uint32_t x, ui
     /* wedge from p to q with orient(x, y, p, q) > 0 (the tet is positive) */
     int o = vf_orient3d(&st->num, P(x), P(y), P(pq[0]), P(pq[1]));
     uint32_t pp = o > 0 ? pq[0] : pq[1], qq = o > 0 ? pq[1] : pq[0];
-    q3_diff(w, P(pp), P(x));
+    vf_q3_sub(w, P(pp), P(x));
     int s1 = det3_sign(u, w, d); /* orient(x, y, p, x + d) */
-    q3_diff(w, P(qq), P(x));
+    vf_q3_sub(w, P(qq), P(x));
     int s2 = -det3_sign(u, w, d); /* orient(x, y, x + d, q) = det[u, d, q-x] */
     if (s1 >= 0 && s2 >= 0) ok = 0;
     for (int h = 0; h < 2; h++) {
@@ -414,6 +404,7 @@ typedef struct ftile {
   dedge *de;
   size_t decap;
   double dev_max;
+  double dev_frac;          /* largest excess / tolerance */
 } ftile;
 
 /* Checks that the nfl .face rows fl tile group w->g exactly (see the file
@@ -468,16 +459,17 @@ static int tile_group(ftile *w, const uint32_t *fl, uint32_t nfl, int commit, vf
           have_plane = 1;
         }
         double ex;
-        if (!vf_plane_excess(&pl, P(x), st->tol_abs, &ex)) {
+        if (!vf_plane_excess(&pl, P(x), pl.tol, &ex)) {
           k->far++;
           fail = 1;
           vf_fail(r, "facet Steiner point %s is %.3g beyond the slab of facet %u (tolerance %.3g)",
-                  vf_pt(st, x, b1, sizeof b1), ex, gf0, st->tol_abs);
+                  vf_pt(st, x, b1, sizeof b1), ex, gf0, pl.tol);
         }
         if (commit) {
           w->vgroup[x] = g;
           st->vfacet[x] = 1;
           if (ex > w->dev_max) w->dev_max = ex;
+          if (pl.tol > 0 && ex / pl.tol > w->dev_frac) w->dev_frac = ex / pl.tol;
         }
       }
       if (!ok) {
@@ -639,6 +631,37 @@ out:
   free(ccov);
   free(cunc);
   return rc;
+}
+
+static int hull_optional(const vf_state *st, uint32_t f);
+
+/* The .face markers (when the file has them) are the mesher's claim of each
+ * subface's facet: every row tiling group g must carry the marker of one of
+ * g's facets; a facet without a marker (0) also accepts 1, which TetGen
+ * writes on every subface when the PLC declares no facet markers. Hull
+ * faces of a hull mode mesh are exempt (a hull face that lies on a facet's
+ * plane is no subface and may carry the hull's marker). Returns the rows
+ * that fail. */
+static uint64_t check_markers(const vf_state *st, const vf_fctx *c, uint32_t g,
+                              const uint32_t *fl, uint32_t nfl, vf_result *r) {
+  const vf_mesh *m = st->mesh;
+  const vf_plc *p = st->plc;
+  if (!m->face_marker) return 0;
+  uint64_t bad = 0;
+  for (uint32_t i = 0; i < nfl; i++) {
+    uint32_t f = fl[i];
+    if (hull_optional(st, f)) continue;
+    int ok = 0;
+    for (uint32_t q = c->goff[g]; q < c->goff[g + 1] && !ok; q++) {
+      int32_t fm = p->fmarker[c->gfac[q]];
+      ok = m->face_marker[f] == fm || (fm == 0 && m->face_marker[f] == 1);
+    }
+    if (ok) continue;
+    bad++;
+    vf_fail(r, ".face row %u has marker %d; the facet it tiles (%u) has marker %d", f + m->base,
+            (int)m->face_marker[f], c->gfac[c->goff[g]], (int)p->fmarker[c->gfac[c->goff[g]]]);
+  }
+  return bad;
 }
 
 /* The three directed edges (u << 32 | v) of .face row f, made
@@ -963,7 +986,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
           if (vf_fg_vertex_groups(&c, v[k], gtmp) >= 0) continue;
           double ex;
           nfree++;
-          ok = vf_plane_excess(&pl, P(v[k]), st->tol_abs, &ex);
+          ok = vf_plane_excess(&pl, P(v[k]), pl.tol, &ex);
         }
         vf_plane_clear(&pl);
         if (ok && nfree) {
@@ -1053,7 +1076,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     free(fill);
   }
 
-  uint64_t n_region = 0, n_subset = 0, n_uncov = 0;
+  uint64_t n_region = 0, n_subset = 0, n_uncov = 0, n_badmark = 0, n_line = 0;
   fcount k;
   memset(&k, 0, sizeof k);
   w.c = &c;
@@ -1064,6 +1087,17 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
   for (uint32_t g = 0; g < c.ngroups; g++) {
     uint32_t t0 = toff[g], t1 = toff[g + 1], nt = t1 - t0;
     uint32_t gf0 = c.gfac[c.goff[g]];
+    if (c.goff[g + 1] - c.goff[g] == 1 && vf_plc_line_facet(p, gf0)) {
+      /* no area: its segments are S's (and in-facet constraints of the
+       * facets they lie in); nothing to tile */
+      n_line++;
+      if (nt) {
+        gfail[g] = 1;
+        vf_fail(r, ".face row %u is attributed to facet %u, which has no area",
+                tlist[t0] + m->base, gf0);
+      }
+      continue;
+    }
     int ax, ay;
     vf_fg_axes(&c, g, &ax, &ay);
     if (vf_fg_segments(&c, g, &gs)) goto out;
@@ -1097,6 +1131,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     int trc;
     if (!nopt) {
       trc = tile_group(&w, tlist + t0, nt, 1, r, &k);
+      n_badmark += check_markers(st, &c, g, tlist + t0, nt, r);
     } else {
       /* hull faces that may or may not be subfaces of g (hull_optional):
        * try the subsets in order, take the first that tiles g */
@@ -1205,6 +1240,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
       if (chosen > 0) n_subset++;
       n_hull += left;
       trc = tile_group(&w, osub.v, (uint32_t)osub.n, 1, r, &k);
+      n_badmark += check_markers(st, &c, g, osub.v, (uint32_t)osub.n, r);
     }
     vf_region_free(&rg);
     if (trc < 0) goto out;
@@ -1223,6 +1259,8 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
           (unsigned long long)k.flat, (unsigned long long)k.fold, (unsigned long long)k.offseg,
           (unsigned long long)k.cover, (unsigned long long)n_region);
   if (k.absent) vf_info(r, "outside_domain_subsegment_sides=%llu", (unsigned long long)k.absent);
+  if (n_badmark) vf_info(r, "wrong_markers=%llu", (unsigned long long)n_badmark);
+  if (n_line) vf_info(r, "line_facets=%llu", (unsigned long long)n_line);
   if (n_bylocated) vf_info(r, "attributed_across_located_faces=%llu", (unsigned long long)n_bylocated);
   if (n_uncov)
     vf_info(r, "enclosed_cells_outside_member_facets=%llu", (unsigned long long)n_uncov);
@@ -1236,8 +1274,8 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     vf_info(r, "in_facet_segments=%llu in_facet_candidates=%llu facet_points=%llu",
             (unsigned long long)c.nextra, (unsigned long long)c.nextra_tested,
             (unsigned long long)k.points);
-  vf_info(r, "steiner_dev_abs=%.3g steiner_dev_rel=%.3g beyond_tol=%llu",
-          dev_max, st->diag > 0 ? dev_max / st->diag : 0.0, (unsigned long long)k.far);
+  vf_info(r, "steiner_dev_abs=%.3g steiner_dev_of_tol=%.3g beyond_tol=%llu", dev_max, w.dev_frac,
+          (unsigned long long)k.far);
   if (k.twofacet || k.novert || k.badvert)
     vf_info(r, "two_facet_steiner=%llu missing_vertices=%llu foreign_vertices=%llu",
             (unsigned long long)k.twofacet, (unsigned long long)k.novert,

@@ -40,22 +40,15 @@ static int beside_subsegment(vf_state *st, uint32_t v, vf_u32v *nbr) {
   for (size_t i = 0; i < nbr->n && !hit; i++)
     for (size_t j = i + 1; j < nbr->n && !hit; j++) {
       uint64_t key = (uint64_t)nbr->v[i] << 32 | nbr->v[j]; /* nbr is ascending */
-      size_t l = 0, h = st->nsub;
-      while (l < h) {
-        size_t mid = (l + h) / 2;
-        if (st->sub_key[mid] < key)
-          l = mid + 1;
-        else
-          h = mid;
-      }
+      size_t l = vf_sub_lower(st, key);
       for (; l < st->nsub && st->sub_key[l] == key && !hit; l++) {
         uint32_t s = st->sub_seg[l];
         const double *A = m->xyz + 3 * (size_t)st->plc2mesh[p->seg[2 * s]];
         const double *B = m->xyz + 3 * (size_t)st->plc2mesh[p->seg[2 * s + 1]];
-        double dist;
-        if (!vf_seg_locate(A, B, m->xyz + 3 * (size_t)v, st->tol_abs, tv, &dist)) continue;
-        (void)vf_seg_locate(A, B, m->xyz + 3 * (size_t)nbr->v[i], st->tol_abs, tx, &dist);
-        (void)vf_seg_locate(A, B, m->xyz + 3 * (size_t)nbr->v[j], st->tol_abs, ty, &dist);
+        double dist, tol = vf_seg_tol(st, A, B);
+        if (!vf_seg_locate(A, B, m->xyz + 3 * (size_t)v, tol, tv, &dist)) continue;
+        (void)vf_seg_locate(A, B, m->xyz + 3 * (size_t)nbr->v[i], tol, tx, &dist);
+        (void)vf_seg_locate(A, B, m->xyz + 3 * (size_t)nbr->v[j], tol, ty, &dist);
         int cx = mpq_cmp(tx, tv), cy = mpq_cmp(tv, ty);
         hit = (cx < 0 && cy < 0) || (cx > 0 && cy > 0);
       }
@@ -87,6 +80,28 @@ int vf_check_n(vf_state *st) {
     if (k == VF_K_UNUSED)
       vf_fail(r, "Steiner point %s is in no tetrahedron", vf_pt(st, v, b1, sizeof b1));
   }
+  /* hull mode: the domain is the convex hull of the input points. It holds
+   * that hull (every input point is a vertex: V), and it is convex (T), so
+   * it is the hull exactly when no boundary vertex lies outside it: every
+   * boundary vertex is an input point, or a Steiner point on a segment or
+   * facet (within its carrier's tolerance; carriers lie in the hull). */
+  uint64_t hull_out = 0;
+  if (st->opt->hull)
+    for (uint32_t i = 0; i < st->topo.nbnd; i++) {
+      uint32_t tf = st->topo.bnd[i];
+      const uint32_t *T = m->tet + 4 * (size_t)(tf / 4);
+      for (int q = 0; q < 4; q++) {
+        uint32_t v = T[q];
+        if (q == (int)(tf % 4) || st->kind[v] != VF_K_INTERIOR) continue;
+        st->kind[v] = VF_K_INTERIOR | 0x80; /* reported once */
+        hull_out++;
+        vf_fail(r, "hull mode: boundary vertex %s is a Steiner point on no segment or facet "
+                   "(the domain is not the convex hull of the input points)",
+                vf_pt(st, v, b1, sizeof b1));
+      }
+    }
+  for (uint32_t v = 0; v < m->npoints && hull_out; v++) st->kind[v] &= 0x7f;
+  if (st->opt->hull) vf_info(r, "hull_vertices_off_the_input_hull=%llu", (unsigned long long)hull_out);
   uint64_t total = st->nkind[1] + st->nkind[2] + st->nkind[3] + st->nkind[4], amb = 0, near = 0;
   for (uint32_t v = 0; v < m->npoints; v++)
     if (st->kind[v] == VF_K_SEGMENT && st->seg_state[st->vseg[v]] == 3) amb++;

@@ -96,6 +96,7 @@ typedef struct swalk {
   const uint32_t *forbid; /* per mesh point: the only segment that may take it (VF_NONE:
                              any), or NULL */
   int listed_only;  /* walk only along edges the .edge file lists (the mesher's claim) */
+  double tol;       /* the segment's tolerance (vf_seg_tol) */
 } swalk;
 
 static void swalk_free(swalk *wk) {
@@ -137,7 +138,7 @@ static int walk_expand(vf_state *st, swalk *wk, uint32_t s, uint32_t v, uint32_t
   if (v == a)
     mpq_set_ui(wk->tv, 0, 1);
   else
-    (void)vf_seg_locate(A, B, P(v), st->tol_abs, wk->tv, &dist);
+    (void)vf_seg_locate(A, B, P(v), wk->tol, wk->tv, &dist);
   if (vf_topo_neighbours(&st->topo, m, v, &wk->nbr)) return -1;
   /* a point within tol of the line with its parameter in (0, |b-a|^2) is
    * within tol of the segment, so inside the segment's box grown by tol; the
@@ -145,7 +146,7 @@ static int walk_expand(vf_state *st, swalk *wk, uint32_t s, uint32_t v, uint32_t
   double lo[3], hi[3];
   for (int d = 0; d < 3; d++) {
     double x = A[d] < B[d] ? A[d] : B[d], y = A[d] < B[d] ? B[d] : A[d];
-    double mg = 2 * st->tol_abs + (fabs(x) + fabs(y)) * 0x1p-49;
+    double mg = 2 * wk->tol + (fabs(x) + fabs(y)) * 0x1p-49;
     lo[d] = x - mg;
     hi[d] = y + mg;
   }
@@ -172,7 +173,7 @@ static int walk_expand(vf_state *st, swalk *wk, uint32_t s, uint32_t v, uint32_t
       if (!no) return -1;
       wk->ord = no;
     }
-    if (!vf_seg_locate(A, B, W, st->tol_abs, wk->t[n], &dist)) continue;
+    if (!vf_seg_locate(A, B, W, wk->tol, wk->t[n], &dist)) continue;
     if (mpq_cmp(wk->t[n], wk->tv) <= 0 || mpq_cmp(wk->t[n], wk->l2) >= 0) continue;
     wk->id[n] = w;
     /* insertion: edges the .edge file lists first, then by t; equal keys keep
@@ -221,6 +222,7 @@ static int walk_segment(vf_state *st, swalk *wk, uint32_t s, uint32_t a, uint32_
   size_t start = ch->n;
   wk->cand.n = wk->frame.n = 0;
   wk->choice = 0;
+  wk->tol = vf_seg_tol(st, P(a), P(b));
   vf_seg_len2(P(a), P(b), wk->l2);
   *stop = a;
   if (vf_u32v_push(ch, a) || walk_expand(st, wk, s, a, a, b)) return -1;
@@ -244,6 +246,49 @@ static int walk_segment(vf_state *st, swalk *wk, uint32_t s, uint32_t a, uint32_
     if (walk_expand(st, wk, s, w, a, b)) return -1;
   }
   ch->n = start;
+  return 0;
+}
+
+/* The mesher's .edge rows are its claim of the subsegments: every row must
+ * be a subsegment of a segment's chain (distinct rows). The one exception is
+ * a file that lists every mesh edge once (TetGen -e): it claims nothing,
+ * and then every row must only be a mesh edge. A failure of S; -1 oom. */
+static int check_edge_rows(vf_state *st, vf_result *r) {
+  const vf_mesh *m = st->mesh;
+  char b1[128], b2[128];
+  uint64_t *key = vf_alloc((size_t)m->nedges + 1, sizeof(uint64_t));
+  if (!key) return -1;
+  uint64_t nk = 0, listed_ok = 0, not_edges = 0;
+  for (uint32_t e = 0; e < m->nedges; e++) {
+    uint32_t x = m->edge[2 * e], y = m->edge[2 * e + 1];
+    if (x == VF_BADID || y == VF_BADID || x == y) continue; /* V reported it */
+    key[nk++] = x < y ? ((uint64_t)x << 32 | y) : ((uint64_t)y << 32 | x);
+    if (vf_topo_edge_tet(&st->topo, m, x, y) == VF_NONE) not_edges++;
+  }
+  qsort(key, nk, sizeof *key, cmp_u64);
+  uint64_t dup = 0;
+  for (uint64_t i = 1; i < nk; i++) dup += key[i] == key[i - 1];
+  int all_edges = nk == m->nedges && !dup && !not_edges && nk == st->topo.nedges;
+  for (uint32_t e = 0; e < m->nedges; e++) {
+    uint32_t x = m->edge[2 * e], y = m->edge[2 * e + 1];
+    if (x == VF_BADID || y == VF_BADID || x == y) continue;
+    uint64_t k = x < y ? ((uint64_t)x << 32 | y) : ((uint64_t)y << 32 | x);
+    size_t l = vf_sub_lower(st, k);
+    if (l < st->nsub && st->sub_key[l] == k) {
+      listed_ok++;
+      continue;
+    }
+    if (all_edges) continue;
+    vf_fail(r, ".edge row %u (%s, %s) is %s", e + m->base, vf_pt(st, x, b1, sizeof b1),
+            vf_pt(st, y, b2, sizeof b2),
+            vf_topo_edge_tet(&st->topo, m, x, y) == VF_NONE ? "not a mesh edge"
+                                                            : "not a subsegment of any segment");
+  }
+  if (dup && !all_edges) vf_fail(r, ".edge lists %llu edges twice", (unsigned long long)dup);
+  vf_info(r, "edge_file_rows=%u on_segments=%llu not_subsegments=%llu subsegments=%zu%s", m->nedges,
+          (unsigned long long)listed_ok, (unsigned long long)(nk - listed_ok), st->nsub,
+          all_edges ? " edge_file=all_mesh_edges" : "");
+  free(key);
   return 0;
 }
 
@@ -296,7 +341,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   mpq_t tw;
   mpq_init(tw);
   uint64_t missing = 0, conflicts = 0, nsteiner = 0;
-  double merge_dev = 0;
+  double merge_dev = 0, dev_frac = 0;
   int rc = -1;
   for (uint32_t s = 0; s < p->nsegs; s++) {
     st->chain_off[s] = (uint32_t)ch.n;
@@ -310,8 +355,9 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
       for (size_t i = start + 1; i + 1 < ch.n; i++) {
         uint32_t w = ch.v[i];
         double dist;
-        (void)vf_seg_locate(P(a), P(b), P(w), st->tol_abs, tw, &dist);
+        (void)vf_seg_locate(P(a), P(b), P(w), wk.tol, tw, &dist);
         if (dist > st->seg_dev_abs) st->seg_dev_abs = dist;
+        if (wk.tol > 0 && dist / wk.tol > dev_frac) dev_frac = dist / wk.tol;
         if (st->vseg[w] != VF_NONE && st->vseg[w] != s) {
           conflicts++;
           if (vf_u32v_push(conf, w) || vf_u32v_push(conf, st->vseg[w]) || vf_u32v_push(conf, s))
@@ -416,9 +462,8 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
                "steiner_on_segments=%llu",
             p->nsegs, p->nsegs - st->nmerged - (uint32_t)missing, st->nmerged,
             st->nmerged_present, (unsigned long long)missing, (unsigned long long)nsteiner);
-    vf_info(r, "max_dev_abs=%.3g max_dev_rel=%.3g tol_abs=%.3g merge_max_dev_rel=%.3g",
-            st->seg_dev_abs, st->diag > 0 ? st->seg_dev_abs / st->diag : 0.0, st->tol_abs,
-            merge_dev);
+    vf_info(r, "max_dev_abs=%.3g max_dev_of_tol=%.3g merge_max_dev_rel=%.3g", st->seg_dev_abs,
+            dev_frac, merge_dev);
     if (st->nwalk_choices)
       vf_info(r, "walk_choices=%u walk=%s", st->nwalk_choices,
               st->walk_finest ? "finest" : "endpoint_first");
@@ -426,30 +471,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
       vf_info(r, "merge_angle_deg=%g merged_by_angle=%u merge_angle_max_dev_deg=%.3g",
               st->opt->merge_angle, st->nmerged_angle, st->merge_angle_dev);
     if (p->ndegenerate) vf_info(r, "degenerate_plc_edges=%u", p->ndegenerate);
-    if (m->has_edge_file) {
-      /* the mesher's own list of subsegments, compared (informative: .edge is
-       * not part of what certifies a CDT) */
-      uint64_t listed_ok = 0, listed_other = 0;
-      for (uint32_t e = 0; e < m->nedges; e++) {
-        uint32_t x = m->edge[2 * e], y = m->edge[2 * e + 1];
-        if (x == VF_BADID || y == VF_BADID) continue;
-        uint64_t key = x < y ? ((uint64_t)x << 32 | y) : ((uint64_t)y << 32 | x);
-        size_t l = 0, h = st->nsub;
-        while (l < h) {
-          size_t mid = (l + h) / 2;
-          if (st->sub_key[mid] < key)
-            l = mid + 1;
-          else
-            h = mid;
-        }
-        if (l < st->nsub && st->sub_key[l] == key)
-          listed_ok++;
-        else
-          listed_other++;
-      }
-      vf_info(r, "edge_file_rows=%u on_segments=%llu not_subsegments=%llu subsegments=%zu",
-              m->nedges, (unsigned long long)listed_ok, (unsigned long long)listed_other, st->nsub);
-    }
+    if (m->has_edge_file && check_edge_rows(st, r) < 0) goto out;
     if (conflicts || dupsub) vf_info(r, "conflicts=%llu", (unsigned long long)(conflicts + dupsub));
   }
   rc = 0;

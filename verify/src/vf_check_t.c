@@ -16,16 +16,24 @@
  *     a subface listed in .face (F then shows these tile the facets, so the
  *     boundary is embedded); hull mode: the boundary is a connected 2-manifold,
  *     locally convex, and the mesh is connected;
- *  6. global overlap between components is excluded by locating, for one
- *     boundary triangle of each component, the point just outside its centroid
+ *  6. global overlap is excluded by locating, for one boundary triangle of
+ *     each boundary patch (faces glued outer side to outer side across the
+ *     boundary's edges, vf_domain.h), the point just outside its centroid
  *     (symbolic perturbation off the face: along its outward normal N, then
  *     along an edge e of it, then along N x e -- three orthogonal directions,
- *     so every side test is decided): it must be in no tet;
- *  7. carved mode: no volume hole point and no unused input point lies in a tet.
+ *     so every side test is decided): it must be in no tet. The covering
+ *     number is the boundary's winding number, constant outside every face
+ *     of a patch: 0 outside every boundary face and 1 inside, so nothing is
+ *     covered twice, whatever the order of the rows;
+ *  7. carved mode: no volume hole point and no unused input point lies in a tet;
+ *  8. carved mode: every region of space outside the mesh is the unbounded
+ *     one or holds a hole point (vf_domain.h): a region the PLC encloses
+ *     without a hole point is never left out.
  * Every subface row must also be a triangle of some tet. Point location is one
  * pass over the tets with a grid of the query points (vf_locate.h): no cap. */
 #include "vf_verify.h"
 
+#include "vf_domain.h"
 #include "vf_locate.h"
 #include "vf_par.h"
 #include "vf_tedge.h"
@@ -133,32 +141,26 @@ typedef struct locres {
 
 static double fabs_(double x) { return x < 0 ? -x : x; }
 
-/* Queries: the point just outside one boundary face per component (in
- * component order; comp NULL: one component), then volume holes, then unused
- * input points (carved). */
-static int locate(vf_state *st, const uint32_t *comp, vf_result *r, locres *lr) {
+/* Queries: the point just outside one boundary face per boundary patch
+ * (patch[i] the patch of boundary face i, vf_domain.h), then volume holes,
+ * then unused input points (carved). */
+static int locate(vf_state *st, vf_uf *patch, vf_result *r, locres *lr) {
   const vf_mesh *m = st->mesh;
   const vf_plc *pl = st->plc;
   const vf_topo *tp = &st->topo;
   const int hull = st->opt->hull;
   char b1[128], b2[128], b3[128];
   int rc = -1;
-  uint32_t *comp_face = NULL; /* per component root: its first boundary face */
+  uint8_t *seen = NULL; /* per patch root: its first boundary face is queried */
   vf_u32v qf = {0}, qp = {0}; /* face queries (tf), point queries (PLC ids / holes) */
   double *qbox = NULL;
   vf_cand cd = {0};
-  if (!comp) {
-    if (tp->nbnd && vf_u32v_push(&qf, tp->bnd[0])) goto out;
-  } else {
-    comp_face = vf_alloc(m->ntets ? m->ntets : 1, sizeof(uint32_t));
-    if (!comp_face) goto out;
-    for (uint32_t t = 0; t < m->ntets; t++) comp_face[t] = VF_NONE;
-    for (uint32_t i = 0; i < tp->nbnd; i++) {
-      uint32_t rt = comp[tp->bnd[i] / 4];
-      if (comp_face[rt] == VF_NONE) comp_face[rt] = tp->bnd[i];
-    }
-    for (uint32_t t = 0; t < m->ntets; t++)
-      if (comp_face[t] != VF_NONE && vf_u32v_push(&qf, comp_face[t])) goto out;
+  seen = vf_zalloc(tp->nbnd ? tp->nbnd : 1, 1);
+  if (!seen) goto out;
+  for (uint32_t i = 0; i < tp->nbnd; i++) {
+    uint32_t rt = vf_uf_find(patch, i);
+    if (!seen[rt] && vf_u32v_push(&qf, tp->bnd[i])) goto out;
+    seen[rt] = 1;
   }
   uint32_t nholes = hull ? 0 : pl->nvholes;
   if (!hull)
@@ -228,7 +230,7 @@ static int locate(vf_state *st, const uint32_t *comp, vf_result *r, locres *lr) 
   }
   rc = 0;
 out:
-  free(comp_face);
+  free(seen);
   free(qbox);
   vf_u32v_free(&qf);
   vf_u32v_free(&qp);
@@ -246,6 +248,7 @@ int vf_check_t(vf_state *st) {
   char b1[128], b2[128], b3[128], b4[128];
   int rc = -1;
   bedge *be = NULL;
+  uint32_t *bt = NULL; /* outward vertices of the boundary faces */
   vf_uf uf = {0};
   uint8_t *vb = NULL;
   uint32_t *comp = NULL;
@@ -282,7 +285,7 @@ int vf_check_t(vf_state *st) {
     }
 
   /* 5. boundary: subfaces, closedness, manifoldness, convexity (hull) */
-  uint64_t bnd_unlisted = 0, open_edges = 0, nm_edges = 0, concave = 0;
+  uint64_t bnd_unlisted = 0, open_edges = 0, nm_edges = 0, concave = 0, folds = 0;
   for (uint32_t i = 0; i < tp->nbnd; i++) {
     uint32_t tf = tp->bnd[i];
     if (!hull && !tp->sub[tf]) {
@@ -311,6 +314,9 @@ int vf_check_t(vf_state *st) {
   size_t nbe = (size_t)tp->nbnd * 3;
   if (nbe) qsort(be, nbe, sizeof *be, bedge_cmp);
   if (vf_uf_init(&uf, tp->nbnd ? tp->nbnd : 1)) goto out;
+  bt = vf_alloc(3 * (size_t)tp->nbnd + 1, sizeof(uint32_t));
+  if (!bt) goto out;
+  for (uint32_t i = 0; i < tp->nbnd; i++) out_face(m, tp->bnd[i], bt + 3 * (size_t)i);
   for (size_t i = 0; i < nbe;) {
     size_t j = i, nf = 0, nb = 0;
     while (j < nbe && be[j].key == be[i].key) {
@@ -318,7 +324,6 @@ int vf_check_t(vf_state *st) {
         nf++;
       else
         nb++;
-      vf_uf_union(&uf, be[i].face, be[j].face);
       j++;
     }
     uint32_t a = (uint32_t)(be[i].key >> 32), b = (uint32_t)be[i].key;
@@ -331,7 +336,26 @@ int vf_check_t(vf_state *st) {
       if (hull)
         vf_fail(r, "hull mode: boundary edge %s %s is in %zu boundary faces",
                 vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), nf + nb);
-    } else if (hull && nf == 1 && nb == 1) {
+      /* parts touching along the edge: outer sides glued by angular order */
+      uint32_t k = (uint32_t)(j - i);
+      uint32_t *ft = vf_alloc(4 * (size_t)k, sizeof(uint32_t));
+      if (!ft) goto out;
+      for (uint32_t q = 0; q < k; q++) {
+        memcpy(ft + 3 * (size_t)q, bt + 3 * (size_t)be[i + q].face, 3 * sizeof(uint32_t));
+        ft[3 * (size_t)k + q] = be[i + q].face;
+      }
+      int ok = vf_glue_fan(st, a, b, k, ft, ft + 3 * (size_t)k, &uf);
+      free(ft);
+      if (!ok) {
+        folds++;
+        vf_fail(r, "boundary faces at edge %s %s do not alternate inside and outside around it "
+                   "(%zu faces: a fold or an overlap)",
+                vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), nf + nb);
+      }
+    } else if (nf == 1 && nb == 1) {
+      vf_uf_union(&uf, be[i].face, be[i + 1].face);
+    }
+    if (hull && nf == 1 && nb == 1) {
       /* faces (b, a, apex0) [fwd=0] and (a, b, apex1) [fwd=1]: apex1 must not be
        * outside the plane of the other face */
       const bedge *e0 = &be[i], *e1 = &be[i + 1];
@@ -347,7 +371,6 @@ int vf_check_t(vf_state *st) {
   uint64_t bcomp = 0;
   for (uint32_t i = 0; i < tp->nbnd; i++)
     if (vf_uf_find(&uf, i) == i) bcomp++;
-  vf_uf_free(&uf);
   if (hull && bcomp != 1)
     vf_fail(r, "hull mode: the boundary has %llu connected components, expected 1",
             (unsigned long long)bcomp);
@@ -413,7 +436,11 @@ int vf_check_t(vf_state *st) {
   if (m->ntets == 0) vf_fail(r, "the mesh has no tetrahedra");
   /* 6, 7. point location */
   locres lr = {0, 0, 0};
-  if (locate(st, comp, r, &lr)) goto out;
+  if (locate(st, &uf, r, &lr)) goto out;
+  /* 8. carved mode: the regions outside the mesh */
+  vf_domain_counts dc;
+  memset(&dc, 0, sizeof dc);
+  if (!hull && r->status == VF_PASS && vf_domain_check(st, tp->nbnd, bt, &uf, r, &dc)) goto out;
 
   vf_info(r, "tets=%u negative=%llu boundary_faces=%u unlisted_boundary=%llu subfaces_not_in_mesh=%llu",
           m->ntets, (unsigned long long)nneg, tp->nbnd, (unsigned long long)bnd_unlisted,
@@ -430,10 +457,17 @@ int vf_check_t(vf_state *st) {
   vf_info(r, "overlaps=%llu hole_points_in_mesh=%llu unused_input_in_mesh=%llu",
           (unsigned long long)lr.overlaps, (unsigned long long)lr.in_hole,
           (unsigned long long)lr.in_unused);
+  if (folds) vf_info(r, "boundary_folds=%llu", (unsigned long long)folds);
+  if (!hull)
+    vf_info(r, "patches=%llu cavities=%llu holes_located=%llu unmeshed_enclosed=%llu undecided=%llu",
+            (unsigned long long)dc.patches, (unsigned long long)dc.cavities,
+            (unsigned long long)dc.holes_located, (unsigned long long)dc.unjustified,
+            (unsigned long long)dc.unresolved);
   st->topo_ok = r->status == VF_PASS;
   rc = 0;
 out:
   free(be);
+  free(bt);
   free(vb);
   vf_uf_free(&uf);
   free(comp);

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-static void q3_sub(mpq_t out[3], const double *x, const double *y) {
+void vf_q3_sub(mpq_t out[3], const double *x, const double *y) {
   mpq_t t;
   mpq_init(t);
   for (int k = 0; k < 3; k++) {
@@ -17,7 +17,7 @@ static void q3_sub(mpq_t out[3], const double *x, const double *y) {
   mpq_clear(t);
 }
 
-static void q3_dot(mpq_t out, mpq_t a[3], mpq_t b[3]) {
+void vf_q3_dot(mpq_t out, mpq_t a[3], mpq_t b[3]) {
   mpq_t t;
   mpq_init(t);
   mpq_mul(out, a[0], b[0]);
@@ -28,7 +28,7 @@ static void q3_dot(mpq_t out, mpq_t a[3], mpq_t b[3]) {
   mpq_clear(t);
 }
 
-static void q3_cross(mpq_t out[3], mpq_t a[3], mpq_t b[3]) {
+void vf_q3_cross(mpq_t out[3], mpq_t a[3], mpq_t b[3]) {
   mpq_t t;
   mpq_init(t);
   for (int k = 0; k < 3; k++) {
@@ -40,43 +40,43 @@ static void q3_cross(mpq_t out[3], mpq_t a[3], mpq_t b[3]) {
   mpq_clear(t);
 }
 
-static void q3_init(mpq_t v[3]) {
+void vf_q3_init(mpq_t v[3]) {
   for (int k = 0; k < 3; k++) mpq_init(v[k]);
 }
-static void q3_clear(mpq_t v[3]) {
+void vf_q3_clear(mpq_t v[3]) {
   for (int k = 0; k < 3; k++) mpq_clear(v[k]);
 }
 
 void vf_seg_len2(const double *a, const double *b, mpq_t out) {
   mpq_t d[3];
-  q3_init(d);
-  q3_sub(d, b, a);
-  q3_dot(out, d, d);
-  q3_clear(d);
+  vf_q3_init(d);
+  vf_q3_sub(d, b, a);
+  vf_q3_dot(out, d, d);
+  vf_q3_clear(d);
 }
 
 int vf_seg_locate(const double *a, const double *b, const double *w, double tol, mpq_t num,
                   double *dist) {
   mpq_t ab[3], aw[3], cr[3], c2, l2, t2;
-  q3_init(ab);
-  q3_init(aw);
-  q3_init(cr);
+  vf_q3_init(ab);
+  vf_q3_init(aw);
+  vf_q3_init(cr);
   mpq_inits(c2, l2, t2, NULL);
-  q3_sub(ab, b, a);
-  q3_sub(aw, w, a);
-  q3_dot(num, aw, ab);
-  q3_dot(l2, ab, ab);
-  q3_cross(cr, aw, ab);
-  q3_dot(c2, cr, cr);
+  vf_q3_sub(ab, b, a);
+  vf_q3_sub(aw, w, a);
+  vf_q3_dot(num, aw, ab);
+  vf_q3_dot(l2, ab, ab);
+  vf_q3_cross(cr, aw, ab);
+  vf_q3_dot(c2, cr, cr);
   mpq_set_d(t2, tol);
   mpq_mul(t2, t2, t2);
   mpq_mul(t2, t2, l2);
   int ok = mpq_cmp(c2, t2) <= 0;
   mpq_div(c2, c2, l2);
   *dist = sqrt(mpq_get_d(c2));
-  q3_clear(ab);
-  q3_clear(aw);
-  q3_clear(cr);
+  vf_q3_clear(ab);
+  vf_q3_clear(aw);
+  vf_q3_clear(cr);
   mpq_clears(c2, l2, t2, NULL);
   return ok;
 }
@@ -110,15 +110,15 @@ static void poly_newell(const vf_plc *p, uint32_t q, mpq_t out[3]) {
 void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]) {
   uint32_t q0 = p->fpoly[f], q1 = p->fpoly[f + 1];
   mpq_t best[3], cur[3], nb, nc, dot;
-  q3_init(best);
-  q3_init(cur);
+  vf_q3_init(best);
+  vf_q3_init(cur);
   mpq_inits(nb, nc, dot, NULL);
   for (int c = 0; c < 3; c++) mpq_set_ui(out[c], 0, 1);
   /* reference: the polygon of largest |N|^2 (first one on ties) */
   mpq_set_si(nb, -1, 1);
   for (uint32_t q = q0; q < q1; q++) {
     poly_newell(p, q, cur);
-    q3_dot(nc, cur, cur);
+    vf_q3_dot(nc, cur, cur);
     if (mpq_cmp(nc, nb) > 0) {
       mpq_set(nb, nc);
       for (int c = 0; c < 3; c++) mpq_set(best[c], cur[c]);
@@ -126,7 +126,7 @@ void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]) {
   }
   for (uint32_t q = q0; q < q1; q++) {
     poly_newell(p, q, cur);
-    q3_dot(dot, cur, best);
+    vf_q3_dot(dot, cur, best);
     for (int c = 0; c < 3; c++) {
       if (mpq_sgn(dot) >= 0)
         mpq_add(out[c], out[c], cur[c]);
@@ -134,21 +134,22 @@ void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]) {
         mpq_sub(out[c], out[c], cur[c]);
     }
   }
-  q3_clear(best);
-  q3_clear(cur);
+  vf_q3_clear(best);
+  vf_q3_clear(cur);
   mpq_clears(nb, nc, dot, NULL);
 }
 
 void vf_plane_init(vf_plane *pl) {
-  q3_init(pl->n);
-  q3_init(pl->c);
+  vf_q3_init(pl->n);
+  vf_q3_init(pl->c);
   mpq_init(pl->slab);
   mpq_init(pl->n2);
+  pl->tol = 0;
 }
 
 void vf_plane_clear(vf_plane *pl) {
-  q3_clear(pl->n);
-  q3_clear(pl->c);
+  vf_q3_clear(pl->n);
+  vf_q3_clear(pl->c);
   mpq_clear(pl->slab);
   mpq_clear(pl->n2);
 }
@@ -156,7 +157,7 @@ void vf_plane_clear(vf_plane *pl) {
 /* |n . (x - c)| into out */
 static void plane_dist_num(const vf_plane *pl, const double *x, mpq_t out) {
   mpq_t d[3], t;
-  q3_init(d);
+  vf_q3_init(d);
   mpq_init(t);
   for (int k = 0; k < 3; k++) {
     mpq_set_d(d[k], x[k]);
@@ -168,7 +169,7 @@ static void plane_dist_num(const vf_plane *pl, const double *x, mpq_t out) {
     mpq_add(out, out, t);
   }
   mpq_abs(out, out);
-  q3_clear(d);
+  vf_q3_clear(d);
   mpq_clear(t);
 }
 
@@ -189,7 +190,7 @@ void vf_plane_fit(vf_plane *pl, const vf_plc *p, const uint32_t *ids, uint32_t n
       mpq_set_ui(t, nv, 1);
       mpq_div(pl->c[k], pl->c[k], t);
     }
-  q3_dot(pl->n2, pl->n, pl->n);
+  vf_q3_dot(pl->n2, pl->n, pl->n);
   mpq_set_ui(pl->slab, 0, 1);
   for (uint32_t i = 0; i < nv; i++) {
     plane_dist_num(pl, p->xyz + 3 * (size_t)ids[i], t);
@@ -225,12 +226,12 @@ int vf_plane_excess(const vf_plane *pl, const double *x, double tol, double *exc
 
 int vf_merge_ok(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *dev) {
   mpq_t nf[3], ng[3], dot, t, l2, lim;
-  q3_init(nf);
-  q3_init(ng);
+  vf_q3_init(nf);
+  vf_q3_init(ng);
   mpq_inits(dot, t, l2, lim, NULL);
   vf_facet_newell(p, F, nf);
   vf_facet_newell(p, G, ng);
-  q3_dot(dot, nf, ng);
+  vf_q3_dot(dot, nf, ng);
   for (int k = 0; k < 3; k++) {
     if (mpq_sgn(dot) >= 0)
       mpq_add(nf[k], nf[k], ng[k]);
@@ -291,8 +292,8 @@ int vf_merge_ok(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *dev
     vf_plane_clear(&pl);
     free(ids);
   }
-  q3_clear(nf);
-  q3_clear(ng);
+  vf_q3_clear(nf);
+  vf_q3_clear(ng);
   mpq_clears(dot, t, l2, lim, NULL);
   return ok;
 }

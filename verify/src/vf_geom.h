@@ -19,6 +19,14 @@ int vf_seg_locate(const double *a, const double *b, const double *w, double tol,
 /* Exact |b-a|^2 into out (initialized). */
 void vf_seg_len2(const double *a, const double *b, mpq_t out);
 
+/* Rational 3-vectors: out = x - y (doubles, exactly), out = a . b, out = a x b
+ * (out distinct from a and b), init, clear. */
+void vf_q3_sub(mpq_t out[3], const double *x, const double *y);
+void vf_q3_cross(mpq_t out[3], mpq_t a[3], mpq_t b[3]);
+void vf_q3_dot(mpq_t out, mpq_t a[3], mpq_t b[3]);
+void vf_q3_init(mpq_t v[3]);
+void vf_q3_clear(mpq_t v[3]);
+
 /* Newell normal of facet f of p: sum of its polygons' Newell vectors (polygons
  * of >= 3 vertices), each signed to agree with the one of largest norm.
  * out[3] initialized. */
@@ -28,6 +36,7 @@ void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]);
  * the largest |n.(v-c)| over the set ("slab"), all in mpq. */
 typedef struct vf_plane {
   mpq_t n[3], c[3], slab, n2; /* n2 = |n|^2 */
+  double tol;                 /* the tolerance of points on it (vf_carrier_tol), set by the caller */
 } vf_plane;
 void vf_plane_init(vf_plane *pl);
 void vf_plane_clear(vf_plane *pl);

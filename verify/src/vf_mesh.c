@@ -100,18 +100,30 @@ static int read_node(vf_mesh *m, const char *path, char *err, size_t errlen) {
       vf_text_fail(&t, "point index %lld, expected %lld", id, (long long)i + m->base);
       goto out;
     }
-    for (int k = 0; k < 3; k++)
-      if (vf_text_double(&t, &m->xyz[3 * (size_t)i + k], "coordinate")) {
+    for (int k = 0; k < 3; k++) {
+      double *x = &m->xyz[3 * (size_t)i + k];
+      if (vf_text_double(&t, x, "coordinate")) {
         if (!t.err[0]) vf_text_fail(&t, "point %lld: expected 3 coordinates", id);
         goto out;
       }
+      if (*x == 0) *x = 0; /* -0 is the point +0: one location, one bit pattern */
+    }
     for (uint32_t k = 0; k < m->nattr; k++)
       if (vf_text_double(&t, &m->attr[(size_t)i * m->nattr + k], "attribute")) {
         if (!t.err[0]) vf_text_fail(&t, "point %lld: expected %u attributes", id, m->nattr);
         goto out;
       }
-    /* a marker, when declared, is read and ignored */
+    if (m->has_pmarker) { /* a marker, when declared, is read and ignored */
+      long long mk;
+      int r = vf_text_int(&t, &mk, "point marker");
+      if (r) {
+        if (r > 0) vf_text_fail(&t, "point %lld: boundary marker missing", id);
+        goto out;
+      }
+    }
+    if (vf_text_row_end(&t, "point")) goto out;
   }
+  if (vf_text_no_more(&t, m->npoints)) goto out;
   rc = 0;
 out:
   vf_text_close(&t);
@@ -132,8 +144,12 @@ static int read_ele(vf_mesh *m, const char *path, char *err, size_t errlen) {
     vf_text_fail(&t, "%lld nodes per tetrahedron: expected 4 or 10", h[1]);
     goto out;
   }
+  if (h[2] < 0 || h[2] > 1000) {
+    vf_text_fail(&t, "bad number of attributes %lld", h[2]);
+    goto out;
+  }
   m->ntets = (uint32_t)h[0];
-  m->ntetattr = h[2] > 0 ? (uint32_t)h[2] : 0;
+  m->ntetattr = (uint32_t)h[2];
   m->tet = vf_alloc(m->ntets, 4 * sizeof(uint32_t));
   m->tetattr = m->ntetattr ? vf_alloc(m->ntets, sizeof(double)) : NULL;
   if (!m->tet || (m->ntetattr && !m->tetattr)) {
@@ -164,14 +180,17 @@ static int read_ele(vf_mesh *m, const char *path, char *err, size_t errlen) {
         goto out;
       }
     }
-    if (m->ntetattr) {
-      int r = vf_text_double(&t, &m->tetattr[i], "region attribute");
+    for (uint32_t k = 0; k < m->ntetattr; k++) { /* the first is the region */
+      double a;
+      int r = vf_text_double(&t, k ? &a : &m->tetattr[i], "region attribute");
       if (r) {
-        if (r > 0) vf_text_fail(&t, "tetrahedron %lld: region attribute missing", id);
+        if (r > 0) vf_text_fail(&t, "tetrahedron %lld: expected %u attributes", id, m->ntetattr);
         goto out;
       }
     }
+    if (vf_text_row_end(&t, "tetrahedron")) goto out;
   }
+  if (vf_text_no_more(&t, m->ntets)) goto out;
   rc = 0;
 out:
   vf_text_close(&t);
@@ -217,9 +236,15 @@ static int read_cells(vf_mesh *m, const char *path, int nv, uint32_t *count, uin
         if (r > 0) vf_text_fail(&t, "row %lld: marker missing", id);
         goto out;
       }
+      if (v < INT32_MIN || v > INT32_MAX) {
+        vf_text_fail(&t, "row %lld: marker %lld out of range", id, v);
+        goto out;
+      }
       (*markers)[i] = (int32_t)v;
     }
+    /* further columns (TetGen -nn: adjacent tets) are allowed */
   }
+  if (vf_text_no_more(&t, *count)) goto out;
   rc = 0;
 out:
   vf_text_close(&t);

@@ -44,6 +44,7 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
   for (uint32_t i = 0; i < n; i++) {
     for (int k = 0; k < 3; k++) {
       double x = p->xyz[3 * (size_t)i + k];
+      if (x == 0) p->xyz[3 * (size_t)i + k] = x = 0; /* -0 and +0: one point, one bit pattern */
       if (x < p->bbox[k]) p->bbox[k] = x;
       if (x > p->bbox[3 + k]) p->bbox[3 + k] = x;
       key[3 * (size_t)i + k] = x == 0 ? 0.0 : x; /* -0 and +0 are one location */
@@ -161,7 +162,7 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
           }
           uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
           rec[2 * r] = (uint64_t)lo << 32 | hi;
-          rec[2 * r + 1] = f;
+          rec[2 * r + 1] = vf_plc_line_facet(p, f) ? UINT32_MAX : f; /* a line facet's edge: explicit */
           r++;
         }
       }

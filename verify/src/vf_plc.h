@@ -66,6 +66,16 @@ typedef struct vf_plc {
   vf_plcfile file;      /* as read: markers, source locations */
 } vf_plc;
 
+/* 1 when facet f is a line facet: none of its polygons has 3 or more
+ * vertices, so it encloses no area (TetGen's way to give free segments and
+ * points). Its edges are segments like explicit ones (never merged away)
+ * and it has no region to tile. */
+static inline int vf_plc_line_facet(const vf_plc *p, uint32_t f) {
+  for (uint32_t q = p->fpoly[f]; q < p->fpoly[f + 1]; q++)
+    if (p->pvert[q + 1] - p->pvert[q] >= 3) return 0;
+  return 1;
+}
+
 /* Builds p from the file read into *pf (its arrays move into p->file; *pf is
  * left empty): canonical ids, collapsed polygons dropped, facet vertex sets,
  * segments. path names the file in messages. 0 ok; -1 out of memory (message

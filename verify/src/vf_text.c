@@ -153,6 +153,21 @@ int vf_text_int(vf_text *t, long long *out, const char *what) {
   return 0;
 }
 
+int vf_text_row_end(vf_text *t, const char *what) {
+  const char *s = t->p;
+  while (s < t->le && is_sep(*s)) s++;
+  if (s < t->le) return vf_text_fail(t, "%s: unexpected data after the row's last column", what);
+  return 0;
+}
+
+int vf_text_no_more(vf_text *t, uint64_t n) {
+  int r = vf_text_next(t);
+  if (r < 0) return -1;
+  if (r > 0)
+    return vf_text_fail(t, "data beyond the %llu rows the header declares", (unsigned long long)n);
+  return 0;
+}
+
 int vf_text_double(vf_text *t, double *out, const char *what) {
   char *s = t->p, *le = t->le;
   while (s < le && is_sep(*s)) s++;

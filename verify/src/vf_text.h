@@ -34,6 +34,12 @@ int vf_text_next(vf_text *t);
  * rounded). 0 ok, 1 no more tokens on the line, -1 malformed (message set). */
 int vf_text_int(vf_text *t, long long *out, const char *what);
 int vf_text_double(vf_text *t, double *out, const char *what);
+/* 0 when the current line has no token left; else -1 with "PATH:LINE: what:
+ * unexpected data after ..." (a row longer than its header declares). */
+int vf_text_row_end(vf_text *t, const char *what);
+/* 0 when no data line follows (comments and blank lines may); else -1 with
+ * "PATH:LINE: data beyond the n rows the header declares". */
+int vf_text_no_more(vf_text *t, uint64_t n);
 /* Sets "PATH:LINE: msg" and returns -1. */
 int vf_text_fail(vf_text *t, const char *fmt, ...)
 #if defined(__GNUC__)

@@ -48,6 +48,38 @@ void vf_info(vf_result *r, const char *fmt, ...) {
   va_end(ap);
 }
 
+size_t vf_sub_lower(const vf_state *st, uint64_t key) {
+  size_t l = 0, h = st->nsub;
+  while (l < h) {
+    size_t mid = (l + h) / 2;
+    if (st->sub_key[mid] < key)
+      l = mid + 1;
+    else
+      h = mid;
+  }
+  return l;
+}
+
+double vf_carrier_tol(const vf_state *st, const double lo[3], const double hi[3]) {
+  double d2 = 0, mag = 0;
+  for (int k = 0; k < 3; k++) {
+    double e = hi[k] - lo[k];
+    d2 += e * e;
+    if (fabs(lo[k]) > mag) mag = fabs(lo[k]);
+    if (fabs(hi[k]) > mag) mag = fabs(hi[k]);
+  }
+  return st->opt->tol_rel * sqrt(d2) + ldexp(mag, VF_ULPS_LOG2);
+}
+
+double vf_seg_tol(const vf_state *st, const double *a, const double *b) {
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; k++) {
+    lo[k] = a[k] < b[k] ? a[k] : b[k];
+    hi[k] = a[k] < b[k] ? b[k] : a[k];
+  }
+  return vf_carrier_tol(st, lo, hi);
+}
+
 const char *vf_pt(const vf_state *st, uint32_t v, char *buf, size_t n) {
   if (v >= st->mesh->npoints) {
     snprintf(buf, n, "(no point)");

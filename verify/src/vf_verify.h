@@ -47,7 +47,7 @@ typedef struct vf_state {
   const vf_mesh *mesh;
   vf_num num;
   double diag;           /* PLC bbox diagonal (mesh's when the PLC has < 2 points) */
-  double tol_abs;        /* tol_rel * diag */
+  double tol_abs;        /* tol_rel * diag: reported only (tolerances are per carrier) */
 
   /* V */
   uint32_t *plc2mesh;    /* per PLC point (canonical ones meaningful) */
@@ -132,6 +132,22 @@ void vf_info(vf_result *r, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+/* Tolerances are local to the carrier, never the whole model's: a Steiner
+ * point may be off its segment (S) or beyond its facet's slab (F) by at most
+ * tol_rel times the carrier's size (the segment's length, the bounding-box
+ * diagonal of the facet group's vertices) plus 2^VF_ULPS_LOG2 times the
+ * largest coordinate magnitude of the carrier's vertices (rounding a point
+ * to doubles costs ulps of its coordinates, whatever the carrier's size).
+ * An isolated point far away enlarges no tolerance. */
+#define VF_ULPS_LOG2 (-44)
+double vf_carrier_tol(const vf_state *st, const double lo[3], const double hi[3]);
+double vf_seg_tol(const vf_state *st, const double *a, const double *b);
+
+/* The first index of S's sorted subsegment keys (min << 32 | max) at or
+ * above key (st->nsub when none): the subsegment uv is there when
+ * sub_key[i] == key. */
+size_t vf_sub_lower(const vf_state *st, uint64_t key);
+
 /* Formats point p of the mesh as "id (x, y, z)" with 1-based-as-in-file ids. */
 const char *vf_pt(const vf_state *st, uint32_t v, char *buf, size_t n);
 

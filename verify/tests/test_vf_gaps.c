@@ -250,7 +250,7 @@ static void case_fans(void) {
     gcase g = {k ? "two fans overlapping at an edge" : "two fans apart at an edge", {0}, {0}, 0, 0};
     make_plc(&g, &d);
     make_mesh(&g, 2, T, nr, (const uint32_t(*)[3])rows);
-    expect(&g, k ? VF_CT : -1, "fans of tets around edge");
+    expect(&g, k ? VF_CT : -1, "around"); /* the fans, or the boundary faces, around the edge */
     free_case(&g);
   }
 }
@@ -680,7 +680,8 @@ static void case_finest_walk(void) {
                                          {5, 1, 3}, {0, 2, 3}, {1, 2, 3}, {4, 1, 2}, {4, 1, 3}};
     static const uint32_t mixed[8][3] = {{0, 4, 2}, {4, 5, 2}, {5, 1, 2}, {0, 4, 3},
                                          {4, 1, 3}, {0, 2, 3}, {1, 2, 3}, {4, 1, 2}};
-    static const int mk[10] = {1, 1, 1, 2, 2, 2, 0, 0, 0, 0}, mkm[8] = {1, 1, 1, 2, 2, 0, 0, 0};
+    /* both facets have marker 1 (make_plc); hull faces carry 0 */
+    static const int mk[10] = {1, 1, 1, 1, 1, 1, 0, 0, 0, 0}, mkm[8] = {1, 1, 1, 1, 1, 0, 0, 0};
     pdesc d = {4, (const double(*)[3])X, 2, fs, fv, 0, NULL, 0, NULL};
     gcase g = {k ? "facets tiled along two chains" : "tiling along the finest chain", {0}, {0}, 1, 0};
     make_plc(&g, &d);

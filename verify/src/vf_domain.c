@@ -1,0 +1,540 @@
+/* vf_domain.c -- patches of the boundary and the regions outside the mesh
+ * (see vf_domain.h). */
+#include "vf_domain.h"
+
+#include "vf_geom.h"
+#include "vf_locate.h"
+#include "vf_topo.h"
+
+#include <gmp.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define P(v) (st->mesh->xyz + 3 * (size_t)(v))
+
+/* ------------------------------------------------------------ fans at an edge */
+
+typedef struct fanent {
+  uint32_t c;   /* apex */
+  uint32_t id;  /* face id */
+  int fwd;      /* the face runs a -> b (outer side counterclockwise about b - a) */
+  int half;     /* 0: angle in [0, pi) from the first apex, 1: [pi, 2 pi) */
+} fanent;
+
+typedef struct fanctx {
+  vf_state *st;
+  uint32_t a, b;
+  int tie;
+} fanctx;
+
+static fanctx *g_fan; /* the comparison's context (qsort has none); single-threaded use */
+
+/* sign of perp(c0) . perp(c) for perp(x) = (x - a) minus its part along b - a:
+ * whether two apexes coplanar with the edge lie on the same side of it */
+static int same_side(const double *a, const double *b, const double *c0, const double *c) {
+  mpq_t u[3], p[3], q[3], up, uq, uu, pq, x;
+  vf_q3_init(u);
+  vf_q3_init(p);
+  vf_q3_init(q);
+  mpq_inits(up, uq, uu, pq, x, NULL);
+  vf_q3_sub(u, b, a);
+  vf_q3_sub(p, c0, a);
+  vf_q3_sub(q, c, a);
+  vf_q3_dot(up, u, p);
+  vf_q3_dot(uq, u, q);
+  vf_q3_dot(uu, u, u);
+  vf_q3_dot(pq, p, q);
+  /* perp(p).perp(q) |u|^2 = (p.q)|u|^2 - (u.p)(u.q) */
+  mpq_mul(pq, pq, uu);
+  mpq_mul(x, up, uq);
+  mpq_sub(pq, pq, x);
+  int s = mpq_sgn(pq);
+  vf_q3_clear(u);
+  vf_q3_clear(p);
+  vf_q3_clear(q);
+  mpq_clears(up, uq, uu, pq, x, NULL);
+  return s;
+}
+
+static int fan_cmp(const void *x, const void *y) {
+  const fanent *e = x, *f = y;
+  if (e->half != f->half) return e->half - f->half;
+  if (e->c == f->c) return 0;
+  vf_state *st = g_fan->st;
+  int o = vf_orient3d(&st->num, P(g_fan->a), P(g_fan->b), P(e->c), P(f->c));
+  if (o == 0) g_fan->tie = 1; /* two faces in one half-plane */
+  return -o;                  /* o > 0: f is counterclockwise of e, so e first */
+}
+
+int vf_glue_fan(vf_state *st, uint32_t a, uint32_t b, uint32_t k, const uint32_t *tri,
+                const uint32_t *id, vf_uf *uf) {
+  fanent *fe = malloc((k ? k : 1) * sizeof *fe);
+  if (!fe) return 0;
+  for (uint32_t i = 0; i < k; i++) {
+    const uint32_t *t = tri + 3 * (size_t)i;
+    int ia = t[0] == a ? 0 : t[1] == a ? 1 : 2;
+    fe[i].fwd = t[(ia + 1) % 3] == b;
+    fe[i].c = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
+    fe[i].id = id[i];
+  }
+  const double *A = P(a), *B = P(b), *C0 = P(fe[0].c);
+  for (uint32_t i = 0; i < k; i++) {
+    int o = i ? vf_orient3d(&st->num, A, B, C0, P(fe[i].c)) : 0;
+    fe[i].half = o > 0 ? 0 : o < 0 ? 1 : (i == 0 || same_side(A, B, C0, P(fe[i].c)) > 0 ? 0 : 1);
+  }
+  fanctx fc = {st, a, b, 0};
+  g_fan = &fc;
+  qsort(fe, k, sizeof *fe, fan_cmp);
+  g_fan = NULL;
+  int ok = !fc.tie;
+  for (uint32_t i = 0; i < k && ok; i++) ok = fe[i].fwd != fe[(i + 1) % k].fwd;
+  for (uint32_t i = 0; i < k && ok; i++)
+    if (fe[i].fwd) vf_uf_union(uf, fe[i].id, fe[(i + 1) % k].id);
+  free(fe);
+  return ok;
+}
+
+/* ------------------------------------------------------------ perturbed directions */
+
+/* Direction d of the six: main axis d / 2, sign s = d even ? +1 : -1; the
+ * perturbation adds e times the next axis and e^2 the one after, with the same
+ * sign: D = s (e_i0 + e e_i1 + e^2 e_i2). The order it defines on points is
+ * lexicographic on (s x_i0, s x_i1, s x_i2). */
+typedef struct vdir {
+  int ax[3];
+  int s;
+} vdir;
+
+static vdir dir_of(int d) {
+  vdir r;
+  r.ax[0] = d / 2;
+  r.ax[1] = (d / 2 + 1) % 3;
+  r.ax[2] = (d / 2 + 2) % 3;
+  r.s = d % 2 ? -1 : 1;
+  return r;
+}
+
+/* x after y in the order of direction dr */
+static int after(const vdir *dr, const double *x, const double *y) {
+  for (int k = 0; k < 3; k++) {
+    double a = dr->s * x[dr->ax[k]], b = dr->s * y[dr->ax[k]];
+    if (a != b) return a > b;
+  }
+  return 0;
+}
+
+/* Sign of n . D for n = (q - p) x (r - p): its components are 2D
+ * orientations (n_x on (y, z), n_y on (z, x), n_z on (x, y)); the first
+ * nonzero one along D's axes, times D's sign. 0 only when n = 0. */
+static int normal_dot_dir(vf_state *st, const double *p, const double *q, const double *r,
+                          const vdir *dr) {
+  for (int k = 0; k < 3; k++) {
+    int i = dr->ax[k];
+    int o = vf_orient2d(&st->num, p, q, r, (i + 1) % 3, (i + 2) % 3);
+    if (o) return dr->s * o;
+  }
+  return 0;
+}
+
+/* ------------------------------------------------------------ the rays */
+
+/* Triangles a ray can meet, bucketed on a grid of the two coordinates
+ * across the ray's axis (one grid per axis, built when first needed). */
+typedef struct rgrid {
+  int built;
+  double lo[2], sc[2];
+  uint32_t n[2];
+  uint32_t *off, *item;
+} rgrid;
+
+typedef struct rayctx {
+  vf_state *st;
+  uint32_t ntri;
+  const uint32_t *tri;  /* 3 per triangle, oriented: its positive side is where its normal points */
+  const uint32_t *pos;  /* per triangle: the union-find node of its positive side */
+  rgrid g[3];
+} rayctx;
+
+static uint32_t cell_of(const rgrid *g, int k, double x) {
+  double c = (x - g->lo[k]) * g->sc[k];
+  if (!(c > 0)) return 0;
+  if (c >= g->n[k]) return g->n[k] - 1;
+  return (uint32_t)c;
+}
+
+static int grid_build(rayctx *rc, int axis) {
+  rgrid *g = &rc->g[axis];
+  vf_state *st = rc->st;
+  int u = (axis + 1) % 3, v = (axis + 2) % 3, uv[2] = {u, v};
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (uint32_t t = 0; t < rc->ntri; t++)
+    for (int q = 0; q < 3; q++)
+      for (int k = 0; k < 2; k++) {
+        double x = P(rc->tri[3 * (size_t)t + q])[uv[k]];
+        if (x < lo[k]) lo[k] = x;
+        if (x > hi[k]) hi[k] = x;
+      }
+  uint32_t side = (uint32_t)sqrt((double)rc->ntri + 1) + 1;
+  if (side > 2048) side = 2048;
+  for (int k = 0; k < 2; k++) {
+    g->lo[k] = rc->ntri ? lo[k] : 0;
+    g->n[k] = side;
+    g->sc[k] = rc->ntri && hi[k] > lo[k] ? side / (hi[k] - lo[k]) : 0;
+  }
+  size_t nc = (size_t)g->n[0] * g->n[1];
+  g->off = calloc(nc + 1, sizeof(uint32_t));
+  if (!g->off) return -1;
+  size_t total = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    for (uint32_t t = 0; t < rc->ntri; t++) {
+      double blo[2] = {INFINITY, INFINITY}, bhi[2] = {-INFINITY, -INFINITY};
+      for (int q = 0; q < 3; q++)
+        for (int k = 0; k < 2; k++) {
+          double x = P(rc->tri[3 * (size_t)t + q])[uv[k]];
+          if (x < blo[k]) blo[k] = x;
+          if (x > bhi[k]) bhi[k] = x;
+        }
+      uint32_t i0 = cell_of(g, 0, blo[0]), i1 = cell_of(g, 0, bhi[0]);
+      uint32_t j0 = cell_of(g, 1, blo[1]), j1 = cell_of(g, 1, bhi[1]);
+      for (uint32_t j = j0; j <= j1; j++)
+        for (uint32_t i = i0; i <= i1; i++) {
+          size_t c = (size_t)j * g->n[0] + i;
+          if (pass == 0)
+            g->off[c + 1]++;
+          else
+            g->item[g->off[c]++] = t;
+        }
+    }
+    if (pass == 0) {
+      for (size_t c = 0; c < nc; c++) g->off[c + 1] += g->off[c];
+      total = g->off[nc];
+      g->item = malloc((total + 1) * sizeof(uint32_t));
+      if (!g->item) return -1;
+    } else {
+      for (size_t c = nc; c > 0; c--) g->off[c] = g->off[c - 1];
+      g->off[0] = 0;
+    }
+  }
+  g->built = 1;
+  return 0;
+}
+
+/* A hit: the ray's parameter s = N / (n . D), exactly (n . D as its three
+ * coefficients in e). */
+typedef struct hit {
+  uint32_t t;
+  mpq_t N, n[3];
+} hit;
+
+/* n = (b - a) x (c - a) and N = n . (a - o), exactly, into h. */
+static void hit_fill(hit *h, const double *o, const double *a, const double *b, const double *c) {
+  mpq_t u[3], v[3], w[3];
+  vf_q3_init(u);
+  vf_q3_init(v);
+  vf_q3_init(w);
+  vf_q3_sub(u, b, a);
+  vf_q3_sub(v, c, a);
+  vf_q3_sub(w, a, o);
+  vf_q3_cross(h->n, u, v);
+  vf_q3_dot(h->N, h->n, w);
+  vf_q3_clear(u);
+  vf_q3_clear(v);
+  vf_q3_clear(w);
+}
+
+/* sign(s1 - s2) for s = N / (n . D) (both n . D nonzero). */
+static int hit_cmp(const hit *h1, const hit *h2, const vdir *dr) {
+  mpq_t c, t;
+  mpq_inits(c, t, NULL);
+  int sg = 0, s1 = 0, s2 = 0;
+  for (int k = 0; k < 3 && !sg; k++) {
+    int i = dr->ax[k];
+    mpq_mul(c, h1->N, h2->n[i]);
+    mpq_mul(t, h2->N, h1->n[i]);
+    mpq_sub(c, c, t);
+    sg = mpq_sgn(c);
+  }
+  for (int k = 0; k < 3 && !s1; k++) s1 = mpq_sgn(h1->n[dr->ax[k]]);
+  for (int k = 0; k < 3 && !s2; k++) s2 = mpq_sgn(h2->n[dr->ax[k]]);
+  mpq_clears(c, t, NULL);
+  /* N1 d2 - N2 d1 has the sign dr->s * sg; divide by d1 d2 (signs s s1, s s2) */
+  return dr->s * sg * s1 * s2 * dr->s * dr->s;
+}
+
+/* The first triangle the ray o + s D (s > 0, D of direction d) meets,
+ * skipping triangles with vertex skip: *first = its index (VF_NONE: none),
+ * *from_pos = 1 when met from its positive side. Returns 0, 1 when two
+ * triangles are met at the same parameter (undecided), -1 out of memory. */
+static int ray_first(rayctx *rc, const double *o, int d, uint32_t skip, uint32_t *first,
+                     int *from_pos) {
+  vf_state *st = rc->st;
+  vdir dr = dir_of(d);
+  int axis = dr.ax[0];
+  *first = VF_NONE;
+  *from_pos = 0;
+  if (!rc->ntri) return 0;
+  if (!rc->g[axis].built && grid_build(rc, axis)) return -1;
+  const rgrid *g = &rc->g[axis];
+  int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  size_t c = (size_t)cell_of(g, 1, o[v]) * g->n[0] + cell_of(g, 0, o[u]);
+  hit best, cur;
+  mpq_init(best.N);
+  mpq_init(cur.N);
+  for (int k = 0; k < 3; k++) {
+    mpq_init(best.n[k]);
+    mpq_init(cur.n[k]);
+  }
+  int have = 0, tie = 0;
+  for (uint32_t q = g->off[c]; q < g->off[c + 1]; q++) {
+    uint32_t t = g->item[q];
+    const uint32_t *tv = rc->tri + 3 * (size_t)t;
+    if (tv[0] == skip || tv[1] == skip || tv[2] == skip) continue;
+    const double *a = P(tv[0]), *b = P(tv[1]), *cc = P(tv[2]);
+    /* box prefilter: the unperturbed ray's line meets the closed box, ahead */
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; k++) {
+      lo[k] = fmin(a[k], fmin(b[k], cc[k]));
+      hi[k] = fmax(a[k], fmax(b[k], cc[k]));
+    }
+    if (o[u] < lo[u] || o[u] > hi[u] || o[v] < lo[v] || o[v] > hi[v]) continue;
+    if (dr.s > 0 ? hi[axis] < o[axis] : lo[axis] > o[axis]) continue;
+    /* the line o + s D crosses the triangle's interior: the three edge
+     * orientations det[D, x - o, y - o] agree (none is 0 unless o is on an
+     * edge's line, then the triangle's plane holds o: no hit at s > 0) */
+    const double *e[4] = {a, b, cc, a};
+    int sg = 0, in = 1;
+    for (int k = 0; k < 3 && in; k++) {
+      int s = normal_dot_dir(st, o, e[k], e[k + 1], &dr);
+      if (s == 0 || (sg && s != sg)) in = 0;
+      sg = s;
+    }
+    if (!in) continue;
+    int nd = normal_dot_dir(st, a, b, cc, &dr);
+    int no = -vf_orient3d(&st->num, a, b, cc, o); /* sign of n . (a - o) */
+    if (nd == 0 || no == 0 || nd != no) continue;  /* parallel, through o, or behind */
+    cur.t = t;
+    hit_fill(&cur, o, a, b, cc);
+    if (!have) {
+      have = 1;
+      tie = 0;
+    } else {
+      int cmp = hit_cmp(&cur, &best, &dr);
+      if (cmp > 0) continue;
+      tie = cmp == 0;
+      if (tie) continue;
+    }
+    best.t = cur.t;
+    mpq_set(best.N, cur.N);
+    for (int k = 0; k < 3; k++) mpq_set(best.n[k], cur.n[k]);
+  }
+  if (have) {
+    *first = best.t;
+    const uint32_t *tv = rc->tri + 3 * (size_t)best.t;
+    *from_pos = normal_dot_dir(st, P(tv[0]), P(tv[1]), P(tv[2]), &dr) < 0;
+  }
+  mpq_clear(best.N);
+  mpq_clear(cur.N);
+  for (int k = 0; k < 3; k++) {
+    mpq_clear(best.n[k]);
+    mpq_clear(cur.n[k]);
+  }
+  return tie;
+}
+
+/* ------------------------------------------------------------ the check */
+
+/* 1 when v + t D (t > 0 infinitesimal) lies in tet tt. */
+static int beyond_in_tet(vf_state *st, uint32_t tt, uint32_t v, const vdir *dr) {
+  const uint32_t *T = st->mesh->tet + 4 * (size_t)tt;
+  for (int i = 0; i < 4; i++) {
+    const double *g0 = P(T[VF_FACE_OUT[i][0]]), *g1 = P(T[VF_FACE_OUT[i][1]]),
+                 *g2 = P(T[VF_FACE_OUT[i][2]]);
+    int s = vf_orient3d(&st->num, g0, g1, g2, P(v));
+    if (s == 0) s = normal_dot_dir(st, g0, g1, g2, dr);
+    if (s >= 0) return 0;
+  }
+  return 1;
+}
+
+#define VF_CONFLICT (UINT32_MAX - 1)
+
+int vf_domain_check(vf_state *st, uint32_t nb, const uint32_t *bt, vf_uf *uf, vf_result *r,
+                    vf_domain_counts *dc) {
+  const vf_mesh *m = st->mesh;
+  const vf_plc *pl = st->plc;
+  char b1[128], b2[128], b3[128];
+  int rc = -1;
+  uint32_t nh = pl->nvholes;
+  /* nodes: boundary faces 0..nb-1, hole points nb..nb+nh-1, the unbounded region */
+  uint32_t nnode = nb + nh + 1, INF = nb + nh;
+  vf_uf cl = {0};
+  uint32_t *vpatch = NULL, *ext = NULL, *pos = NULL, *roots = NULL;
+  uint8_t *cav = NULL, *flag = NULL;
+  double *qbox = NULL;
+  vf_cand cd = {0};
+  rayctx ray;
+  memset(&ray, 0, sizeof ray);
+  if (vf_uf_init(&cl, nnode)) goto out;
+  vpatch = vf_alloc(m->npoints ? m->npoints : 1, sizeof(uint32_t));
+  ext = vf_alloc(6 * (size_t)nb + 1, sizeof(uint32_t)); /* per patch root: extreme vertex per order */
+  pos = vf_alloc((size_t)nb + 1, sizeof(uint32_t));
+  cav = vf_zalloc((size_t)nb + 1, 1);
+  flag = vf_zalloc(nnode, 1);
+  roots = vf_alloc((size_t)nb + 1, sizeof(uint32_t));
+  if (!vpatch || !ext || !pos || !cav || !flag || !roots) goto out;
+  for (uint32_t v = 0; v < m->npoints; v++) vpatch[v] = VF_NONE;
+  for (uint32_t i = 0; i < nb; i++) {
+    uint32_t p = vf_uf_find(uf, i);
+    vf_uf_union(&cl, p, i); /* the classes start as the patches */
+    pos[i] = i;
+    for (int q = 0; q < 3; q++) {
+      uint32_t v = bt[3 * (size_t)i + q];
+      vpatch[v] = vpatch[v] == VF_NONE || vpatch[v] == p ? p : VF_CONFLICT;
+    }
+  }
+  for (size_t i = 0; i < 6 * (size_t)nb; i++) ext[i] = VF_NONE;
+  uint32_t np = 0;
+  for (uint32_t i = 0; i < nb; i++) {
+    uint32_t p = vf_uf_find(uf, i);
+    if (p == i) roots[np++] = i;
+    for (int d = 0; d < 6; d++) {
+      vdir dr = dir_of(d);
+      uint32_t *e = &ext[6 * (size_t)p + d];
+      for (int q = 0; q < 3; q++) {
+        uint32_t v = bt[3 * (size_t)i + q];
+        if (*e == VF_NONE || after(&dr, P(v), P(*e))) *e = v;
+      }
+    }
+  }
+  dc->patches = np;
+  /* per patch: the first order whose extreme vertex is on this patch only */
+  int *pd = vf_alloc((size_t)np + 1, sizeof(int));
+  if (!pd) goto out;
+  qbox = vf_alloc(6 * (size_t)np + 1, sizeof(double));
+  if (!qbox) {
+    free(pd);
+    goto out;
+  }
+  for (uint32_t k = 0; k < np; k++) {
+    uint32_t p = roots[k];
+    pd[k] = -1;
+    for (int d = 0; d < 6 && pd[k] < 0; d++)
+      if (vpatch[ext[6 * (size_t)p + d]] == p) pd[k] = d;
+    uint32_t v = pd[k] >= 0 ? ext[6 * (size_t)p + pd[k]] : bt[3 * (size_t)p];
+    for (int q = 0; q < 3; q++) qbox[6 * (size_t)k + q] = qbox[6 * (size_t)k + 3 + q] = P(v)[q];
+  }
+  if (vf_locate_candidates(m, np, qbox, st->opt->threads, &cd)) {
+    free(pd);
+    goto out;
+  }
+  ray.st = st;
+  ray.ntri = nb;
+  ray.tri = bt;
+  ray.pos = pos;
+  for (uint32_t k = 0; k < np; k++) {
+    uint32_t p = roots[k];
+    if (pd[k] < 0) {
+      dc->unresolved++;
+      const uint32_t *f = bt + 3 * (size_t)p;
+      vf_fail(r, "boundary patch of face %s %s %s: every extreme vertex is shared with another "
+                 "patch (region outside it undecided)",
+              vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
+              vf_pt(st, f[2], b3, sizeof b3));
+      flag[p] |= 4;
+      continue;
+    }
+    vdir dr = dir_of(pd[k]);
+    uint32_t v = ext[6 * (size_t)p + pd[k]];
+    int covered = 0;
+    for (uint32_t j = cd.off[k]; j < cd.off[k + 1] && !covered; j++)
+      covered = beyond_in_tet(st, cd.tet[j], v, &dr);
+    if (covered) {
+      cav[p] = 1;
+      dc->cavities++;
+      continue;
+    }
+    uint32_t hitf;
+    int from_pos;
+    int tr = ray_first(&ray, P(v), pd[k], v, &hitf, &from_pos);
+    if (tr < 0) {
+      free(pd);
+      goto out;
+    }
+    if (tr > 0 || (hitf != VF_NONE && !from_pos)) {
+      dc->unresolved++;
+      flag[p] |= 4;
+      vf_fail(r, "the ray from boundary vertex %s beyond its patch meets the boundary %s",
+              vf_pt(st, v, b1, sizeof b1),
+              tr > 0 ? "at two faces at once" : "from inside (the boundary is not embedded)");
+      continue;
+    }
+    vf_uf_union(&cl, p, hitf == VF_NONE ? INF : hitf);
+  }
+  free(pd);
+  /* hole points: the region each lies in */
+  for (uint32_t h = 0; h < nh; h++) {
+    uint32_t hitf;
+    int from_pos;
+    const double *x = pl->vhole_xyz + 3 * (size_t)h;
+    int tr = ray_first(&ray, x, 0, VF_NONE, &hitf, &from_pos);
+    if (tr < 0) goto out;
+    if (tr > 0 || (hitf != VF_NONE && !from_pos)) continue; /* in a tet: T reports it */
+    vf_uf_union(&cl, nb + h, hitf == VF_NONE ? INF : hitf);
+    dc->holes_located++;
+  }
+  /* the classes */
+  for (uint32_t i = 0; i < nnode; i++) {
+    uint32_t c = vf_uf_find(&cl, i);
+    if (i == INF) flag[c] |= 1;
+    if (i >= nb && i < INF) flag[c] |= 2;
+    if (i < nb && cav[i]) flag[c] |= 8;
+  }
+  for (uint32_t k = 0; k < np; k++) {
+    uint32_t p = roots[k], c = vf_uf_find(&cl, p);
+    if (flag[p] & 4) continue; /* reported */
+    const uint32_t *f = bt + 3 * (size_t)p;
+    if (flag[c] & 1) {
+      dc->unbounded++;
+      if (cav[p]) {
+        dc->unresolved++;
+        vf_fail(r, "boundary patch of face %s %s %s encloses a region that is also unbounded",
+                vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
+                vf_pt(st, f[2], b3, sizeof b3));
+      }
+      continue;
+    }
+    if (!(flag[c] & 8)) {
+      dc->unresolved++;
+      vf_fail(r, "the region outside boundary patch of face %s %s %s is neither unbounded nor "
+                 "enclosed by a patch (undecided)",
+              vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
+              vf_pt(st, f[2], b3, sizeof b3));
+      continue;
+    }
+    if (cav[p] && !(flag[c] & 2)) {
+      dc->unjustified++;
+      vf_fail(r, "the region enclosed by boundary patch of face %s %s %s is not meshed and holds "
+                 "no hole point (the PLC encloses it)",
+              vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
+              vf_pt(st, f[2], b3, sizeof b3));
+    }
+  }
+  rc = 0;
+out:
+  for (int k = 0; k < 3; k++) {
+    free(ray.g[k].off);
+    free(ray.g[k].item);
+  }
+  vf_uf_free(&cl);
+  vf_cand_free(&cd);
+  free(vpatch);
+  free(ext);
+  free(pos);
+  free(cav);
+  free(flag);
+  free(roots);
+  free(qbox);
+  return rc;
+}
