@@ -64,6 +64,9 @@ static const char *HELP =
     "  --hull           the mesh is the CDT of the convex hull (not carved); facets\n"
     "                   are internal constraints\n"
     "  --stats FILE     cdt3's stats JSON: its Steiner counts must match (N)\n"
+    "  --ignore-claims  do not use the mesher's claims (PREFIX.claims): search for\n"
+    "                   every Steiner point's carrier and every subface's facet as\n"
+    "                   for a foreign mesh (the verdict must be the same)\n"
     "  --dump-nondelaunay FILE  write every interior non-subface face found by D\n"
     "                   not strictly Delaunay, one per line: N (violation) or C\n"
     "                   (cospherical tie, allowed), its 3 vertices, the 2 apexes\n"
@@ -129,6 +132,8 @@ int main(int argc, char **argv) {
       if (!more || parse_double(argv[++i], &t) || t < 1 || t > VF_MAXTHREADS || t != (int)t)
         return usage("--threads needs an integer from 1 to 8");
       opt.threads = (int)t;
+    } else if (!strcmp(a, "--ignore-claims")) {
+      opt.ignore_claims = 1;
     } else if (!strcmp(a, "--hull")) {
       opt.hull = 1;
     } else if (!strcmp(a, "-q")) {

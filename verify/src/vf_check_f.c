@@ -32,9 +32,11 @@
  * must be a vertex of the tiling. */
 #include "vf_verify.h"
 
+#include "vf_domain.h"
 #include "vf_facet.h"
 #include "vf_geom.h"
 #include "vf_region.h"
+#include "vf_tri2d.h"
 #include "vf_util.h"
 
 #include <math.h>
@@ -63,6 +65,24 @@ static uint32_t intersect(uint32_t *a, uint32_t na, const uint32_t *b, uint32_t 
     }
   }
   return w;
+}
+
+/* The groups all three vertices v of a triangle belong to (sorted) into set
+ * (VF_MAXG room; tmp scratch of as much): their count, or -1 when no vertex
+ * restricts them (all are facet Steiner points). */
+static int face_groups(const vf_fctx *c, const uint32_t *v, uint32_t *set, uint32_t *tmp) {
+  int nset = -1;
+  for (int k = 0; k < 3; k++) {
+    int nt = vf_fg_vertex_groups(c, v[k], tmp);
+    if (nt < 0) continue;
+    if (nset < 0) {
+      memcpy(set, tmp, (size_t)nt * sizeof(uint32_t));
+      nset = nt;
+    } else {
+      nset = (int)intersect(set, (uint32_t)nset, tmp, (uint32_t)nt);
+    }
+  }
+  return nset;
 }
 
 static int is_subseg(const vf_state *st, uint32_t a, uint32_t b, uint32_t *seg) {
@@ -405,7 +425,71 @@ typedef struct ftile {
   size_t decap;
   double dev_max;
   double dev_frac;          /* largest excess / tolerance */
+  vf_u32v cedge;            /* scratch: (cell, u, v) for each absent subsegment side, the cell on the left of u -> v */
+  vf_u32v sheet;            /* the absent cells of the committed tilings: 3 vertices per triangle */
+  vf_u32v sheet_id;         /* per sheet triangle: its cell's number */
+  uint32_t nsheets;
+  uint64_t sheet_fail;      /* absent cells that could not be triangulated */
 } ftile;
+
+static int cmp_u96(const void *a, const void *b) {
+  const uint32_t *x = a, *y = b;
+  for (int k = 0; k < 3; k++)
+    if (x[k] != y[k]) return x[k] < y[k] ? -1 : 1;
+  return 0;
+}
+
+/* Triangulates each absent cell of group w->g (its boundary: the sides in
+ * w->cedge) into w->sheet, when it lies in the region: for a group of
+ * several facets, only a cell inside one of its facets' own regions is
+ * part of the facet (the others are no cell of the PLC). A cell that cannot
+ * be triangulated is counted in w->sheet_fail (F fails: its sides are
+ * undecided). 0 ok, -1 oom. */
+static int add_sheets(ftile *w, const uint32_t *ccov) {
+  vf_fctx *c = w->c;
+  vf_state *st = w->st;
+  const vf_mesh *m = st->mesh;
+  uint32_t *ce = w->cedge.v;
+  size_t n = w->cedge.n / 3;
+  qsort(ce, n, 3 * sizeof(uint32_t), cmp_u96);
+  vf_u32v e = {0}, tri = {0};
+  int rc = -1;
+  for (size_t i = 0; i < n;) {
+    size_t j = i;
+    e.n = 0;
+    while (j < n && ce[3 * j] == ce[3 * i]) {
+      if (vf_u32v_push(&e, ce[3 * j + 1]) || vf_u32v_push(&e, ce[3 * j + 2])) goto out;
+      j++;
+    }
+    uint32_t cell = ce[3 * i];
+    i = j;
+    if (ccov[cell]) continue;
+    tri.n = 0;
+    int t = vf_tri2d(&st->num, m->xyz, w->ax, w->ay, (uint32_t)(e.n / 2), e.v, &tri);
+    if (t < 0) goto out;
+    if (t > 0 || !tri.n) {
+      w->sheet_fail++;
+      continue;
+    }
+    if (c->goff[w->g + 1] - c->goff[w->g] > 1) {
+      int in = 0;
+      for (uint32_t q = c->goff[w->g]; q < c->goff[w->g + 1] && !in; q++) {
+        in = vf_facet_holds(c, c->gfac[q], w->ax, w->ay, P(tri.v[0]), P(tri.v[1]), P(tri.v[2]));
+        if (in < 0) goto out;
+      }
+      if (!in) continue;
+    }
+    for (size_t q = 0; q < tri.n; q++)
+      if (vf_u32v_push(&w->sheet, tri.v[q]) || (q % 3 == 0 && vf_u32v_push(&w->sheet_id, w->nsheets)))
+        goto out;
+    w->nsheets++;
+  }
+  rc = 0;
+out:
+  vf_u32v_free(&e);
+  vf_u32v_free(&tri);
+  return rc;
+}
 
 /* Checks that the nfl .face rows fl tile group w->g exactly (see the file
  * comment): vertices on the group, orientation, edges, coverage of every
@@ -538,6 +622,7 @@ static int tile_group(ftile *w, const uint32_t *fl, uint32_t nfl, int commit, vf
    * on either side, e.g. a facet inside a volume hole): then no tet around
    * its boundary subsegments may reach into it (absent_side_ok). */
   uint32_t ncell = rg->ncyc + 1;
+  w->cedge.n = 0;
   ccov = vf_zalloc(ncell, sizeof(uint32_t));
   cunc = vf_zalloc(ncell, sizeof(uint32_t));
   if (!ccov || !cunc) goto out;
@@ -583,6 +668,10 @@ static int tile_group(ftile *w, const uint32_t *fl, uint32_t nfl, int commit, vf
           }
           int ok = absent_side_ok(c, g, ax, ay, side ? y : x, side ? x : y);
           if (ok < 0) goto out;
+          if (ok && commit &&
+              (vf_u32v_push(&w->cedge, cell) || vf_u32v_push(&w->cedge, side ? y : x) ||
+               vf_u32v_push(&w->cedge, side ? x : y)))
+            goto out;
           if (!ok) {
             k->cover++;
             fail = 1;
@@ -607,6 +696,9 @@ static int tile_group(ftile *w, const uint32_t *fl, uint32_t nfl, int commit, vf
           }
         }
     }
+  /* the absent cells (carved mode): triangulated, each a sheet for the
+   * regions outside the mesh (vf_domain.h) */
+  if (commit && !fail && w->cedge.n && add_sheets(w, ccov) < 0) goto out;
   /* points of the facets (1-vertex polygons) in a tiled cell of the region
    * must be vertices of the tiling */
   for (uint32_t j = c->goff[g]; j < c->goff[g + 1]; j++) {
@@ -635,6 +727,49 @@ out:
 
 static int hull_optional(const vf_state *st, uint32_t f);
 
+/* The regions outside the mesh again (vf_domain.h), now with the absent
+ * cells as sheets between them: each side of each absent cell must face the
+ * unbounded region or a cavity holding a hole point, as much as each patch of
+ * the boundary. Violations into r (check F). 0 ok, -1 oom. */
+static int sheets_domain(vf_state *st, const ftile *w, vf_result *r) {
+  const vf_mesh *m = st->mesh;
+  const vf_topo *tp = &st->topo;
+  uint32_t nb = tp->nbnd, ns = (uint32_t)(w->sheet.n / 3);
+  vf_surf sf = {nb + ns, nb, nb + 2 * w->nsheets, NULL, NULL, NULL};
+  sf.tri = vf_alloc(3 * (size_t)sf.ntri + 1, sizeof(uint32_t));
+  sf.pos = vf_alloc((size_t)sf.ntri + 1, sizeof(uint32_t));
+  sf.neg = vf_alloc((size_t)sf.ntri + 1, sizeof(uint32_t));
+  vf_uf uf = {0};
+  int rc = -1;
+  if (!sf.tri || !sf.pos || !sf.neg || vf_uf_init(&uf, sf.nnode)) goto out;
+  for (uint32_t i = 0; i < nb; i++) {
+    uint32_t tf = tp->bnd[i];
+    const uint32_t *T = m->tet + 4 * (size_t)(tf / 4);
+    for (int k = 0; k < 3; k++) sf.tri[3 * (size_t)i + k] = T[VF_FACE_OUT[tf % 4][k]];
+    sf.pos[i] = i;
+    sf.neg[i] = VF_NONE;
+  }
+  for (uint32_t i = 0; i < ns; i++) {
+    memcpy(sf.tri + 3 * (size_t)(nb + i), w->sheet.v + 3 * (size_t)i, 3 * sizeof(uint32_t));
+    sf.pos[nb + i] = nb + 2 * w->sheet_id.v[i];
+    sf.neg[nb + i] = nb + 2 * w->sheet_id.v[i] + 1;
+  }
+  uint64_t folds = 0;
+  vf_domain_counts dc;
+  memset(&dc, 0, sizeof dc);
+  if (vf_surf_glue(st, &sf, &uf, &folds, r)) goto out;
+  if (!folds && vf_domain_check(st, &sf, &uf, r, &dc)) goto out;
+  vf_info(r, "absent_cell_sides_unmeshed_enclosed=%llu undecided=%llu",
+          (unsigned long long)dc.unjustified, (unsigned long long)(dc.unresolved + folds));
+  rc = 0;
+out:
+  vf_uf_free(&uf);
+  free(sf.tri);
+  free(sf.pos);
+  free(sf.neg);
+  return rc;
+}
+
 /* The .face markers (when the file has them) are the mesher's claim of each
  * subface's facet: every row tiling group g must carry the marker of one of
  * g's facets; a facet without a marker (0) also accepts 1, which TetGen
@@ -662,6 +797,60 @@ static uint64_t check_markers(const vf_state *st, const vf_fctx *c, uint32_t g,
             (int)m->face_marker[f], c->gfac[c->goff[g]], (int)p->fmarker[c->gfac[c->goff[g]]]);
   }
   return bad;
+}
+
+/* Claims path: .face row f is attributed to the group of its claimed facet,
+ * when every vertex of it is on that group: an input vertex of one of its
+ * facets, a Steiner point of one of its segments (or of a segment inside
+ * it), or a facet Steiner point claimed on it. A hull face (claim 0) is no
+ * subface: allowed on the boundary of a hull mode mesh only. Then the tiling
+ * checks the attribution as for any other. 0 ok, -1 oom. */
+static int claims_attribute(vf_state *st, vf_fctx *c, uint32_t *attr, vf_result *r,
+                            uint64_t *n_hull, uint64_t *n_none) {
+  const vf_mesh *m = st->mesh;
+  const vf_plc *p = st->plc;
+  char b1[128];
+  uint32_t *tmp = vf_alloc(VF_MAXG, sizeof(uint32_t));
+  if (!tmp) return -1;
+  for (uint32_t f = 0; f < m->nfaces; f++) {
+    attr[f] = VF_NONE;
+    uint32_t F = m->claim_face[f];
+    if (F == VF_BADID) {
+      uint32_t tf = st->topo.face_tf[f];
+      if (st->opt->hull && tf != VF_NONE && st->topo.adj[tf] == VF_NONE) {
+        (*n_hull)++;
+        continue;
+      }
+      (*n_none)++;
+      vf_fail(r, "claims: .face row %u is claimed to lie on no facet", f + m->base);
+      continue;
+    }
+    if (F >= p->nfacets) {
+      (*n_none)++;
+      vf_fail(r, "claims: .face row %u is claimed on facet %llu, which the PLC does not have",
+              f + m->base, (unsigned long long)F + 1);
+      continue;
+    }
+    uint32_t g = c->gid[F];
+    int ok = 1;
+    for (int k = 0; k < 3 && ok; k++) {
+      uint32_t v = m->face[3 * f + (uint32_t)k];
+      int nt = vf_fg_vertex_groups(c, v, tmp);
+      if (nt >= 0) {
+        ok = 0;
+        for (int q = 0; q < nt && !ok; q++) ok = tmp[q] == g;
+      } else if (st->mesh2plc[v] == VF_NONE && st->vseg[v] == VF_NONE) {
+        uint32_t G = m->claim_car[2 * (size_t)v];
+        ok = m->claim_kind[v] == 2 && G < p->nfacets && c->gid[G] == g;
+      }
+      if (!ok)
+        vf_fail(r, "claims: .face row %u is claimed on facet %u, but its vertex %s is not on it",
+                f + m->base, F, vf_pt(st, v, b1, sizeof b1));
+    }
+    if (ok) attr[f] = g;
+  }
+  free(tmp);
+  return 0;
 }
 
 /* The three directed edges (u << 32 | v) of .face row f, made
@@ -701,7 +890,7 @@ static int cmp_u64key(const void *a, const void *b) {
  * non-convex facet of a flat hull leaves hull faces in its pockets).
  * Each is checked exactly; the first that tiles is taken. */
 static int hull_optional(const vf_state *st, uint32_t f) {
-  if (!st->opt->hull) return 0;
+  if (!st->opt->hull || st->claims) return 0; /* with claims a hull face is claimed or not */
   uint32_t tf = st->topo.face_tf[f];
   return tf != VF_NONE && st->topo.adj[tf] == VF_NONE;
 }
@@ -849,211 +1038,197 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
   }
   uint64_t n_hull = 0, n_none = 0, n_ambig = 0, n_open = 0, n_byplane = 0, n_bydist = 0,
            n_bymarker = 0;
-  for (uint32_t f = 0; f < NF; f++) {
-    attr[f] = VF_NONE;
-    uint32_t *set = gset, *tmp = gtmp;
-    int nset = -1;
-    for (int k = 0; k < 3; k++) {
-      int nt = vf_fg_vertex_groups(&c, m->face[3 * f + k], tmp);
-      if (nt < 0) continue;
+  uint64_t n_bylocated = 0;
+  if (st->claims) { /* the mesher's claims: checked, not searched for */
+    free(cand);
+    if (claims_attribute(st, &c, attr, r, &n_hull, &n_none)) goto out;
+  } else {
+    for (uint32_t f = 0; f < NF; f++) {
+      attr[f] = VF_NONE;
+      uint32_t *set = gset;
+      int nset = face_groups(&c, m->face + 3 * (size_t)f, set, gtmp);
+      /* cand[4f+3]: number of candidates (255 = unrestricted), first 3 kept */
       if (nset < 0) {
-        memcpy(set, tmp, (size_t)nt * sizeof(uint32_t));
-        nset = nt;
+        cand[4 * f + 3] = 255;
       } else {
-        nset = (int)intersect(set, (uint32_t)nset, tmp, (uint32_t)nt);
+        cand[4 * f + 3] = (uint32_t)(nset > 3 ? 3 : nset);
+        if (nset > 3) cand[4 * f + 3] = 3 + 0x100; /* more than 3: keep marker */
+        for (int k = 0; k < nset && k < 3; k++) cand[4 * f + (uint32_t)k] = set[k];
+        if (nset == 1) attr[f] = set[0];
       }
     }
-    /* cand[4f+3]: number of candidates (255 = unrestricted), first 3 kept */
-    if (nset < 0) {
-      cand[4 * f + 3] = 255;
-    } else {
-      cand[4 * f + 3] = (uint32_t)(nset > 3 ? 3 : nset);
-      if (nset > 3) cand[4 * f + 3] = 3 + 0x100; /* more than 3: keep marker */
-      for (int k = 0; k < nset && k < 3; k++) cand[4 * f + (uint32_t)k] = set[k];
-      if (nset == 1) attr[f] = set[0];
-    }
-  }
-  /* propagation across non-subsegment edges between .face triangles */
-  fe = vf_alloc((size_t)(NF ? NF : 1) * 3, sizeof(dedge));
-  if (!fe) {
-    free(cand);
-    goto out;
-  }
-  for (uint32_t f = 0; f < NF; f++)
-    for (int k = 0; k < 3; k++) {
-      uint32_t a = m->face[3 * f + k], b = m->face[3 * f + (k + 1) % 3];
-      fe[3 * f + (uint32_t)k].key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
-      fe[3 * f + (uint32_t)k].tri = f;
-      fe[3 * f + (uint32_t)k].pad = 0;
-    }
-  size_t nfe = (size_t)NF * 3;
-  if (nfe) qsort(fe, nfe, sizeof *fe, dedge_cmp);
-  for (uint32_t f = 0; f < NF; f++)
-    if (attr[f] != VF_NONE && vf_u32v_push(&queue, f)) {
+    /* propagation across non-subsegment edges between .face triangles */
+    fe = vf_alloc((size_t)(NF ? NF : 1) * 3, sizeof(dedge));
+    if (!fe) {
       free(cand);
       goto out;
     }
-  if (spread(st, fe, nfe, cand, attr, &queue, 0)) {
-    free(cand);
-    goto out;
-  }
-  /* still open: several candidates -> centroid location; none -> hull face or failure */
-  for (uint32_t f = 0; f < NF; f++) {
-    if (attr[f] != VF_NONE) continue;
-    uint32_t nc = cand[4 * f + 3];
-    const uint32_t *v = m->face + 3 * (size_t)f;
-    if (nc == 0) {
-      uint32_t tf = st->topo.face_tf[f];
-      if (st->opt->hull && tf != VF_NONE && st->topo.adj[tf] == VF_NONE) {
-        n_hull++;
+    for (uint32_t f = 0; f < NF; f++)
+      for (int k = 0; k < 3; k++) {
+        uint32_t a = m->face[3 * f + k], b = m->face[3 * f + (k + 1) % 3];
+        fe[3 * f + (uint32_t)k].key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
+        fe[3 * f + (uint32_t)k].tri = f;
+        fe[3 * f + (uint32_t)k].pad = 0;
+      }
+    size_t nfe = (size_t)NF * 3;
+    if (nfe) qsort(fe, nfe, sizeof *fe, dedge_cmp);
+    for (uint32_t f = 0; f < NF; f++)
+      if (attr[f] != VF_NONE && vf_u32v_push(&queue, f)) {
+        free(cand);
+        goto out;
+      }
+    if (spread(st, fe, nfe, cand, attr, &queue, 0)) {
+      free(cand);
+      goto out;
+    }
+    /* still open: several candidates -> centroid location; none -> hull face or failure */
+    for (uint32_t f = 0; f < NF; f++) {
+      if (attr[f] != VF_NONE) continue;
+      uint32_t nc = cand[4 * f + 3];
+      const uint32_t *v = m->face + 3 * (size_t)f;
+      if (nc == 0) {
+        uint32_t tf = st->topo.face_tf[f];
+        if (st->opt->hull && tf != VF_NONE && st->topo.adj[tf] == VF_NONE) {
+          n_hull++;
+          continue;
+        }
+        n_none++;
+        vf_fail(r, ".face row %u (%s, %s, %s) lies on no input facet", f + m->base,
+                vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
+                vf_pt(st, v[2], b3, sizeof b3));
         continue;
       }
-      n_none++;
-      vf_fail(r, ".face row %u (%s, %s, %s) lies on no input facet", f + m->base,
-              vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
-              vf_pt(st, v[2], b3, sizeof b3));
-      continue;
-    }
-    if (nc == 255) continue; /* after the located ones, below */
-    /* candidates again in full, located exactly */
-    uint32_t *set = gset, *tmp = gtmp;
-    int nset = -1;
-    for (int k = 0; k < 3; k++) {
-      int nt = vf_fg_vertex_groups(&c, v[k], tmp);
-      if (nt < 0) continue;
-      if (nset < 0) {
-        memcpy(set, tmp, (size_t)nt * sizeof(uint32_t));
-        nset = nt;
-      } else {
-        nset = (int)intersect(set, (uint32_t)nset, tmp, (uint32_t)nt);
-      }
-    }
-    /* a candidate must show the triangle with nonzero area in its projection
-     * and hold its centroid; of several such, those whose plane holds the
-     * triangle's free vertices (no input or segment point) within the
-     * tolerance beyond their slab */
-    uint32_t hit = VF_NONE, nhit = 0;
-    hits.n = 0;
-    for (int k = 0; k < nset; k++) {
-      int ax, ay;
-      vf_fg_axes(&c, set[k], &ax, &ay);
-      if (vf_orient2d(&st->num, P(v[0]), P(v[1]), P(v[2]), ax, ay) == 0) continue;
-      if (vf_fg_segments(&c, set[k], &gs)) {
-        free(cand);
-        goto out;
-      }
-      vf_region rg;
-      uint8_t *l1 = vf_alloc(gs.n + 1, 1), *r1 = vf_alloc(gs.n + 1, 1);
-      if (!l1 || !r1) {
-        free(l1);
-        free(r1);
-        free(cand);
-        goto out;
-      }
-      int brc = vf_fg_region(&c, set[k], &gs, ax, ay, &rg, l1, r1, msg, sizeof msg);
-      if (brc < 0) {
-        free(l1);
-        free(r1);
-        vf_region_free(&rg);
-        free(cand);
-        goto out;
-      }
-      if (brc == 0 && vf_region_locate(&rg, P(v[0]), P(v[1]), P(v[2]))) {
-        hit = set[k];
-        nhit++;
-        if (vf_u32v_push(&hits, set[k])) {
+      if (nc == 255) continue; /* after the located ones, below */
+      /* candidates again in full, located exactly */
+      uint32_t *set = gset;
+      int nset = face_groups(&c, v, set, gtmp);
+      /* a candidate must show the triangle with nonzero area in its projection
+       * and hold its centroid; of several such, those whose plane holds the
+       * triangle's free vertices (no input or segment point) within the
+       * tolerance beyond their slab */
+      uint32_t hit = VF_NONE, nhit = 0;
+      hits.n = 0;
+      for (int k = 0; k < nset; k++) {
+        int ax, ay;
+        vf_fg_axes(&c, set[k], &ax, &ay);
+        if (vf_orient2d(&st->num, P(v[0]), P(v[1]), P(v[2]), ax, ay) == 0) continue;
+        if (vf_fg_segments(&c, set[k], &gs)) {
+          free(cand);
+          goto out;
+        }
+        vf_region rg;
+        uint8_t *l1 = vf_alloc(gs.n + 1, 1), *r1 = vf_alloc(gs.n + 1, 1);
+        if (!l1 || !r1) {
+          free(l1);
+          free(r1);
+          free(cand);
+          goto out;
+        }
+        int brc = vf_fg_region(&c, set[k], &gs, ax, ay, &rg, l1, r1, msg, sizeof msg);
+        if (brc < 0) {
           free(l1);
           free(r1);
           vf_region_free(&rg);
           free(cand);
           goto out;
         }
+        if (brc == 0 && vf_region_locate(&rg, P(v[0]), P(v[1]), P(v[2]))) {
+          hit = set[k];
+          nhit++;
+          if (vf_u32v_push(&hits, set[k])) {
+            free(l1);
+            free(r1);
+            vf_region_free(&rg);
+            free(cand);
+            goto out;
+          }
+        }
+        vf_region_free(&rg);
+        free(l1);
+        free(r1);
       }
-      vf_region_free(&rg);
-      free(l1);
-      free(r1);
-    }
-    if (nhit > 1) {
-      uint32_t nplane = 0, pick = VF_NONE;
-      for (size_t h = 0; h < hits.n; h++) {
-        vf_plane pl;
-        if (group_plane(&c, hits.v[h], &pl)) {
+      if (nhit > 1) {
+        uint32_t nplane = 0, pick = VF_NONE;
+        for (size_t h = 0; h < hits.n; h++) {
+          vf_plane pl;
+          if (group_plane(&c, hits.v[h], &pl)) {
+            free(cand);
+            goto out;
+          }
+          int ok = 1, nfree = 0;
+          for (int k = 0; k < 3 && ok; k++) {
+            if (vf_fg_vertex_groups(&c, v[k], gtmp) >= 0) continue;
+            double ex;
+            nfree++;
+            ok = vf_plane_excess(&pl, P(v[k]), pl.tol, &ex);
+          }
+          vf_plane_clear(&pl);
+          if (ok && nfree) {
+            nplane++;
+            pick = hits.v[h];
+          }
+        }
+        if (nplane == 1) {
+          hit = pick;
+          nhit = 1;
+          n_byplane++;
+        }
+      }
+      if (nhit > 1) { /* a narrow fold: by the .face marker, else the nearest plane */
+        int byd = 0;
+        uint32_t pick = fold_pick(&c, f, &hits, &byd);
+        if (pick == VF_NONE - 1) {
           free(cand);
           goto out;
         }
-        int ok = 1, nfree = 0;
-        for (int k = 0; k < 3 && ok; k++) {
-          if (vf_fg_vertex_groups(&c, v[k], gtmp) >= 0) continue;
-          double ex;
-          nfree++;
-          ok = vf_plane_excess(&pl, P(v[k]), pl.tol, &ex);
-        }
-        vf_plane_clear(&pl);
-        if (ok && nfree) {
-          nplane++;
-          pick = hits.v[h];
+        if (pick != VF_NONE) {
+          hit = pick;
+          nhit = 1;
+          if (byd)
+            n_bydist++;
+          else
+            n_bymarker++;
         }
       }
-      if (nplane == 1) {
-        hit = pick;
-        nhit = 1;
-        n_byplane++;
+      if (nhit == 1) {
+        attr[f] = hit;
+      } else {
+        n_ambig++;
+        vf_fail(r, ".face row %u (%s, %s, %s): its centroid is inside %u of its %d candidate facets",
+                f + m->base, vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
+                vf_pt(st, v[2], b3, sizeof b3), nhit, nset);
       }
     }
-    if (nhit > 1) { /* a narrow fold: by the .face marker, else the nearest plane */
-      int byd = 0;
-      uint32_t pick = fold_pick(&c, f, &hits, &byd);
-      if (pick == VF_NONE - 1) {
+    /* Faces whose vertices are all facet Steiner points, which no face
+     * attributed by its vertices reached: across from the faces just located
+     * (a facet all of whose subfaces touch its boundary or lie inside, none
+     * with a unique facet by its vertices, e.g. stacked slabs whose every
+     * boundary subface is shared between the level and a side wall by its
+     * vertices). The attribution is a guess either way: the tiling below
+     * checks it. */
+    queue.n = 0;
+    for (uint32_t f = 0; f < NF; f++)
+      if (attr[f] != VF_NONE && vf_u32v_push(&queue, f)) {
         free(cand);
         goto out;
       }
-      if (pick != VF_NONE) {
-        hit = pick;
-        nhit = 1;
-        if (byd)
-          n_bydist++;
-        else
-          n_bymarker++;
-      }
-    }
-    if (nhit == 1) {
-      attr[f] = hit;
-    } else {
-      n_ambig++;
-      vf_fail(r, ".face row %u (%s, %s, %s): its centroid is inside %u of its %d candidate facets",
-              f + m->base, vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
-              vf_pt(st, v[2], b3, sizeof b3), nhit, nset);
-    }
-  }
-  /* Faces whose vertices are all facet Steiner points, which no face
-   * attributed by its vertices reached: across from the faces just located
-   * (a facet all of whose subfaces touch its boundary or lie inside, none
-   * with a unique facet by its vertices, e.g. stacked slabs whose every
-   * boundary subface is shared between the level and a side wall by its
-   * vertices). The attribution is a guess either way: the tiling below
-   * checks it. */
-  queue.n = 0;
-  for (uint32_t f = 0; f < NF; f++)
-    if (attr[f] != VF_NONE && vf_u32v_push(&queue, f)) {
+    size_t nattr = queue.n;
+    if (spread(st, fe, nfe, cand, attr, &queue, 1)) {
       free(cand);
       goto out;
     }
-  size_t nattr = queue.n;
-  if (spread(st, fe, nfe, cand, attr, &queue, 1)) {
+    n_bylocated = queue.n - nattr;
+    for (uint32_t f = 0; f < NF; f++) {
+      if (attr[f] != VF_NONE || cand[4 * f + 3] != 255) continue;
+      const uint32_t *v = m->face + 3 * (size_t)f;
+      n_open++;
+      vf_fail(r, ".face row %u (%s, %s, %s): its vertices are all Steiner points off segments and "
+                 "no neighbouring subface tells its facet",
+              f + m->base, vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
+              vf_pt(st, v[2], b3, sizeof b3));
+    }
     free(cand);
-    goto out;
   }
-  uint64_t n_bylocated = queue.n - nattr;
-  for (uint32_t f = 0; f < NF; f++) {
-    if (attr[f] != VF_NONE || cand[4 * f + 3] != 255) continue;
-    const uint32_t *v = m->face + 3 * (size_t)f;
-    n_open++;
-    vf_fail(r, ".face row %u (%s, %s, %s): its vertices are all Steiner points off segments and "
-               "no neighbouring subface tells its facet",
-            f + m->base, vf_pt(st, v[0], b1, sizeof b1), vf_pt(st, v[1], b2, sizeof b2),
-            vf_pt(st, v[2], b3, sizeof b3));
-  }
-  free(cand);
 
   /* triangles per group */
   toff = vf_zalloc((size_t)c.ngroups + 1, sizeof(uint32_t));
@@ -1246,6 +1421,13 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     if (trc < 0) goto out;
     if (trc) gfail[g] = 1;
   }
+  if (w.sheet_fail) {
+    vf_fail(r, "%llu cells of facets absent from the mesh could not be triangulated (the regions "
+               "beside them are undecided)",
+            (unsigned long long)w.sheet_fail);
+  } else if (w.nsheets && r->status == VF_PASS && !st->opt->hull && sheets_domain(st, &w, r) < 0) {
+    goto out;
+  }
   double dev_max = w.dev_max;
   st->facet_dev_abs = dev_max;
   uint64_t gbad = 0;
@@ -1261,6 +1443,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
   if (k.absent) vf_info(r, "outside_domain_subsegment_sides=%llu", (unsigned long long)k.absent);
   if (n_badmark) vf_info(r, "wrong_markers=%llu", (unsigned long long)n_badmark);
   if (n_line) vf_info(r, "line_facets=%llu", (unsigned long long)n_line);
+  if (w.nsheets) vf_info(r, "absent_cells=%u", w.nsheets);
   if (n_bylocated) vf_info(r, "attributed_across_located_faces=%llu", (unsigned long long)n_bylocated);
   if (n_uncov)
     vf_info(r, "enclosed_cells_outside_member_facets=%llu", (unsigned long long)n_uncov);
@@ -1291,6 +1474,9 @@ out:
   free(inr);
   free(gfail);
   free(w.de);
+  vf_u32v_free(&w.cedge);
+  vf_u32v_free(&w.sheet);
+  vf_u32v_free(&w.sheet_id);
   free(fe);
   free(vgroup);
   free(omask);

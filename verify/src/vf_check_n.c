@@ -80,6 +80,22 @@ int vf_check_n(vf_state *st) {
     if (k == VF_K_UNUSED)
       vf_fail(r, "Steiner point %s is in no tetrahedron", vf_pt(st, v, b1, sizeof b1));
   }
+  /* the mesher's claims: every Steiner point claimed, each claim the class
+   * the checks found (S built the chains from the segment claims, F checked
+   * every subface's vertices against its claimed facet) */
+  uint64_t claim_bad = 0;
+  if (st->claims)
+    for (uint32_t v = 0; v < m->npoints; v++) {
+      static const uint8_t want[4] = {VF_K_INPUT, VF_K_SEGMENT, VF_K_FACET, VF_K_INTERIOR};
+      uint8_t c = m->claim_kind[v], k = st->kind[v];
+      if (k == VF_K_UNUSED || (c == 0 && k == VF_K_INPUT) || (c && want[c] == k)) continue;
+      claim_bad++;
+      vf_fail(r, "claims: point %s is claimed %s, the verifier finds it %s", vf_pt(st, v, b1, sizeof b1),
+              c == 0 ? "nothing" : c == 1 ? "on a segment" : c == 2 ? "on a facet" : "in a volume",
+              k == VF_K_INPUT ? "an input point" : k == VF_K_SEGMENT ? "on a segment"
+                                                  : k == VF_K_FACET  ? "on a facet" : "in a volume");
+    }
+  if (st->claims) vf_info(r, "claims=checked claim_mismatches=%llu", (unsigned long long)claim_bad);
   /* hull mode: the domain is the convex hull of the input points. It holds
    * that hull (every input point is a vertex: V), and it is convex (T), so
    * it is the hull exactly when no boundary vertex lies outside it: every

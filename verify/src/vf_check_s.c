@@ -292,10 +292,165 @@ static int check_edge_rows(vf_state *st, vf_result *r) {
   return 0;
 }
 
+/* ------------------------------------------------------------ claims */
+
+/* The mesher's claims (cdt3's PREFIX.claims): per segment, the Steiner
+ * points claimed on it, in CSR form; a claim naming no segment of the PLC, or
+ * an input point, is a failure. 0 ok, -1 oom. */
+typedef struct sclaims {
+  uint32_t *off, *pt;
+  mpq_t *t;          /* scratch: parameters of one segment's points */
+  uint32_t *ord, *tmp;
+  size_t cap;
+} sclaims;
+
+static void sclaims_free(sclaims *sc) {
+  free(sc->off);
+  free(sc->pt);
+  for (size_t i = 0; i < sc->cap; i++) mpq_clear(sc->t[i]);
+  free(sc->t);
+  free(sc->ord);
+  free(sc->tmp);
+}
+
+static int sclaims_build(vf_state *st, sclaims *sc, vf_result *r) {
+  const vf_mesh *m = st->mesh;
+  const vf_plc *p = st->plc;
+  char b1[128];
+  uint32_t *seg = vf_alloc((size_t)m->npoints + 1, sizeof(uint32_t));
+  sc->off = vf_zalloc((size_t)p->nsegs + 2, sizeof(uint32_t));
+  if (!seg || !sc->off) {
+    free(seg);
+    return -1;
+  }
+  for (uint32_t v = 0; v < m->npoints; v++) {
+    seg[v] = VF_NONE;
+    if (m->claim_kind[v] != 1) continue;
+    uint32_t a = m->claim_car[2 * (size_t)v], b = m->claim_car[2 * (size_t)v + 1];
+    uint32_t s = a < p->npoints && b < p->npoints ? vf_plc_find_seg(p, p->canon[a], p->canon[b])
+                                                    : VF_NONE;
+    if (s == VF_NONE || st->mesh2plc[v] != VF_NONE) {
+      vf_fail(r, "claims: point %s is claimed on %llu - %llu, %s", vf_pt(st, v, b1, sizeof b1),
+              (unsigned long long)a + 1, (unsigned long long)b + 1,
+              s == VF_NONE ? "which is no segment of the PLC" : "but it is an input point");
+      continue;
+    }
+    seg[v] = s;
+    sc->off[s + 2]++;
+  }
+  for (uint32_t s = 0; s < p->nsegs; s++) sc->off[s + 2] += sc->off[s + 1];
+  sc->pt = vf_alloc((size_t)sc->off[p->nsegs + 1] + 1, sizeof(uint32_t));
+  if (!sc->pt) {
+    free(seg);
+    return -1;
+  }
+  for (uint32_t v = 0; v < m->npoints; v++)
+    if (seg[v] != VF_NONE) sc->pt[sc->off[seg[v] + 1]++] = v;
+  free(seg);
+  return 0;
+}
+
+/* Stable merge sort of n indices by sc->t (exact). */
+static void sort_by_t(sclaims *sc, uint32_t n) {
+  uint32_t *a = sc->ord, *b = sc->tmp;
+  for (uint32_t w = 1; w < n; w *= 2) {
+    for (uint32_t lo = 0; lo < n; lo += 2 * w) {
+      uint32_t mid = lo + w < n ? lo + w : n, hi = lo + 2 * w < n ? lo + 2 * w : n;
+      uint32_t i = lo, j = mid, k = lo;
+      while (i < mid && j < hi) b[k++] = mpq_cmp(sc->t[a[j]], sc->t[a[i]]) < 0 ? a[j++] : a[i++];
+      while (i < mid) b[k++] = a[i++];
+      while (j < hi) b[k++] = a[j++];
+    }
+    uint32_t *x = a;
+    a = b;
+    b = x;
+  }
+  if (a != sc->ord) memcpy(sc->ord, a, n * sizeof(uint32_t));
+}
+
+/* The chain of segment s = ab from its claimed points: each within the
+ * segment's tolerance of its line with its parameter strictly inside the
+ * segment, all distinct, in order, consecutive ones joined by mesh edges.
+ * Appends the chain (a first) and returns 1; 0 when no point is claimed and
+ * ab is no edge (missing: maybe merged away); 2 when the claimed chain does
+ * not hold (reported, nothing appended); -1 oom. */
+static int claim_segment(vf_state *st, sclaims *sc, uint32_t s, uint32_t a, uint32_t b, double tol,
+                         vf_u32v *ch, uint32_t *stop) {
+  const vf_mesh *m = st->mesh;
+  vf_result *r = &st->res[VF_CS];
+  char b1[128], b2[128], b3[128], b4[128];
+  uint32_t n = sc->off[s + 1] - sc->off[s];
+  const uint32_t *pt = sc->pt + sc->off[s];
+  *stop = a;
+  if (n > sc->cap) {
+    size_t nc = 2 * (size_t)n + 16;
+    mpq_t *nt = realloc(sc->t, nc * sizeof(mpq_t));
+    if (!nt) return -1;
+    sc->t = nt;
+    for (size_t i = sc->cap; i < nc; i++) mpq_init(sc->t[i]);
+    sc->cap = nc;
+    uint32_t *no = realloc(sc->ord, nc * sizeof(uint32_t)), *nm;
+    if (!no) return -1;
+    sc->ord = no;
+    nm = realloc(sc->tmp, nc * sizeof(uint32_t));
+    if (!nm) return -1;
+    sc->tmp = nm;
+  }
+  mpq_t l2;
+  mpq_init(l2);
+  vf_seg_len2(P(a), P(b), l2);
+  int bad = 0;
+  for (uint32_t i = 0; i < n && !bad; i++) {
+    double dist;
+    sc->ord[i] = i;
+    if (!vf_seg_locate(P(a), P(b), P(pt[i]), tol, sc->t[i], &dist) || mpq_sgn(sc->t[i]) <= 0 ||
+        mpq_cmp(sc->t[i], l2) >= 0) {
+      bad = 1;
+      vf_fail(r, "claims: point %s is claimed on segment %s - %s but is %.3g off it or beyond an "
+                 "end (tolerance %.3g)",
+              vf_pt(st, pt[i], b1, sizeof b1), vf_pt(st, a, b2, sizeof b2),
+              vf_pt(st, b, b3, sizeof b3), dist, tol);
+    }
+  }
+  mpq_clear(l2);
+  if (bad) return 2;
+  if (!n) {
+    if (vf_topo_edge_tet(&st->topo, m, a, b) == VF_NONE) return 0;
+    if (vf_u32v_push(ch, a) || vf_u32v_push(ch, b)) return -1;
+    return 1;
+  }
+  sort_by_t(sc, n);
+  uint32_t prev = a;
+  for (uint32_t i = 0; i <= n; i++) {
+    uint32_t w = i < n ? pt[sc->ord[i]] : b;
+    if (i > 0 && i < n && mpq_cmp(sc->t[sc->ord[i]], sc->t[sc->ord[i - 1]]) == 0) {
+      vf_fail(r, "claims: points %s and %s are at one place of segment %s - %s",
+              vf_pt(st, prev, b1, sizeof b1), vf_pt(st, w, b2, sizeof b2), vf_pt(st, a, b3, sizeof b3),
+              vf_pt(st, b, b4, sizeof b4));
+      return 2;
+    }
+    if (vf_topo_edge_tet(&st->topo, m, prev, w) == VF_NONE) {
+      vf_fail(r, "claims: segment %s - %s: its claimed points in order are not a chain of mesh "
+                 "edges (%s to %s is no edge)",
+              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), vf_pt(st, prev, b3, sizeof b3),
+              vf_pt(st, w, b4, sizeof b4));
+      *stop = prev;
+      return 2;
+    }
+    prev = w;
+  }
+  if (vf_u32v_push(ch, a)) return -1;
+  for (uint32_t i = 0; i < n; i++)
+    if (vf_u32v_push(ch, pt[sc->ord[i]])) return -1;
+  if (vf_u32v_push(ch, b)) return -1;
+  return 1;
+}
+
 /* One pass of S. forbid (or NULL): per mesh point the only segment whose
  * walk may take it (VF_NONE: any). Each Steiner point met on two chains is appended to
  * conf as (point, first segment, second segment). 0 ok, -1 oom. */
-static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, vf_u32v *conf) {
+static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, vf_u32v *conf,
+                        sclaims *sc) {
   const vf_mesh *m = st->mesh;
   const vf_plc *p = st->plc;
   vf_result *r = &st->res[VF_CS];
@@ -348,8 +503,19 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
     uint32_t a = st->plc2mesh[p->seg[2 * s]], b = st->plc2mesh[p->seg[2 * s + 1]];
     size_t start = ch.n;
     uint32_t cur = a;
-    int found = walk_segment(st, &wk, s, a, b, &ch, &cur);
+    int found;
+    if (sc) {
+      wk.tol = vf_seg_tol(st, P(a), P(b));
+      found = claim_segment(st, sc, s, a, b, wk.tol, &ch, &cur);
+    } else {
+      found = walk_segment(st, &wk, s, a, b, &ch, &cur);
+    }
     if (found < 0) goto out;
+    if (found == 2) { /* a claimed chain that does not hold: reported */
+      st->seg_state[s] = 2;
+      missing++;
+      continue;
+    }
     st->nwalk_choices += (uint32_t)wk.choice;
     if (found) {
       for (size_t i = start + 1; i + 1 < ch.n; i++) {
@@ -577,7 +743,17 @@ static int edge_claim(const vf_state *st, const uint64_t *ek, size_t nek, uint32
  * not chains. */
 int vf_check_s(vf_state *st) {
   vf_u32v conf = {0};
-  int rc = check_s_pass(st, NULL, 0, &conf);
+  if (st->claims) { /* the mesher's claims, checked in one pass */
+    sclaims sc;
+    memset(&sc, 0, sizeof sc);
+    int rc = sclaims_build(st, &sc, &st->res[VF_CS]);
+    if (!rc) rc = check_s_pass(st, NULL, 0, &conf, &sc);
+    if (!rc) vf_info(&st->res[VF_CS], "claims=checked");
+    sclaims_free(&sc);
+    vf_u32v_free(&conf);
+    return rc;
+  }
+  int rc = check_s_pass(st, NULL, 0, &conf, NULL);
   if (rc || !conf.n) {
     vf_u32v_free(&conf);
     return rc;
@@ -656,7 +832,7 @@ int vf_check_s(vf_state *st) {
   /* first the mesher's own claim: every chain along .edge rows only */
   if (m->nedges) {
     reset_s(st);
-    rc = check_s_pass(st, NULL, 1, &conf);
+    rc = check_s_pass(st, NULL, 1, &conf, NULL);
     if (!rc && st->res[VF_CS].status == VF_PASS && !conf.n) {
       vf_info(&st->res[VF_CS], "listed_edges_only=yes");
       free(forbid);
@@ -668,7 +844,7 @@ int vf_check_s(vf_state *st) {
   }
   if (!rc && (nforbid || m->nedges)) {
     reset_s(st);
-    rc = check_s_pass(st, forbid, 0, &conf);
+    rc = check_s_pass(st, forbid, 0, &conf, NULL);
     if (!rc && nforbid) vf_info(&st->res[VF_CS], "second_pass_forbidden_points=%u", nforbid);
   }
   free(forbid);

@@ -248,7 +248,7 @@ int vf_check_t(vf_state *st) {
   char b1[128], b2[128], b3[128], b4[128];
   int rc = -1;
   bedge *be = NULL;
-  uint32_t *bt = NULL; /* outward vertices of the boundary faces */
+  uint32_t *bt = NULL, *bpos = NULL, *bneg = NULL; /* the boundary faces (vf_surf) */
   vf_uf uf = {0};
   uint8_t *vb = NULL;
   uint32_t *comp = NULL;
@@ -336,24 +336,6 @@ int vf_check_t(vf_state *st) {
       if (hull)
         vf_fail(r, "hull mode: boundary edge %s %s is in %zu boundary faces",
                 vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), nf + nb);
-      /* parts touching along the edge: outer sides glued by angular order */
-      uint32_t k = (uint32_t)(j - i);
-      uint32_t *ft = vf_alloc(4 * (size_t)k, sizeof(uint32_t));
-      if (!ft) goto out;
-      for (uint32_t q = 0; q < k; q++) {
-        memcpy(ft + 3 * (size_t)q, bt + 3 * (size_t)be[i + q].face, 3 * sizeof(uint32_t));
-        ft[3 * (size_t)k + q] = be[i + q].face;
-      }
-      int ok = vf_glue_fan(st, a, b, k, ft, ft + 3 * (size_t)k, &uf);
-      free(ft);
-      if (!ok) {
-        folds++;
-        vf_fail(r, "boundary faces at edge %s %s do not alternate inside and outside around it "
-                   "(%zu faces: a fold or an overlap)",
-                vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), nf + nb);
-      }
-    } else if (nf == 1 && nb == 1) {
-      vf_uf_union(&uf, be[i].face, be[i + 1].face);
     }
     if (hull && nf == 1 && nb == 1) {
       /* faces (b, a, apex0) [fwd=0] and (a, b, apex1) [fwd=1]: apex1 must not be
@@ -368,6 +350,16 @@ int vf_check_t(vf_state *st) {
     }
     i = j;
   }
+  /* patches: outer sides glued across the boundary's edges (vf_domain.h) */
+  bpos = vf_alloc((size_t)tp->nbnd + 1, sizeof(uint32_t));
+  bneg = vf_alloc((size_t)tp->nbnd + 1, sizeof(uint32_t));
+  if (!bpos || !bneg) goto out;
+  for (uint32_t i = 0; i < tp->nbnd; i++) {
+    bpos[i] = i;
+    bneg[i] = VF_NONE;
+  }
+  vf_surf bs = {tp->nbnd, tp->nbnd, tp->nbnd, bt, bpos, bneg};
+  if (!open_edges && vf_surf_glue(st, &bs, &uf, &folds, r)) goto out;
   uint64_t bcomp = 0;
   for (uint32_t i = 0; i < tp->nbnd; i++)
     if (vf_uf_find(&uf, i) == i) bcomp++;
@@ -440,7 +432,7 @@ int vf_check_t(vf_state *st) {
   /* 8. carved mode: the regions outside the mesh */
   vf_domain_counts dc;
   memset(&dc, 0, sizeof dc);
-  if (!hull && r->status == VF_PASS && vf_domain_check(st, tp->nbnd, bt, &uf, r, &dc)) goto out;
+  if (!hull && r->status == VF_PASS && vf_domain_check(st, &bs, &uf, r, &dc)) goto out;
 
   vf_info(r, "tets=%u negative=%llu boundary_faces=%u unlisted_boundary=%llu subfaces_not_in_mesh=%llu",
           m->ntets, (unsigned long long)nneg, tp->nbnd, (unsigned long long)bnd_unlisted,
@@ -468,6 +460,8 @@ int vf_check_t(vf_state *st) {
 out:
   free(be);
   free(bt);
+  free(bpos);
+  free(bneg);
   free(vb);
   vf_uf_free(&uf);
   free(comp);

@@ -14,22 +14,14 @@
 
 #define P(v) (st->mesh->xyz + 3 * (size_t)(v))
 
-/* ------------------------------------------------------------ fans at an edge */
+/* ------------------------------------------------------------ gluing at edges */
 
 typedef struct fanent {
   uint32_t c;   /* apex */
-  uint32_t id;  /* face id */
-  int fwd;      /* the face runs a -> b (outer side counterclockwise about b - a) */
+  uint32_t t;   /* triangle */
+  int fwd;      /* the triangle runs a -> b: its pos side is counterclockwise about b - a */
   int half;     /* 0: angle in [0, pi) from the first apex, 1: [pi, 2 pi) */
 } fanent;
-
-typedef struct fanctx {
-  vf_state *st;
-  uint32_t a, b;
-  int tie;
-} fanctx;
-
-static fanctx *g_fan; /* the comparison's context (qsort has none); single-threaded use */
 
 /* sign of perp(c0) . perp(c) for perp(x) = (x - a) minus its part along b - a:
  * whether two apexes coplanar with the edge lie on the same side of it */
@@ -58,42 +50,114 @@ static int same_side(const double *a, const double *b, const double *c0, const d
   return s;
 }
 
-static int fan_cmp(const void *x, const void *y) {
-  const fanent *e = x, *f = y;
-  if (e->half != f->half) return e->half - f->half;
-  if (e->c == f->c) return 0;
-  vf_state *st = g_fan->st;
-  int o = vf_orient3d(&st->num, P(g_fan->a), P(g_fan->b), P(e->c), P(f->c));
-  if (o == 0) g_fan->tie = 1; /* two faces in one half-plane */
-  return -o;                  /* o > 0: f is counterclockwise of e, so e first */
-}
-
-int vf_glue_fan(vf_state *st, uint32_t a, uint32_t b, uint32_t k, const uint32_t *tri,
-                const uint32_t *id, vf_uf *uf) {
-  fanent *fe = malloc((k ? k : 1) * sizeof *fe);
-  if (!fe) return 0;
-  for (uint32_t i = 0; i < k; i++) {
-    const uint32_t *t = tri + 3 * (size_t)i;
-    int ia = t[0] == a ? 0 : t[1] == a ? 1 : 2;
-    fe[i].fwd = t[(ia + 1) % 3] == b;
-    fe[i].c = t[0] != a && t[0] != b ? t[0] : t[1] != a && t[1] != b ? t[1] : t[2];
-    fe[i].id = id[i];
-  }
+/* The k triangles at edge ab (a < b), sorted counterclockwise about b - a
+ * from the first (insertion sort: k is small); 0 when two lie in one
+ * half-plane (a fold), 1 sorted. */
+static int fan_sort(vf_state *st, uint32_t a, uint32_t b, fanent *fe, uint32_t k) {
   const double *A = P(a), *B = P(b), *C0 = P(fe[0].c);
   for (uint32_t i = 0; i < k; i++) {
     int o = i ? vf_orient3d(&st->num, A, B, C0, P(fe[i].c)) : 0;
     fe[i].half = o > 0 ? 0 : o < 0 ? 1 : (i == 0 || same_side(A, B, C0, P(fe[i].c)) > 0 ? 0 : 1);
   }
-  fanctx fc = {st, a, b, 0};
-  g_fan = &fc;
-  qsort(fe, k, sizeof *fe, fan_cmp);
-  g_fan = NULL;
-  int ok = !fc.tie;
-  for (uint32_t i = 0; i < k && ok; i++) ok = fe[i].fwd != fe[(i + 1) % k].fwd;
-  for (uint32_t i = 0; i < k && ok; i++)
-    if (fe[i].fwd) vf_uf_union(uf, fe[i].id, fe[(i + 1) % k].id);
+  for (uint32_t i = 1; i < k; i++) {
+    fanent x = fe[i];
+    uint32_t j = i;
+    while (j > 0) {
+      const fanent *y = &fe[j - 1];
+      int before; /* y before x */
+      if (y->half != x.half) {
+        before = y->half < x.half;
+      } else {
+        int o = vf_orient3d(&st->num, A, B, P(y->c), P(x.c));
+        if (o == 0) return 0;
+        before = o > 0; /* x counterclockwise of y */
+      }
+      if (before) break;
+      fe[j] = fe[j - 1];
+      j--;
+    }
+    fe[j] = x;
+  }
+  return 1;
+}
+
+typedef struct sedge {
+  uint64_t key; /* min << 32 | max */
+  uint32_t t;
+} sedge;
+
+static int sedge_cmp(const void *x, const void *y) {
+  const sedge *a = x, *b = y;
+  if (a->key != b->key) return a->key < b->key ? -1 : 1;
+  return (a->t > b->t) - (a->t < b->t);
+}
+
+int vf_surf_glue(vf_state *st, const vf_surf *sf, vf_uf *uf, uint64_t *folds, vf_result *r) {
+  char b1[128], b2[128];
+  size_t ne = 3 * (size_t)sf->ntri;
+  sedge *se = vf_alloc(ne + 1, sizeof *se);
+  fanent *fe = NULL;
+  size_t fcap = 0;
+  if (!se) return -1;
+  for (uint32_t t = 0; t < sf->ntri; t++)
+    for (int k = 0; k < 3; k++) {
+      uint32_t x = sf->tri[3 * (size_t)t + k], y = sf->tri[3 * (size_t)t + (k + 1) % 3];
+      se[3 * (size_t)t + k].key = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
+      se[3 * (size_t)t + k].t = t;
+    }
+  qsort(se, ne, sizeof *se, sedge_cmp);
+  for (size_t i = 0; i < ne;) {
+    size_t j = i;
+    while (j < ne && se[j].key == se[i].key) j++;
+    uint32_t k = (uint32_t)(j - i), a = (uint32_t)(se[i].key >> 32), b = (uint32_t)se[i].key;
+    if (k > fcap) {
+      fcap = 2 * (size_t)k + 8;
+      fanent *nf = realloc(fe, fcap * sizeof *fe);
+      if (!nf) {
+        free(se);
+        free(fe);
+        return -1;
+      }
+      fe = nf;
+    }
+    for (uint32_t q = 0; q < k; q++) {
+      uint32_t t = se[i + q].t;
+      const uint32_t *v = sf->tri + 3 * (size_t)t;
+      int ia = v[0] == a ? 0 : v[1] == a ? 1 : 2;
+      fe[q].t = t;
+      fe[q].fwd = v[(ia + 1) % 3] == b;
+      fe[q].c = v[0] != a && v[0] != b ? v[0] : v[1] != a && v[1] != b ? v[1] : v[2];
+    }
+    if (k == 2 && fe[0].t < sf->nb && fe[1].t < sf->nb && fe[0].fwd != fe[1].fwd) {
+      vf_uf_union(uf, sf->pos[fe[0].t], sf->pos[fe[1].t]); /* two boundary faces */
+    } else if (k == 2 && fe[0].t >= sf->nb && fe[1].t >= sf->nb && sf->pos[fe[0].t] == sf->pos[fe[1].t]) {
+      /* inside one sheet: its sides are its own nodes already */
+    } else if (!fan_sort(st, a, b, fe, k)) {
+      (*folds)++;
+      vf_fail(r, "surfaces at edge %s %s: two lie in one half-plane (a fold)", vf_pt(st, a, b1, sizeof b1),
+              vf_pt(st, b, b2, sizeof b2));
+    } else {
+      /* sector q: counterclockwise side of fe[q], clockwise side of fe[q+1] */
+      for (uint32_t q = 0; q < k; q++) {
+        const fanent *x = &fe[q], *y = &fe[(q + 1) % k];
+        uint32_t s1 = x->fwd ? sf->pos[x->t] : sf->neg[x->t];
+        uint32_t s2 = y->fwd ? sf->neg[y->t] : sf->pos[y->t];
+        if (s1 == VF_NONE && s2 == VF_NONE) continue; /* inside the mesh */
+        if (s1 == VF_NONE || s2 == VF_NONE) {
+          (*folds)++;
+          vf_fail(r, "surfaces at edge %s %s do not alternate inside and outside around it "
+                     "(%u surfaces: a fold or an overlap)",
+                  vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), k);
+          break;
+        }
+        vf_uf_union(uf, s1, s2);
+      }
+    }
+    i = j;
+  }
+  free(se);
   free(fe);
-  return ok;
+  return 0;
 }
 
 /* ------------------------------------------------------------ perturbed directions */
@@ -153,7 +217,6 @@ typedef struct rayctx {
   vf_state *st;
   uint32_t ntri;
   const uint32_t *tri;  /* 3 per triangle, oriented: its positive side is where its normal points */
-  const uint32_t *pos;  /* per triangle: the union-find node of its positive side */
   rgrid g[3];
 } rayctx;
 
@@ -360,18 +423,20 @@ static int beyond_in_tet(vf_state *st, uint32_t tt, uint32_t v, const vdir *dr) 
 
 #define VF_CONFLICT (UINT32_MAX - 1)
 
-int vf_domain_check(vf_state *st, uint32_t nb, const uint32_t *bt, vf_uf *uf, vf_result *r,
+int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
                     vf_domain_counts *dc) {
   const vf_mesh *m = st->mesh;
   const vf_plc *pl = st->plc;
   char b1[128], b2[128], b3[128];
   int rc = -1;
+  const uint32_t nb = sf->nb, *bt = sf->tri;
   uint32_t nh = pl->nvholes;
-  /* nodes: boundary faces 0..nb-1, hole points nb..nb+nh-1, the unbounded region */
-  uint32_t nnode = nb + nh + 1, INF = nb + nh;
+  /* nodes: the surface's (boundary faces first), hole points, the unbounded region */
+  uint32_t nnode = sf->nnode + nh + 1, HOLE0 = sf->nnode, INF = sf->nnode + nh;
   vf_uf cl = {0};
-  uint32_t *vpatch = NULL, *ext = NULL, *pos = NULL, *roots = NULL;
+  uint32_t *vpatch = NULL, *ext = NULL, *roots = NULL;
   uint8_t *cav = NULL, *flag = NULL;
+  int *pd = NULL;
   double *qbox = NULL;
   vf_cand cd = {0};
   rayctx ray;
@@ -379,18 +444,18 @@ int vf_domain_check(vf_state *st, uint32_t nb, const uint32_t *bt, vf_uf *uf, vf
   if (vf_uf_init(&cl, nnode)) goto out;
   vpatch = vf_alloc(m->npoints ? m->npoints : 1, sizeof(uint32_t));
   ext = vf_alloc(6 * (size_t)nb + 1, sizeof(uint32_t)); /* per patch root: extreme vertex per order */
-  pos = vf_alloc((size_t)nb + 1, sizeof(uint32_t));
   cav = vf_zalloc((size_t)nb + 1, 1);
   flag = vf_zalloc(nnode, 1);
   roots = vf_alloc((size_t)nb + 1, sizeof(uint32_t));
-  if (!vpatch || !ext || !pos || !cav || !flag || !roots) goto out;
+  if (!vpatch || !ext || !cav || !flag || !roots) goto out;
   for (uint32_t v = 0; v < m->npoints; v++) vpatch[v] = VF_NONE;
-  for (uint32_t i = 0; i < nb; i++) {
-    uint32_t p = vf_uf_find(uf, i);
-    vf_uf_union(&cl, p, i); /* the classes start as the patches */
-    pos[i] = i;
+  /* the classes start as the glued sides; a vertex of a sheet, or of boundary
+   * faces of two patches, is no extreme vertex to decide a patch by */
+  for (uint32_t i = 0; i < sf->nnode; i++) vf_uf_union(&cl, vf_uf_find(uf, i), i);
+  for (uint32_t t = 0; t < sf->ntri; t++) {
+    uint32_t p = t < nb ? vf_uf_find(uf, t) : VF_CONFLICT;
     for (int q = 0; q < 3; q++) {
-      uint32_t v = bt[3 * (size_t)i + q];
+      uint32_t v = bt[3 * (size_t)t + q];
       vpatch[v] = vpatch[v] == VF_NONE || vpatch[v] == p ? p : VF_CONFLICT;
     }
   }
@@ -410,13 +475,9 @@ int vf_domain_check(vf_state *st, uint32_t nb, const uint32_t *bt, vf_uf *uf, vf
   }
   dc->patches = np;
   /* per patch: the first order whose extreme vertex is on this patch only */
-  int *pd = vf_alloc((size_t)np + 1, sizeof(int));
-  if (!pd) goto out;
+  pd = vf_alloc((size_t)np + 1, sizeof(int));
   qbox = vf_alloc(6 * (size_t)np + 1, sizeof(double));
-  if (!qbox) {
-    free(pd);
-    goto out;
-  }
+  if (!pd || !qbox) goto out;
   for (uint32_t k = 0; k < np; k++) {
     uint32_t p = roots[k];
     pd[k] = -1;
@@ -425,21 +486,17 @@ int vf_domain_check(vf_state *st, uint32_t nb, const uint32_t *bt, vf_uf *uf, vf
     uint32_t v = pd[k] >= 0 ? ext[6 * (size_t)p + pd[k]] : bt[3 * (size_t)p];
     for (int q = 0; q < 3; q++) qbox[6 * (size_t)k + q] = qbox[6 * (size_t)k + 3 + q] = P(v)[q];
   }
-  if (vf_locate_candidates(m, np, qbox, st->opt->threads, &cd)) {
-    free(pd);
-    goto out;
-  }
+  if (vf_locate_candidates(m, np, qbox, st->opt->threads, &cd)) goto out;
   ray.st = st;
-  ray.ntri = nb;
+  ray.ntri = sf->ntri;
   ray.tri = bt;
-  ray.pos = pos;
   for (uint32_t k = 0; k < np; k++) {
     uint32_t p = roots[k];
+    const uint32_t *f = bt + 3 * (size_t)p;
     if (pd[k] < 0) {
       dc->unresolved++;
-      const uint32_t *f = bt + 3 * (size_t)p;
       vf_fail(r, "boundary patch of face %s %s %s: every extreme vertex is shared with another "
-                 "patch (region outside it undecided)",
+                 "patch or a sheet (region outside it undecided)",
               vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
               vf_pt(st, f[2], b3, sizeof b3));
       flag[p] |= 4;
@@ -455,70 +512,78 @@ int vf_domain_check(vf_state *st, uint32_t nb, const uint32_t *bt, vf_uf *uf, vf
       dc->cavities++;
       continue;
     }
-    uint32_t hitf;
+    uint32_t ht, node = INF;
     int from_pos;
-    int tr = ray_first(&ray, P(v), pd[k], v, &hitf, &from_pos);
-    if (tr < 0) {
-      free(pd);
-      goto out;
-    }
-    if (tr > 0 || (hitf != VF_NONE && !from_pos)) {
+    int tr = ray_first(&ray, P(v), pd[k], v, &ht, &from_pos);
+    if (tr < 0) goto out;
+    if (ht != VF_NONE) node = from_pos ? sf->pos[ht] : sf->neg[ht];
+    if (tr > 0 || node == VF_NONE) {
       dc->unresolved++;
       flag[p] |= 4;
-      vf_fail(r, "the ray from boundary vertex %s beyond its patch meets the boundary %s",
+      vf_fail(r, "the ray from boundary vertex %s beyond its patch meets the surface %s",
               vf_pt(st, v, b1, sizeof b1),
-              tr > 0 ? "at two faces at once" : "from inside (the boundary is not embedded)");
+              tr > 0 ? "at two triangles at once" : "from inside (the boundary is not embedded)");
       continue;
     }
-    vf_uf_union(&cl, p, hitf == VF_NONE ? INF : hitf);
+    vf_uf_union(&cl, p, node);
   }
-  free(pd);
   /* hole points: the region each lies in */
   for (uint32_t h = 0; h < nh; h++) {
-    uint32_t hitf;
+    uint32_t ht, node = INF;
     int from_pos;
     const double *x = pl->vhole_xyz + 3 * (size_t)h;
-    int tr = ray_first(&ray, x, 0, VF_NONE, &hitf, &from_pos);
+    int tr = ray_first(&ray, x, 0, VF_NONE, &ht, &from_pos);
     if (tr < 0) goto out;
-    if (tr > 0 || (hitf != VF_NONE && !from_pos)) continue; /* in a tet: T reports it */
-    vf_uf_union(&cl, nb + h, hitf == VF_NONE ? INF : hitf);
+    if (ht != VF_NONE) node = from_pos ? sf->pos[ht] : sf->neg[ht];
+    if (tr > 0 || node == VF_NONE) continue; /* in a tet (T reports it) or undecided: locates nothing */
+    vf_uf_union(&cl, HOLE0 + h, node);
     dc->holes_located++;
   }
-  /* the classes */
+  /* the classes: 1 unbounded, 2 a hole point, 8 a cavity */
   for (uint32_t i = 0; i < nnode; i++) {
     uint32_t c = vf_uf_find(&cl, i);
     if (i == INF) flag[c] |= 1;
-    if (i >= nb && i < INF) flag[c] |= 2;
+    if (i >= HOLE0 && i < INF) flag[c] |= 2;
     if (i < nb && cav[i]) flag[c] |= 8;
   }
-  for (uint32_t k = 0; k < np; k++) {
-    uint32_t p = roots[k], c = vf_uf_find(&cl, p);
-    if (flag[p] & 4) continue; /* reported */
-    const uint32_t *f = bt + 3 * (size_t)p;
-    if (flag[c] & 1) {
-      dc->unbounded++;
-      if (cav[p]) {
-        dc->unresolved++;
-        vf_fail(r, "boundary patch of face %s %s %s encloses a region that is also unbounded",
-                vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
-                vf_pt(st, f[2], b3, sizeof b3));
+  /* every patch, and every side of a sheet, in a justified class */
+  for (uint32_t i = 0; i < sf->ntri; i++) {
+    int side;
+    for (side = 0; side < 2; side++) {
+      uint32_t node = side ? sf->neg[i] : sf->pos[i];
+      if (node == VF_NONE) continue;
+      if (i < nb && vf_uf_find(uf, i) != i) break; /* a patch is decided at its root */
+      if (i >= nb && (i > nb && sf->pos[i - 1] == sf->pos[i])) break; /* a sheet: at its first triangle */
+      uint32_t c = vf_uf_find(&cl, node);
+      const uint32_t *f = bt + 3 * (size_t)i;
+      const char *what = i < nb ? "boundary patch of face" : side ? "lower side of the absent cell of face"
+                                                                  : "upper side of the absent cell of face";
+      if (i < nb && (flag[i] & 4)) break; /* reported */
+      if (flag[c] & 1) {
+        dc->unbounded += i < nb;
+        if (i < nb && cav[i]) {
+          dc->unresolved++;
+          vf_fail(r, "%s %s %s %s encloses a region that is also unbounded", what,
+                  vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
+                  vf_pt(st, f[2], b3, sizeof b3));
+        }
+        continue;
       }
-      continue;
-    }
-    if (!(flag[c] & 8)) {
-      dc->unresolved++;
-      vf_fail(r, "the region outside boundary patch of face %s %s %s is neither unbounded nor "
-                 "enclosed by a patch (undecided)",
-              vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
-              vf_pt(st, f[2], b3, sizeof b3));
-      continue;
-    }
-    if (cav[p] && !(flag[c] & 2)) {
-      dc->unjustified++;
-      vf_fail(r, "the region enclosed by boundary patch of face %s %s %s is not meshed and holds "
-                 "no hole point (the PLC encloses it)",
-              vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
-              vf_pt(st, f[2], b3, sizeof b3));
+      if (!(flag[c] & 8)) {
+        dc->unresolved++;
+        vf_fail(r, "the region beside the %s %s %s %s is neither unbounded nor enclosed by a patch "
+                   "(undecided)",
+                what, vf_pt(st, f[0], b1, sizeof b1), vf_pt(st, f[1], b2, sizeof b2),
+                vf_pt(st, f[2], b3, sizeof b3));
+        continue;
+      }
+      if (!(flag[c] & 2) && (i >= nb || cav[i])) {
+        dc->unjustified++;
+        vf_fail(r, "the region %s the %s %s %s %s is not meshed and holds no hole point (the PLC "
+                   "encloses it)",
+                i < nb ? "enclosed by" : "beside", what, vf_pt(st, f[0], b1, sizeof b1),
+                vf_pt(st, f[1], b2, sizeof b2), vf_pt(st, f[2], b3, sizeof b3));
+      }
     }
   }
   rc = 0;
@@ -531,10 +596,10 @@ out:
   vf_cand_free(&cd);
   free(vpatch);
   free(ext);
-  free(pos);
   free(cav);
   free(flag);
   free(roots);
+  free(pd);
   free(qbox);
   return rc;
 }

@@ -11,7 +11,9 @@
  * in one region of space outside B, so one exact probe per patch (the point
  * just outside one of its faces is in no tet) shows d = 0 outside every
  * boundary face and d = 1 inside: nothing is covered twice, whatever the
- * order of the rows (vf_check_t.c).
+ * order of the rows (vf_check_t.c). A cell of a facet absent from the mesh
+ * (check F) is a sheet between two such regions: glued in the same angular
+ * order at its boundary edges, it keeps the regions on its two sides apart.
  *
  * Regions outside the mesh (carved mode): every connected region of space
  * that the mesh does not cover must be the outside of the PLC or hold a hole
@@ -35,22 +37,34 @@
 
 #include <stdint.h>
 
-/* Glues the k boundary faces at edge ab (outward vertex triples, 3 each, the
- * faces' ids in id[]) in uf: each face's outer side to its angular neighbour's
- * around the edge. 1 when the faces alternate in orientation around the edge
- * (every sector between two of them is inside or outside), 0 when not (a
- * fold or an overlap at the edge; nothing glued). */
-int vf_glue_fan(vf_state *st, uint32_t a, uint32_t b, uint32_t k, const uint32_t *tri,
-                const uint32_t *id, vf_uf *uf);
+/* The surfaces that bound the regions outside the mesh: the boundary faces
+ * (outer side: a region outside; inner side: covered) and the sheets, cells
+ * of facets absent from the mesh (both sides outside it). Triangle i has a
+ * union-find node per side: pos[i] for the side its normal (b - a) x (c - a)
+ * points to, neg[i] for the other, VF_NONE for a covered side. The first nb
+ * triangles are the boundary faces, outward, pos[i] = i (their patch nodes). */
+typedef struct vf_surf {
+  uint32_t ntri, nb, nnode;
+  uint32_t *tri; /* 3 per triangle */
+  uint32_t *pos, *neg;
+} vf_surf;
+
+/* Glues the region sides of the triangles around every edge of the surface
+ * (exact angular order; an edge of two boundary faces joins their outer sides
+ * directly) into uf (nnode nodes, initialised by the caller). Each sector
+ * around an edge is bounded by two sides, both covered or both outside;
+ * *folds counts the edges where that fails (one reported into r). 0 ok, -1 oom. */
+int vf_surf_glue(vf_state *st, const vf_surf *sf, vf_uf *uf, uint64_t *folds, vf_result *r);
 
 typedef struct vf_domain_counts {
   uint64_t patches, cavities, unbounded, holes_located, unresolved, unjustified;
 } vf_domain_counts;
 
-/* Regions outside the mesh (see above), carved mode. nb boundary faces with
- * outward vertex triples bt[3i..], their patches in uf (roots are patch ids).
+/* Regions outside the mesh (see above), carved mode, for the surface sf whose
+ * sides uf glued: every patch of boundary faces and every sheet side is in a
+ * class that faces the unbounded region or is a cavity holding a hole point.
  * Violations into r. 0 ok, -1 out of memory. */
-int vf_domain_check(vf_state *st, uint32_t nb, const uint32_t *bt, vf_uf *uf, vf_result *r,
+int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
                     vf_domain_counts *dc);
 
 #endif

@@ -286,6 +286,36 @@ static int cmp_u64(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+int vf_facet_holds(vf_fctx *c, uint32_t f, int ax, int ay, const double *a, const double *b,
+                   const double *cc) {
+  const vf_plc *p = c->p;
+  vf_state *st = c->st;
+  uint32_t ns = c->fsoff[f + 1] - c->fsoff[f], nh = p->fhole[f + 1] - p->fhole[f];
+  uint32_t *sg = vf_alloc(2 * (size_t)ns + 1, sizeof(uint32_t));
+  uint8_t *l = vf_alloc((size_t)ns + 1, 1), *r = vf_alloc((size_t)ns + 1, 1);
+  if (!sg || !l || !r) {
+    free(sg);
+    free(l);
+    free(r);
+    return -1;
+  }
+  for (uint32_t i = 0; i < ns; i++) {
+    uint32_t s = c->fseg[c->fsoff[f] + i];
+    sg[2 * i] = st->plc2mesh[p->seg[2 * s]];
+    sg[2 * i + 1] = st->plc2mesh[p->seg[2 * s + 1]];
+  }
+  vf_region rg;
+  char err[160];
+  int rc = vf_region_build(&rg, &st->num, c->m, ax, ay, ns, sg, nh, p->fhole_xyz + 3 * (size_t)p->fhole[f],
+                           l, r, err, sizeof err);
+  int in = rc == 0 && vf_region_locate(&rg, a, b, cc);
+  vf_region_free(&rg);
+  free(sg);
+  free(l);
+  free(r);
+  return rc < 0 ? -1 : in;
+}
+
 /* c->joined: merged-away segments, and the mergeable chains merge_present asks for. */
 static int mark_joined(vf_fctx *c) {
   const vf_state *st = c->st;

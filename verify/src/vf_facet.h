@@ -54,6 +54,11 @@ int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out);
  * covers (the region is the union of its facets' regions). */
 int vf_fg_region(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, int ay, vf_region *rg,
                  uint8_t *inl, uint8_t *inr, char *err, size_t errlen);
+/* 1 when the centroid of a, b, cc lies in facet f's own region (its polygons
+ * and holes alone, in projection (ax, ay)), 0 when not or the region is
+ * ill-defined, -1 out of memory. */
+int vf_facet_holds(vf_fctx *c, uint32_t f, int ax, int ay, const double *a, const double *b,
+                   const double *cc);
 /* Finds the in-facet constraints (called by vf_fctx_build). 0 ok, -1 oom. */
 int vf_facet_extra(vf_fctx *c);
 

@@ -59,6 +59,7 @@ static int read_node(vf_mesh *m, const char *path, char *err, size_t errlen) {
   vf_text t;
   if (vf_text_open(&t, path, err, errlen)) return -1;
   m->kinds_declared = strncmp(t.head, "# cdt3 mesh points", 18) == 0;
+  m->claims_declared = strncmp(t.head, "# cdt3 mesh points with claims", 30) == 0;
   long long h[4] = {0, 3, 0, 0};
   int rc = -1;
   if (read_header(&t, h, 4, 1, ".node")) goto out;
@@ -251,9 +252,86 @@ out:
   return rc;
 }
 
+/* PREFIX.claims: "<steiner points> <face rows>", then one row per Steiner
+ * point "<point> <kind> <c1> <c2>" (ascending, 1-based ids, 0 = none) and one
+ * per .face row "<row> <facet>". Ids that name nothing are FILE:LINE errors;
+ * whether the claims are true is the checks' business. */
+static int read_claims(vf_mesh *m, const char *path, char *err, size_t errlen) {
+  vf_text t;
+  if (vf_text_open(&t, path, err, errlen)) return -1;
+  long long h[2] = {-1, -1};
+  int rc = -1;
+  if (read_header(&t, h, 2, 2, ".claims")) goto out;
+  if (h[0] < 0 || h[0] > (long long)m->npoints || h[1] != (long long)m->nfaces) {
+    vf_text_fail(&t, "claims for %lld points and %lld faces; the mesh has %u points and %u .face rows",
+                 h[0], h[1], m->npoints, m->nfaces);
+    goto out;
+  }
+  m->claim_kind = vf_zalloc((size_t)m->npoints + 1, 1);
+  m->claim_car = vf_alloc(2 * (size_t)m->npoints + 1, sizeof(uint32_t));
+  m->claim_face = vf_alloc((size_t)m->nfaces + 1, sizeof(uint32_t));
+  if (!m->claim_kind || !m->claim_car || !m->claim_face) {
+    vf_text_fail(&t, "out of memory");
+    goto out;
+  }
+  for (size_t i = 0; i < 2 * (size_t)m->npoints; i++) m->claim_car[i] = VF_BADID;
+  long long prev = 0;
+  for (long long i = 0; i < h[0]; i++) {
+    long long x[4];
+    if (next_row(&t, (uint32_t)i, (uint32_t)h[0], "point claims")) goto out;
+    for (int k = 0; k < 4; k++) {
+      int r = vf_text_int(&t, &x[k], "claim");
+      if (r) {
+        if (r > 0) vf_text_fail(&t, "a point claim has 4 columns");
+        goto out;
+      }
+    }
+    if (vf_text_row_end(&t, "point claim")) goto out;
+    if (x[0] <= prev || x[0] > (long long)m->npoints) {
+      vf_text_fail(&t, "point %lld: not a point, or not after the previous claim's", x[0]);
+      goto out;
+    }
+    prev = x[0];
+    if (x[1] < 1 || x[1] > 3 || x[2] < 0 || x[3] < 0 || x[2] > UINT32_MAX || x[3] > UINT32_MAX ||
+        (x[1] == 1 && (!x[2] || !x[3])) || (x[1] == 2 && (!x[2] || x[3])) ||
+        (x[1] == 3 && (x[2] || x[3]))) {
+      vf_text_fail(&t, "point %lld: claim kind %lld with carrier %lld %lld is malformed", x[0], x[1],
+                   x[2], x[3]);
+      goto out;
+    }
+    uint32_t v = (uint32_t)(x[0] - 1);
+    m->claim_kind[v] = (uint8_t)x[1];
+    m->claim_car[2 * (size_t)v] = x[2] ? (uint32_t)(x[2] - 1) : VF_BADID;
+    m->claim_car[2 * (size_t)v + 1] = x[3] ? (uint32_t)(x[3] - 1) : VF_BADID;
+  }
+  for (uint32_t i = 0; i < m->nfaces; i++) {
+    long long x[2];
+    if (next_row(&t, i, m->nfaces, "face claims")) goto out;
+    for (int k = 0; k < 2; k++) {
+      int r = vf_text_int(&t, &x[k], "claim");
+      if (r) {
+        if (r > 0) vf_text_fail(&t, "a face claim has 2 columns");
+        goto out;
+      }
+    }
+    if (vf_text_row_end(&t, "face claim")) goto out;
+    if (x[0] != (long long)i + 1 || x[1] < 0 || x[1] > UINT32_MAX) {
+      vf_text_fail(&t, "face claim %lld %lld: expected row %u and a facet", x[0], x[1], i + 1);
+      goto out;
+    }
+    m->claim_face[i] = x[1] ? (uint32_t)(x[1] - 1) : VF_BADID;
+  }
+  if (vf_text_no_more(&t, (uint64_t)h[0] + m->nfaces)) goto out;
+  m->has_claims = 1;
+  rc = 0;
+out:
+  vf_text_close(&t);
+  return rc;
+}
+
 int vf_mesh_read(vf_mesh *m, const char *prefix, char *err, size_t errlen) {
   memset(m, 0, sizeof *m);
-  size_t n = strlen(prefix) + 8;
+  size_t n = strlen(prefix) + 9;
   char *path = malloc(n);
   if (!path) {
     snprintf(err, errlen, "%s: out of memory", prefix);
@@ -276,6 +354,8 @@ int vf_mesh_read(vf_mesh *m, const char *prefix, char *err, size_t errlen) {
     if (read_cells(m, path, 2, &m->nedges, &m->edge, &m->edge_marker, err, errlen))
       goto out;
   }
+  snprintf(path, n, "%s.claims", prefix);
+  if (m->claims_declared && file_exists(path) && read_claims(m, path, err, errlen)) goto out;
   rc = 0;
 out:
   free(path);
@@ -311,6 +391,9 @@ void vf_mesh_set_hashes(vf_mesh *m, const vf_mesh_hashes *h) {
 }
 
 void vf_mesh_free(vf_mesh *m) {
+  free(m->claim_kind);
+  free(m->claim_car);
+  free(m->claim_face);
   free(m->tetattr);
   free(m->orig);
   free(m->label);

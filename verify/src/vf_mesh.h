@@ -22,6 +22,7 @@ typedef struct vf_mesh {
   int has_pmarker;
   int kinds_declared;  /* .node starts with cdt3's "# cdt3 mesh points" comment:
                           attribute 0 is cdt3's point kind */
+  int claims_declared; /* ... "# cdt3 mesh points with claims": PREFIX.claims is this mesh's */
   uint32_t ntets;
   uint32_t *tet;       /* 4 per tet (first 4 nodes of each .ele row) */
   uint64_t nbad_raw;   /* tet node ids that name no point, and the first one as written */
@@ -37,6 +38,13 @@ typedef struct vf_mesh {
   int has_edge_file;
   uint32_t *edge;      /* 2 per edge */
   int32_t *edge_marker;
+  /* the mesher's claims (PREFIX.claims, docs/formats.md), read when the .node
+   * says "# cdt3 mesh points with claims"; checked by S, F and N */
+  int has_claims;
+  uint8_t *claim_kind;  /* per point: 0 none (input points), 1 segment, 2 facet, 3 volume */
+  uint32_t *claim_car;  /* 2 per point: a segment's endpoints (PLC point ids) or the
+                           facet (PLC facet id) and VF_BADID; VF_BADID = none */
+  uint32_t *claim_face; /* per .face row: its PLC facet id, VF_BADID for a hull face */
   uint64_t hash_node, hash_ele, hash_face, hash_edge; /* FNV-1a 64 of each file (vf_mesh_hash) */
   uint32_t *orig;      /* after vf_mesh_morton: file id (0-based) of each point, else NULL */
   uint32_t *label;     /* after vf_mesh_morton: point id of each file id, else NULL */

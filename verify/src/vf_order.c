@@ -31,7 +31,12 @@ int vf_mesh_morton(vf_mesh *m) {
   uint32_t *tv = vf_alloc((size_t)n + 1, sizeof(uint32_t));
   double *xyz = vf_alloc((size_t)n + 1, 3 * sizeof(double));
   double *attr = m->nattr ? vf_alloc((size_t)n + 1, m->nattr * sizeof(double)) : NULL;
-  if (!orig || !label || !key || !tk || !tv || !xyz || (m->nattr && !attr)) {
+  uint8_t *ck = m->claim_kind ? vf_alloc((size_t)n + 1, 1) : NULL;
+  uint32_t *cc = m->claim_kind ? vf_alloc(2 * (size_t)n + 1, sizeof(uint32_t)) : NULL;
+  if (!orig || !label || !key || !tk || !tv || !xyz || (m->nattr && !attr) ||
+      (m->claim_kind && (!ck || !cc))) {
+    free(ck);
+    free(cc);
     free(orig);
     free(label);
     free(key);
@@ -78,6 +83,17 @@ int vf_mesh_morton(vf_mesh *m) {
   if (m->orig) /* renumbered before: compose, so orig still names file ids */
     for (uint32_t i = 0; i < n; i++) orig[i] = m->orig[tv[i]];
   for (uint32_t i = 0; i < n; i++) label[orig[i]] = i;
+  if (m->claim_kind) { /* per point claims follow their points */
+    for (uint32_t i = 0; i < n; i++) {
+      ck[i] = m->claim_kind[tv[i]];
+      cc[2 * (size_t)i] = m->claim_car[2 * (size_t)tv[i]];
+      cc[2 * (size_t)i + 1] = m->claim_car[2 * (size_t)tv[i] + 1];
+    }
+    free(m->claim_kind);
+    free(m->claim_car);
+    m->claim_kind = ck;
+    m->claim_car = cc;
+  }
   free(m->xyz);
   m->xyz = xyz;
   if (attr) {

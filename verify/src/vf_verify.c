@@ -236,6 +236,7 @@ int vf_run(vf_state *st, const vf_opts *opt, const vf_plc *plc, const vf_mesh *m
                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
   }
   st->tol_abs = opt->tol_rel * st->diag;
+  st->claims = mesh->has_claims && !opt->ignore_claims;
   int (*fn[VF_NCHECKS])(vf_state *) = {vf_check_v, vf_check_t, vf_check_s, vf_check_f,
                                        vf_check_d, vf_check_n, vf_check_r};
   for (int c = 0; c < VF_NCHECKS; c++) {

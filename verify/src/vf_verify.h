@@ -26,6 +26,8 @@ typedef struct vf_opts {
   const struct vf_json *stats; /* the mesher's stats (N compares), or NULL */
   const char *dump_d;    /* when set, D writes each non-Delaunay face there */
   int threads;           /* threads for the large loops (>= 1); results do not depend on it */
+  int ignore_claims;     /* 1: search as for a foreign mesh even when the mesher's claims
+                            (PREFIX.claims) are there */
 } vf_opts;
 
 typedef struct vf_result {
@@ -46,6 +48,7 @@ typedef struct vf_state {
   const vf_plc *plc;
   const vf_mesh *mesh;
   vf_num num;
+  int claims;            /* the mesher's claims are checked instead of searched for */
   double diag;           /* PLC bbox diagonal (mesh's when the PLC has < 2 points) */
   double tol_abs;        /* tol_rel * diag: reported only (tolerances are per carrier) */
 

@@ -164,7 +164,38 @@ def case_absent_cell(R):
                                          w.p(v)[2] >= 1 for v in t)) > 0
         w.drop_faces(lambda f: all(abs(w.p(v)[2] - 2) == 0 and abs(w.p(v)[0]) <= 1
                                    and abs(w.p(v)[1]) <= 1 for v in f))
-        R.expect("absent_cell_prism_%s" % mesher, "T", plc, w, cls="absent cell and prism")
+        R.expect("absent_cell_prism_%s" % mesher, "F", plc, w, cls="absent cell and prism")
+    # the same PLC with a hole point in the box: the meshers leave the box and
+    # the square out (both sides outside the domain), certified
+    hplc = R.path("pocket_hole.poly")
+    tg.write_poly(hplc, pts, facets, holes=[(0, 0, 1.5)], regions=[(0, 0, -1, 1)])
+    for mesher in ("cdt3", "tetgen"):
+        if mesher == "tetgen" and not R.tetgen:
+            continue
+        pre = R.path("pocket_hole_" + mesher)
+        m = R.cdt3_mesh(hplc, pre) if mesher == "cdt3" else R.tetgen_mesh(hplc, pre)
+        R.expect("pocket_hole_%s_ok" % mesher, "cert", hplc, m, cls="base")
+    # the box on the -x side, its square absent, and a hole point outside the
+    # cube whose ray along +x passes through the square into the box: the
+    # point is in the unbounded region, so the box still holds no hole point
+    xplc = R.path("pocket_x.poly")
+    xpts = tg.box((-2, -2, -2), (2, 2, 2)) + tg.box((-2, -1, -1), (-1, 1, 1))
+    left = [3, 0, 4, 7]
+    sq = [11, 8, 12, 15]
+    xf = [[list(f)] for f in tg.BOX_FACES if list(f) != left]
+    xf.append([left, sq])
+    xf += [[[v + 8 for v in f]] for f in tg.BOX_FACES if list(f) != left]
+    tg.write_poly(xplc, xpts, xf, regions=[(1, 0, 0, 1), (-1.5, 0, 0, 2)])
+    xhole = R.path("pocket_x_hole.poly")
+    tg.write_poly(xhole, xpts, xf, holes=[(-3, 0.25, 0.125)], regions=[(1, 0, 0, 1), (-1.5, 0, 0, 2)])
+    m = R.cdt3_mesh(xplc, R.path("pocket_x"))
+    R.expect("pocket_x_ok", "cert", xplc, m, cls="base")
+    w = m.copy()
+    assert w.drop_tets(lambda t: all(w.p(v)[0] <= -1 and abs(w.p(v)[1]) <= 1 and abs(w.p(v)[2]) <= 1
+                                     for v in t)) > 0
+    w.drop_faces(lambda f: all(w.p(v)[0] == -2 and abs(w.p(v)[1]) <= 1 and abs(w.p(v)[2]) <= 1
+                               for v in f))
+    R.expect("absent_cell_ray_through_it", "F", xhole, w, cls="absent cell and prism")
 
 
 def merge_meshes(a, b):

@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""row_order.py -- the verdict depends on the mesh, never on the order of its
+rows, nor on whether the mesher's claims are used.
+
+For at least --count meshes (cdt3's and TetGen 1.5 -pO0 outputs of the valid
+generated PLCs of corpora/generate, then of the team corpora when
+$CDT3_CORPORA is set): the verifier's per-check results (PASS/FAIL/SKIP of
+V T S F D N R) on the mesh as written must equal those on the same mesh with
+its .ele and .face rows shuffled (and each row's vertices rotated by an even
+permutation), for two seeds; for cdt3's meshes also with --ignore-claims (the
+search for foreign meshes) on the original and on a shuffled copy. Every
+cdt3 mesh must be certified both ways.
+
+usage: row_order.py --bin DIR [--count N] [--work DIR] [-v]
+exit 0 when every verdict agrees, 1 otherwise, 77 when a tool is missing.
+"""
+import argparse
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tgmesh as tg  # noqa: E402
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def results(verify, plc, prefix, extra):
+    r = subprocess.run([verify, "--plc", plc, prefix] + extra, capture_output=True, text=True)
+    st = dict(re.findall(r"^([VTSFDNR]) (PASS|FAIL|SKIP)", r.stdout, re.M))
+    return r.returncode, "".join(c + st.get(c, "?")[0] for c in "VTSFDNR")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--count", type=int, default=100)
+    ap.add_argument("--work")
+    ap.add_argument("-v", action="store_true")
+    a = ap.parse_args()
+    cdt3 = os.path.join(a.bin, "cdt3")
+    verify = os.path.join(a.bin, "cdt3-verify")
+    tetgen = shutil.which("tetgen")
+    if not (os.access(cdt3, os.X_OK) and os.access(verify, os.X_OK)):
+        print("SKIP: cdt3 or cdt3-verify not built")
+        return 77
+    if not tetgen:
+        print("SKIP: tetgen not installed")
+        return 77
+    work = a.work or tempfile.mkdtemp(prefix="cdt3-order.")
+    os.makedirs(work, exist_ok=True)
+    gen = os.path.join(work, "gen")
+    if not os.path.isfile(os.path.join(gen, "MANIFEST.tsv")):
+        subprocess.run(["/usr/bin/python3", os.path.join(REPO, "corpora", "generate"), gen],
+                       stdout=subprocess.DEVNULL, check=True)
+    inputs = []
+    with open(os.path.join(gen, "MANIFEST.tsv"), newline="") as fh:
+        for r in csv.DictReader(fh, delimiter="\t"):
+            if r["expected"] == "valid":
+                inputs.append(os.path.join(gen, r["file"]))
+    corp = os.environ.get("CDT3_CORPORA", "")
+    if corp and os.path.isfile(os.path.join(corp, "MANIFEST.tsv")):
+        with open(os.path.join(corp, "MANIFEST.tsv"), newline="") as fh:
+            for r in csv.DictReader(fh, delimiter="\t"):
+                if os.path.isfile(os.path.join(corp, r["file"])):
+                    inputs.append(os.path.join(corp, r["file"]))
+    meshes, bad, nmesh = 0, 0, 0
+    for k, plc in enumerate(inputs):
+        if meshes >= a.count:
+            break
+        base = os.path.join(work, "m%03d" % k)
+        os.makedirs(base, exist_ok=True)
+        runs = []
+        pre = os.path.join(base, "c")
+        r = subprocess.run([cdt3, "mesh", plc, "-o", pre, "-q", "--stats", pre + ".json"],
+                           capture_output=True, text=True)
+        if r.returncode == 0:
+            hull = '"carve.no_volume": 1' in open(pre + ".json").read()
+            runs.append(("cdt3", plc, pre, ["--hull"] if hull else []))
+        tdir = os.path.join(base, "t")
+        os.makedirs(tdir, exist_ok=True)
+        tin = os.path.join(tdir, "in" + os.path.splitext(plc)[1])
+        shutil.copyfile(plc, tin)
+        nd = os.path.splitext(plc)[0] + ".node"
+        if plc.endswith((".poly", ".smesh")) and os.path.isfile(nd):
+            shutil.copyfile(nd, os.path.join(tdir, "in.node"))
+        r = subprocess.run([tetgen, "-pO0Q", os.path.basename(tin)], cwd=tdir, capture_output=True)
+        if r.returncode == 0 and os.path.isfile(os.path.join(tdir, "in.1.ele")):
+            runs.append(("tetgen", tin, os.path.join(tdir, "in.1"), ["--merge-angle", "0.1"]))
+        for mesher, p, prefix, extra in runs:
+            meshes += 1
+            m = tg.Mesh.read(prefix)
+            want_rc, want = results(verify, p, prefix, extra)
+            got = []
+            for seed in (1, 2):
+                sp = "%s_s%d" % (prefix, seed)
+                m.shuffle(seed).write(sp)
+                got.append(("shuffled %d" % seed, results(verify, p, sp, extra)))
+            if mesher == "cdt3":
+                got.append(("search", results(verify, p, prefix, extra + ["--ignore-claims"])))
+                got.append(("search shuffled", results(verify, p, prefix + "_s1",
+                                                      extra + ["--ignore-claims"])))
+            diff = [(t, g) for t, g in got if g != (want_rc, want)]
+            if mesher == "cdt3" and want_rc != 0:
+                diff.append(("claims", (want_rc, want)))
+            nmesh += 1
+            if diff:
+                bad += 1
+                print("FAIL %s %s: %s %s; %s" % (mesher, os.path.basename(p), want_rc, want,
+                                              "; ".join("%s: %s %s" % (t, g[0], g[1]) for t, g in diff)))
+            elif a.v:
+                print("ok   %s %s: %s %s" % (mesher, os.path.basename(plc), want_rc, want))
+    print("row_order: %d meshes, %d whose verdict changed with the row order or the claims"
+          % (nmesh, bad))
+    if not a.work:
+        shutil.rmtree(work, ignore_errors=True)
+    if nmesh < a.count:
+        print("FAIL: only %d meshes (want %d)" % (nmesh, a.count))
+        return 1
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
