@@ -102,6 +102,19 @@ cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_
       m->carrier[2 * (size_t)w] = pp->fct_in[pp->fct_in_start[S->fct[s]]];
     }
   }
+  m->facet_rep = core_malloc(ctx, ((size_t)pp->nfacets_in + 1) * sizeof(uint32_t));
+  if (!m->facet_rep) {
+    core_free(ctx, nid);
+    core_free(ctx, fkeep);
+    core_free(ctx, ekeep);
+    cdt3_mesh_free(m);
+    return CDT3_ELIMIT;
+  }
+  m->nfacets_in = pp->nfacets_in;
+  for (uint32_t f = 0; f < pp->nfacets_in; f++) {
+    uint32_t g = pp->in_fct[f];
+    m->facet_rep[f] = g == PLC_NONE ? CDT3_NONE : pp->fct_in[pp->fct_in_start[g]];
+  }
   m->has_carriers = 1;
   uint64_t kinds[4] = {0, 0, 0, 0};
   for (uint32_t v = 0; v < np; v++) {

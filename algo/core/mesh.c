@@ -36,6 +36,7 @@ cdt3_mesh *mesh_new(cdt3_ctx *ctx, uint32_t npoints, uint32_t ntets, uint32_t nf
 void cdt3_mesh_free(cdt3_mesh *m) {
   if (!m) return;
   cdt3_ctx *ctx = m->ctx;
+  core_free(ctx, m->facet_rep);
   void *arrays[] = {m->xyz,  m->kind,       m->carrier,       m->point_marker, m->tet,  m->tet_region,
                     m->face, m->face_facet, m->face_marker,  m->edge, m->edge_marker};
   for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) core_free(ctx, arrays[i]);
@@ -47,6 +48,10 @@ const double *cdt3_mesh_points(const cdt3_mesh *m) { return m->xyz; }
 const uint8_t *cdt3_mesh_point_kinds(const cdt3_mesh *m) { return m->kind; }
 const uint32_t *cdt3_mesh_point_carriers(const cdt3_mesh *m) {
   return m->has_carriers ? m->carrier : NULL;
+}
+const uint32_t *cdt3_mesh_facet_groups(const cdt3_mesh *m, uint32_t *nfacets) {
+  *nfacets = m->facet_rep ? m->nfacets_in : 0;
+  return m->facet_rep;
 }
 uint32_t cdt3_mesh_ntets(const cdt3_mesh *m) { return m->ntets; }
 const uint32_t *cdt3_mesh_tets(const cdt3_mesh *m) { return m->tet; }

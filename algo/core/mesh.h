@@ -13,7 +13,10 @@ struct cdt3_mesh {
   uint8_t *kind;        /* cdt3_point_kind per point */
   uint32_t *carrier;    /* 2 per point: what a Steiner point was put on (cdt3.h,
                            cdt3_mesh_point_carriers); CDT3_NONE when unknown */
-  int has_carriers;     /* the mesher filled carrier and face_facet */
+  int has_carriers;     /* the mesher filled carrier, face_facet and facet_rep */
+  uint32_t nfacets_in;  /* input facets */
+  uint32_t *facet_rep;  /* per input facet: the lowest input facet of the merged facet it is
+                           part of (itself when not merged), CDT3_NONE for a line facet */
   int32_t *point_marker;
   uint32_t ntets;
   uint32_t *tet;        /* 4 per tet, orient3d > 0 */

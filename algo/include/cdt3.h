@@ -187,6 +187,12 @@ const uint8_t *cdt3_mesh_point_kinds(const cdt3_mesh *m);
  * checks (written as PREFIX.claims, docs/formats.md). NULL when the mesh was
  * not made by cdt3_tetrahedralize (read from files). */
 const uint32_t *cdt3_mesh_point_carriers(const cdt3_mesh *m);
+/* The facet merging the mesher did, part of its claims: per input facet the
+ * lowest input facet of the merged facet it belongs to (itself when it was not
+ * merged; CDT3_NONE for a facet of fewer than 3 vertices per polygon, which
+ * adds only segments), *nfacets entries. NULL (and *nfacets = 0) when the mesh
+ * has no claims. */
+const uint32_t *cdt3_mesh_facet_groups(const cdt3_mesh *m, uint32_t *nfacets);
 uint32_t cdt3_mesh_ntets(const cdt3_mesh *m);
 const uint32_t *cdt3_mesh_tets(const cdt3_mesh *m);   /* 4 per tet, positively oriented */
 const double *cdt3_mesh_tet_regions(const cdt3_mesh *m); /* region attribute per tet, or NULL */

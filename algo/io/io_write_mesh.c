@@ -75,8 +75,9 @@ static int body_edge(FILE *f, void *arg) {
 
 /* The mesher's claims (docs/formats.md): per Steiner point its kind and
  * carrier (segment: its two input endpoints; facet: the input facet, 1-based),
- * per .face row its input facet (0: a convex hull face). 0 = none. Always
- * 1-based: row k of .node is point k, whatever the .node's first index. */
+ * per .face row its input facet (0: a convex hull face), then the input
+ * facets merged into a lower one (facet, the merged facet's lowest). 0 = none.
+ * Always 1-based: row k of .node is point k, whatever the .node's first index. */
 static int body_claims(FILE *f, void *arg) {
   const wr_arg *w = arg;
   const cdt3_mesh *m = w->m;
@@ -93,6 +94,13 @@ static int body_claims(FILE *f, void *arg) {
   }
   for (uint32_t i = 0; i < m->nfaces; i++)
     fprintf(f, "%u %lld\n", i + 1, m->face_facet[i] < 0 ? 0ll : (long long)m->face_facet[i] + 1);
+  uint32_t nm = 0;
+  for (uint32_t i = 0; m->facet_rep && i < m->nfacets_in; i++)
+    nm += m->facet_rep[i] != i && m->facet_rep[i] != CDT3_NONE;
+  fprintf(f, "%u\n", nm);
+  for (uint32_t i = 0; m->facet_rep && i < m->nfacets_in; i++)
+    if (m->facet_rep[i] != i && m->facet_rep[i] != CDT3_NONE)
+      fprintf(f, "%u %u\n", i + 1, m->facet_rep[i] + 1);
   return 0;
 }
 

@@ -1509,6 +1509,8 @@ static void reset_f(vf_state *st, vf_result *r) {
 
 int vf_check_f(vf_state *st) {
   vf_result *r = &st->res[VF_CF];
+  /* with claims, S marked exactly the segments inside claimed merged facets */
+  if (st->claims) return check_f_mode(st, r, 2);
   if (check_f_mode(st, r, 0)) return -1;
   if (r->status == VF_PASS || !st->nmerged_present) return 0;
   for (int mode = 1; mode <= 2; mode++) {

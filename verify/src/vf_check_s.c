@@ -298,6 +298,7 @@ static int check_edge_rows(vf_state *st, vf_result *r) {
  * points claimed on it, in CSR form; a claim naming no segment of the PLC, or
  * an input point, is a failure. 0 ok, -1 oom. */
 typedef struct sclaims {
+  uint32_t *rep;     /* per facet: the lowest facet of the merged facet the mesher put it in */
   uint32_t *off, *pt;
   mpq_t *t;          /* scratch: parameters of one segment's points */
   uint32_t *ord, *tmp;
@@ -305,6 +306,7 @@ typedef struct sclaims {
 } sclaims;
 
 static void sclaims_free(sclaims *sc) {
+  free(sc->rep);
   free(sc->off);
   free(sc->pt);
   for (size_t i = 0; i < sc->cap; i++) mpq_clear(sc->t[i]);
@@ -319,9 +321,20 @@ static int sclaims_build(vf_state *st, sclaims *sc, vf_result *r) {
   char b1[128];
   uint32_t *seg = vf_alloc((size_t)m->npoints + 1, sizeof(uint32_t));
   sc->off = vf_zalloc((size_t)p->nsegs + 2, sizeof(uint32_t));
-  if (!seg || !sc->off) {
+  sc->rep = vf_alloc((size_t)p->nfacets + 1, sizeof(uint32_t));
+  if (!seg || !sc->off || !sc->rep) {
     free(seg);
     return -1;
+  }
+  for (uint32_t f = 0; f < p->nfacets; f++) sc->rep[f] = f;
+  for (uint32_t i = 0; i < m->nclaim_merge; i++) {
+    uint32_t f = m->claim_merge[2 * i], g = m->claim_merge[2 * i + 1];
+    if (f >= p->nfacets || g >= p->nfacets) {
+      vf_fail(r, "claims: facet %llu is claimed merged into facet %llu; the PLC has %u facets",
+              (unsigned long long)f + 1, (unsigned long long)g + 1, p->nfacets);
+      continue;
+    }
+    sc->rep[f] = g;
   }
   for (uint32_t v = 0; v < m->npoints; v++) {
     seg[v] = VF_NONE;
@@ -348,6 +361,13 @@ static int sclaims_build(vf_state *st, sclaims *sc, vf_result *r) {
     if (seg[v] != VF_NONE) sc->pt[sc->off[seg[v] + 1]++] = v;
   free(seg);
   return 0;
+}
+
+/* 1 when segment s lies on exactly two facets, is not explicit, and the
+ * mesher claims the two merged into one facet. */
+static int claimed_merged(const vf_plc *p, const sclaims *sc, uint32_t s) {
+  if (p->seg_explicit[s] || p->sfoff[s + 1] - p->sfoff[s] != 2) return 0;
+  return sc->rep[p->sf[p->sfoff[s]]] == sc->rep[p->sf[p->sfoff[s] + 1]];
 }
 
 /* Stable merge sort of n indices by sc->t (exact). */
@@ -549,7 +569,17 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
         am = vf_angle_mergeable(&ang, s, &adv);
         if (am < 0) goto out;
       }
-      if (seg_mergeable(p, mp, npairs, s, &dv) || am) {
+      int mergeable = seg_mergeable(p, mp, npairs, s, &dv) || am;
+      if (sc) { /* with claims: no constraint exactly when the mesher merged its facets */
+        int same = claimed_merged(p, sc, s);
+        if (same && !mergeable)
+          vf_fail(r, "claims: facets %u and %u are claimed merged across segment %s - %s, but they "
+                     "are not coplanar within --merge-tol",
+                  p->sf[p->sfoff[s]], p->sf[p->sfoff[s] + 1], vf_pt(st, a, b1, sizeof b1),
+                  vf_pt(st, b, b2, sizeof b2));
+        mergeable = same && mergeable;
+      }
+      if (mergeable) {
         st->seg_state[s] = 3;
         st->nmerged_present++;
       }
@@ -559,6 +589,14 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
     ch.n = start;
     uint32_t nf = p->sfoff[s + 1] - p->sfoff[s];
     double dev = INFINITY;
+    if (sc && !claimed_merged(p, sc, s)) { /* with claims: missing unless claimed merged away */
+      st->seg_state[s] = 2;
+      missing++;
+      vf_fail(r, "segment %s - %s is not a chain of mesh edges and the claims do not merge its "
+                 "facets",
+              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2));
+      continue;
+    }
     if (seg_mergeable(p, mp, npairs, s, &dev)) {
       st->seg_state[s] = 1;
       st->nmerged++;

@@ -4,6 +4,8 @@
  * 3); such segments lie inside their group and never constrain it. */
 #include "vf_facet.h"
 
+#include "vf_tri2d.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -100,22 +102,83 @@ static const uint32_t *tri_verts(const vf_plc *p, uint32_t f) {
   return p->pvert[q + 1] - p->pvert[q] == 3 ? p->vert + p->pvert[q] : NULL;
 }
 
-/* The third vertex of member facet f when it is a triangle with edge a-b
- * (PLC ids), else VF_NONE. */
-static uint32_t tri_apex(const vf_plc *p, uint32_t f, uint32_t a, uint32_t b) {
-  const uint32_t *v = tri_verts(p, f);
-  if (!v) return VF_NONE;
-  int na = 0, nb = 0;
-  uint32_t w = VF_NONE;
-  for (int k = 0; k < 3; k++) {
-    if (v[k] == a)
-      na++;
-    else if (v[k] == b)
-      nb++;
-    else
-      w = v[k];
+/* The one polygon (its vertices, *n of them) of facet f when f is a simple
+ * polygon facet: one polygon of >= 3 vertices, no holes, no other
+ * polygon; else NULL. */
+static const uint32_t *poly_verts(const vf_plc *p, uint32_t f, uint32_t *n) {
+  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return NULL;
+  uint32_t q = p->fpoly[f];
+  *n = p->pvert[q + 1] - p->pvert[q];
+  return *n >= 3 ? p->vert + p->pvert[q] : NULL;
+}
+
+/* Sign of the signed area of polygon v[0..n) (PLC ids) in projection (ax, ay),
+ * exactly. */
+static int poly_sign(const vf_fctx *c, const uint32_t *v, uint32_t n, int ax, int ay) {
+  const vf_state *st = c->st;
+  mpq_t s, t, u;
+  mpq_inits(s, t, u, NULL);
+  for (uint32_t i = 0; i < n; i++) {
+    const double *x = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[i]];
+    const double *y = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[(i + 1) % n]];
+    mpq_set_d(t, x[ax]);
+    mpq_set_d(u, y[ay]);
+    mpq_mul(t, t, u);
+    mpq_add(s, s, t);
+    mpq_set_d(t, y[ax]);
+    mpq_set_d(u, x[ay]);
+    mpq_mul(t, t, u);
+    mpq_sub(s, s, t);
   }
-  return na == 1 && nb == 1 ? w : VF_NONE;
+  int r = mpq_sgn(s);
+  mpq_clears(s, t, u, NULL);
+  return r;
+}
+
+/* The side of segment a -> b (PLC ids) that simple polygon member f lies on
+ * next to it, in projection: +1 left, -1 right, 0 unknown (f is no simple
+ * polygon facet, ab is not one of its edges, or it has no area). */
+static int member_side(const vf_fctx *c, uint32_t f, uint32_t a, uint32_t b, int ax, int ay) {
+  uint32_t n;
+  const uint32_t *v = poly_verts(c->p, f, &n);
+  if (!v) return 0;
+  int dir = 0;
+  for (uint32_t i = 0; i < n && !dir; i++) {
+    if (v[i] == a && v[(i + 1) % n] == b) dir = 1;
+    if (v[i] == b && v[(i + 1) % n] == a) dir = -1;
+  }
+  return dir * poly_sign(c, v, n, ax, ay);
+}
+
+/* A triangle inside simple polygon member f (3 mesh ids into tri), found by
+ * exact ear clipping. 1 found, 0 not (no simple polygon facet), -1 oom. */
+static int member_inner_tri(vf_fctx *c, uint32_t f, int ax, int ay, uint32_t tri[3]) {
+  const vf_state *st = c->st;
+  uint32_t n;
+  const uint32_t *v = poly_verts(c->p, f, &n);
+  if (!v) return 0;
+  int sg = poly_sign(c, v, n, ax, ay);
+  if (!sg) return 0;
+  uint32_t *e = vf_alloc(2 * (size_t)n, sizeof(uint32_t));
+  vf_u32v out = {0};
+  if (!e) return -1;
+  for (uint32_t i = 0; i < n; i++) { /* counterclockwise: the polygon on the left */
+    uint32_t x = st->plc2mesh[v[i]], y = st->plc2mesh[v[(i + 1) % n]];
+    e[2 * i] = sg > 0 ? x : y;
+    e[2 * i + 1] = sg > 0 ? y : x;
+  }
+  int rc = vf_tri2d(&c->st->num, st->mesh->xyz, ax, ay, n, e, &out);
+  int found = 0;
+  for (size_t k = 0; rc == 0 && k + 2 < out.n && !found; k += 3)
+    if (vf_orient2d(&c->st->num, st->mesh->xyz + 3 * (size_t)out.v[k],
+                    st->mesh->xyz + 3 * (size_t)out.v[k + 1], st->mesh->xyz + 3 * (size_t)out.v[k + 2],
+                    ax, ay) > 0) {
+      memcpy(tri, out.v + k, 3 * sizeof(uint32_t));
+      found = 1;
+    }
+  free(e);
+  vf_u32v_free(&out);
+  return rc < 0 ? -1 : found;
 }
 
 /* 1 when a cycle of rg is in the region and its cell is not marked. */
@@ -130,11 +193,12 @@ static int any_open(const vf_region *rg, const uint8_t *mark) {
  * of it, though the segments enclose it (a ring of coplanar triangles around
  * the footprint of a post). Cells are kept in the region unless this is
  * certain, exactly: every side of a group segment next to a cell that a member
- * may cover marks the cell (the side of a member triangle's apex; both sides
- * for any other member polygon, a degenerate triangle or a segment of no
- * member: an in-facet constraint); a cell no side marks is still kept when
- * the centroid of a member triangle lies in it, or when the group has a
- * member that is no triangle. The rest leave the region (rg->cin, inl, inr).
+ * may cover marks the cell (the side of a simple polygon member that holds it,
+ * by the polygon's exact orientation; both sides for any other member, a
+ * polygon of no area or a segment of no member: an in-facet constraint); a
+ * cell no side marks is still kept when the centroid of a triangle inside a
+ * member (the member, or an ear of it) lies in it, or when the group has a
+ * member that is no simple polygon. The rest leave the region (rg->cin, inl, inr).
  * Returns the number of cells removed, -1 out of memory. */
 static int64_t union_cells(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, int ay,
                            vf_region *rg, uint8_t *inl, uint8_t *inr) {
@@ -152,11 +216,7 @@ static int64_t union_cells(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, in
       uint32_t f = p->sf[k];
       if (c->gid[f] != g) continue;
       members++;
-      uint32_t w = tri_apex(p, f, a, b);
-      int o = w == VF_NONE ? 0
-                           : vf_orient2d(&st->num, st->mesh->xyz + 3 * (size_t)st->plc2mesh[a],
-                                         st->mesh->xyz + 3 * (size_t)st->plc2mesh[b],
-                                         st->mesh->xyz + 3 * (size_t)st->plc2mesh[w], ax, ay);
+      int o = member_side(c, f, a, b, ax, ay);
       if (o >= 0) mark[cl] = 1;
       if (o <= 0) mark[cr] = 1;
     }
@@ -198,9 +258,21 @@ static int64_t union_cells(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, in
   }
   for (uint32_t j = c->goff[g]; j < c->goff[g + 1] && open; j++) {
     const uint32_t *v = tri_verts(p, c->gfac[j]);
-    if (!v) { /* a member polygon that is no triangle: keep the region */
-      open = 0;
-      break;
+    uint32_t inner[3], pv[3];
+    if (!v) { /* a simple polygon: a triangle inside it */
+      int it = member_inner_tri(c, c->gfac[j], ax, ay, inner);
+      if (it < 0) {
+        free(openc);
+        free(box);
+        free(mark);
+        return -1;
+      }
+      if (!it) { /* another member polygon: keep the region */
+        open = 0;
+        break;
+      }
+      for (int t = 0; t < 3; t++) pv[t] = st->mesh2plc[inner[t]];
+      v = pv;
     }
     const double *x[3];
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};

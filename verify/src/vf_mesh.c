@@ -321,7 +321,42 @@ static int read_claims(vf_mesh *m, const char *path, char *err, size_t errlen) {
     }
     m->claim_face[i] = x[1] ? (uint32_t)(x[1] - 1) : VF_BADID;
   }
-  if (vf_text_no_more(&t, (uint64_t)h[0] + m->nfaces)) goto out;
+  /* the merged facets: "<count>", then "<facet> <lowest facet of its merged facet>" */
+  int r = vf_text_next(&t);
+  if (r < 0) goto out;
+  if (r > 0) {
+    long long nm;
+    if (vf_text_int(&t, &nm, "merged facets") || vf_text_row_end(&t, "merged facets")) goto out;
+    if (nm < 0 || nm > UINT32_MAX - 1) {
+      vf_text_fail(&t, "bad number of merged facets %lld", nm);
+      goto out;
+    }
+    m->claim_merge = vf_alloc(2 * (size_t)nm + 1, sizeof(uint32_t));
+    if (!m->claim_merge) {
+      vf_text_fail(&t, "out of memory");
+      goto out;
+    }
+    for (long long i = 0; i < nm; i++) {
+      long long x[2];
+      if (next_row(&t, (uint32_t)i, (uint32_t)nm, "merged facets")) goto out;
+      for (int k = 0; k < 2; k++) {
+        int q = vf_text_int(&t, &x[k], "facet");
+        if (q) {
+          if (q > 0) vf_text_fail(&t, "a merged facet row has 2 columns");
+          goto out;
+        }
+      }
+      if (vf_text_row_end(&t, "merged facet")) goto out;
+      if (x[0] < 1 || x[1] < 1 || x[1] >= x[0] || x[0] > UINT32_MAX) {
+        vf_text_fail(&t, "merged facet %lld %lld: the lower facet must come second", x[0], x[1]);
+        goto out;
+      }
+      m->claim_merge[2 * i] = (uint32_t)(x[0] - 1);
+      m->claim_merge[2 * i + 1] = (uint32_t)(x[1] - 1);
+    }
+    m->nclaim_merge = (uint32_t)nm;
+    if (vf_text_no_more(&t, (uint64_t)h[0] + m->nfaces + (uint64_t)nm + 1)) goto out;
+  }
   m->has_claims = 1;
   rc = 0;
 out:
@@ -394,6 +429,7 @@ void vf_mesh_free(vf_mesh *m) {
   free(m->claim_kind);
   free(m->claim_car);
   free(m->claim_face);
+  free(m->claim_merge);
   free(m->tetattr);
   free(m->orig);
   free(m->label);

@@ -45,6 +45,8 @@ typedef struct vf_mesh {
   uint32_t *claim_car;  /* 2 per point: a segment's endpoints (PLC point ids) or the
                            facet (PLC facet id) and VF_BADID; VF_BADID = none */
   uint32_t *claim_face; /* per .face row: its PLC facet id, VF_BADID for a hull face */
+  uint32_t nclaim_merge;
+  uint32_t *claim_merge;/* 2 per merged facet: its PLC facet id, the lowest facet of its merged facet */
   uint64_t hash_node, hash_ele, hash_face, hash_edge; /* FNV-1a 64 of each file (vf_mesh_hash) */
   uint32_t *orig;      /* after vf_mesh_morton: file id (0-based) of each point, else NULL */
   uint32_t *label;     /* after vf_mesh_morton: point id of each file id, else NULL */

@@ -39,6 +39,7 @@ class Mesh:
         self.edges = None    # [[a, b], ...] or None (no .edge file)
         self.emark = None
         self.claims = None   # (points: {id: [kind, c1, c2]}, faces: [facet per .face row])
+        self.claims_merged = []  # (facet, lowest facet of its merged facet), 1-based
 
     # ---------------------------------------------------------- reading
     @classmethod
@@ -86,6 +87,8 @@ class Mesh:
             for r in rows[1:1 + ns]:
                 pts[int(r[0])] = [int(r[1]), int(r[2]), int(r[3])]
             faces = [int(r[1]) for r in rows[1 + ns:1 + ns + nf]]
+            rest = rows[1 + ns + nf:]
+            m.claims_merged = [(int(r[0]), int(r[1])) for r in rest[1:1 + int(rest[0][0])]] if rest else []
             m.claims = (pts, faces)
         return m
 
@@ -136,6 +139,9 @@ class Mesh:
                     f.write("%d %d %d %d\n" % (v, pts[v][0], pts[v][1], pts[v][2]))
                 for i, g in enumerate(faces):
                     f.write("%d %d\n" % (i + b, g))
+                f.write("%d\n" % len(self.claims_merged))
+                for x, y in self.claims_merged:
+                    f.write("%d %d\n" % (x, y))
         elif os.path.exists(prefix + ".claims"):
             os.remove(prefix + ".claims")
 

@@ -309,6 +309,11 @@ static void test_mesh(void) {
     m->has_carriers = 1;
     m->carrier[2] = 0, m->carrier[3] = 2; /* point 1: on segment 1-3 */
     m->carrier[4] = 3;                    /* point 2: on facet 4 */
+    m->nfacets_in = 4;                    /* facets 1 and 2 merged, 3 and 4 merged */
+    m->facet_rep = core_malloc(ctx, 4 * sizeof(uint32_t));
+    REQUIRE(m->facet_rep);
+    m->facet_rep[0] = m->facet_rep[1] = 0;
+    m->facet_rep[2] = m->facet_rep[3] = 2;
     CHECK(cdt3_mesh_point_carriers(m) == m->carrier);
     CHECK(cdt3_mesh_write(ctx, m, in_dir("wc"), CDT3_FMT_TETGEN) == CDT3_OK);
     snprintf(path, sizeof path, "%s.claims", in_dir("wc"));
@@ -317,8 +322,9 @@ static void test_mesh(void) {
     if (f) {
       static const char *const want[] = {
           "# cdt3 claims: carrier of every Steiner point, input facet of every .face row\n",
-          "3 2\n", "2 1 1 3\n", "3 2 4 0\n", "4 3 0 0\n", "1 1\n", "2 4\n"};
-      for (int i = 0; i < 7; i++)
+          "3 2\n", "2 1 1 3\n", "3 2 4 0\n", "4 3 0 0\n", "1 1\n", "2 4\n",
+          "2\n", "2 1\n", "4 3\n"};
+      for (int i = 0; i < 10; i++)
         CHECKF(fgets(line, sizeof line, f) && !strcmp(line, want[i]), "claims line %d: %s", i + 1, line);
       CHECK(!fgets(line, sizeof line, f));
       fclose(f);
