@@ -62,5 +62,7 @@ cdt3_script_test(verify_open_faces verify/tests/open_faces.sh)
 cdt3_script_test(verify_wrong_meshes verify/tests/wrong_meshes.sh LABELS nosan)
 # Shuffled rows and ignored claims leave every verdict unchanged (100 meshes).
 cdt3_script_test(verify_row_order verify/tests/row_order.sh LABELS nosan)
+# Random local edits of valid meshes, each rejected by its check (240 mutants).
+cdt3_script_test(verify_adversarial verify/tests/adversarial.sh LABELS nosan)
 # Runs the TetGen peer and Python: Release pass only.
 cdt3_script_test(verify_tetgen_foreign verify/tests/tetgen_foreign.sh LABELS nosan)

@@ -570,15 +570,10 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
         if (am < 0) goto out;
       }
       int mergeable = seg_mergeable(p, mp, npairs, s, &dv) || am;
-      if (sc) { /* with claims: no constraint exactly when the mesher merged its facets */
-        int same = claimed_merged(p, sc, s);
-        if (same && !mergeable)
-          vf_fail(r, "claims: facets %u and %u are claimed merged across segment %s - %s, but they "
-                     "are not coplanar within --merge-tol",
-                  p->sf[p->sfoff[s]], p->sf[p->sfoff[s] + 1], vf_pt(st, a, b1, sizeof b1),
-                  vf_pt(st, b, b2, sizeof b2));
-        mergeable = same && mergeable;
-      }
+      /* with claims: no constraint only inside a facet the mesher merged (a
+       * segment between two of its members that are not coplanar within
+       * the tolerance stays a constraint of it) */
+      if (sc) mergeable = mergeable && claimed_merged(p, sc, s);
       if (mergeable) {
         st->seg_state[s] = 3;
         st->nmerged_present++;
