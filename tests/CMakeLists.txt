@@ -13,3 +13,5 @@ set_tests_properties(install_shared PROPERTIES FIXTURES_REQUIRED shared_build RE
 cdt3_script_test(python_package python/tests/run.sh LABELS install nosan python)
 set_tests_properties(python_package PROPERTIES FIXTURES_REQUIRED shared_build RESOURCE_LOCK shared_build)
 add_subdirectory(e2e)
+# The scale bench's RESULTS.md section (scripts/report/large.py) on a hand-made bench output.
+cdt3_script_test(report_large scripts/report/tests/test_large.sh)

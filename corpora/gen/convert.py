@@ -8,7 +8,11 @@ medit_boundary    a Medit volume mesh (Tetrahedra and/or Hexahedra with material
                   cells of different materials as an internal facet, and one region
                   point (the centroid of a cell) per material.
 
-Both raise ValueError with 'FILE:LINE: what' (LINE 0 when unknown). Stdlib only.
+openscad_stl      an OpenSCAD model (.scad) exported to STL by the `openscad`
+                  program, with top-level variables set (-D NAME=VALUE, e.g.
+                  $fn=128 for finer circles): CAD-like triangle surfaces.
+
+All raise ValueError with 'FILE:LINE: what' (LINE 0 when unknown). Stdlib only.
 """
 import json
 import re
@@ -119,6 +123,35 @@ def medit_boundary(mesh_path, poly_path):
         plc.region(c[0], c[1], c[2], mat)
     write_poly(plc, poly_path, ["boundary and material interfaces of %s" % mesh_path.split("/")[-1]])
     return len(plc.points), plc.nfacets(), len(mats)
+
+
+def openscad_stl(scad_path, stl_path, defines=(), timeout=3600):
+    """Exports scad_path to stl_path with `openscad -D d ... -o`, atomically (a
+    temporary .stl renamed on success). Returns the number of triangles."""
+    import os
+    import subprocess
+    tmp = stl_path + ".tmp.stl"  # openscad picks the format from the extension
+    cmd = ["openscad"]
+    for d in defines:
+        cmd += ["-D", d]
+    cmd += ["-o", tmp, scad_path]
+    try:
+        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout)
+    except FileNotFoundError:
+        raise ValueError("%s:0: openscad is not installed (scripts/deps installs it)" % scad_path)
+    except subprocess.TimeoutExpired:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise ValueError("%s:0: openscad did not finish within %d s" % (scad_path, timeout))
+    if r.returncode != 0 or not os.path.isfile(tmp):
+        msg = (r.stderr.decode("utf-8", "replace").strip().splitlines() or [""])[-1]
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise ValueError("%s:0: openscad failed (exit %d): %s" % (scad_path, r.returncode, msg[:160]))
+    with open(tmp, "rb") as fh:
+        ntri = fh.read().count(b"facet normal")
+    os.replace(tmp, stl_path)
+    return ntri
 
 
 def _write(path, text):

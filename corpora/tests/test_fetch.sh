@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # test_fetch.sh -- scripts/fetch-corpora offline: `apt-get` and `npm` are
 # replaced by stubs serving a .deb and an npm tarball built here, so the whole
-# path (download, dpkg-deb -x, a member of an inner tarball, the bunny and
-# Medit conversions, cdt3 convert, the checks, the manifest, listing the team
+# path (download, dpkg-deb -x, a member of an inner tarball, the bunny,
+# Medit and OpenSCAD conversions (`openscad` a stub too), cdt3 convert, the checks, the manifest, listing the team
 # corpora) runs without the network. An unavailable package must be reported
 # and the rest still fetched (exit 1); a second run must download nothing.
 set -euo pipefail
@@ -45,6 +45,7 @@ tar czf "$pk/usr/share/fake/data.tar.gz" -C "$tmp/inner" data
   # vertex (x,y,z) has number 1 + 4x + 2y + z
   printf 'Hexahedra\n2\n1 5 7 3 2 6 8 4 1\n5 9 11 7 6 10 12 8 2\nEnd\n'
 } > "$pk/usr/share/fake/two.mesh"
+printf 'cube(1);\n' > "$pk/usr/share/fake/box.scad"
 dpkg-deb -b "$pk" "$tmp/fakecorpus_1.2-3_all.deb" >/dev/null
 
 # npm "bunny" stand-in: a tetrahedron as positions and cells.
@@ -70,7 +71,46 @@ for p; do :; done
 [ "\$p" = bunny ] && cp "$tmp/bunny-1.0.1.tgz" . && echo bunny-1.0.1.tgz && exit 0
 exit 1
 STUB
-chmod +x "$tmp/stub/apt-get" "$tmp/stub/npm"
+# openscad stand-in: records its arguments, writes a tetrahedron as ASCII STL to -o.
+cat > "$tmp/stub/openscad" <<STUB
+#!/bin/sh
+echo "openscad \$*" >> "$tmp/calls"
+out=
+while [ \$# -gt 0 ]; do [ "\$1" = -o ] && out=\$2; shift; done
+cat > "\$out" <<'STL'
+solid t
+facet normal 0 0 -1
+outer loop
+vertex 0 0 0
+vertex 0 1 0
+vertex 1 0 0
+endloop
+endfacet
+facet normal 0 -1 0
+outer loop
+vertex 0 0 0
+vertex 1 0 0
+vertex 0 0 1
+endloop
+endfacet
+facet normal -1 0 0
+outer loop
+vertex 0 0 0
+vertex 0 0 1
+vertex 0 1 0
+endloop
+endfacet
+facet normal 1 1 1
+outer loop
+vertex 1 0 0
+vertex 0 1 0
+vertex 0 0 1
+endloop
+endfacet
+endsolid t
+STL
+STUB
+chmod +x "$tmp/stub/apt-get" "$tmp/stub/npm" "$tmp/stub/openscad"
 
 T=$'\t'
 cat > "$tmp/manifest" <<EOF2
@@ -79,6 +119,7 @@ name${T}package${T}path${T}convert${T}licence${T}notes
 fake/cube.off${T}deb:fakecorpus${T}usr/share/fake/cube.off${T}copy${T}CC0${T}a cube
 fake/tet.off${T}deb:fakecorpus${T}usr/share/fake/data.tar.gz!data/meshes/tet.off${T}copy${T}CC0${T}inner tarball
 fake/two.poly${T}deb:fakecorpus${T}usr/share/fake/two.mesh${T}medit-boundary${T}CC0${T}two materials
+fake/box.stl${T}deb:fakecorpus${T}usr/share/fake/box.scad${T}openscad-stl:\$fn=16,a=1${T}CC0${T}openscad export
 fake/absent.off${T}deb:fakecorpus${T}usr/share/fake/absent.off${T}copy${T}CC0${T}not in the package
 npm/bunny.off${T}npm:bunny${T}package/index.js${T}bunny-js${T}PD${T}bunny stand-in
 gone/x.off${T}deb:no-such-package-here${T}x.off${T}copy${T}CC0${T}unavailable
@@ -96,11 +137,14 @@ PATH="$tmp/stub:$PATH" "$PY" "$CDT3_SRC/scripts/fetch-corpora" "$out" --manifest
 [ $rc -eq 1 ] || { cat "$tmp/log" "$tmp/err"; fail "exit $rc with an unavailable package, not 1"; }
 grep -q "no-such-package-here.*Unable to locate" "$tmp/err" || fail "unavailable package not reported: $(cat "$tmp/err")"
 grep -q "absent.off" "$tmp/err" || fail "missing member not reported"
-for f in fake/cube.off fake/tet.off fake/two.poly npm/bunny.off fake/cube.poly fake/tet.poly npm/bunny.poly; do
+for f in fake/cube.off fake/tet.off fake/two.poly npm/bunny.off fake/box.stl fake/cube.poly fake/tet.poly npm/bunny.poly \
+         fake/box.poly; do
   [ -s "$out/$f" ] || fail "$f not fetched"
 done
 cmp -s "$out/fake/cube.off" "$pk/usr/share/fake/cube.off" || fail "cube.off not copied verbatim"
 head -3 "$out/npm/bunny.off" | grep -q "^4 4 0" || fail "bunny OFF counts"
+grep -q 'openscad -D \$fn=16 -D a=1 -o .*box.stl.tmp.stl .*box.scad' "$tmp/calls" || fail "openscad call: $(grep openscad "$tmp/calls")"
+[ "$(grep -c 'facet normal' "$out/fake/box.stl")" -eq 4 ] || fail "openscad export not placed"
 
 # The Medit conversion: 2 hexahedra -> 10 boundary quads + 1 interface, 2 regions.
 "$PY" - "$out/fake/two.poly" <<'PYEOF' || fail "medit-boundary result"

@@ -4,6 +4,7 @@ Each function takes the parsed JSON the bench wrote and a file path, draws
 only what is in the data, and returns the path, or None when there is
 nothing to draw or matplotlib is missing.
 """
+import json
 import math
 import os
 
@@ -20,6 +21,15 @@ except ImportError:  # the report still works, without figures
 COLORS = {"cdt3": "#1f77b4", "cgal": "#2ca02c", "tetgen": "#d62728",
           "cdt3-new": "#1f77b4", "cdt3-classic": "#ff7f0e"}
 ORDER = ["cdt3", "cgal", "tetgen", "cdt3-new", "cdt3-classic"]
+
+
+def load_json(path):
+    """The parsed JSON file at path, or None when it is missing or not JSON."""
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
 
 
 def _color(name):

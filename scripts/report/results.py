@@ -10,7 +10,6 @@ any OUT/*.section.md.
 """
 import csv
 import glob
-import json
 import os
 import platform
 import subprocess
@@ -18,17 +17,13 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import large  # noqa: E402
 import plots  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def load_json(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return None
+load_json = plots.load_json
 
 
 def cmd_out(args):
@@ -367,7 +362,8 @@ def durations(out):
     parts = []
     for name, path in (("Delaunay bench", os.path.join(out, "dt", "duration_s")),
                        ("PLC bench", os.path.join(out, "mesh.duration_s")),
-                       ("fetched-models bench", os.path.join(out, "fetched.duration_s"))):
+                       ("fetched-models bench", os.path.join(out, "fetched.duration_s")),
+                       ("scale bench", os.path.join(out, "large.duration_s"))):
         try:
             with open(path) as f:
                 parts.append("{} {} s".format(name, f.read().strip()))
@@ -399,6 +395,7 @@ def main():
                           "test suites), which cdt3 rejects with a message and exit 3. A mesh cdt3 "
                           "keeps as the convex hull's CDT (facets enclosing no volume, or none) is "
                           "verified in `--hull` mode.")
+    lines += large.section(out, plotdir, figure_links, load_note)
     sections = sorted(f for f in os.listdir(out) if f.endswith(".section.md"))
     for s in sections:
         with open(os.path.join(out, s)) as f:
