@@ -5,6 +5,7 @@
  * so that none always runs first. */
 #define _POSIX_C_SOURCE 200809L
 #include "bn_child.h"
+#include "bn_bar.h"
 #include "bn_cli.h"
 #include "bn_jsonw.h"
 #include "bn_points.h"
@@ -37,6 +38,8 @@ static const char usage[] =
     "  --json FILE         write the results as JSON\n"
     "  --timeout S         kill a measurement after S seconds (default 900); its system\n"
     "                      is then reported as 'timeout' and not run again\n"
+    "  --progress-fd N     draw the progress bar (runs done, time left) on file\n"
+    "                      descriptor N (default 2, stderr); only when it is a terminal\n"
     "\n"
     "exit codes: 0 the bench ran (failed systems are reported, not fatal), 1 --check\n"
     "            found different tetrahedra or could not compare, 2 usage, 3 the JSON\n"
@@ -201,6 +204,7 @@ typedef struct dt_opts {
   int check;
   double timeout;
   const char *json;
+  int progress_fd; /* the progress bar's terminal (bn_bar) */
 } dt_opts;
 
 static int parse_vs(const char *s, int use[NSYS]) {
@@ -226,6 +230,7 @@ static int parse_opts(int argc, char **argv, dt_opts *o) {
   o->seed = 1;
   o->repeat = 3;
   o->timeout = 900;
+  o->progress_fd = 2;
   o->dist = BN_DIST_UNIFORM;
   o->use[SYS_CDT3] = o->use[SYS_CGAL] = o->use[SYS_TETGEN] = 1;
   for (int i = 1; i < argc; i++) {
@@ -256,6 +261,10 @@ static int parse_opts(int argc, char **argv, dt_opts *o) {
     } else if (!strcmp(a, "--json")) {
       if (!v) return bn_fail(2, "--json needs a file name");
       o->json = v, i++;
+    } else if (!strcmp(a, "--progress-fd")) {
+      uint64_t fd;
+      if (bn_parse_u64(v, &fd) || fd > 1024) return bn_fail(2, "--progress-fd takes a file descriptor");
+      o->progress_fd = (int)fd, i++;
     } else if (!strcmp(a, "--timeout")) {
       if (bn_parse_double(v, &o->timeout) || o->timeout <= 0)
         return bn_fail(2, "--timeout takes a number of seconds > 0");
@@ -473,7 +482,7 @@ static int write_json(const dt_report *rp, const char *path) {
 
 /* ------------------------------------------------------------------ main */
 
-static void measure(dt_report *rp, int s, const job_arg *base, uint64_t rep) {
+static void measure(dt_report *rp, int s, const job_arg *base, uint64_t rep, bn_bar *bar) {
   static const bn_job_fn jobs[NSYS] = {job_cdt3, job_cgal, job_tetgen};
   sys_row *r = &rp->row[s];
   job_arg a = *base;
@@ -481,6 +490,7 @@ static void measure(dt_report *rp, int s, const job_arg *base, uint64_t rep) {
   bn_result res;
   uint64_t rss;
   int how = bn_child_run(jobs[s], &a, rp->o->timeout, &res, &rss);
+  bn_bar_clear(bar);
   if (rss > r->maxrss) r->maxrss = rss;
   if (!res.ok) {
     r->state = how == -2 ? "timeout" : how == -1 ? "crash" : "failed";
@@ -561,11 +571,21 @@ int bn_dt_main(int argc, char **argv) {
   job_arg base = {xyz, (size_t)o.n, 0, 0};
   bn_result res;
   bn_child_run(job_null, &base, o.timeout, &res, &rp.base_rss);
+  int nused = 0;
+  for (int s = 0; s < NSYS; s++) nused += rp.row[s].used && !strcmp(rp.row[s].state, "ok");
+  bn_bar bar;
+  bn_bar_init(&bar, o.progress_fd, (size_t)o.repeat * (size_t)nused);
+  size_t done_runs = 0;
   for (uint64_t rep = 0; rep < o.repeat; rep++)
     for (int k = 0; k < NSYS; k++) {
       int s = (int)((k + rep) % NSYS);
-      if (rp.row[s].used && !strcmp(rp.row[s].state, "ok")) measure(&rp, s, &base, rep);
+      if (!rp.row[s].used || strcmp(rp.row[s].state, "ok")) continue;
+      char what[64];
+      snprintf(what, sizeof what, "rep %llu %s", (unsigned long long)rep + 1, sys_name[s]);
+      bn_bar_show(&bar, done_runs++, what);
+      measure(&rp, s, &base, rep, &bar);
     }
+  bn_bar_end(&bar);
   rp.load_end = bn_loadavg();
   if (o.check) {
     run_check(&rp, &base, SYS_CDT3, SYS_CGAL);

@@ -4,6 +4,7 @@
  * wall time, Steiner points, tets and peak memory per input and system, and the
  * summaries against TetGen. */
 #define _POSIX_C_SOURCE 200809L
+#include "bn_bar.h"
 #include "bn_cli.h"
 #include "bn_fs.h"
 #include "bn_inputs.h"
@@ -41,6 +42,8 @@ static const char usage[] =
     "  --cdt3 PATH, --verify PATH, --tetgen PATH\n"
     "                      programs to run (default: cdt3 and cdt3-verify beside\n"
     "                      cdt3-bench, tetgen from PATH)\n"
+    "  --progress-fd N     draw the progress bar on file descriptor N (default 2,\n"
+    "                      stderr); only when it is a terminal\n"
     "\n"
     "status per run: ok, failed (exit code != 0, or TetGen stopped on an error),\n"
     "timeout, crash (killed by a signal), verify-failed (cdt3-verify rejected it).\n"
@@ -79,6 +82,7 @@ typedef struct mesh_run {
   char *cdt3, *verify, *tetgen, *stdbuf;
   double load_start, load_end; /* 1-minute load averages around the runs */
   run_rec *rec; /* inputs.n * nsys */
+  int progress_fd; /* the progress bar's terminal (bn_bar) */
 } mesh_run;
 
 /* ------------------------------------------------------------- helpers */
@@ -640,6 +644,7 @@ static int parse_algos(const char *s, mesh_run *m) {
 static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const char **work,
                       const char **cdt3, const char **verify, const char **tetgen) {
   m->timeout = 60;
+  m->progress_fd = 2;
   m->sys[0] = (sysdef){"cdt3-new", "new"};
   m->sys[1] = (sysdef){"cdt3-classic", "classic"};
   m->nsys = 2;
@@ -682,6 +687,10 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
     } else if (!strcmp(a, "--work")) {
       if (!v) return bn_fail(2, "--work needs a folder");
       *work = v, i++;
+    } else if (!strcmp(a, "--progress-fd")) {
+      uint64_t fd;
+      if (bn_parse_u64(v, &fd) || fd > 1024) return bn_fail(2, "--progress-fd takes a file descriptor");
+      m->progress_fd = (int)fd, i++;
     } else if (!strcmp(a, "--cdt3") || !strcmp(a, "--verify") || !strcmp(a, "--tetgen")) {
       if (!v) return bn_fail(2, "%s needs a program", a);
       *(a[2] == 'c' ? cdt3 : a[2] == 'v' ? verify : tetgen) = v;
@@ -726,6 +735,8 @@ static int find_programs(mesh_run *m, int use_tetgen, const char *cdt3, const ch
 /* ------------------------------------------------------------- main */
 
 static void run_all(mesh_run *m) {
+  bn_bar bar;
+  bn_bar_init(&bar, m->progress_fd, m->inputs.n * (size_t)m->nsys);
   for (size_t i = 0; i < m->inputs.n; i++) {
     const bn_input *in = &m->inputs.v[i];
     char sub[64];
@@ -741,6 +752,9 @@ static void run_all(mesh_run *m) {
       r->internal_s = -1;
       char *dir = idir ? bn_join(idir, m->sys[s].name) : NULL;
       char *prefix = NULL;
+      char what[160];
+      snprintf(what, sizeof what, "%s %s", bn_basename(in->path), m->sys[s].name);
+      bn_bar_show(&bar, i * (size_t)m->nsys + (size_t)s, what);
       if (!dir || bn_mkdir(dir)) {
         snprintf(r->msg, sizeof r->msg, "bench: cannot create a scratch folder");
       } else if (!bn_is_file(in->path)) {
@@ -753,6 +767,7 @@ static void run_all(mesh_run *m) {
         run_tetgen(m, in, dir, r, &prefix);
       }
       if (prefix) run_verify(m, in, prefix, dir, m->sys[s].algo != NULL, r);
+      bn_bar_clear(&bar);
       fprintf(stderr, "  %s %s: %s %.3f s%s%s\n", bn_basename(in->path), m->sys[s].name,
               r->status, r->wall_s, r->msg[0] ? ": " : "", r->msg);
       free(prefix);
@@ -761,6 +776,7 @@ static void run_all(mesh_run *m) {
     if (idir && !m->keep) bn_rmtree(idir);
     free(idir);
   }
+  bn_bar_end(&bar);
 }
 
 int bn_mesh_main(int argc, char **argv) {

@@ -17,7 +17,8 @@ static const char usage[] =
     "     [--timeout S] [--json FILE]\n"
     "        CDT of each input PLC with cdt3 and TetGen, every output verified\n"
     "\n"
-    "`cdt3-bench dt --help` and `cdt3-bench mesh --help` list every option.\n";
+    "`cdt3-bench dt --help` and `cdt3-bench mesh --help` list every option. On a\n"
+    "terminal, stderr shows a progress bar (--progress-fd N: on file descriptor N).\n";
 
 int main(int argc, char **argv) {
   if (argc < 2) {

@@ -55,6 +55,7 @@ static cdt3_status phase2(cl_state *st) {
     before = st->n_seg_steiner;
     if ((r = cl_seg_queue_missing(st)) || (r = cl_seg_recover(st))) break;
     if (st->n_seg_steiner == before) break;
+    if ((r = core_tick(st->ctx, 0, 0))) break;
   }
   return r;
 }
@@ -62,10 +63,12 @@ static cdt3_status phase2(cl_state *st) {
 /* Facet recovery, then carving and the output mesh. */
 static cdt3_status facets_and_carve(cl_state *cs, const cdt3_options *o, cdt3_mesh **out, cdt3_stats *st) {
   double t3 = core_now();
-  cdt3_status status = fct_set_complete(cs->fs);
+  cdt3_status status = core_phase(cs->ctx, "facets");
+  if (!status) status = fct_set_complete(cs->fs);
   for (uint32_t f = 0; !status && f < cs->fs->n; f++) status = cl_flip_inplane(cs, cs->fs->cdt[f], NULL);
   if (!status) status = cl_recover_facets(cs);
   st->time_facets = core_now() - t3;
+  if (!status) status = core_phase(cs->ctx, "carve");
   if (status) return status;
   double t4 = core_now();
   fr_state fr;
@@ -100,10 +103,12 @@ cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_opt
   memset(&ss, 0, sizeof ss);
   memset(&cs, 0, sizeof cs);
   *out = NULL;
-  cdt3_status status = plc_prep_build(ctx, plc, &o, &pp);
+  cdt3_status status = core_phase(ctx, "prepare");
+  if (!status) status = plc_prep_build(ctx, plc, &o, &pp);
   if (!status) status = plc_check_segments(pp);
   if (!status) status = fct_set_build(pp, o.seed, &fs);
   if (pp) st->facets_merged = pp->nfacets + pp->nline_facets;
+  if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {
     double t1 = core_now();
     status = dt_init(&T, ctx, plc->xyz, plc->npoints, o.seed);
@@ -115,6 +120,7 @@ cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_opt
     st->time_delaunay = core_now() - t1;
     status = core_error_prefix(ctx, status, plc->name);
   }
+  if (!status) status = core_phase(ctx, "segments");
   if (!status) {
     double t2 = core_now();
     cdt3_options so = o;

@@ -273,6 +273,7 @@ cdt3_status cl_recover_facets(cl_state *st) {
   cdt3_status r = cl_subfaces_init(st);
   for (uint32_t s = 0; !r && s < st->nsub; s++) st->n_present += (uint64_t)mark_present(st, s);
   for (uint32_t s = 0; !r && s < st->nsub; s++) {
+    if ((r = core_tick(st->ctx, s, st->nsub))) break;
     if (st->sdone[s] || mark_present(st, s)) continue;
     st->n_regions++;
     if ((r = cl_form_region(st, s)) || (r = cl_find_crossing(st))) break;

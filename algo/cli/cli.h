@@ -52,5 +52,31 @@ void cli_interrupt_init(cdt3_ctx *ctx);
  * input, with algo's name and the counts known so far. */
 void cli_interrupt_stats(const char *stats_path, const char *input, const char *algo,
                          uint64_t points_in, uint64_t facets_in);
+/* cdt3 mesh's reporting on stderr (cli_report.c): verbose -1 (-q) errors
+ * only; 0 warnings, and one line per phase with its time once the run has
+ * taken about a second (the first second's lines then come late), with a
+ * progress line on a terminal; 1 (-v) every info line at once; 2 (-vv) the
+ * debug lines too. time_limit > 0 cancels the meshing beyond it. */
+typedef struct cli_report {
+  int verbose;
+  double t0, time_limit;
+  int live;      /* info lines print as they come */
+  int tty;       /* stderr is a terminal */
+  int bar_shown; /* a progress line is on screen */
+  int nheld;
+  char held[32][160]; /* info lines of the first second */
+} cli_report;
+void cli_report_init(cli_report *r, int verbose, double time_limit);
+/* A context logging through r; sets opt's progress callback to r's. NULL
+ * when out of memory. */
+cdt3_ctx *cli_report_ctx(cli_report *r, cdt3_options *opt);
+/* An info line of the program's own (printf style). */
+void cli_report_line(cli_report *r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* Clears the progress line (before the program's last lines). */
+void cli_report_done(cli_report *r);
 
 #endif

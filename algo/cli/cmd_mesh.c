@@ -43,10 +43,14 @@ static const char usage[] =
     "                      from 0 (TetGen -z); .vtu is always 0-based, .mesh 1-based\n"
     "  --stats FILE.json   write run statistics (also on failure, and with status\n"
     "                      \"interrupted\" on SIGINT or SIGTERM); - is standard output\n"
-    "  -q, -v              quiet (errors only) / verbose\n"
+    "  --time-limit S      cancel meshing after S seconds: exit 6, no mesh written\n"
+    "  -q                  quiet: errors only\n"
+    "  -v, -vv             verbose: every phase's line at once / also debug detail\n"
+    "                      (default: warnings; runs over about a second print a line\n"
+    "                      per phase with its time, on a terminal with progress)\n"
     "\n"
     "exit codes: 0 done, 1 meshing failed, 2 usage, 3 bad input, 4 resource limit,\n"
-    "            5 output not written\n";
+    "            5 output not written, 6 cancelled (--time-limit)\n";
 
 static int parse_formats(const char *s, unsigned *out) {
   unsigned f = 0;
@@ -77,6 +81,7 @@ int cli_mesh(int argc, char **argv) {
   const char *in = NULL, *prefix = NULL, *stats_path = NULL;
   unsigned formats = CDT3_FMT_TETGEN, extra = 0;
   int verbose = 0;
+  double time_limit = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -125,9 +130,15 @@ int cli_mesh(int argc, char **argv) {
     } else if (!strcmp(a, "--stats")) {
       if (!v) return cli_fail(CDT3_EUSAGE, "--stats needs a file name");
       stats_path = v, i++;
+    } else if (!strcmp(a, "--time-limit")) {
+      if (cli_parse_double(v, &time_limit) || time_limit <= 0)
+        return cli_fail(CDT3_EUSAGE, "--time-limit takes a number of seconds > 0");
+      i++;
     } else if (!strcmp(a, "-q")) {
       verbose = -1;
     } else if (!strcmp(a, "-v")) {
+      verbose = verbose < 1 ? 1 : 2;
+    } else if (!strcmp(a, "-vv")) {
       verbose = 2;
     } else if (a[0] == '-' && a[1]) {
       return cli_fail(CDT3_EUSAGE, "unknown option '%s' (see cdt3 mesh --help)", a);
@@ -147,7 +158,9 @@ int cli_mesh(int argc, char **argv) {
   cli_outputs outs;
   int refused = cli_outputs_mesh(&outs, prefix, formats | extra, stats_path);
   if (!refused) refused = cli_check_clobber(in, &outs);
-  cdt3_ctx *ctx = refused ? NULL : cli_ctx(verbose);
+  cli_report rep;
+  cli_report_init(&rep, verbose, time_limit);
+  cdt3_ctx *ctx = refused ? NULL : cli_report_ctx(&rep, &opt);
   if (!ctx) {
     cli_outputs_free(&outs);
     free(owned_prefix);
@@ -173,6 +186,8 @@ int cli_mesh(int argc, char **argv) {
       return r;
     }
     cli_interrupt_stats(stats_path, in, algo_name, cdt3_plc_npoints(plc), cdt3_plc_nfacets(plc));
+    cli_report_line(&rep, "read: %.3f s (%u points, %u facets)", t_read, cdt3_plc_npoints(plc),
+                    cdt3_plc_nfacets(plc));
   }
   if (!status) status = cdt3_tetrahedralize(ctx, plc, &opt, &mesh, &st);
   st.time_read = t_read;
@@ -180,14 +195,21 @@ int cli_mesh(int argc, char **argv) {
     double t1 = cdt3_seconds();
     status = cdt3_mesh_write(ctx, mesh, prefix, formats | extra);
     st.time_write = cdt3_seconds() - t1;
+    if (!status) cli_report_line(&rep, "write: %.3f s", st.time_write);
   }
+  cli_report_done(&rep);
   st.time_total = cdt3_seconds() - t0;
   if (st.peak_bytes < cdt3_ctx_peak_bytes(ctx)) st.peak_bytes = cdt3_ctx_peak_bytes(ctx);
+  char cancel_msg[600];
   const char *msg = status ? cdt3_ctx_error(ctx) : "";
+  if (status == CDT3_ECANCEL) { /* the CLI's callback cancels only for --time-limit */
+    snprintf(cancel_msg, sizeof cancel_msg, "%s (--time-limit %g s reached)", msg, time_limit);
+    msg = cancel_msg;
+  }
   if (status) fprintf(stderr, "%s\n", msg);
   if (stats_path) {
     /* The stats file reports this run's outcome, so it carries the error text. */
-    char saved[512];
+    char saved[640];
     snprintf(saved, sizeof saved, "%s", msg);
     cdt3_status s2 = cdt3_stats_write_json(ctx, &st, stats_path, in, opt.algo, status, saved);
     cli_interrupt_stats(NULL, NULL, NULL, 0, 0); /* written: an interrupt now leaves it */

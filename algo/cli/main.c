@@ -25,7 +25,8 @@ static const char usage[] =
     "                VTK .vtu, Medit .mesh\n"
     "\n"
     "exit codes: 0 done, 1 meshing failed, 2 usage error, 3 bad input file or invalid PLC,\n"
-    "            4 a resource limit (memory, --max-steiner), 5 an output file could not be written\n"
+    "            4 a resource limit (memory, --max-steiner), 5 an output file could not be written,\n"
+    "            6 cancelled (cdt3 mesh --time-limit)\n"
     "\n"
     "  --version  print the version\n";
 

@@ -22,6 +22,13 @@ struct cdt3_ctx {
   int mute_warnings;           /* drop level-0 lines (a rerun repeating phases that warned) */
   cdt3_tmpfile_fn tmp_hook;    /* observer of temporary output files (fileio.c) */
   void *tmp_ud;
+  cdt3_progress_fn progress;   /* cdt3_options.progress during cdt3_tetrahedralize, else NULL */
+  void *progress_ud;
+  const char *phase;           /* the phase running (a string literal), NULL between runs */
+  double phase_t0, progress_t; /* when it started; the last progress call */
+  double fraction;             /* the last fraction reported in this phase */
+  unsigned ticks;              /* core_tick calls since the last clock read */
+  int cancelled;               /* the callback asked to stop: every later check says so */
   size_t nevents;              /* counters, kept sorted by name */
   cdt3_event events[CORE_MAXEVENTS];
 };
@@ -66,6 +73,20 @@ void core_event_add(cdt3_ctx *ctx, const char *name, uint64_t delta);
 void core_event_set(cdt3_ctx *ctx, const char *name, uint64_t value);
 uint64_t core_event_get(const cdt3_ctx *ctx, const char *name);
 void core_events_clear(cdt3_ctx *ctx);
+
+/* ---- phases and progress (cdt3_options.progress). core_phase(ctx, NAME)
+ * ends the running phase (progress 1, info line "PHASE: T s") and starts
+ * NAME (a string literal; progress 0); NULL only ends it. core_tick, called
+ * in a phase's loops, passes done/total to the callback at most about every
+ * 0.1 s (reading the clock every 256 calls). All return CDT3_ECANCEL, with
+ * the message set, once the callback asked to stop; else CDT3_OK. Without a
+ * callback core_tick costs a test. */
+cdt3_status core_phase(cdt3_ctx *ctx, const char *name);
+cdt3_status core_progress(cdt3_ctx *ctx, uint64_t done, uint64_t total);
+static inline cdt3_status core_tick(cdt3_ctx *ctx, uint64_t done, uint64_t total) {
+  if (!ctx->progress || (++ctx->ticks & 255u)) return CDT3_OK;
+  return core_progress(ctx, done, total);
+}
 
 /* ---- time: monotonic seconds. */
 double core_now(void);

@@ -149,6 +149,47 @@ void core_log(cdt3_ctx *ctx, int level, const char *fmt, ...) {
   ctx->log(ctx->log_ud, level, line);
 }
 
+/* ------------------------------------------------------------------ phases */
+
+static cdt3_status cancelled(cdt3_ctx *ctx) {
+  return core_error(ctx, CDT3_ECANCEL, "cancelled by the progress callback (in phase %s)",
+                    ctx->phase ? ctx->phase : "-");
+}
+
+/* Calls the callback; a nonzero answer cancels for good. */
+static cdt3_status report(cdt3_ctx *ctx, double fraction) {
+  if (ctx->cancelled) return cancelled(ctx);
+  ctx->progress_t = core_now();
+  if (fraction < ctx->fraction) fraction = ctx->fraction; /* never backwards in a phase */
+  ctx->fraction = fraction;
+  if (ctx->progress && ctx->phase && ctx->progress(ctx->progress_ud, ctx->phase, fraction)) {
+    ctx->cancelled = 1;
+    return cancelled(ctx);
+  }
+  return CDT3_OK;
+}
+
+cdt3_status core_phase(cdt3_ctx *ctx, const char *name) {
+  if (ctx->cancelled) return cancelled(ctx);
+  double now = core_now();
+  if (ctx->phase) {
+    cdt3_status st = report(ctx, 1.0);
+    core_log(ctx, 1, "%s: %.3f s", ctx->phase, now - ctx->phase_t0);
+    if (st) return st;
+  }
+  ctx->phase = name;
+  ctx->phase_t0 = now;
+  ctx->fraction = 0;
+  return name ? report(ctx, 0.0) : CDT3_OK;
+}
+
+cdt3_status core_progress(cdt3_ctx *ctx, uint64_t done, uint64_t total) {
+  if (ctx->cancelled) return cancelled(ctx);
+  if (core_now() - ctx->progress_t < 0.1) return CDT3_OK;
+  double f = total ? (double)done / (double)total : 0.0;
+  return report(ctx, f < 0 ? 0 : f < 1 ? f : 0.999);
+}
+
 /* ------------------------------------------------------------------ events */
 
 /* Binary search; returns the index where name is or would be inserted. */

@@ -40,7 +40,9 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
   dt_tess T;
   double t1 = core_now();
   uint32_t *rep = NULL, ndup = 0;
-  cdt3_status status = dt_init(&T, ctx, plc->xyz, plc->npoints, opt->seed);
+  cdt3_status status = core_phase(ctx, "delaunay");
+  if (status) return status;
+  status = dt_init(&T, ctx, plc->xyz, plc->npoints, opt->seed);
   if (!status) status = plc_point_reps(plc, &rep, &ndup); /* the one rule for duplicates */
   if (!status && ndup) status = dt_set_skip(&T, rep);
   core_free(ctx, rep);
@@ -89,17 +91,19 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct
   double t3 = core_now();
   cdt3_status status = fr_init(&fr, pp, fs, ss, T, opt);
   if (status) return status;
+  status = core_phase(ctx, "facets");
   fr.refine_proj = (route & ROUTE_REFINE_PROJ) != 0;
   fr.split_near_mid = (route & ROUTE_SEG_RULES) != 0;
   fr.seg_rules = (route & ROUTE_SEG_RULES) != 0;
   if (route & ROUTE_OFF_CENTRE) fr.split_t = FR_SPLIT_OFF_CENTRE;
   if (route & ROUTE_PHASE2_MID) fr.bound = ROUTE_LAST_BOUND;
-  status = fr_recover(&fr);
-  *p3fail = status != CDT3_OK;
+  if (!status) status = fr_recover(&fr);
+  *p3fail = status != CDT3_OK && status != CDT3_ECANCEL;
   st->time_facets = core_now() - t3;
   st->steiner_segment = ss->nsteiner + fr.n_steiner_segment;
   st->steiner_facet = fr.n_steiner_facet;
   st->steiner_total = st->steiner_segment + st->steiner_facet;
+  if (!status) status = core_phase(ctx, "carve");
   if (!status) {
     double t4 = core_now();
     cv_result cv;
@@ -148,10 +152,12 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   /* a later route repeats preparation and phases 1-2 exactly: their warnings
    * were printed by the first route */
   ctx->mute_warnings = route > 0;
-  cdt3_status status = plc_prep_build(ctx, plc, opt, &pp);
+  cdt3_status status = core_phase(ctx, "prepare");
+  if (!status) status = plc_prep_build(ctx, plc, opt, &pp);
   if (!status) status = plc_check_segments(pp);
   if (!status) status = fct_set_build(pp, opt->seed, &fs);
   if (pp) st->facets_merged = pp->nfacets + pp->nline_facets; /* line facets stay (as segments) */
+  if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {
     double t1 = core_now();
     status = dt_init(&T, ctx, plc->xyz, plc->npoints, opt->seed);
@@ -169,6 +175,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
     st->time_delaunay = core_now() - t1;
     status = core_error_prefix(ctx, status, plc->name);
   }
+  if (!status) status = core_phase(ctx, "segments");
   if (!status) {
     double t2 = core_now();
     status = seg_state_init(&ss, pp, fs, &T, opt);
@@ -216,6 +223,12 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
   *out = NULL;
   core_events_clear(ctx);
   double t0 = core_now();
+  ctx->progress = opt ? opt->progress : NULL;
+  ctx->progress_ud = opt ? opt->progress_ud : NULL;
+  ctx->phase = NULL;
+  ctx->cancelled = 0;
+  ctx->ticks = 0;
+  ctx->progress_t = 0;
   st->points_in = plc->npoints;
   st->facets_in = st->facets_merged = plc->nfacets;
   cdt3_options dflt;
@@ -297,6 +310,15 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
       }
     }
   }
+  if (!status) status = core_phase(ctx, NULL); /* the last phase's line */
+  if (ctx->cancelled) { /* whatever a phase made of it: cancelled, no mesh */
+    cdt3_mesh_free(*out);
+    *out = NULL;
+    if (status != CDT3_ECANCEL) status = core_phase(ctx, NULL);
+  }
+  ctx->phase = NULL;
+  ctx->progress = NULL;
+  ctx->progress_ud = NULL;
   stats_finish(ctx, st, t0);
   return status;
 }

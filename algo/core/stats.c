@@ -26,6 +26,7 @@ static const char *status_name(cdt3_status st) {
   case CDT3_EINPUT: return "bad_input";
   case CDT3_ELIMIT: return "limit";
   case CDT3_EIO: return "io";
+  case CDT3_ECANCEL: return "cancelled";
   }
   return "unknown";
 }

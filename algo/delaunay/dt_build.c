@@ -205,6 +205,7 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
       next_check = r < m / 8 ? m / 8 : r < m / 4 ? m / 4 : r < m / 2 ? m / 2 : r < m / 4 * 3 ? m / 4 * 3 : m;
       if (next_check <= r) next_check = m;
     }
+    if ((st = core_tick(ctx, r, n))) goto done;
     const double *p = xs + 3 * (size_t)r;
     uint32_t t = dt_walk(T, p, T->last, T->seps3);
     if (!dt_is_ghost(T, t)) {

@@ -374,6 +374,7 @@ cdt3_status fr_recover(fr_state *st) {
       r = split_unsafe(st);
       continue;
     }
+    if ((r = core_tick(st->ctx, st->queue_head, q->n))) break;
     uint32_t s = q->a[st->queue_head++];
     if (st->queue_head > 4096 && 2 * st->queue_head > q->n) {
       memmove(q->a, q->a + st->queue_head, (q->n - st->queue_head) * sizeof(uint32_t));

@@ -31,7 +31,8 @@ typedef enum cdt3_status {
   CDT3_EUSAGE = 2,  /* bad arguments or options */
   CDT3_EINPUT = 3,  /* bad input file: unreadable, malformed, or an invalid PLC */
   CDT3_ELIMIT = 4,  /* a resource limit: out of memory, size overflow, --max-steiner */
-  CDT3_EIO = 5      /* an output file could not be written */
+  CDT3_EIO = 5,     /* an output file could not be written */
+  CDT3_ECANCEL = 6  /* the progress callback asked to stop (cdt3_options.progress): no output */
 } cdt3_status;
 
 /* Pluggable allocator, Lua style: alloc(ud, NULL, 0, n) allocates, alloc(ud, p,
@@ -56,8 +57,10 @@ const char *cdt3_ctx_error(const cdt3_ctx *ctx);
 size_t cdt3_ctx_bytes(const cdt3_ctx *ctx);
 size_t cdt3_ctx_peak_bytes(const cdt3_ctx *ctx);
 void cdt3_ctx_reset_peak(cdt3_ctx *ctx);
-/* Optional sink for warnings and progress lines (level 0 warning, 1 info,
- * 2 debug); default: none. */
+/* Optional sink for warnings and progress lines; default: none. Level 0: a
+ * warning; 1: info, one line per phase of cdt3_tetrahedralize as it ends
+ * ("delaunay: 0.812 s") and notes such as a retried phase; 2: debug detail
+ * (many lines per phase). */
 typedef void (*cdt3_log_fn)(void *ud, int level, const char *line);
 void cdt3_ctx_set_log(cdt3_ctx *ctx, cdt3_log_fn fn, void *ud);
 /* Optional observer of the temporary files the writers create next to their
@@ -73,6 +76,17 @@ double cdt3_seconds(void);
 
 typedef enum cdt3_algo { CDT3_ALGO_NEW = 0, CDT3_ALGO_CLASSIC = 1 } cdt3_algo;
 
+/* Progress of cdt3_tetrahedralize, on the calling thread: at the start of
+ * each phase (fraction 0), now and then within it (fraction in [0, 1): an
+ * estimate of that phase's work done, not decreasing within the phase; at
+ * most about 10 calls a second) and at its end (1). Phases, in order:
+ * "prepare" (checks, facet merging, facet triangulations), "delaunay",
+ * "segments", "facets", "carve"; a points-only input has "delaunay" alone. A
+ * nonzero return cancels the run: cdt3_tetrahedralize then returns
+ * CDT3_ECANCEL with *out NULL, soon (within about the time between two
+ * calls). The callback must not call into the same context. */
+typedef int (*cdt3_progress_fn)(void *ud, const char *phase, double fraction);
+
 typedef struct cdt3_options {
   cdt3_algo algo;        /* default CDT3_ALGO_NEW */
   int merge;             /* merge adjacent nearly-coplanar facets; default 1 */
@@ -81,6 +95,8 @@ typedef struct cdt3_options {
   uint64_t max_steiner;  /* stop with CDT3_ELIMIT beyond this many Steiner points; 0 = no limit */
   int keep_hull;         /* keep the CDT of the convex hull (no carving); default 0 */
   int threads;           /* threads the library may use; results do not depend on it; default 1 */
+  cdt3_progress_fn progress; /* progress and cancellation (above); default NULL: none */
+  void *progress_ud;         /* passed to progress */
 } cdt3_options;
 
 void cdt3_options_default(cdt3_options *opt);

@@ -867,6 +867,8 @@ cdt3_status seg_recover(seg_state *st) {
       st->sub.flags[i] &= (uint8_t)~SEG_QUEUED;
       if (st->sub.flags[i] & SEG_DEAD) continue;
       s = recover_one(st, i, first && i < ninit);
+      /* done: the subsegments not waiting; an estimate as splits add more */
+      if (!s) s = core_tick(st->ctx, st->sub.n - st->nstack, st->sub.n);
     }
     if (s) break;
     /* Every live subsegment must be an edge now; queue any that is not. */

@@ -26,7 +26,7 @@ import numpy as np
 from . import _capi as C
 
 __all__ = ["tetrahedralize", "read", "verify", "PLC", "Mesh", "Certificate", "Error",
-           "MeshingError", "UsageError", "InputError", "LimitError", "OutputError",
+           "MeshingError", "UsageError", "InputError", "LimitError", "OutputError", "Cancelled",
            "__version__"]
 __version__ = "0.1.0"
 
@@ -69,7 +69,13 @@ class OutputError(Error, OSError):
     status = 5
 
 
-_ERRORS = {1: MeshingError, 2: UsageError, 3: InputError, 4: LimitError, 5: OutputError}
+class Cancelled(Error):
+    """Status 6: the progress function asked to stop; nothing was made."""
+    status = 6
+
+
+_ERRORS = {1: MeshingError, 2: UsageError, 3: InputError, 4: LimitError, 5: OutputError,
+           6: Cancelled}
 
 
 class _Context:
@@ -368,7 +374,7 @@ def _stats_dict(st):
 
 def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1e-8, merge=True,
                    keep_hull=False, algo="new", seed=1, max_steiner=0, segments=None,
-                   facet_markers=None, point_markers=None, log=None):
+                   facet_markers=None, point_markers=None, log=None, progress=None):
     """The constrained Delaunay tetrahedralization of a PLC.
 
     points: (n, 3) coordinates, or a cdt3.PLC (then facets... must be None).
@@ -385,7 +391,10 @@ def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1
       baseline). seed: every random choice. max_steiner: LimitError beyond
       this many Steiner points (0: no limit). log(level, line): receives the
       library's lines (0 warning, 1 info, 2 debug); default: warnings go to
-      Python's warnings module.
+      Python's warnings module. progress(phase, fraction): called at the start
+      (0) and end (1) of each phase ("prepare", "delaunay", "segments",
+      "facets", "carve") and about every 0.1 s within one; a true return
+      cancels the run (cdt3.Cancelled).
     Returns a cdt3.Mesh. Raises cdt3.InputError (an invalid PLC),
     MeshingError, LimitError, UsageError with the library's message."""
     if isinstance(points, PLC):
@@ -404,6 +413,16 @@ def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1
     C.options_default(ctypes.byref(opt))
     opt.algo, opt.merge, opt.merge_tol = algos[algo], 1 if merge else 0, float(merge_tol)
     opt.seed, opt.max_steiner, opt.keep_hull = int(seed), int(max_steiner), 1 if keep_hull else 0
+    callback_error = []
+    if progress is not None:
+        def on_progress(_ud, phase, fraction):
+            try:
+                return 1 if progress(phase.decode(), fraction) else 0
+            except BaseException as e:  # noqa: B902 -- re-raised after the run
+                callback_error.append(e)
+                return 1
+        callback = C.PROGRESS_FN(on_progress)  # alive until the run ends
+        opt.progress = callback
     ctx = plc._ctx
     saved = ctx.log
     if log is not None:
@@ -412,6 +431,8 @@ def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1
     try:
         status = C.tetrahedralize(ctx.ptr, plc._ptr, ctypes.byref(opt), ctypes.byref(out), ctypes.byref(st))
         stats = _stats_dict(st)
+        if callback_error:
+            raise callback_error[0]
         ctx.check(status)
     finally:
         ctx.log = saved

@@ -54,7 +54,8 @@ LOG_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p)
 class Options(ctypes.Structure):
     _fields_ = [("algo", ctypes.c_int), ("merge", ctypes.c_int), ("merge_tol", ctypes.c_double),
                 ("seed", ctypes.c_uint64), ("max_steiner", ctypes.c_uint64),
-                ("keep_hull", ctypes.c_int), ("threads", ctypes.c_int)]
+                ("keep_hull", ctypes.c_int), ("threads", ctypes.c_int),
+                ("progress", PROGRESS_FN), ("progress_ud", ctypes.c_void_p)]
 
 
 class Stats(ctypes.Structure):

@@ -206,3 +206,52 @@ def test_example_stl_to_vtu(tmp_path):
     back = meshio.read(out)
     assert back.cells_dict["tetra"].shape[1] == 4 and len(back.cells_dict["tetra"]) >= 6
     assert "triangle" in back.cells_dict
+
+
+def test_progress_and_cancel():
+    calls = []
+    m = cdt3.tetrahedralize(CUBE, QUADS, progress=lambda phase, f: calls.append((phase, f)))
+    phases = [p for i, (p, f) in enumerate(calls) if i == 0 or calls[i - 1][0] != p]
+    assert phases == ["prepare", "delaunay", "segments", "facets", "carve"]
+    assert calls[0] == ("prepare", 0.0) and calls[-1] == ("carve", 1.0)
+    assert len(m.tets) == 6
+    for k in range(1, len(calls) + 1):
+        seen = []
+        with pytest.raises(cdt3.Cancelled) as e:
+            cdt3.tetrahedralize(CUBE, QUADS, progress=lambda phase, f: seen.append(phase) or len(seen) == k)
+        assert e.value.status == 6 and "cancelled" in e.value.message and len(seen) == k
+
+    class Stop(Exception):
+        pass
+
+    def boom(phase, f):
+        raise Stop(phase)
+
+    with pytest.raises(Stop):
+        cdt3.tetrahedralize(CUBE, QUADS, progress=boom)
+
+
+def test_ctypes_layout_matches_the_header(tmp_path):
+    """cdt3_options and cdt3_stats as ctypes sees them = as the C compiler does
+    (a field added to cdt3.h without _capi.py would shift every later one)."""
+    import ctypes
+    from cdt3 import _capi
+
+    structs = {"cdt3_options": _capi.Options, "cdt3_stats": _capi.Stats}
+    lines = ['#include "cdt3.h"', "#include <stddef.h>", "#include <stdio.h>", "int main(void) {"]
+    for cname, cls in structs.items():
+        lines.append('printf("%s %%zu\\n", sizeof(%s));' % (cname, cname))
+        for field, _ in cls._fields_:
+            lines.append('printf("%s.%s %%zu\\n", offsetof(%s, %s));' % (cname, field, cname, field))
+    lines.append("return 0; }")
+    src = tmp_path / "layout.c"
+    src.write_text("\n".join(lines) + "\n")
+    exe = str(tmp_path / "layout")
+    subprocess.run(["cc", "-std=c11", "-I", os.path.join(REPO, "algo", "include"), str(src), "-o", exe],
+                   check=True)
+    got = dict(line.split() for line in subprocess.run([exe], stdout=subprocess.PIPE, check=True)
+               .stdout.decode().splitlines())
+    for cname, cls in structs.items():
+        assert int(got[cname]) == ctypes.sizeof(cls), cname
+        for field, _ in cls._fields_:
+            assert int(got["%s.%s" % (cname, field)]) == getattr(cls, field).offset, (cname, field)

@@ -18,7 +18,7 @@ start=$SECONDS
 run() {
   local name=$1; shift
   local t0=$SECONDS rc=0
-  "$bin/cdt3-bench" dt "$@" --json "$out/dt/$name.json" > "$out/dt/$name.txt" 2> "$out/dt/$name.log" || rc=$?
+  "$bin/cdt3-bench" dt "$@" ${CDT3_PROGRESS_FD:+--progress-fd "$CDT3_PROGRESS_FD"} --json "$out/dt/$name.json" > "$out/dt/$name.txt" 2> "$out/dt/$name.log" || rc=$?
   echo "-- dt $name ($*): exit $rc, $((SECONDS - t0)) s"
   cat "$out/dt/$name.txt"
 }

@@ -24,7 +24,7 @@ fi
 t0=$SECONDS
 rc=0
 "$bin/cdt3-bench" mesh "${args[@]}" --algos new,classic --vs tetgen --timeout "$timeout" \
-  --json "$out/mesh.json" > "$out/mesh.txt" 2> "$out/mesh.log" || rc=$?
+  ${CDT3_PROGRESS_FD:+--progress-fd "$CDT3_PROGRESS_FD"} --json "$out/mesh.json" > "$out/mesh.txt" 2> "$out/mesh.log" || rc=$?
 echo $((SECONDS - t0)) > "$out/mesh.duration_s"
 echo "-- mesh bench: exit $rc, $((SECONDS - t0)) s"
 sed -n '/^system /,$p' "$out/mesh.txt"

@@ -33,7 +33,7 @@ with open(man, newline="") as f, open(dst, "w", newline="") as g:
 PYEOF
 rc=0
 "$bin/cdt3-bench" mesh --manifest "$out/fetched.tsv" --algos new --vs tetgen --timeout "$timeout" \
-  --json "$out/fetched.json" > "$out/fetched.txt" 2> "$out/fetched.log" || rc=$?
+  ${CDT3_PROGRESS_FD:+--progress-fd "$CDT3_PROGRESS_FD"} --json "$out/fetched.json" > "$out/fetched.txt" 2> "$out/fetched.log" || rc=$?
 echo $((SECONDS - t0)) > "$out/fetched.duration_s"
 echo "-- fetched-models bench: exit $rc, $((SECONDS - t0)) s"
 sed -n '/^system /,$p' "$out/fetched.txt"

@@ -9,7 +9,7 @@ budget=300
 [ "${CDT3_REPRO_FULL:-0}" = 1 ] && budget=10000
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
 t0=$SECONDS
-"$PY" scripts/fuzz --budget "$budget" --seed 2026 --out "$out/fuzz" --bin "${CDT3_BIN:-build/bin}" \
+"$PY" scripts/fuzz --budget "$budget" --seed 2026 --out "$out/fuzz" --bin "${CDT3_BIN:-build/bin}" ${CDT3_PROGRESS_FD:+--progress-fd "$CDT3_PROGRESS_FD"} \
   > "$out/fuzz.txt" 2> "$out/fuzz.log"
 rc=$?
 echo "-- fuzz: exit $rc, $((SECONDS - t0)) s, $budget cases"
