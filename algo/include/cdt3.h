@@ -81,10 +81,11 @@ typedef enum cdt3_algo { CDT3_ALGO_NEW = 0, CDT3_ALGO_CLASSIC = 1 } cdt3_algo;
  * estimate of that phase's work done, not decreasing within the phase; at
  * most about 10 calls a second) and at its end (1). Phases, in order:
  * "prepare" (checks, facet merging, facet triangulations), "delaunay",
- * "segments", "facets", "carve"; a points-only input has "delaunay" alone. A
- * nonzero return cancels the run: cdt3_tetrahedralize then returns
- * CDT3_ECANCEL with *out NULL, soon (within about the time between two
- * calls). The callback must not call into the same context. */
+ * "segments", "facets", "carve"; a points-only input has "delaunay" alone; a
+ * facet recovery retried from the input repeats them. A nonzero return
+ * cancels the run there: cdt3_tetrahedralize returns CDT3_ECANCEL with *out
+ * NULL (within "prepare" and "carve" there are no calls: a cancel waits for
+ * their end). The callback must not call into the same context. */
 typedef int (*cdt3_progress_fn)(void *ud, const char *phase, double fraction);
 
 typedef struct cdt3_options {
