@@ -41,7 +41,7 @@ PYEOF
 rm -rf "$out/large.work"
 rc=0
 "$bin/cdt3-bench" mesh --manifest "$out/large.tsv" --algos new --vs tetgen --timeout "$timeout" \
-  --work "$(cd "$out" && pwd)/large.work" --json "$out/large.json" > "$out/large.txt" 2> "$out/large.log" || rc=$?
+  --work "$(cd "$out" && pwd)/large.work" ${CDT3_PROGRESS_FD:+--progress-fd "$CDT3_PROGRESS_FD"} --json "$out/large.json" > "$out/large.txt" 2> "$out/large.log" || rc=$?
 # keep the stats and logs, not the meshes
 find "$out/large.work" -type f ! -name '*.json' ! -name '*.txt' ! -name '*.err' -delete 2>/dev/null
 rm -rf "$gen"
