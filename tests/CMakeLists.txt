@@ -15,3 +15,4 @@ set_tests_properties(python_package PROPERTIES FIXTURES_REQUIRED shared_build RE
 add_subdirectory(e2e)
 # The scale bench's RESULTS.md section (scripts/report/large.py) on a hand-made bench output.
 cdt3_script_test(report_large scripts/report/tests/test_large.sh)
+add_subdirectory(oracle)

@@ -179,6 +179,7 @@ static void seg_name(const plc_prep *pp, uint32_t s, char *buf, size_t n) {
 
 cdt3_status plc_check_segments(const plc_prep *pp) {
   cdt3_ctx *ctx = pp->ctx;
+  double t0 = core_now();
   const cdt3_plc *plc = pp->plc;
   const double *xyz = plc->xyz;
   int base = plc->firstnumber;
@@ -241,6 +242,8 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
   }
   plc_grid_free(&g);
   core_free(ctx, box);
+  core_log(ctx, 1, "validity: %u points and %u segments checked against the segments in %.3f s",
+           pp->nunique, pp->nsegs, core_now() - t0);
   return st;
 }
 
@@ -258,6 +261,7 @@ static uint32_t facet_id(const plc_prep *pp, uint32_t m) { return pp->fct_in[pp-
 cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *tri,
                              const uint32_t *tri_fct) {
   cdt3_ctx *ctx = pp->ctx;
+  double t0 = core_now();
   const cdt3_plc *plc = pp->plc;
   const double *xyz = plc->xyz;
   int base = plc->firstnumber;
@@ -375,6 +379,8 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
   }
   plc_grid_free(&g);
   core_free(ctx, box);
+  core_log(ctx, 1, "validity: points, segments and %u facet triangles checked against the facets in %.3f s",
+           ntri, core_now() - t0);
   return st;
 }
 

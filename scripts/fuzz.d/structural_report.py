@@ -1,0 +1,92 @@
+"""structural_report.py SUMMARY.json... -- the RESULTS.md section of the
+structural fuzzer's runs (scripts/fuzz --structural), one table row per run
+(the first the Release build, later ones e.g. the ASan+UBSan build), then the
+mutations' coverage and every disagreement or bad case with its reproducer."""
+import json
+import os
+import sys
+
+COLS = ("agree-valid", "agree-invalid", "accepted-invalid", "rejected-valid", "not-rejected",
+        "failed-valid", "crash", "timeout", "invalid", "unverified", "oracle-error")
+EXPLAIN = {
+    "accepted-invalid": "the oracle finds an intersection, cdt3 wrote a mesh",
+    "rejected-valid": "the oracle finds none, cdt3 refused the input as invalid (exit 3)",
+    "not-rejected": "the oracle finds an intersection, cdt3 failed otherwise (exit 1 or 4)",
+    "failed-valid": "the oracle finds none, cdt3 failed to mesh it (exit 1 or 4)",
+    "invalid": "cdt3 wrote a mesh that cdt3-verify does not certify",
+}
+
+
+def main(paths):
+    runs = []
+    for p in paths:
+        try:
+            with open(p) as fh:
+                runs.append((p, json.load(fh)))
+        except (OSError, ValueError):
+            pass
+    print("## Structural fuzzing against an oracle (`scripts/fuzz --structural`)")
+    print()
+    if not runs:
+        print("No run finished.")
+        return 0
+    print("Each case: a triangle surface of the corpora with one to three structural mutations "
+          "(a repeated vertex used by faces, an edge collapsed exactly, a sliver point off an edge by "
+          "1e-15 to 1e-3 of it, a vertex pushed through or up to a nearby face's plane by up to 1e-3 "
+          "of the diagonal, a repeated or flipped face, a T-junction, a second copy overlapping, "
+          "nested or apart, a rigid motion rounded to doubles), then `cdt3 mesh` (its output through "
+          "`cdt3-verify`) and the oracle `cgal-selfx`: CGAL 5.5's Polygon_mesh_processing "
+          "self-intersection test with an exact kernel, after merging points with identical "
+          "coordinates and dropping the triangles that collapse. Agreement: cdt3 refuses (exit 3) "
+          "exactly the surfaces the oracle finds self-intersecting and meshes the others into a "
+          "certified mesh.")
+    print()
+    print("| build | cases | seed | " + " | ".join(COLS) + " | agreement | s |")
+    print("|---|---|---|" + "---|" * (len(COLS) + 2))
+    for p, d in runs:
+        c = d["counts"]
+        name = "ASan+UBSan" if "asan" in p else "Release"
+        agr = "-" if d.get("agreement") is None else "%.2f%%" % (100 * d["agreement"])
+        print("| %s | %d | %d | " % (name, d["cases"], d["config"]["seed"])
+              + " | ".join(str(c.get(k, 0)) for k in COLS) + " | %s | %d |" % (agr, d["seconds"]))
+    print()
+    for k, v in EXPLAIN.items():
+        print("- %s: %s" % (k, v))
+    print()
+    cov = {}
+    for _, d in runs:
+        for case in d.get("all_cases", []):
+            for m in {x.split(":")[0] for x in case["mutations"]}:
+                row = cov.setdefault(m, {})
+                row[case["class"]] = row.get(case["class"], 0) + 1
+    if cov:
+        print("Cases by mutation (a case counts once per kind it applies):")
+        print()
+        keys = [k for k in COLS if any(k in r for r in cov.values())]
+        print("| mutation | " + " | ".join(keys) + " |")
+        print("|---|" + "---|" * len(keys))
+        for m in sorted(cov):
+            print("| %s | " % m + " | ".join(str(cov[m].get(k, 0)) for k in keys) + " |")
+        print()
+    listed = 0
+    for p, d in runs:
+        for c in d.get("disagreements", []):
+            if not listed:
+                print("Disagreements and bad cases (each saved with its commands under `out/repro/%s/cases/`, "
+                      "minimized by delta debugging over its triangles):" % os.path.basename(os.path.dirname(p)))
+                print()
+            listed += 1
+            mi = c.get("minimized")
+            small = (" minimized to %d triangles%s" % (mi["faces"], "" if mi["confirmed"] else " (not confirmed)")
+                     if mi else "")
+            msg = (c.get("cdt3") or "").split(" | ")[-1][:180].replace("|", "/")
+            print("- case %d (%s) %s, %d triangles%s: %s; cdt3: %s; oracle: %s"
+                  % (c["id"], c["base"], c["class"], c["faces"], small, "; ".join(c["mutations"])[:200],
+                     msg or "-", c["oracle"][:100]))
+    if not listed:
+        print("No disagreement and no bad case.")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# test_structural.sh -- the structural fuzzer (scripts/fuzz --structural) on a
+# short fixed budget: no crash, cdt3 and the oracle (cgal-selfx) agree on
+# every case's validity, every mesh written is certified, and both kinds of
+# surfaces (valid and self-intersecting) came up. Then with an oracle that
+# always finds an intersection, the disagreements are caught (--fail-on-bad).
+set -u
+bin=${CDT3_BIN:-build/bin}
+[ -x "$bin/cgal-selfx" ] || { echo "SKIP: no $bin/cgal-selfx (libcgal-dev)"; exit 77; }
+[ -x /usr/bin/python3 ] || { echo "SKIP: /usr/bin/python3 missing"; exit 77; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+/usr/bin/python3 scripts/fuzz --structural --budget 80 --seed 7 --timeout 10 --bases examples,generated \
+  --out "$tmp/run" --bin "$bin" --min-probes 40 >"$tmp/log" 2>&1
+rc=$?
+tail -3 "$tmp/log"
+/usr/bin/python3 - "$tmp/run/summary.json" <<'PY' || fail=1
+import json, sys
+d = json.load(open(sys.argv[1]))
+c = d["counts"]
+must_be_zero = ("crash", "accepted-invalid", "rejected-valid", "not-rejected", "invalid", "oracle-error")
+bad = {k: c[k] for k in must_be_zero if c.get(k)}
+for x in d["disagreements"]:
+    print("case %d %s: %s; %s" % (x["id"], x["class"], "; ".join(x["mutations"]), x["cdt3"][-200:]))
+ok = not bad and d["cases"] == 80 and c.get("agree-valid", 0) > 0 and c.get("agree-invalid", 0) > 0
+print("counts %s: %s" % (c, "ok" if ok else "FAILED (%s)" % bad))
+sys.exit(0 if ok else 1)
+PY
+[ $rc = 0 ] || { echo "FAILED: fuzz exit $rc"; fail=1; }
+printf '#!/bin/sh\necho "intersect 0 1 (always)"\nexit 1\n' >"$tmp/always.sh"
+chmod +x "$tmp/always.sh"
+rc=0
+/usr/bin/python3 scripts/fuzz --structural --budget 6 --seed 7 --bases generated:schoenhardt_30 --out "$tmp/neg" --bin "$bin" \
+  --oracle "$tmp/always.sh" --no-minimize --fail-on-bad >"$tmp/neg.log" 2>&1 || rc=$?
+if [ $rc = 1 ] && grep -q "accepted-invalid" "$tmp/neg.log"; then
+  echo "ok: a lying oracle is caught: $(tail -1 "$tmp/neg.log")"
+else
+  echo "FAILED: a lying oracle went unnoticed (exit $rc): $(tail -2 "$tmp/neg.log")"
+  fail=1
+fi
+exit $fail

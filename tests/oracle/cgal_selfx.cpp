@@ -1,0 +1,214 @@
+// cgal_selfx.cpp -- an independent oracle for the validity of triangle
+// surfaces: CGAL 5.5's Polygon_mesh_processing self-intersection test with an
+// exact kernel (Debian's libcgal-dev headers; none of cdt3's code).
+//
+//   cgal-selfx IN.off
+//
+// Reads an OFF triangle surface, merges points with identical coordinates
+// (-0 == +0) into the first, drops the triangles that then repeat a point
+// (collapsed), and asks CGAL whether what is left self-intersects: two
+// triangles meeting other than in a shared vertex or a shared edge, or a
+// triangle whose corners are collinear. Prints one line; exit 0: no
+// intersection, 1: intersection (the line names two input face numbers,
+// 0-based as in the file), 2: unreadable input.
+//
+// CGAL's test works on a halfedge mesh. A soup that is not one (an edge in
+// three triangles, a pinched vertex, inconsistent orientation) is made one by
+// PMP::orient_polygon_soup, which duplicates points; faces that shared such
+// a point no longer share it for CGAL, so every pair CGAL then reports is
+// decided again here with the same rules on the merged points (CGAL's
+// kernel predicates): shared edge -> intersect when the four points are
+// coplanar and the two triangles lie on one side of it; shared vertex ->
+// when either triangle meets the other's opposite edge; three shared points
+// -> the triangles coincide. Pairs CGAL does not report cannot intersect:
+// duplicating points only removes sharing, which CGAL then tests in full.
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+namespace {
+
+struct Soup {
+  std::vector<std::array<double, 3>> xyz;  // merged points
+  std::vector<std::array<size_t, 3>> tri;  // kept triangles over merged points
+  std::vector<size_t> orig;                // input face number of each kept triangle
+  size_t collapsed = 0;
+};
+
+// Whitespace-separated tokens with '#' comments.
+bool tokens(const char *path, std::vector<std::string> &out) {
+  std::ifstream f(path);
+  if (!f) return false;
+  std::string line;
+  while (std::getline(f, line)) {
+    size_t h = line.find('#');
+    if (h != std::string::npos) line.resize(h);
+    std::istringstream s(line);
+    std::string t;
+    while (s >> t) out.push_back(t);
+  }
+  return true;
+}
+
+bool num(const std::string &s, double &x) {
+  char *e;
+  errno = 0;
+  x = std::strtod(s.c_str(), &e);
+  return !errno && *e == 0 && s.size();
+}
+
+bool count(const std::string &s, size_t &n) {
+  char *e;
+  errno = 0;
+  unsigned long long v = std::strtoull(s.c_str(), &e, 10);
+  n = (size_t)v;
+  return !errno && *e == 0 && s.size() && s[0] != '-';
+}
+
+// Reads IN into soup; message in err on failure.
+bool read_off(const char *path, Soup &soup, std::string &err) {
+  std::vector<std::string> t;
+  if (!tokens(path, t)) return err = "cannot open", false;
+  size_t k = 0, nv, nf, ne;
+  if (k < t.size() && t[k] == "OFF") k++;
+  if (k + 3 > t.size() || !count(t[k], nv) || !count(t[k + 1], nf) || !count(t[k + 2], ne))
+    return err = "bad OFF header", false;
+  k += 3;
+  std::map<std::array<double, 3>, size_t> at;
+  std::vector<size_t> merged(nv);
+  for (size_t i = 0; i < nv; i++) {
+    std::array<double, 3> p;
+    for (int d = 0; d < 3; d++)
+      if (k >= t.size() || !num(t[k++], p[d])) return err = "bad vertex " + std::to_string(i), false;
+    for (int d = 0; d < 3; d++) p[d] += 0.0;  // -0 -> +0
+    auto it = at.find(p);
+    if (it == at.end()) {
+      it = at.emplace(p, soup.xyz.size()).first;
+      soup.xyz.push_back(p);
+    }
+    merged[i] = it->second;
+  }
+  for (size_t f = 0; f < nf; f++) {
+    size_t n;
+    if (k >= t.size() || !count(t[k++], n)) return err = "bad face " + std::to_string(f), false;
+    if (n != 3) return err = "face " + std::to_string(f) + " is not a triangle", false;
+    std::array<size_t, 3> v;
+    for (int c = 0; c < 3; c++) {
+      size_t i;
+      if (k >= t.size() || !count(t[k++], i) || i >= nv)
+        return err = "bad index in face " + std::to_string(f), false;
+      v[c] = merged[i];
+    }
+    // colours or other per-face values up to the end of the face are not
+    // separated from the next face by the token stream: OFF files the
+    // fuzzer writes carry none
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) {
+      soup.collapsed++;
+      continue;
+    }
+    soup.tri.push_back(v);
+    soup.orig.push_back(f);
+  }
+  return true;
+}
+
+Point pt(const Soup &s, size_t i) { return Point(s.xyz[i][0], s.xyz[i][1], s.xyz[i][2]); }
+
+// The rules of CGAL's pairwise test, on the merged points.
+bool pair_intersects(const Soup &s, size_t a, size_t b) {
+  const auto &t1 = s.tri[a], &t2 = s.tri[b];
+  int shared = 0, i1 = -1, j1 = -1;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      if (t1[i] == t2[j]) shared++, i1 = i, j1 = j;
+  K::Triangle_3 T1(pt(s, t1[0]), pt(s, t1[1]), pt(s, t1[2]));
+  K::Triangle_3 T2(pt(s, t2[0]), pt(s, t2[1]), pt(s, t2[2]));
+  if (shared == 3) return true;
+  if (shared == 2) {
+    size_t c = 0, d = 0;  // the corners off the shared edge
+    for (int i = 0; i < 3; i++) {
+      if (t1[i] != t2[0] && t1[i] != t2[1] && t1[i] != t2[2]) c = t1[i];
+      if (t2[i] != t1[0] && t2[i] != t1[1] && t2[i] != t1[2]) d = t2[i];
+    }
+    size_t e[2], n = 0;
+    for (int i = 0; i < 3; i++)
+      if (t1[i] != c) e[n++] = t1[i];
+    Point p = pt(s, e[0]), q = pt(s, e[1]), r = pt(s, c), u = pt(s, d);
+    return CGAL::coplanar(p, q, r, u) && CGAL::coplanar_orientation(p, q, r, u) == CGAL::POSITIVE;
+  }
+  if (shared == 1) {
+    K::Segment_3 s1(pt(s, t1[(i1 + 1) % 3]), pt(s, t1[(i1 + 2) % 3]));
+    K::Segment_3 s2(pt(s, t2[(j1 + 1) % 3]), pt(s, t2[(j1 + 2) % 3]));
+    return CGAL::do_intersect(T1, s2) || CGAL::do_intersect(T2, s1);
+  }
+  return CGAL::do_intersect(T1, T2);
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  if (argc != 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
+    std::fprintf(argc == 2 ? stdout : stderr, "usage: cgal-selfx IN.off\n");
+    return argc == 2 ? 0 : 2;
+  }
+  Soup soup;
+  std::string err;
+  if (!read_off(argv[1], soup, err)) {
+    std::fprintf(stderr, "cgal-selfx: %s: %s\n", argv[1], err.c_str());
+    return 2;
+  }
+  for (size_t f = 0; f < soup.tri.size(); f++) {
+    const auto &v = soup.tri[f];
+    if (CGAL::collinear(pt(soup, v[0]), pt(soup, v[1]), pt(soup, v[2]))) {
+      std::printf("intersect %zu %zu degenerate (collinear corners), %zu collapsed dropped\n",
+                  soup.orig[f], soup.orig[f], soup.collapsed);
+      return 1;
+    }
+  }
+  std::vector<Point> points;
+  for (size_t i = 0; i < soup.xyz.size(); i++) points.push_back(pt(soup, i));
+  std::vector<std::vector<size_t>> polys;
+  for (const auto &v : soup.tri) polys.push_back({v[0], v[1], v[2]});
+  bool exact_combinatorics = true;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(polys)) exact_combinatorics = PMP::orient_polygon_soup(points, polys);
+  Mesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(points, polys, mesh);
+  if (mesh.number_of_faces() != polys.size()) {
+    std::fprintf(stderr, "cgal-selfx: %s: %zu of %zu triangles became mesh faces\n", argv[1],
+                 (size_t)mesh.number_of_faces(), polys.size());
+    return 2;
+  }
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  PMP::self_intersections(mesh, std::back_inserter(pairs));
+  for (const auto &fp : pairs) {
+    size_t a = (size_t)fp.first, b = (size_t)fp.second;
+    if (exact_combinatorics || pair_intersects(soup, a, b)) {
+      if (soup.orig[a] > soup.orig[b]) std::swap(a, b);
+      std::printf("intersect %zu %zu (%zu pairs reported by CGAL), %zu collapsed dropped\n",
+                  soup.orig[a], soup.orig[b], pairs.size(), soup.collapsed);
+      return 1;
+    }
+  }
+  std::printf("none: %zu triangles, %zu collapsed dropped, %zu CGAL pairs shared merged points only\n",
+              soup.tri.size(), soup.collapsed, pairs.size());
+  return 0;
+}

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# test_selfx.sh -- the oracle cgal-selfx decides small surfaces as CGAL's
+# self-intersection test does, after merging coincident points:
+#   a tetrahedron; the cube with a repeated vertex; three triangles on one edge  none
+#   a triangle piercing a tetrahedron; a repeated face; a flipped repeated face;
+#   a T-junction; a vertex on another face; two coplanar overlapping triangles;
+#   a triangle with collinear corners                                           intersect
+set -u
+X=$CDT3_BIN/cgal-selfx
+[ -x "$X" ] || { echo "SKIP: no $X"; exit 77; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+tet='0 0 0
+1 0 0
+0 1 0
+0 0 1'
+tetf='3 0 2 1
+3 0 1 3
+3 1 2 3
+3 0 3 2'
+case_() { # NAME WANT(0|1) OFF-TEXT
+  printf '%s\n' "$3" >"$work/$1.off"
+  local rc=0 out
+  out=$("$X" "$work/$1.off" 2>&1) || rc=$?
+  if [ "$rc" = "$2" ]; then echo "ok: $1: $out"; else echo "FAILED: $1: want exit $2, got $rc: $out"; fail=1; fi
+}
+case_ tetra 0 "OFF
+4 4 0
+$tet
+$tetf"
+/usr/bin/python3 "$CDT3_SRC/corpora/gen/surfaces.py" cube_dup "$work/cube_dup.off"
+rc=0; out=$("$X" "$work/cube_dup.off") || rc=$?
+[ $rc = 0 ] && echo "ok: cube_dup: $out" || { echo "FAILED: cube_dup: exit $rc: $out"; fail=1; }
+case_ fins 0 "OFF
+5 3 0
+0 0 0
+0 0 1
+1 0 0
+-1 1 0
+-1 -1 0
+3 0 1 2
+3 0 1 3
+3 0 1 4"
+case_ pierce 1 "OFF
+7 5 0
+$tet
+0.2 0.2 -1
+0.3 0.2 2
+0.2 0.4 2
+$tetf
+3 4 5 6"
+case_ repeated_face 1 "OFF
+4 5 0
+$tet
+$tetf
+3 0 2 1"
+case_ flipped_face 1 "OFF
+4 5 0
+$tet
+$tetf
+3 0 1 2"
+case_ tjunction 1 "OFF
+5 3 0
+0 0 0
+2 0 0
+1 1 0
+1 -1 0
+1 0 0
+3 0 1 2
+3 0 4 3
+3 4 1 3"
+case_ vertex_on_face 1 "OFF
+7 5 0
+$tet
+0.2 0.2 0
+0.2 0.3 -1
+0.3 0.2 -1
+$tetf
+3 4 5 6"
+case_ coplanar_overlap 1 "OFF
+6 2 0
+0 0 0
+2 0 0
+0 2 0
+0.5 0.5 0
+3 0.5 0
+0.5 3 0
+3 0 1 2
+3 3 4 5"
+case_ collinear 1 "OFF
+7 5 0
+$tet
+5 5 5
+6 6 6
+7 7 7
+$tetf
+3 4 5 6"
+exit $fail
