@@ -157,13 +157,17 @@ static int box_overlap(const double *a, const double *b) {
   return 1;
 }
 
-/* The pair (a, b) meets in cell (x,y,z) first: the lowest cell of the overlap
- * of their ranges. Keeps each pair to one test. */
-static int first_cell(const plc_grid *g, const double *ba, const double *bb, uint32_t x, uint32_t y,
-                      uint32_t z) {
-  uint32_t la[3], ha[3], lb[3], hb[3];
-  plc_grid_range(g, ba, la, ha);
-  plc_grid_range(g, bb, lb, hb);
+/* The lowest cell (3 indices) of each of the n boxes' grid ranges. */
+static uint32_t *item_lows(cdt3_ctx *ctx, const plc_grid *g, const double *box, uint32_t n) {
+  uint32_t *lo = core_malloc(ctx, (3 * (size_t)n + 1) * sizeof(uint32_t)), hi[3];
+  for (uint32_t i = 0; lo && i < n; i++) plc_grid_range(g, box + 6 * (size_t)i, lo + 3 * (size_t)i, hi);
+  return lo;
+}
+
+/* The pair of boxes whose ranges start at cells la and lb meets in cell
+ * (x,y,z) first: the lowest cell of the overlap of their ranges. Keeps each
+ * pair to one test. */
+static int first_cell(const uint32_t *la, const uint32_t *lb, uint32_t x, uint32_t y, uint32_t z) {
   uint32_t c[3] = {x, y, z};
   for (int d = 0; d < 3; d++)
     if (c[d] != (la[d] > lb[d] ? la[d] : lb[d])) return 0;
@@ -189,6 +193,8 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
   for (uint32_t s = 0; s < pp->nsegs; s++) box_of(xyz, pp->seg + 2 * (size_t)s, 2, box + 6 * (size_t)s);
   plc_grid g;
   cdt3_status st = plc_grid_build(ctx, box, pp->nsegs, 1.0, &g);
+  uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, pp->nsegs);
+  if (!st && !ilo) st = CDT3_ELIMIT;
   char w[300], sn[64], sn2[64];
   /* A vertex in the open interior of a segment. */
   for (uint32_t p = 0; !st && p < pp->npoints; p++) {
@@ -227,7 +233,7 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
             const uint32_t *f = pp->seg + 2 * (size_t)t;
             if (t <= s || e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1]) continue;
             const double *bt = box + 6 * (size_t)t;
-            if (!box_overlap(bs, bt) || !first_cell(&g, bs, bt, x, y, z)) continue;
+            if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)t, x, y, z)) continue;
             if (seg_seg(xyz + 3 * (size_t)e[0], xyz + 3 * (size_t)e[1], xyz + 3 * (size_t)f[0],
                         xyz + 3 * (size_t)f[1])) {
               seg_name(pp, s, sn, sizeof sn);
@@ -242,6 +248,7 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
   }
   plc_grid_free(&g);
   core_free(ctx, box);
+  core_free(ctx, ilo);
   core_log(ctx, 1, "validity: %u points and %u segments checked against the segments in %.3f s",
            pp->nunique, pp->nsegs, core_now() - t0);
   return st;
@@ -271,6 +278,8 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
   for (uint32_t t = 0; t < ntri; t++) box_of(xyz, tri + 3 * (size_t)t, 3, box + 6 * (size_t)t);
   plc_grid g;
   cdt3_status st = plc_grid_build(ctx, box, ntri, 1.0, &g);
+  uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, ntri);
+  if (!st && !ilo) st = CDT3_ELIMIT;
   char w[300], sn[64];
   /* A vertex on a facet triangle it is not a vertex of. */
   for (uint32_t p = 0; !st && p < pp->npoints; p++) {
@@ -308,7 +317,7 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
           for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
             uint32_t t = g.item[k];
             const double *bt = box + 6 * (size_t)t;
-            if (!box_overlap(bs, bt) || !first_cell(&g, bs, bt, x, y, z) ||
+            if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)t, x, y, z) ||
                 seg_on_facet(pp, s, tri_fct[t]))
               continue;
             const uint32_t *v = tri + 3 * (size_t)t;
@@ -361,7 +370,7 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
             uint32_t u = g.item[k];
             const double *bu = box + 6 * (size_t)u;
             if (u <= t || tri_fct[u] == tri_fct[t] || !box_overlap(bt, bu) ||
-                !first_cell(&g, bt, bu, x, y, z))
+                !first_cell(ilo + 3 * (size_t)t, ilo + 3 * (size_t)u, x, y, z))
               continue;
             if (tri_tri(xyz, tri + 3 * (size_t)t, tri + 3 * (size_t)u)) {
               uint32_t f1 = facet_id(pp, tri_fct[t]), f2 = facet_id(pp, tri_fct[u]);
@@ -379,6 +388,7 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
   }
   plc_grid_free(&g);
   core_free(ctx, box);
+  core_free(ctx, ilo);
   core_log(ctx, 1, "validity: points, segments and %u facet triangles checked against the facets in %.3f s",
            ntri, core_now() - t0);
   return st;
@@ -527,7 +537,9 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
   /* 1. two members of one group overlapping in its projection (a fold) */
   plc_grid g;
   memset(&g, 0, sizeof g);
+  uint32_t *ilo = NULL;
   if (nt) st = plc_grid_build(ctx, box, nt, 1.0, &g);
+  if (nt && !st && !(ilo = item_lows(ctx, &g, box, nt))) st = CDT3_ELIMIT;
   for (uint32_t i = 0; !st && i < nt; i++) {
     uint32_t lo[3], hi[3], fi = tid[i];
     const double *bi = box + 6 * (size_t)i;
@@ -540,7 +552,7 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
             uint32_t j = g.item[k], fj = tid[j];
             const double *bj = box + 6 * (size_t)j;
             if (j <= i || group[fj] != group[fi] || !box_overlap(bi, bj) ||
-                !first_cell(&g, bi, bj, x, y, z))
+                !first_cell(lo, ilo + 3 * (size_t)j, x, y, z))
               continue;
             const uint32_t *vi = plc_poly_verts(plc, plc->facet_poly[fi]);
             const uint32_t *vj = plc_poly_verts(plc, plc->facet_poly[fj]);
@@ -624,6 +636,7 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
     }
   }
   if (nt) plc_grid_free(&g);
+  core_free(ctx, ilo);
   if (!st && *nnew) {
     char w[300];
     core_log(ctx, 0,

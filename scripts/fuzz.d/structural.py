@@ -2,7 +2,8 @@
 
 usage: scripts/fuzz --structural [--budget N | --time T] [--seed S] [--out DIR]
                     [--bases LIST] [--max-faces N] [--timeout SEC] [--bin DIR]
-                    [--oracle EXE] [--min-probes N] [--no-minimize] [--fail-on-bad]
+                    [--oracle EXE] [--min-probes N] [--min-cases N] [--no-minimize]
+                    [--fail-on-bad]
 
 Each case takes a triangle surface from the corpora (--bases, as for the
 perturbation fuzzer; a base is used when `cdt3 convert` gives an OFF file of
@@ -48,6 +49,8 @@ the minimized disagreements; the summary is printed. Same seed, same cases.
   --bin DIR       cdt3 and cdt3-verify (default $CDT3_BIN or build/bin)
   --oracle EXE    cgal-selfx (default: BIN/cgal-selfx, else build/bin/cgal-selfx)
   --min-probes N  runs allowed per minimization (default 150)
+  --min-cases N   minimize the first N cases of each class (default 5); later
+                  ones are saved as they are
   --no-minimize   save disagreements without minimizing them
   --fail-on-bad   exit 1 when a case disagrees or is bad
 
@@ -396,7 +399,7 @@ def compact(pts, tris):
     return [pts[v] for v in used], [[at[x] for x in t] for t in tris]
 
 
-def save_and_minimize(o, case, pts, tris, res, oline, work):
+def save_and_minimize(o, case, pts, tris, res, oline, work, minimize=True):
     d = os.path.join(o["out"], "cases", "%05d-%s" % (case["id"], case["class"]))
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
@@ -404,7 +407,7 @@ def save_and_minimize(o, case, pts, tris, res, oline, work):
     if os.path.isdir(work):
         shutil.copytree(work, os.path.join(d, "run"))
     info = dict(case, cdt3=res, oracle=oline)
-    if o["minimize"] and case["class"] not in ("timeout", "oracle-error"):
+    if minimize and o["minimize"] and case["class"] not in ("timeout", "oracle-error"):
         probe = os.path.join(d, "probe")
         want = case["class"]
 
@@ -441,13 +444,14 @@ def parse(argv, repo):
     o = {"budget": 200, "time": None, "seed": 1, "out": "fuzz-structural-out",
          "bases": "generated,examples,fetched,shared", "max_faces": 1500, "timeout": 60.0,
          "bin": os.environ.get("CDT3_BIN") or os.path.join(repo, "build", "bin"), "oracle": None,
-         "min_probes": 150, "minimize": True, "fail_on_bad": False}
+         "min_probes": 150, "min_cases": 5, "minimize": True, "fail_on_bad": False}
     i = 0
     flags = {"--no-minimize": ("minimize", False), "--fail-on-bad": ("fail_on_bad", True)}
     conv = {"--budget": ("budget", int), "--time": ("time", float), "--seed": ("seed", int),
             "--out": ("out", str), "--bases": ("bases", str), "--max-faces": ("max_faces", int),
             "--timeout": ("timeout", float), "--bin": ("bin", os.path.abspath),
-            "--oracle": ("oracle", os.path.abspath), "--min-probes": ("min_probes", int)}
+            "--oracle": ("oracle", os.path.abspath), "--min-probes": ("min_probes", int),
+            "--min-cases": ("min_cases", int)}
     while i < len(argv):
         a = argv[i]
         if a in ("-h", "--help"):
@@ -495,7 +499,7 @@ def main(argv, repo):
         return 77
     print("fuzz --structural: %d triangle surfaces, oracle %s, seed %d" % (len(base_list), o["oracle"], o["seed"]))
     t0 = time.monotonic()
-    counts, cases, i = {}, [], 0
+    counts, cases, i, seen = {}, [], 0, {}
     work_root = os.path.join(o["out"], "work")
     log = os.path.join(o["out"], "cases.jsonl")
     if os.path.exists(log):
@@ -512,7 +516,9 @@ def main(argv, repo):
                      "seconds": res["seconds"], "faces": len(tris)})
         counts[cls] = counts.get(cls, 0) + 1
         if cls in DISAGREE or cls in BAD:
-            case["saved"] = save_and_minimize(o, case, pts, tris, res, oline, work)
+            seen[cls] = seen.get(cls, 0) + 1
+            case["saved"] = save_and_minimize(o, case, pts, tris, res, oline, work,
+                                              seen[cls] <= o["min_cases"])
         shutil.rmtree(work, ignore_errors=True)
         print("fuzz --structural: case %d: %s [%s]: %s" % (i, case["base"], "; ".join(case["mutations"]) or "-", cls),
               flush=True)
