@@ -1,8 +1,12 @@
-"""Plots of the bench results for RESULTS.md (matplotlib, Agg backend, PNG).
+"""Plots of the bench results for RESULTS.md (matplotlib, Agg backend).
 
-Each function takes the parsed JSON the bench wrote and a file path, draws
-only what is in the data, and returns the path, or None when there is
-nothing to draw or matplotlib is missing.
+Each function takes the parsed JSON the bench wrote and a file path NAME.png,
+draws only what is in the data, writes NAME.png, NAME.pdf and NAME.svg (the
+same figure; PDF and SVG without timestamps, so the same data give the same
+files) and returns the PNG's path, or None when there is nothing to draw or
+matplotlib is missing. On every plot a value of 0 and a run that did not
+finish look different: a finished 0 is marked "0", a run that did not finish
+is marked with a cross and named in the legend.
 """
 import json
 import math
@@ -14,6 +18,7 @@ try:
     import matplotlib.pyplot as plt
     import matplotlib.ticker
     from matplotlib.patches import Patch
+    matplotlib.rcParams["svg.hashsalt"] = "cdt3"  # stable ids in the SVG
     HAVE_MPL = True
 except ImportError:  # the report still works, without figures
     HAVE_MPL = False
@@ -36,12 +41,26 @@ def _color(name):
     return COLORS.get(name, "#7f7f7f")
 
 
+FORMATS = (("png", {"Software": None}), ("pdf", {"CreationDate": None, "Producer": None}),
+           ("svg", {"Date": None}))
+
+
 def _save(fig, path):
+    """Writes the figure as PNG (150 dpi), PDF and SVG beside each other; the
+    bounding box is cut to what is drawn (no blank margins)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    base = os.path.splitext(path)[0]
+    for ext, meta in FORMATS:
+        fig.savefig(base + "." + ext, dpi=150, bbox_inches="tight", pad_inches=0.08,
+                    metadata=meta)
     plt.close(fig)
-    return path
+    return base + ".png"
+
+
+def twins(path):
+    """The PDF and SVG written beside the PNG path by _save."""
+    base = os.path.splitext(path)[0]
+    return [base + ".pdf", base + ".svg"]
 
 
 def _systems(runs):
@@ -121,47 +140,71 @@ def dt_scaling(series, path):
 
 
 def mesh_steiner(mesh, path):
-    """Horizontal bars of Steiner points per input, one bar per system, for
-    the inputs where some finished run added Steiner points (the others are
-    counted in the title). Runs that did not finish get no bar."""
+    """Horizontal bars of Steiner points per input (symlog axis), one bar per
+    system, for the inputs where some run added Steiner points or did not
+    finish (the others, finished with 0 by every system, are counted in the
+    title). A run that finished with 0 points is marked "0" at the axis; a run
+    that did not finish gets no bar but "x did not finish" at the axis, in its
+    system's colour, and the legend counts them."""
     if not HAVE_MPL or not mesh or not mesh.get("inputs"):
         return None
     systems = mesh["systems"]
 
+    def run(inp, name):
+        return next((x for x in inp["runs"] if x["system"] == name), None)
+
     def steiner(inp, name):
-        r = next((x for x in inp["runs"] if x["system"] == name), None)
+        r = run(inp, name)
         return r["steiner"]["total"] if r and r["status"] == "ok" and r["steiner"] else None
-    inputs = [i for i in mesh["inputs"] if any((steiner(i, n) or 0) > 0 for n in systems)]
+
+    def unfinished(inp, name):
+        r = run(inp, name)
+        return r is not None and steiner(inp, name) is None
+
+    inputs = [i for i in mesh["inputs"]
+              if any((steiner(i, n) or 0) > 0 or unfinished(i, n) for n in systems)]
     zero = sum(1 for i in mesh["inputs"]
                if i not in inputs and any(steiner(i, n) is not None for n in systems))
     if not inputs:
         return None
     n = len(inputs)
-    fig, ax = plt.subplots(figsize=(7.5, 2.2 + 0.22 * n * len(systems)))
+    fig, ax = plt.subplots(figsize=(7.5, 1.2 + 0.2 * n * len(systems)))
     h = 0.8 / len(systems)
+    vmax = max([steiner(i, s) or 0 for i in inputs for s in systems] + [1])
     handles = []
     for j, name in enumerate(systems):
-        ys, vs = [], []
+        ys, vs, zs, xs_dnf = [], [], [], []
         for i, inp in enumerate(inputs):
+            y = i + (j - (len(systems) - 1) / 2) * h
             v = steiner(inp, name)
-            if v is not None:
-                ys.append(i + (j - (len(systems) - 1) / 2) * h)
+            if v is None:
+                if unfinished(inp, name):
+                    xs_dnf.append(y)
+            elif v == 0:
+                zs.append(y)
+            else:
+                ys.append(y)
                 vs.append(v)
-        missing = n - len(vs)
         ax.barh(ys, vs, h, color=_color(name))
+        for y in zs:
+            ax.text(0.05, y, "0", va="center", ha="left", fontsize=7, color=_color(name))
+        for y in xs_dnf:
+            ax.text(0.05, y, "\u00d7 did not finish", va="center", ha="left", fontsize=7,
+                    fontweight="bold", color=_color(name))
         # explicit handles: a system with no finished run draws no bar to copy
         handles.append(Patch(color=_color(name), label=name + (
-            " (%d of these not finished)" % missing if missing else "")))
+            " (%d did not finish)" % len(xs_dnf) if xs_dnf else "")))
     ax.set_yticks(range(n))
     ax.set_yticklabels([inp["name"] for inp in inputs], fontsize=8)
-    ax.invert_yaxis()
+    ax.set_ylim(n - 0.5, -0.5)
     ax.set_xscale("symlog", linthresh=1)
+    ax.set_xlim(0, vmax * 2.5)  # room for the longest bar
     ax.set_xlabel("Steiner points (symlog scale)")
     ax.set_title("Steiner points per input\n(%d more inputs finished with 0 everywhere)" % zero,
-                 fontsize=10)
+                 fontsize=10, pad=24 if len(handles) > 1 else 6)
     ax.grid(axis="x", alpha=0.3)
-    ax.legend(handles=handles, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.09),
-              ncol=min(3, len(handles)))
+    ax.legend(handles=handles, fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0),
+              ncol=min(3, len(handles)), frameon=False, borderaxespad=0.2)
     return _save(fig, path)
 
 
