@@ -10,7 +10,13 @@ static char closer_of(const bn_jw *w, int level);
 void bn_jw_init(bn_jw *w, FILE *f) {
   w->f = f;
   w->depth = 0;
+  w->oneline = 0;
   for (int i = 0; i < BN_JW_MAXDEPTH; i++) w->nonempty[i] = 0;
+}
+
+void bn_jw_init_oneline(bn_jw *w, FILE *f) {
+  bn_jw_init(w, f);
+  w->oneline = 1;
 }
 
 void bn_json_quote(FILE *f, const char *s) {
@@ -36,6 +42,10 @@ void bn_json_quote(FILE *f, const char *s) {
 static char closer_of(const bn_jw *w, int level) { return (w->nonempty[level] & 0x80) ? ']' : '}'; }
 
 static void indent(bn_jw *w) {
+  if (w->oneline) {
+    fputc(' ', w->f);
+    return;
+  }
   fputc('\n', w->f);
   for (int i = 0; i < w->depth; i++) fputs("  ", w->f);
 }

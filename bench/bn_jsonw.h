@@ -12,10 +12,13 @@
 typedef struct bn_jw {
   FILE *f;
   int depth;
+  int oneline; /* no newlines: one JSON value per line (JSON lines) */
   unsigned char nonempty[BN_JW_MAXDEPTH]; /* a value was written at this level */
 } bn_jw;
 
 void bn_jw_init(bn_jw *w, FILE *f);
+/* As bn_jw_init, the whole value on one line (no newline written). */
+void bn_jw_init_oneline(bn_jw *w, FILE *f);
 void bn_jw_obj(bn_jw *w, const char *key); /* opens '{' */
 void bn_jw_arr(bn_jw *w, const char *key); /* opens '[' */
 void bn_jw_end(bn_jw *w);                  /* closes the innermost '{' or '[' */

@@ -10,6 +10,7 @@
 #include "bn_inputs.h"
 #include "bn_jsonr.h"
 #include "bn_jsonw.h"
+#include "bn_mesh.h"
 #include "bn_proc.h"
 #include "bn_stats.h"
 #include "bn_tgout.h"
@@ -39,6 +40,11 @@ static const char usage[] =
     "  --json FILE         write the results as JSON\n"
     "  --work DIR          keep every output under DIR (default: a temporary folder,\n"
     "                      removed at the end)\n"
+    "  --shard K/N         run only shard K of N (1 <= K <= N): input i of the full\n"
+    "                      list (manifests and --inputs in the order given, from 0)\n"
+    "                      when i mod N = K - 1; the same partition on every machine\n"
+    "  --jsonl FILE        also write the results as JSON lines (a header, one line\n"
+    "                      per input, an end line), for `cdt3-bench merge`\n"
     "  --cdt3 PATH, --verify PATH, --tetgen PATH\n"
     "                      programs to run (default: cdt3 and cdt3-verify beside\n"
     "                      cdt3-bench, tetgen from PATH)\n"
@@ -49,41 +55,8 @@ static const char usage[] =
     "timeout, crash (killed by a signal), verify-failed (cdt3-verify rejected it).\n"
     "exit codes: 0 the bench ran, 2 usage, 3 the JSON file could not be written\n";
 
-enum { MAXSYS = 3 };
-
-typedef struct sysdef {
-  const char *name; /* "cdt3-new", "cdt3-classic", "tetgen" */
-  const char *algo; /* cdt3's --algo, NULL for tetgen */
-} sysdef;
-
-/* One input through one system. */
-typedef struct run_rec {
-  const char *status; /* ok failed timeout crash verify-failed */
-  int exit_code;      /* -1 when it did not exit */
-  char msg[256];
-  double wall_s, internal_s; /* internal: the program's own total, -1 unknown */
-  int have_counts;
-  uint64_t steiner_total, steiner_segment, steiner_facet, steiner_interior, tets, points_out;
-  uint64_t peak_rss, accounted_peak;
-  const char *verified; /* yes no unverified error, "-" when there was no output */
-  char verify_msg[512];
-  double verify_s;
-  int kept_hull; /* cdt3 kept the hull's CDT (no enclosed volume): verify with --hull */
-} run_rec;
-
-typedef struct mesh_run {
-  bn_inputs inputs;
-  sysdef sys[MAXSYS];
-  int nsys;
-  double timeout;
-  const char *json;
-  char *work; /* scratch root */
-  int keep;   /* --work given: leave the outputs */
-  char *cdt3, *verify, *tetgen, *stdbuf;
-  double load_start, load_end; /* 1-minute load averages around the runs */
-  run_rec *rec; /* inputs.n * nsys */
-  int progress_fd; /* the progress bar's terminal (bn_bar) */
-} mesh_run;
+const char *const bn_mesh_statuses[] = {"ok", "failed", "timeout", "crash", "verify-failed", NULL};
+const char *const bn_mesh_verdicts[] = {"yes", "no", "unverified", "error", "-", NULL};
 
 /* ------------------------------------------------------------- helpers */
 
@@ -137,6 +110,13 @@ static const char *proc_status(const bn_proc_result *p) {
 
 /* ------------------------------------------------------------- the systems */
 
+void bn_mesh_read_steiner(const bn_jv *sp, run_rec *r) {
+  r->steiner_total = (uint64_t)bn_json_num(bn_json_get(sp, "total"), 0);
+  r->steiner_segment = (uint64_t)bn_json_num(bn_json_get(sp, "segment"), 0);
+  r->steiner_facet = (uint64_t)bn_json_num(bn_json_get(sp, "facet"), 0);
+  r->steiner_interior = (uint64_t)bn_json_num(bn_json_get(sp, "interior"), 0);
+}
+
 static void run_cdt3(const mesh_run *m, const bn_input *in, const char *algo, const char *dir,
                      run_rec *r, char **prefix_out) {
   char *prefix = fmt_path(dir, "out"), *stats = fmt_path(dir, "stats.json");
@@ -164,10 +144,7 @@ static void run_cdt3(const mesh_run *m, const bn_input *in, const char *algo, co
     const bn_jv *sp = bn_json_get(st, "steiner"), *ts = bn_json_get(st, "time_s");
     r->tets = (uint64_t)bn_json_num(bn_json_get(st, "tets"), 0);
     r->points_out = (uint64_t)bn_json_num(bn_json_get(st, "points_out"), 0);
-    r->steiner_total = (uint64_t)bn_json_num(bn_json_get(sp, "total"), 0);
-    r->steiner_segment = (uint64_t)bn_json_num(bn_json_get(sp, "segment"), 0);
-    r->steiner_facet = (uint64_t)bn_json_num(bn_json_get(sp, "facet"), 0);
-    r->steiner_interior = (uint64_t)bn_json_num(bn_json_get(sp, "interior"), 0);
+    bn_mesh_read_steiner(sp, r);
     r->accounted_peak = (uint64_t)bn_json_num(bn_json_get(st, "peak_bytes"), 0);
     r->internal_s = bn_json_num(bn_json_get(ts, "total"), -1);
     const char *jm = bn_json_str(bn_json_get(st, "message"), "");
@@ -455,7 +432,7 @@ static const char *fmt_num(char *buf, size_t n, double x) {
   return buf;
 }
 
-static void print_results(const mesh_run *m) {
+void bn_mesh_print(const mesh_run *m) {
   printf("%-30s %-13s %-13s %9s %8s %9s %8s %-10s %s\n", "input", "system", "status", "wall_s",
          "steiner", "tets", "peak_MB", "verified", "message");
   for (size_t i = 0; i < m->inputs.n; i++)
@@ -514,6 +491,37 @@ static void json_counts(bn_jw *w, const run_rec *r) {
   bn_jw_u64(w, "points_out", r->points_out);
 }
 
+void bn_mesh_json_input(bn_jw *w, const char *key, const mesh_run *m, size_t i) {
+  bn_jw_obj(w, key);
+  bn_jw_str(w, "file", m->inputs.v[i].path);
+  bn_jw_str(w, "name", bn_basename(m->inputs.v[i].path));
+  bn_jw_str(w, "category", m->inputs.v[i].category);
+  bn_jw_arr(w, "runs");
+  for (int s = 0; s < m->nsys; s++) {
+    const run_rec *r = &m->rec[i * (size_t)m->nsys + (size_t)s];
+    bn_jw_obj(w, NULL);
+    bn_jw_str(w, "system", m->sys[s].name);
+    bn_jw_str(w, "status", r->status);
+    if (r->exit_code >= 0)
+      bn_jw_i64(w, "exit_code", r->exit_code);
+    else
+      bn_jw_null(w, "exit_code");
+    bn_jw_str(w, "message", r->msg);
+    bn_jw_num(w, "wall_s", r->wall_s);
+    bn_jw_num(w, "internal_s", r->internal_s >= 0 ? r->internal_s : NAN);
+    json_counts(w, r);
+    bn_jw_u64(w, "peak_rss_bytes", r->peak_rss);
+    if (m->sys[s].algo && r->accounted_peak) bn_jw_u64(w, "accounted_peak_bytes", r->accounted_peak);
+    bn_jw_str(w, "verified", r->verified);
+    bn_jw_str(w, "verify_message", r->verify_msg);
+    bn_jw_num(w, "verify_s", r->verify_s);
+    bn_jw_u64(w, "verified_hull_mode", (uint64_t)r->kept_hull);
+    bn_jw_end(w);
+  }
+  bn_jw_end(w);
+  bn_jw_end(w);
+}
+
 static void write_json_body(const mesh_run *m, FILE *f) {
   bn_jw w;
   bn_jw_init(&w, f);
@@ -529,37 +537,7 @@ static void write_json_body(const mesh_run *m, FILE *f) {
   for (int s = 0; s < m->nsys; s++) bn_jw_str(&w, NULL, m->sys[s].name);
   bn_jw_end(&w);
   bn_jw_arr(&w, "inputs");
-  for (size_t i = 0; i < m->inputs.n; i++) {
-    bn_jw_obj(&w, NULL);
-    bn_jw_str(&w, "file", m->inputs.v[i].path);
-    bn_jw_str(&w, "name", bn_basename(m->inputs.v[i].path));
-    bn_jw_str(&w, "category", m->inputs.v[i].category);
-    bn_jw_arr(&w, "runs");
-    for (int s = 0; s < m->nsys; s++) {
-      const run_rec *r = &m->rec[i * (size_t)m->nsys + (size_t)s];
-      bn_jw_obj(&w, NULL);
-      bn_jw_str(&w, "system", m->sys[s].name);
-      bn_jw_str(&w, "status", r->status);
-      if (r->exit_code >= 0)
-        bn_jw_i64(&w, "exit_code", r->exit_code);
-      else
-        bn_jw_null(&w, "exit_code");
-      bn_jw_str(&w, "message", r->msg);
-      bn_jw_num(&w, "wall_s", r->wall_s);
-      bn_jw_num(&w, "internal_s", r->internal_s >= 0 ? r->internal_s : NAN);
-      json_counts(&w, r);
-      bn_jw_u64(&w, "peak_rss_bytes", r->peak_rss);
-      if (m->sys[s].algo && r->accounted_peak)
-        bn_jw_u64(&w, "accounted_peak_bytes", r->accounted_peak);
-      bn_jw_str(&w, "verified", r->verified);
-      bn_jw_str(&w, "verify_message", r->verify_msg);
-      bn_jw_num(&w, "verify_s", r->verify_s);
-      bn_jw_u64(&w, "verified_hull_mode", (uint64_t)r->kept_hull);
-      bn_jw_end(&w);
-    }
-    bn_jw_end(&w);
-    bn_jw_end(&w);
-  }
+  for (size_t i = 0; i < m->inputs.n; i++) bn_mesh_json_input(&w, NULL, m, i);
   bn_jw_end(&w);
   bn_jw_obj(&w, "summary");
   for (int s = 0; s < m->nsys; s++) {
@@ -600,7 +578,7 @@ static void write_json_body(const mesh_run *m, FILE *f) {
   bn_jw_end(&w);
 }
 
-static int write_json(const mesh_run *m, const char *path) {
+int bn_mesh_write_json(const mesh_run *m, const char *path) {
   size_t n = strlen(path) + 5;
   char *tmp = malloc(n);
   if (!tmp) return -1;
@@ -620,6 +598,39 @@ static int write_json(const mesh_run *m, const char *path) {
 }
 
 /* ------------------------------------------------------------- options */
+
+uint64_t bn_mesh_digest(const bn_inputs *in) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i < in->n; i++) {
+    const char *parts[2] = {in->v[i].path, in->v[i].category};
+    for (int k = 0; k < 2; k++) {
+      for (const unsigned char *p = (const unsigned char *)parts[k]; *p; p++) h = (h ^ *p) * 0x100000001b3ull;
+      h = (h ^ 0xffu) * 0x100000001b3ull; /* a separator no path holds */
+    }
+  }
+  return h;
+}
+
+/* Records the full list's size, digest and positions, then keeps only shard K of N
+ * (every input when not sharded). */
+static int take_shard(mesh_run *m) {
+  m->total = m->inputs.n;
+  m->digest = bn_mesh_digest(&m->inputs);
+  m->index = malloc((m->inputs.n ? m->inputs.n : 1) * sizeof *m->index);
+  if (!m->index) return bn_fail(4, "out of memory");
+  size_t k = 0;
+  for (size_t i = 0; i < m->inputs.n; i++) {
+    if (m->shard_n && i % m->shard_n != m->shard_k - 1) {
+      free(m->inputs.v[i].path);
+      free(m->inputs.v[i].category);
+      continue;
+    }
+    m->inputs.v[k] = m->inputs.v[i];
+    m->index[k++] = i;
+  }
+  m->inputs.n = k;
+  return 0;
+}
 
 static int parse_algos(const char *s, mesh_run *m) {
   int use_new = 0, use_classic = 0;
@@ -691,6 +702,15 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
       uint64_t fd;
       if (bn_parse_u64(v, &fd) || fd > 1024) return bn_fail(2, "--progress-fd takes a file descriptor");
       m->progress_fd = (int)fd, i++;
+    } else if (!strcmp(a, "--shard")) {
+      unsigned k, n;
+      char end;
+      if (!v || sscanf(v, "%u/%u%c", &k, &n, &end) != 2 || n < 1 || k < 1 || k > n)
+        return bn_fail(2, "--shard takes K/N with 1 <= K <= N");
+      m->shard_k = k, m->shard_n = n, i++;
+    } else if (!strcmp(a, "--jsonl")) {
+      if (!v) return bn_fail(2, "--jsonl needs a file name");
+      m->jsonl = v, i++;
     } else if (!strcmp(a, "--cdt3") || !strcmp(a, "--verify") || !strcmp(a, "--tetgen")) {
       if (!v) return bn_fail(2, "%s needs a program", a);
       *(a[2] == 'c' ? cdt3 : a[2] == 'v' ? verify : tetgen) = v;
@@ -701,7 +721,7 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
   }
   if (!m->inputs.n) return bn_fail(2, "no inputs: give --manifest FILE or --inputs FILES...");
   if (*use_tetgen) m->sys[m->nsys++] = (sysdef){"tetgen", NULL};
-  return 0;
+  return take_shard(m);
 }
 
 /* Finds the programs; cdt3 is required, cdt3-verify and tetgen optional. */
@@ -732,9 +752,58 @@ static int find_programs(mesh_run *m, int use_tetgen, const char *cdt3, const ch
   return 0;
 }
 
+/* ------------------------------------------------------------- JSON lines */
+
+static void jsonl_header(const mesh_run *m, FILE *f) {
+  bn_jw w;
+  bn_jw_init_oneline(&w, f);
+  bn_jw_obj(&w, NULL);
+  bn_jw_str(&w, "format", BN_SHARD_FORMAT);
+  bn_jw_u64(&w, "shard_k", m->shard_n ? m->shard_k : 1);
+  bn_jw_u64(&w, "shard_n", m->shard_n ? m->shard_n : 1);
+  bn_jw_u64(&w, "inputs_total", m->total);
+  char dg[24];
+  snprintf(dg, sizeof dg, "%016llx", (unsigned long long)m->digest);
+  bn_jw_str(&w, "inputs_digest", dg);
+  bn_jw_arr(&w, "systems");
+  for (int s = 0; s < m->nsys; s++) bn_jw_str(&w, NULL, m->sys[s].name);
+  bn_jw_end(&w);
+  bn_jw_num(&w, "timeout_s", m->timeout);
+  bn_jw_str(&w, "cdt3", m->cdt3);
+  bn_jw_str(&w, "verifier", m->verify);
+  bn_jw_str(&w, "tetgen", m->tetgen);
+  bn_jw_str(&w, "tetgen_switches", "-pO0");
+  bn_jw_num(&w, "loadavg_start", m->load_start);
+  bn_jw_end(&w);
+}
+
+static void jsonl_input(const mesh_run *m, FILE *f, size_t i) {
+  bn_jw w;
+  bn_jw_init_oneline(&w, f);
+  bn_jw_obj(&w, NULL);
+  bn_jw_u64(&w, "index", m->index[i]);
+  bn_mesh_json_input(&w, "input", m, i);
+  bn_jw_end(&w);
+  fflush(f);
+}
+
+static int jsonl_finish(const mesh_run *m, FILE *f, const char *tmp) {
+  bn_jw w;
+  bn_jw_init_oneline(&w, f);
+  bn_jw_obj(&w, NULL);
+  bn_jw_bool(&w, "end", 1);
+  bn_jw_u64(&w, "inputs", m->inputs.n);
+  bn_jw_num(&w, "loadavg_end", m->load_end);
+  bn_jw_end(&w);
+  int bad = ferror(f) != 0;
+  bad |= fclose(f) != 0;
+  if (!bad) bad = rename(tmp, m->jsonl) != 0;
+  return bad ? -1 : 0;
+}
+
 /* ------------------------------------------------------------- main */
 
-static void run_all(mesh_run *m) {
+static void run_all(mesh_run *m, FILE *jf) {
   bn_bar bar;
   bn_bar_init(&bar, m->progress_fd, m->inputs.n * (size_t)m->nsys);
   for (size_t i = 0; i < m->inputs.n; i++) {
@@ -775,6 +844,7 @@ static void run_all(mesh_run *m) {
     }
     if (idir && !m->keep) bn_rmtree(idir);
     free(idir);
+    if (jf) jsonl_input(m, jf, i);
   }
   bn_bar_end(&bar);
 }
@@ -793,18 +863,36 @@ int bn_mesh_main(int argc, char **argv) {
   if (!rc) {
     m.keep = work != NULL;
     m.work = work ? (bn_mkdir(work) ? NULL : strdup(work)) : bn_mkdtemp("cdt3-bench-");
-    m.rec = calloc(m.inputs.n * (size_t)m.nsys, sizeof *m.rec);
+    m.rec = calloc(m.inputs.n ? m.inputs.n * (size_t)m.nsys : 1, sizeof *m.rec);
     if (!m.work) rc = bn_fail(5, "cannot create the scratch folder");
     else if (!m.rec) rc = bn_fail(4, "out of memory");
   }
+  char *jtmp = NULL;
+  FILE *jf = NULL;
+  if (!rc && m.jsonl) {
+    size_t n = strlen(m.jsonl) + 5;
+    jtmp = malloc(n);
+    if (jtmp) snprintf(jtmp, n, "%s.tmp", m.jsonl);
+    jf = jtmp ? fopen(jtmp, "w") : NULL;
+    if (!jf) rc = bn_fail(3, "%s: cannot write the JSON lines file", m.jsonl);
+  }
   if (!rc) {
     m.load_start = bn_loadavg();
-    run_all(&m);
+    if (jf) jsonl_header(&m, jf);
+    run_all(&m, jf);
     m.load_end = bn_loadavg();
-    print_results(&m);
-    if (m.json && write_json(&m, m.json)) rc = bn_fail(3, "%s: cannot write the JSON file", m.json);
+    bn_mesh_print(&m);
+    if (m.json && bn_mesh_write_json(&m, m.json)) rc = bn_fail(3, "%s: cannot write the JSON file", m.json);
+    if (jf && jsonl_finish(&m, jf, jtmp)) rc = bn_fail(3, "%s: cannot write the JSON lines file", m.jsonl);
+    jf = NULL;
     if (!m.keep) bn_rmtree(m.work);
   }
+  if (jf) {
+    fclose(jf);
+    remove(jtmp);
+  }
+  free(jtmp);
+  free(m.index);
   free(m.rec);
   free(m.work);
   free(m.cdt3);

@@ -1,5 +1,6 @@
 /* main.c -- `cdt3-bench`: subcommand dispatch. */
 #include "bn_cli.h"
+#include "bn_mesh.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -14,11 +15,14 @@ static const char usage[] =
     "     [--repeat R] [--seed S] [--check] [--json FILE]\n"
     "        Delaunay tetrahedralization of N generated points\n"
     "  mesh --manifest FILE | --inputs FILES... [--algos new,classic] [--vs tetgen]\n"
-    "     [--timeout S] [--json FILE]\n"
+    "     [--timeout S] [--json FILE] [--shard K/N --jsonl FILE]\n"
     "        CDT of each input PLC with cdt3 and TetGen, every output verified\n"
+    "  merge SHARD.jsonl... [--json FILE]\n"
+    "        the shards of one mesh command (--shard K/N) as one result set\n"
     "\n"
-    "`cdt3-bench dt --help` and `cdt3-bench mesh --help` list every option. On a\n"
-    "terminal, stderr shows a progress bar (--progress-fd N: on file descriptor N).\n";
+    "`cdt3-bench dt --help`, `cdt3-bench mesh --help` and `cdt3-bench merge --help`\n"
+    "list every option. On a terminal, stderr shows a progress bar (--progress-fd N:\n"
+    "on file descriptor N).\n";
 
 int main(int argc, char **argv) {
   if (argc < 2) {
@@ -28,6 +32,7 @@ int main(int argc, char **argv) {
   const char *cmd = argv[1];
   if (!strcmp(cmd, "dt")) return bn_dt_main(argc - 1, argv + 1);
   if (!strcmp(cmd, "mesh")) return bn_mesh_main(argc - 1, argv + 1);
+  if (!strcmp(cmd, "merge")) return bn_merge_main(argc - 1, argv + 1);
   if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
     fputs(usage, stdout);
     return 0;

@@ -10,3 +10,7 @@ if(CDT3_PEERS)
   cdt3_script_test(bench_dt_peers bench/tests/dt_bench.sh ARGS peers LABELS nosan)
 endif()
 cdt3_script_test(bench_mesh bench/tests/mesh_bench.sh)
+cdt3_script_test(bench_shard bench/tests/mesh_shard.sh)
+# A real single-node Slurm (munged, slurmctld, slurmd started by the test), the
+# sharded bench as an array job; skipped (77) when the services cannot start.
+cdt3_script_test(bench_slurm scripts/slurm/tests/test_slurm.sh LABELS "slurm;nosan")

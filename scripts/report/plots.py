@@ -222,7 +222,8 @@ def mesh_time_scatter(mesh, path):
         for inp in mesh["inputs"]:
             rs = {r["system"]: r for r in inp["runs"]}
             a, b = rs.get(name), rs.get("tetgen")
-            if a and b and a["status"] == "ok" and b["status"] == "ok":
+            if a and b and a["status"] == "ok" and b["status"] == "ok" and \
+                    a["wall_s"] > 0 and b["wall_s"] > 0:  # a log axis
                 xs.append(b["wall_s"])
                 ys.append(a["wall_s"])
         if not xs:
