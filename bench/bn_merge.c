@@ -255,7 +255,7 @@ int bn_merge_main(int argc, char **argv) {
     for (char *t = names; t && *t && m.nsys < BN_MESH_MAXSYS;) {
       char *c = strchr(t, ',');
       if (c) *c = 0;
-      m.sys[m.nsys++] = (sysdef){t, strcmp(t, "tetgen") ? t : NULL};
+      m.sys[m.nsys++] = (sysdef){t, strcmp(t, "tetgen") ? t : NULL, NULL};
       t = c ? c + 1 : NULL;
     }
     m.timeout = first.timeout;

@@ -34,7 +34,8 @@ static const char usage[] =
     "  --manifest FILE     tab-separated list with a header naming the columns 'file'\n"
     "                      (relative to the manifest's folder) and 'category'\n"
     "  --inputs FILES...   input files (up to the next option)\n"
-    "  --algos LIST        cdt3 algorithms, comma-separated: new, classic (default both)\n"
+    "  --algos LIST        cdt3 algorithms, comma-separated: new, classic (default\n"
+    "                      both), new-nomerge, classic-nomerge (with --no-merge)\n"
     "  --vs LIST           peers: tetgen (default) or none\n"
     "  --timeout S         wall-clock limit per run in seconds (default 60)\n"
     "  --json FILE         write the results as JSON\n"
@@ -117,7 +118,7 @@ void bn_mesh_read_steiner(const bn_jv *sp, run_rec *r) {
   r->steiner_interior = (uint64_t)bn_json_num(bn_json_get(sp, "interior"), 0);
 }
 
-static void run_cdt3(const mesh_run *m, const bn_input *in, const char *algo, const char *dir,
+static void run_cdt3(const mesh_run *m, const bn_input *in, const sysdef *sys, const char *dir,
                      run_rec *r, char **prefix_out) {
   char *prefix = fmt_path(dir, "out"), *stats = fmt_path(dir, "stats.json");
   char *out = fmt_path(dir, "stdout.txt"), *err = fmt_path(dir, "stderr.txt");
@@ -127,10 +128,11 @@ static void run_cdt3(const mesh_run *m, const bn_input *in, const char *algo, co
     snprintf(r->msg, sizeof r->msg, "bench: out of memory");
     goto done;
   }
-  char algo_arg[16];
-  snprintf(algo_arg, sizeof algo_arg, "%s", algo);
+  char algo_arg[16], extra[16];
+  snprintf(algo_arg, sizeof algo_arg, "%s", sys->algo);
+  snprintf(extra, sizeof extra, "%s", sys->extra ? sys->extra : "");
   char *argv[] = {m->cdt3, "mesh", in->path, "-o", prefix, "--algo", algo_arg,
-                  "--stats", stats, "-q", NULL};
+                  "--stats", stats, "-q", sys->extra ? extra : NULL, NULL};
   bn_proc_result p;
   bn_proc_run(argv, NULL, out, err, m->timeout, &p);
   r->status = proc_status(&p);
@@ -433,7 +435,7 @@ static const char *fmt_num(char *buf, size_t n, double x) {
 }
 
 void bn_mesh_print(const mesh_run *m) {
-  printf("%-30s %-13s %-13s %9s %8s %9s %8s %-10s %s\n", "input", "system", "status", "wall_s",
+  printf("%-30s %-20s %-13s %9s %8s %9s %8s %-10s %s\n", "input", "system", "status", "wall_s",
          "steiner", "tets", "peak_MB", "verified", "message");
   for (size_t i = 0; i < m->inputs.n; i++)
     for (int s = 0; s < m->nsys; s++) {
@@ -443,17 +445,17 @@ void bn_mesh_print(const mesh_run *m) {
         snprintf(st, sizeof st, "%llu", (unsigned long long)r->steiner_total);
         snprintf(te, sizeof te, "%llu", (unsigned long long)r->tets);
       }
-      printf("%-30.30s %-13s %-13s %9.3f %8s %9s %8.1f %-10s %s%s%s\n",
+      printf("%-30.30s %-20s %-13s %9.3f %8s %9s %8.1f %-10s %s%s%s\n",
              bn_basename(m->inputs.v[i].path), m->sys[s].name, r->status, r->wall_s, st, te,
              (double)r->peak_rss / 1e6, r->verified, r->msg, r->verify_msg[0] ? " | verify: " : "",
              r->verify_msg);
     }
-  printf("\n%-13s %5s %5s %9s %7s %8s %6s %14s\n", "system", "runs", "ok", "verified", "failed",
+  printf("\n%-20s %5s %5s %9s %7s %8s %6s %14s\n", "system", "runs", "ok", "verified", "failed",
          "timeout", "crash", "verify-failed");
   for (int s = 0; s < m->nsys; s++) {
     sys_summary o;
     summarize(m, s, &o);
-    printf("%-13s %5zu %5zu %9zu %7zu %8zu %6zu %14zu\n", m->sys[s].name, o.n, o.ok, o.verified,
+    printf("%-20s %5zu %5zu %9zu %7zu %8zu %6zu %14zu\n", m->sys[s].name, o.n, o.ok, o.verified,
            o.failed, o.timeout, o.crash, o.verify_failed);
   }
   int t = tetgen_index(m);
@@ -632,23 +634,29 @@ static int take_shard(mesh_run *m) {
   return 0;
 }
 
+/* The cdt3 systems, in the order they run and are reported; --algos names
+ * them without "cdt3-". */
+static const sysdef cdt3_systems[] = {{"cdt3-new", "new", NULL},
+                                      {"cdt3-classic", "classic", NULL},
+                                      {"cdt3-new-nomerge", "new", "--no-merge"},
+                                      {"cdt3-classic-nomerge", "classic", "--no-merge"}};
+enum { NCDT3 = sizeof cdt3_systems / sizeof cdt3_systems[0] };
+
 static int parse_algos(const char *s, mesh_run *m) {
-  int use_new = 0, use_classic = 0;
+  int use[NCDT3] = {0};
   if (!s) return 1;
   while (*s) {
     const char *e = strchr(s, ',');
     size_t n = e ? (size_t)(e - s) : strlen(s);
-    if (n == 3 && !strncmp(s, "new", 3))
-      use_new = 1;
-    else if (n == 7 && !strncmp(s, "classic", 7))
-      use_classic = 1;
-    else
-      return 1;
+    int k = 0;
+    while (k < NCDT3 && (strlen(cdt3_systems[k].name) != n + 5 || strncmp(cdt3_systems[k].name + 5, s, n))) k++;
+    if (k == NCDT3) return 1;
+    use[k] = 1;
     s += n + (e ? 1 : 0);
   }
   m->nsys = 0;
-  if (use_new) m->sys[m->nsys++] = (sysdef){"cdt3-new", "new"};
-  if (use_classic) m->sys[m->nsys++] = (sysdef){"cdt3-classic", "classic"};
+  for (int k = 0; k < NCDT3; k++)
+    if (use[k]) m->sys[m->nsys++] = cdt3_systems[k];
   return m->nsys ? 0 : 1;
 }
 
@@ -656,8 +664,8 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
                       const char **cdt3, const char **verify, const char **tetgen) {
   m->timeout = 60;
   m->progress_fd = 2;
-  m->sys[0] = (sysdef){"cdt3-new", "new"};
-  m->sys[1] = (sysdef){"cdt3-classic", "classic"};
+  m->sys[0] = cdt3_systems[0];
+  m->sys[1] = cdt3_systems[1];
   m->nsys = 2;
   *use_tetgen = 1;
   char err[512];
@@ -678,7 +686,8 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
       }
       if (!n) return bn_fail(2, "--inputs needs at least one file");
     } else if (!strcmp(a, "--algos")) {
-      if (parse_algos(v, m)) return bn_fail(2, "--algos takes a list of new, classic");
+      if (parse_algos(v, m))
+        return bn_fail(2, "--algos takes a list of new, classic, new-nomerge, classic-nomerge");
       i++;
     } else if (!strcmp(a, "--vs")) {
       if (v && !strcmp(v, "tetgen"))
@@ -720,7 +729,7 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
     }
   }
   if (!m->inputs.n) return bn_fail(2, "no inputs: give --manifest FILE or --inputs FILES...");
-  if (*use_tetgen) m->sys[m->nsys++] = (sysdef){"tetgen", NULL};
+  if (*use_tetgen) m->sys[m->nsys++] = (sysdef){"tetgen", NULL, NULL};
   return take_shard(m);
 }
 
@@ -829,7 +838,7 @@ static void run_all(mesh_run *m, FILE *jf) {
       } else if (!bn_is_file(in->path)) {
         snprintf(r->msg, sizeof r->msg, "%s: no such input file", in->path);
       } else if (m->sys[s].algo) {
-        run_cdt3(m, in, m->sys[s].algo, dir, r, &prefix);
+        run_cdt3(m, in, &m->sys[s], dir, r, &prefix);
       } else if (!m->tetgen) {
         snprintf(r->msg, sizeof r->msg, "tetgen not found");
       } else {

@@ -24,11 +24,12 @@
 
 #define BN_SHARD_FORMAT "cdt3-bench-mesh-jsonl-1"
 
-enum { BN_MESH_MAXSYS = 3 };
+enum { BN_MESH_MAXSYS = 5 };
 
 typedef struct sysdef {
-  const char *name; /* "cdt3-new", "cdt3-classic", "tetgen" */
-  const char *algo; /* cdt3's --algo, NULL for tetgen */
+  const char *name;  /* "cdt3-new", "cdt3-classic", "cdt3-new-nomerge", ..., "tetgen" */
+  const char *algo;  /* cdt3's --algo, NULL for tetgen */
+  const char *extra; /* one more option of cdt3 mesh ("--no-merge"), or NULL */
 } sysdef;
 
 /* One input through one system. Strings status and verified point to literals. */

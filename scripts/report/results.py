@@ -5,8 +5,9 @@ usage: results.py OUT [PLOTDIR]   (PLOTDIR default: docs/results of the reposito
 
 Every figure comes from a file the suite wrote in this run; nothing is typed in.
 Reads OUT/examples.tsv (10-examples.sh), OUT/dt/*.json (20-dt-bench.sh),
-OUT/mesh.json (30-mesh-bench.sh), OUT/fetched.json (32-fetched-bench.sh) and appends
-any OUT/*.section.md. Prints the report on stdout; writes every figure as PNG, PDF
+OUT/mesh.json (30-mesh-bench.sh), OUT/fetched.json (32-fetched-bench.sh), the claims
+runs OUT/claims-*.json (50-claims.sh) with OUT/fuzz/summary.json (40-fuzz.sh), and
+appends any OUT/*.section.md. Prints the report on stdout; writes every figure as PNG, PDF
 and SVG into PLOTDIR and every table as CSV and LaTeX into PLOTDIR/tables.
 
 The commit line names the commit scripts/repro ran on (CDT3_REPRO_COMMIT, and
@@ -25,6 +26,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import claims  # noqa: E402
 import large  # noqa: E402
 import plots  # noqa: E402
 import tables  # noqa: E402
@@ -448,6 +450,7 @@ def main():
     took = durations(out)
     if took:
         lines += ["Bench steps took: " + ", ".join(took) + ".", ""]
+    lines += claims.section(out)
     lines += examples_section(out)
     lines += dt_section(out, plotdir)
     lines += mesh_section(out, plotdir)

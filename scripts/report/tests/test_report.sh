@@ -4,8 +4,10 @@
 # every Markdown table of the report has its CSV and LaTeX (booktabs) twin with
 # the same cells; every figure its PDF and SVG beside the PNG, byte-identical
 # when made twice; no absolute path of the machine in the report; the commit
-# line and the first line say whether the tree was clean; scripts/repro refuses
-# a tree with uncommitted changes to tracked files (exit 2) before doing anything.
+# line and the first line say whether the tree was clean; the claims section
+# holds a verdict for every claim and robustness figures that match the runs;
+# scripts/repro refuses a tree with uncommitted changes to tracked files (exit 2)
+# before doing anything.
 set -euo pipefail
 src=${CDT3_SRC:-$(cd "$(dirname "$0")/../../.." && pwd)}
 bin=${CDT3_BIN:-$src/build/bin}
@@ -24,6 +26,11 @@ mkdir -p "$w/out"
 "$bin/cdt3-bench" mesh --inputs examples/cube.poly "$w/gen/magic_tee.poly" "$w/gen/cube_holes_1.poly" \
   "$w/gen/invalid_bowtie.poly" --algos new,classic --vs "$vs" --timeout 60 --json "$w/out/mesh.json" \
   > "$w/bench.txt" 2>&1 || { cat "$w/bench.txt"; echo "FAIL: cdt3-bench mesh"; exit 1; }
+# the claims run: the four variants (scripts/repro.d/50-claims.sh)
+"$bin/cdt3-bench" mesh --inputs examples/cube.poly "$w/gen/magic_tee.poly" "$w/gen/cube_holes_1.poly" \
+  "$w/gen/invalid_bowtie.poly" "$w/gen/stairs_3.poly" --algos new,classic,new-nomerge,classic-nomerge \
+  --vs none --timeout 60 --json "$w/out/claims-corpora.json" > "$w/claims.txt" 2>&1 ||
+  { cat "$w/claims.txt"; echo "FAIL: cdt3-bench mesh (claims)"; exit 1; }
 
 CDT3_REPRO_COMMIT=0123456789abcdef0123456789abcdef01234567 CDT3_REPRO_DIRTY=0 \
   "$PY" scripts/report/results.py "$w/out" "$w/plots" > "$w/clean.md"
@@ -52,6 +59,24 @@ for bad in (src, w, "/tmp/"):
     m = re.search(r"(?<![\w.])" + re.escape(bad), text)
     if m:
         fails.append("absolute path %s in the report: %s" % (bad, text[m.start():m.start() + 80]))
+# the claims section: its robustness figures recounted from the JSON, a verdict per claim
+import json
+d = json.load(open(os.path.join(w, "out", "claims-corpora.json")))
+valid = [i for i in d["inputs"] if not any(r.get("exit_code") == 3 for r in i["runs"])]
+def cert(name):
+    return sum(1 for i in valid for r in i["runs"]
+               if r["system"] == name and r["status"] == "ok" and r["verified"] == "yes")
+want = "| team corpora and examples | %d | " % len(valid) + " | ".join(
+    "%d / %d (%.1f%%)" % (cert(s), len(valid), 100.0 * cert(s) / len(valid))
+    for s in ("cdt3-new", "cdt3-classic", "cdt3-new-nomerge", "cdt3-classic-nomerge")) + " |"
+if len(valid) != 4 or want not in lines:
+    fails.append("claims: no robustness row %r" % want)
+for c in ("1. more robust", "2. faster", "3. fewer Steiner points", "4a. merging", "4b. merging", "4c. merging"):
+    row = [l for l in lines if l.startswith("| " + c)]
+    if len(row) != 1 or not (row[0].endswith("| **holds** |") or row[0].endswith("| **does not hold** |")):
+        fails.append("claims: no verdict row for %r" % c)
+if not any(l.startswith("## The seed's claims") for l in lines):
+    fails.append("no claims section")
 # tables and their twins
 found = tables.find_tables(lines)
 links = re.findall(r"Table as \[CSV\]\(([^)]*)\), \[LaTeX\]\(([^)]*)\)", text)
