@@ -114,6 +114,13 @@ def _fig_loglog(res, key, ylabel, title, path, scale=1.0):
     if not drawn:
         plt.close(fig)
         return None
+    # runs that did not finish: a cross at the top of the plot over their size
+    for sysname, label in (("cdt3", "cdt3"), ("tetgen", "TetGen 1.5 -pO0")):
+        xs = sorted(x["triangles"] for x in res if x["triangles"] and x[sysname] and not _ok(x[sysname]))
+        if xs:
+            ax.plot(xs, [0.97] * len(xs), linestyle="none", marker="x", markersize=8, markeredgewidth=2,
+                    color=plots._color(sysname), transform=ax.get_xaxis_transform(), clip_on=False,
+                    label="%s did not finish (%d)" % (label, len(xs)))
     ax.set_xlabel("input triangles")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
