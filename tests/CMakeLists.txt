@@ -16,3 +16,4 @@ add_subdirectory(e2e)
 # The scale bench's RESULTS.md section (scripts/report/large.py) on a hand-made bench output.
 cdt3_script_test(report_large scripts/report/tests/test_large.sh)
 add_subdirectory(oracle)
+cdt3_script_test(layering tests/layering.sh)

@@ -1,2 +1,2 @@
 # carve module: the domain (exterior, volume holes, regions) and the output mesh.
-target_sources(cdt3 PRIVATE cv_carve.c cv_output.c)
+cdt3_module(carve DEPS ct SOURCES cv_carve.c cv_output.c)

@@ -14,7 +14,7 @@
 #ifndef CDT3_CARVE_H
 #define CDT3_CARVE_H
 
-#include "../facets/recover.h"
+#include "ct.h"
 
 typedef struct cv_result {
   uint8_t *keep;      /* per tet slot of T: 1 kept */
@@ -23,12 +23,13 @@ typedef struct cv_result {
   uint64_t removed_exterior, removed_holes;
 } cv_result;
 
-/* Decides the domain on T (constraint bits = subfaces), then checks that the
- * kept tets form a CDT (every face between two kept tets that is no subface
- * locally Delaunay, exact): offending faces get Lawson flips (T changes, the
- * domain is recomputed); CDT3_EFAIL when some remain. Events carve.*.
+/* Decides the domain on c's T (constraint bits = subfaces), then checks, as a
+ * guard, that the kept tets form a CDT (every face between two kept tets that
+ * is no subface locally Delaunay, exact): CDT3_EFAIL naming the first
+ * offending face when one is not (facet recovery keeps that invariant, so
+ * this never fires on a correct run). c is not changed. Events carve.*.
  * On success the caller frees res with cv_result_free. */
-cdt3_status cv_carve(fr_state *fr, const cdt3_options *opt, cv_result *res);
+cdt3_status cv_carve(const ct *c, const cdt3_options *opt, cv_result *res);
 void cv_result_free(cdt3_ctx *ctx, cv_result *res);
 
 /* The output mesh: all input points in order, then the Steiner points used
@@ -37,6 +38,6 @@ void cv_result_free(cdt3_ctx *ctx, cv_result *res);
  * triangle) with its lowest input facet id and marker; every subsegment on a
  * kept tet with its segment's marker. Fills st's tets, points_out and
  * steiner_* counts. */
-cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_stats *st);
+cdt3_status cv_output(const ct *c, const cv_result *res, cdt3_mesh **out, cdt3_stats *st);
 
 #endif

@@ -2,18 +2,19 @@
  * never cross a subface (a face whose constraint bit is set). */
 #include "carve.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* Floods from tet t0 across non-constraint faces over finite tets whose mark
  * is `from`, setting them to `to`; returns how many changed. */
 static uint64_t flood(cdt3_ctx *ctx, const dt_tess *T, uint8_t *mark, uint32_t t0, uint8_t from,
-                      uint8_t to, fr_vec *stack, cdt3_status *err) {
+                      uint8_t to, ct_vec *stack, cdt3_status *err) {
   uint64_t n = 0;
   if (dt_is_ghost(T, t0) || mark[t0] != from) return 0;
   stack->n = 0;
   mark[t0] = to;
-  if (fr_push(ctx, stack, t0)) {
+  if (ct_push(ctx, stack, t0)) {
     *err = CDT3_ELIMIT;
     return 0;
   }
@@ -25,14 +26,18 @@ static uint64_t flood(cdt3_ctx *ctx, const dt_tess *T, uint8_t *mark, uint32_t t
       uint32_t u = dt_nbr(T, t, i);
       if (dt_is_ghost(T, u) || mark[u] != from) continue;
       mark[u] = to;
-      if (fr_push(ctx, stack, u)) {
-        *err = CDT3_ELIMIT;
+      if (ct_push(ctx, stack, u)) {
+        *err = CDT3_ENOMEM;
         return n;
       }
     }
   }
   return n;
 }
+
+/* Point location and edge look-ups only move T's walk start and its random
+ * walk state; they do not change the tetrahedralization. */
+static dt_tess *lookup_T(const ct *c) { return (dt_tess *)(uintptr_t)&c->T; }
 
 void cv_result_free(cdt3_ctx *ctx, cv_result *res) {
   core_free(ctx, res->keep);
@@ -81,11 +86,11 @@ static cdt3_status closed_surface(cdt3_ctx *ctx, const plc_prep *pp, int *closed
 }
 
 /* res->keep (allocated here), res->hull and the removal counts: the domain
- * floods of the file comment. quiet: no warning (a recomputation). */
-static cdt3_status domain(fr_state *fr, const cdt3_options *opt, cv_result *res, fr_vec *stack, int quiet) {
-  cdt3_ctx *ctx = fr->ctx;
-  dt_tess *T = fr->T;
-  const cdt3_plc *plc = fr->pp->plc;
+ * floods of the file comment. */
+static cdt3_status domain(const ct *c, const cdt3_options *opt, cv_result *res, ct_vec *stack) {
+  cdt3_ctx *ctx = c->ctx;
+  dt_tess *T = lookup_T(c);
+  const cdt3_plc *plc = c->pp->plc;
   core_free(ctx, res->keep);
   res->hull = 0;
   res->removed_exterior = res->removed_holes = 0;
@@ -110,10 +115,9 @@ static cdt3_status domain(fr_state *fr, const cdt3_options *opt, cv_result *res,
     }
     int closed = 0;
     if (!err && res->removed_exterior + res->removed_holes == nfinite)
-      err = closed_surface(ctx, fr->pp, &closed);
+      err = closed_surface(ctx, c->pp, &closed);
     if (!err && closed && res->removed_exterior + res->removed_holes == nfinite)
-      /* the hull would be a mesh of some other PLC: refuse (seen on perturbed
-       * nearly invalid inputs, issue 7) */
+      /* the hull would be a mesh of some other PLC: refuse */
       return core_error(ctx, CDT3_EFAIL,
                         "%s: the facets form a closed surface, but the recovered subfaces enclose "
                         "no volume (a subface is missing); no mesh written",
@@ -124,8 +128,7 @@ static cdt3_status domain(fr_state *fr, const cdt3_options *opt, cv_result *res,
         if (!dt_is_dead(T, t) && !dt_is_ghost(T, t)) keep[t] = 1;
       res->hull = 1;
       core_event_set(ctx, "carve.no_volume", 1);
-      if (!quiet)
-        core_log(ctx, 0,
+      core_log(ctx, 0,
                "%s: the facets enclose no volume; keeping the convex hull's tetrahedralization "
                "with the facets as internal constraints",
                plc->name[0] ? plc->name : "<plc>");
@@ -136,46 +139,38 @@ static cdt3_status domain(fr_state *fr, const cdt3_options *opt, cv_result *res,
   return err;
 }
 
-/* The kept tets must form a CDT: every face between two kept tets that is no
- * subface locally Delaunay. Phase 3 restores that with Lawson flips, which
- * can leave a face no 2-3/3-2 flip repairs; such a mesh is no CDT, so it is
- * repaired once more here from every offending face and, failing that,
- * refused -- never written as if it were one. */
-static cdt3_status check_cdt(fr_state *fr, const cdt3_options *opt, cv_result *res, fr_vec *stack) {
-  cdt3_ctx *ctx = fr->ctx;
-  uint32_t first[3];
-  uint64_t bad = fr_delaunay_count(fr, res->keep, first);
-  for (int round = 0; bad && round < 3; round++) {
-    core_event_add(ctx, "carve.delaunay_repair_rounds", 1);
-    cdt3_status err = fr_delaunay_repair(fr, res->keep);
-    if (!err) err = domain(fr, opt, res, stack, 1);
-    if (err) return err;
-    bad = fr_delaunay_count(fr, res->keep, first);
-  }
+/* The guard: the kept tets must form a CDT (every face between two kept tets
+ * that is no subface locally Delaunay). Facet recovery keeps every such face
+ * locally Delaunay at each step; a mesh that is no CDT is refused, never
+ * written as if it were one. */
+static cdt3_status check_cdt(const ct *c, const cv_result *res) {
+  cdt3_ctx *ctx = c->ctx;
+  ct_witness w;
+  uint64_t bad = ct_count_nondelaunay(c, res->keep, &w);
   if (!bad) return CDT3_OK;
   core_event_set(ctx, "carve.non_delaunay_faces", bad);
-  uint32_t one = (uint32_t)fr->pp->plc->firstnumber;
+  uint32_t one = (uint32_t)c->pp->plc->firstnumber;
   return core_error(ctx, CDT3_EFAIL,
                     "%s: facet recovery left %llu interior faces that are not locally Delaunay "
                     "(first: %u-%u-%u); the mesh would not be a constrained Delaunay tetrahedralization",
-                    fr->pp->plc->name[0] ? fr->pp->plc->name : "<plc>", (unsigned long long)bad,
-                    first[0] + one, first[1] + one, first[2] + one);
+                    c->pp->plc->name[0] ? c->pp->plc->name : "<plc>", (unsigned long long)bad,
+                    w.v[0] + one, w.v[1] + one, w.v[2] + one);
 }
 
-cdt3_status cv_carve(fr_state *fr, const cdt3_options *opt, cv_result *res) {
-  cdt3_ctx *ctx = fr->ctx;
-  dt_tess *T = fr->T;
-  const cdt3_plc *plc = fr->pp->plc;
+cdt3_status cv_carve(const ct *c, const cdt3_options *opt, cv_result *res) {
+  cdt3_ctx *ctx = c->ctx;
+  dt_tess *T = lookup_T(c);
+  const cdt3_plc *plc = c->pp->plc;
   memset(res, 0, sizeof *res);
-  fr_vec stack = {0};
-  cdt3_status err = domain(fr, opt, res, &stack, 0);
-  if (!err) err = check_cdt(fr, opt, res, &stack);
+  ct_vec stack = {0};
+  cdt3_status err = domain(c, opt, res, &stack);
+  if (!err) err = check_cdt(c, res);
   size_t nt = (size_t)T->ntets + 1;
   uint8_t *keep = res->keep;
   if (!err && plc->nregions) {
     res->attr = core_calloc(ctx, nt, sizeof(double));
     uint8_t *seen = core_calloc(ctx, nt, 1);
-    if (!res->attr || !seen) err = CDT3_ELIMIT;
+    if (!res->attr || !seen) err = CDT3_ENOMEM;
     for (uint32_t t = 0; !err && t < T->ntets; t++) seen[t] = keep[t];
     for (uint32_t r = 0; !err && r < plc->nregions; r++) {
       uint32_t t;
@@ -189,7 +184,7 @@ cdt3_status cv_carve(fr_state *fr, const cdt3_options *opt, cv_result *res) {
     }
     core_free(ctx, seen);
   }
-  fr_vec_free(ctx, &stack);
+  ct_vec_free(ctx, &stack);
   if (err) {
     cv_result_free(ctx, res);
     return err;

@@ -3,56 +3,54 @@
  * kept tet uses (unused ones -- on facets outside the domain -- are dropped),
  * kept tets, subfaces, subsegments. */
 #include "carve.h"
-#include "../core/mesh.h"
+#include "mesh.h"
 
+#include <stdint.h>
 #include <string.h>
 
-/* 1 when some tet around the edge ab (an edge of T) is kept. */
-static int edge_kept(fr_state *fr, const cv_result *res, uint32_t a, uint32_t b) {
-  dt_tess *T = fr->T;
-  uint32_t t;
-  int ia, ib;
-  if (!dt_find_edge(T, a, b, &t, &ia, &ib)) return 0;
-  uint32_t n = dt_edge_ring(T, t, ia, ib, fr->tmp.a, (uint32_t)fr->tmp.cap);
-  if (n > fr->tmp.cap) {
-    if (core_grow(fr->ctx, (void **)&fr->tmp.a, &fr->tmp.cap, n, sizeof(uint32_t))) return -1;
-    n = dt_edge_ring(T, t, ia, ib, fr->tmp.a, (uint32_t)fr->tmp.cap);
-  }
+/* 1 when some tet around the edge ab (an edge of T) is kept; -1 out of
+ * memory. Edge look-ups only move T's walk start (see cv_carve.c). */
+static int edge_kept(const ct *c, const cv_result *res, ct_vec *ring, uint32_t a, uint32_t b) {
+  uint32_t n;
+  int g = ct_ring((ct *)(uintptr_t)c, a, b, ring, &n);
+  if (g <= 0) return g;
   for (uint32_t k = 0; k < n; k++)
-    if (res->keep[fr->tmp.a[k]]) return 1;
+    if (res->keep[ring->a[k]]) return 1;
   return 0;
 }
 
-cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_stats *st) {
-  cdt3_ctx *ctx = fr->ctx;
-  dt_tess *T = fr->T;
-  const plc_prep *pp = fr->pp;
-  const fr_surf *S = &fr->surf;
+cdt3_status cv_output(const ct *c, const cv_result *res, cdt3_mesh **out, cdt3_stats *st) {
+  cdt3_ctx *ctx = c->ctx;
+  dt_tess *T = (dt_tess *)(uintptr_t)&c->T;
+  const plc_prep *pp = c->pp;
+  const ct_surf *S = &c->surf;
+  const ct_segs *G = &c->segs;
+  ct_vec ring = {0};
   *out = NULL;
   /* new ids: inputs keep theirs, used Steiner points follow in order */
   uint32_t np = T->npoints, ni = T->ninput;
   uint32_t *nid = core_malloc(ctx, ((size_t)np + 1) * sizeof(uint32_t));
-  if (!nid) return CDT3_ELIMIT;
-  for (uint32_t v = 0; v < np; v++) nid[v] = v < ni ? v : FR_NONE;
+  if (!nid) return CDT3_ENOMEM;
+  for (uint32_t v = 0; v < np; v++) nid[v] = v < ni ? v : CT_NONE;
   uint32_t ntet = 0;
   for (uint32_t t = 0; t < T->ntets; t++) {
     if (!res->keep[t]) continue;
     ntet++;
-    for (int c = 0; c < 4; c++) {
-      uint32_t v = T->vert[4 * (size_t)t + c];
+    for (int j = 0; j < 4; j++) {
+      uint32_t v = T->vert[4 * (size_t)t + j];
       if (v >= ni) nid[v] = 0; /* a used Steiner point: numbered below */
     }
   }
   uint32_t nout = ni;
   for (uint32_t v = ni; v < np; v++)
-    if (nid[v] != FR_NONE) nid[v] = nout++;
+    if (nid[v] != CT_NONE) nid[v] = nout++;
   /* faces */
   uint32_t nface = 0, nedge = 0;
   uint8_t *fkeep = core_calloc(ctx, (size_t)S->n + 1, 1);
-  uint8_t *ekeep = core_calloc(ctx, (size_t)fr->segs.n + 1, 1);
-  cdt3_status err = fkeep && ekeep ? CDT3_OK : CDT3_ELIMIT;
+  uint8_t *ekeep = core_calloc(ctx, (size_t)G->n + 1, 1);
+  cdt3_status err = fkeep && ekeep ? CDT3_OK : CDT3_ENOMEM;
   for (uint32_t s = 0; !err && s < S->n; s++) {
-    if (S->fl[s] & FR_S_DEAD) continue;
+    if (S->fl[s] & CT_S_DEAD) continue;
     const uint32_t *v = S->v + 3 * (size_t)s;
     uint32_t t;
     int i;
@@ -66,16 +64,17 @@ cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_
   if (!err && res->hull)
     for (uint32_t g = 0; g < T->ntets; g++)
       if (!dt_is_dead(T, g) && dt_is_ghost(T, g) &&
-          fr_surf_find(S, T->vert[4 * (size_t)g], T->vert[4 * (size_t)g + 1], T->vert[4 * (size_t)g + 2]) == FR_NONE)
+          ct_surf_find(S, T->vert[4 * (size_t)g], T->vert[4 * (size_t)g + 1], T->vert[4 * (size_t)g + 2]) == CT_NONE)
         nhull++;
-  for (uint32_t e = 0; !err && e < fr->segs.n; e++) {
-    if (fr->segs.dead[e]) continue;
-    int k = res->hull ? 1 : edge_kept(fr, res, fr->segs.ab[2 * (size_t)e], fr->segs.ab[2 * (size_t)e + 1]);
-    if (k < 0) err = CDT3_ELIMIT;
+  for (uint32_t e = 0; !err && e < G->n; e++) {
+    if (G->flags[e] & CT_SEG_DEAD) continue;
+    int k = res->hull ? 1 : edge_kept(c, res, &ring, G->ab[2 * (size_t)e], G->ab[2 * (size_t)e + 1]);
+    if (k < 0) err = CDT3_ENOMEM;
     if (k > 0) ekeep[e] = 1, nedge++;
   }
   cdt3_mesh *m = err ? NULL : mesh_new(ctx, nout, ntet, nface + nhull, nedge, res->attr != NULL);
-  if (!err && !m) err = CDT3_ELIMIT;
+  if (!err && !m) err = CDT3_ENOMEM;
+  ct_vec_free(ctx, &ring);
   if (err) {
     core_free(ctx, nid);
     core_free(ctx, fkeep);
@@ -119,9 +118,9 @@ cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_
   uint64_t kinds[4] = {0, 0, 0, 0};
   for (uint32_t v = 0; v < np; v++) {
     uint32_t w = nid[v];
-    if (w == FR_NONE) continue;
+    if (w == CT_NONE) continue;
     memcpy(m->xyz + 3 * (size_t)w, dt_point(T, v), 3 * sizeof(double));
-    uint8_t kd = fr_point_kind(fr, v);
+    uint8_t kd = ct_kind(c, v);
     m->kind[w] = kd;
     m->point_marker[w] = v < ni ? pp->plc->point_marker[v] : 0;
     if (v >= ni) kinds[kd & 3]++;
@@ -129,7 +128,7 @@ cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_
   uint32_t k = 0;
   for (uint32_t t = 0; t < T->ntets; t++) {
     if (!res->keep[t]) continue;
-    for (int c = 0; c < 4; c++) m->tet[4 * (size_t)k + c] = nid[T->vert[4 * (size_t)t + c]];
+    for (int j = 0; j < 4; j++) m->tet[4 * (size_t)k + j] = nid[T->vert[4 * (size_t)t + j]];
     if (m->tet_region) m->tet_region[k] = res->attr[t];
     k++;
   }
@@ -137,7 +136,7 @@ cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_
   for (uint32_t s = 0; s < S->n; s++) {
     if (!fkeep[s]) continue;
     uint32_t f = S->fct[s];
-    for (int c = 0; c < 3; c++) m->face[3 * (size_t)k + c] = nid[S->v[3 * (size_t)s + c]];
+    for (int j = 0; j < 3; j++) m->face[3 * (size_t)k + j] = nid[S->v[3 * (size_t)s + j]];
     m->face_facet[k] = (int32_t)pp->fct_in[pp->fct_in_start[f]];
     m->face_marker[k] = pp->fct_marker[f];
     k++;
@@ -146,18 +145,18 @@ cdt3_status cv_output(fr_state *fr, const cv_result *res, cdt3_mesh **out, cdt3_
     for (uint32_t g = 0; g < T->ntets; g++) {
       if (dt_is_dead(T, g) || !dt_is_ghost(T, g)) continue;
       const uint32_t *v = T->vert + 4 * (size_t)g;
-      if (fr_surf_find(S, v[0], v[1], v[2]) != FR_NONE) continue;
-      for (int c = 0; c < 3; c++) m->face[3 * (size_t)k + c] = nid[v[c]];
+      if (ct_surf_find(S, v[0], v[1], v[2]) != CT_NONE) continue;
+      for (int j = 0; j < 3; j++) m->face[3 * (size_t)k + j] = nid[v[j]];
       m->face_facet[k] = -1;
       m->face_marker[k] = 0;
       k++;
     }
   k = 0;
-  for (uint32_t e = 0; e < fr->segs.n; e++) {
+  for (uint32_t e = 0; e < G->n; e++) {
     if (!ekeep[e]) continue;
-    m->edge[2 * (size_t)k] = nid[fr->segs.ab[2 * (size_t)e]];
-    m->edge[2 * (size_t)k + 1] = nid[fr->segs.ab[2 * (size_t)e + 1]];
-    m->edge_marker[k] = pp->seg_marker[fr->segs.seg[e]];
+    m->edge[2 * (size_t)k] = nid[G->ab[2 * (size_t)e]];
+    m->edge[2 * (size_t)k + 1] = nid[G->ab[2 * (size_t)e + 1]];
+    m->edge_marker[k] = pp->seg_marker[G->seg[e]];
     k++;
   }
   core_free(ctx, nid);

@@ -360,12 +360,12 @@ static cdt3_status check_and_flag(cl_state *st, work *w) {
   for (size_t k = 0; k < w->all.n; k++)
     if (cl_hash_get(&w->hx, w->all.a[k], CL_NONE - 1, CL_NONE - 1) == CL_NONE)
       return fail(st, "the retetrahedralized cavity would lose point %u", ID(w->all.a[k]));
-  const seg_sub *S = &st->ss->sub;
+  const ct_segs *S = st->ss->sub;
   for (size_t k = 0; k < st->cav.n; k++) {
     const uint32_t *q = T->vert + 4 * (size_t)st->cav.a[k];
     for (int e = 0; e < 6; e++) {
-      uint32_t a = q[E[e][0]], b = q[E[e][1]], i = seg_sub_find(S, a, b);
-      if (i == PLC_NONE || (S->flags[i] & SEG_DEAD)) continue;
+      uint32_t a = q[E[e][0]], b = q[E[e][1]], i = ct_seg_find(S, a, b);
+      if (i == PLC_NONE || (S->flags[i] & CT_SEG_DEAD)) continue;
       if (cl_hash_get(&w->hx, a < b ? a : b, a < b ? b : a, CL_NONE - 1) == CL_NONE)
         return fail(st, "the retetrahedralized cavity would lose the subsegment %u-%u", ID(a), ID(b));
     }

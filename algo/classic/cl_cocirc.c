@@ -213,7 +213,7 @@ static cdt3_status round_facet(cl_state *st, uint32_t f, cl_vec *log, cl_vec *pt
                      cl_facet_name(st, f, nm, sizeof nm));
       break;
     }
-    if ((r = fct_cdt_insert(c, res.vid, xyz + 3 * k)) || (r = cl_set_kind(st, res.vid, CDT3_POINT_FACET))) break;
+    if ((r = fct_cdt_insert(c, res.vid, xyz + 3 * k)) || (r = ct_set_prov(st->c, res.vid, CDT3_POINT_FACET, f))) break;
     st->n_fct_steiner++;
     (*added)++;
   }

@@ -32,7 +32,6 @@ static void cl_free(cl_state *st) {
   cdt3_ctx *ctx = st->ctx;
   if (!ctx) return;
   core_free(ctx, st->acute);
-  core_free(ctx, st->kind);
   core_free(ctx, st->sv);
   core_free(ctx, st->sfct);
   core_free(ctx, st->sdone);
@@ -60,6 +59,26 @@ static cdt3_status phase2(cl_state *st) {
   return r;
 }
 
+/* The recovered subfaces go into the ct's store (every one a constraint
+ * face of T), for carving and the output. */
+static cdt3_status publish_subfaces(cl_state *cs) {
+  ct *c = cs->c;
+  cdt3_status r = CDT3_OK;
+  for (uint32_t f = 0; f < cs->fs->n; f++) {
+    const fct_cdt *cd = cs->fs->cdt[f];
+    ct_surf_set_proj(c, f, cd->ku, cd->kv);
+  }
+  for (uint32_t s = 0; !r && s < cs->nsub; s++) {
+    const uint32_t *v = cs->sv + 3 * (size_t)s;
+    uint32_t id;
+    r = ct_surf_add(c, cs->sfct[s], v[0], v[1], v[2], &id);
+    if (!r && !ct_surf_mark(c, id))
+      r = core_error(cs->ctx, CDT3_EFAIL, "classic: subface %u-%u-%u is no face after facet recovery (internal error)",
+                     v[0], v[1], v[2]);
+  }
+  return r;
+}
+
 /* Facet recovery, then carving and the output mesh. */
 static cdt3_status facets_and_carve(cl_state *cs, const cdt3_options *o, cdt3_mesh **out, cdt3_stats *st) {
   double t3 = core_now();
@@ -67,25 +86,17 @@ static cdt3_status facets_and_carve(cl_state *cs, const cdt3_options *o, cdt3_me
   if (!status) status = fct_set_complete(cs->fs);
   for (uint32_t f = 0; !status && f < cs->fs->n; f++) status = cl_flip_inplane(cs, cs->fs->cdt[f], NULL);
   if (!status) status = cl_recover_facets(cs);
+  if (!status) status = publish_subfaces(cs);
   st->time_facets = core_now() - t3;
   if (!status) status = core_phase(cs->ctx, "carve");
   if (status) return status;
   double t4 = core_now();
-  fr_state fr;
-  status = fr_init(&fr, cs->pp, cs->fs, cs->ss, cs->T, o);
-  if (status) return status;
-  /* fr_init takes every Steiner point for a segment point: give facet points their kind */
-  for (uint32_t v = cs->T->ninput; v < cs->T->npoints; v++) {
-    size_t k = (size_t)(v - cs->T->ninput);
-    if (k < cs->cap_kind && k < fr.cap_kind) fr.kind[k] = cs->kind[k];
-  }
   cv_result cv;
-  status = cv_carve(&fr, o, &cv);
+  status = cv_carve(cs->c, o, &cv);
   if (!status) {
-    status = cv_output(&fr, &cv, out, st);
+    status = cv_output(cs->c, &cv, out, st);
     cv_result_free(cs->ctx, &cv);
   }
-  fr_free(&fr);
   st->time_carve = core_now() - t4;
   return status;
 }
@@ -96,10 +107,10 @@ cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_opt
   o.merge = 0; /* the classic algorithm has no facet merging */
   plc_prep *pp = NULL;
   fct_set *fs = NULL;
-  dt_tess T;
-  int have_dt = 0;
+  ct c;
   seg_state ss;
   cl_state cs;
+  memset(&c, 0, sizeof c);
   memset(&ss, 0, sizeof ss);
   memset(&cs, 0, sizeof cs);
   *out = NULL;
@@ -111,23 +122,19 @@ cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_opt
   if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {
     double t1 = core_now();
-    status = dt_init(&T, ctx, plc->xyz, plc->npoints, o.seed);
-    have_dt = !status;
-    if (!status && pp->ndup) status = dt_set_skip(&T, pp->rep); /* merged points are no vertex */
-    dt_build_opt bo = {o.threads > 0 ? o.threads : 1};
-    if (!status) status = dt_build(&T, &bo);
-    if (!status) status = dt_vmap_build(&T);
+    status = ct_init(&c, pp, fs, o.seed); /* c owns fs from here */
+    fs = NULL;
+    if (!status) status = ct_delaunay(&c, NULL, o.threads);
     st->time_delaunay = core_now() - t1;
     status = core_error_prefix(ctx, status, plc->name);
   }
   if (!status) status = core_phase(ctx, "segments");
   if (!status) {
     double t2 = core_now();
-    cdt3_options so = o;
-    so.max_steiner = 0; /* the total is checked here, segment and facet points together */
-    status = seg_state_init(&ss, pp, fs, &T, &so);
+    /* the total is checked here, segment and facet points together */
+    status = seg_state_init(&ss, &c, NULL);
     if (!status) {
-      cs.ctx = ctx, cs.pp = pp, cs.fs = fs, cs.T = &T, cs.ss = &ss;
+      cs.ctx = ctx, cs.c = &c, cs.pp = pp, cs.fs = c.fs, cs.T = &c.T, cs.ss = &ss;
       core_rng_seed(&cs.rng, o.seed ^ 0xc1a551c1a551ull);
       cs.max_steiner = o.max_steiner;
       cs.bound = 100 * ((uint64_t)pp->npoints + pp->nsegs) + 100000;
@@ -145,7 +152,7 @@ cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_opt
   if (cs.ctx) report(&cs);
   cl_free(&cs);
   seg_state_free(&ss);
-  if (have_dt) dt_free(&T);
+  ct_free(&c);
   fct_set_free(fs);
   plc_prep_free(pp);
   return status;

@@ -238,9 +238,9 @@ static cdt3_status check_done(cl_state *st) {
                         cl_facet_name(st, st->sfct[s], nm, sizeof nm), v[0], v[1], v[2]);
     }
   }
-  seg_sub *S = &st->ss->sub;
+  ct_segs *S = st->ss->sub;
   for (uint32_t i = 0; i < S->n; i++) {
-    if (S->flags[i] & SEG_DEAD) continue;
+    if (S->flags[i] & CT_SEG_DEAD) continue;
     if (!has_edge(st, S->ab[2 * (size_t)i], S->ab[2 * (size_t)i + 1]))
       return core_error(st->ctx, CDT3_EFAIL, "classic: subsegment %u-%u is missing after facet recovery (internal error)",
                         S->ab[2 * (size_t)i], S->ab[2 * (size_t)i + 1]);

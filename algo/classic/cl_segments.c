@@ -71,11 +71,11 @@ cdt3_status cl_acute_init(cl_state *st) {
 
 static cdt3_status push_sub(cl_state *st, uint32_t i) {
   seg_state *ss = st->ss;
-  if (ss->sub.flags[i] & (SEG_QUEUED | SEG_DEAD)) return CDT3_OK;
+  if (ss->sub->flags[i] & (CT_SEG_QUEUED | CT_SEG_DEAD)) return CDT3_OK;
   if (core_grow(st->ctx, (void **)&ss->stack, &ss->cap_stack, ss->nstack + 1, sizeof(uint32_t)))
     return CDT3_ELIMIT;
   ss->stack[ss->nstack++] = i;
-  ss->sub.flags[i] |= SEG_QUEUED;
+  ss->sub->flags[i] |= CT_SEG_QUEUED;
   return CDT3_OK;
 }
 
@@ -86,10 +86,10 @@ static int has_edge(cl_state *st, uint32_t a, uint32_t b) {
 }
 
 cdt3_status cl_seg_queue_missing(cl_state *st) {
-  seg_sub *S = &st->ss->sub;
+  ct_segs *S = st->ss->sub;
   cdt3_status r = CDT3_OK;
   for (uint32_t i = 0; !r && i < S->n; i++)
-    if (!(S->flags[i] & SEG_DEAD) && !has_edge(st, S->ab[2 * (size_t)i], S->ab[2 * (size_t)i + 1]))
+    if (!(S->flags[i] & CT_SEG_DEAD) && !has_edge(st, S->ab[2 * (size_t)i], S->ab[2 * (size_t)i + 1]))
       r = push_sub(st, i);
   return r;
 }
@@ -137,7 +137,7 @@ static const char *vname(const cl_state *st, uint32_t v, char *buf, size_t n) {
 
 static cdt3_status seg_fail(cl_state *st, uint32_t i, const char *what) {
   char w[300], n1[64], n2[64];
-  seg_sub *S = &st->ss->sub;
+  ct_segs *S = st->ss->sub;
   plc_where(st->pp->plc, st->pp->seg_line[S->seg[i]], w, sizeof w);
   return core_error(st->ctx, CDT3_EFAIL, "%s: classic: segment recovery: subsegment %s-%s: %s", w,
                     vname(st, S->ab[2 * (size_t)i], n1, sizeof n1), vname(st, S->ab[2 * (size_t)i + 1], n2, sizeof n2),
@@ -200,7 +200,7 @@ static int same_point(const double *p, const double *q) { return p[0] == q[0] &&
 
 /* Recovers subsegment i, popped from the queue. */
 static cdt3_status recover_one(cl_state *st, uint32_t i) {
-  seg_sub *S = &st->ss->sub;
+  ct_segs *S = st->ss->sub;
   dt_tess *T = st->T;
   uint32_t a = S->ab[2 * (size_t)i], b = S->ab[2 * (size_t)i + 1], ref;
   if (has_edge(st, a, b)) return CDT3_OK;
@@ -236,10 +236,10 @@ static cdt3_status recover_one(cl_state *st, uint32_t i) {
   }
   if ((r = cl_steiner_check(st, "segment recovery"))) return r;
   uint32_t v;
-  if ((r = seg_split(st->ss, i, p, &v))) return r;
+  if ((r = seg_split(st->ss, i, p, &v))) return r; /* provenance: a segment point */
   st->rule[rule]++;
   st->n_seg_steiner++;
-  return cl_set_kind(st, v, CDT3_POINT_SEGMENT);
+  return CDT3_OK;
 }
 
 cdt3_status cl_seg_recover(cl_state *st) {
@@ -248,8 +248,8 @@ cdt3_status cl_seg_recover(cl_state *st) {
   while (!r) {
     while (!r && ss->nstack) {
       uint32_t i = ss->stack[--ss->nstack];
-      ss->sub.flags[i] &= (uint8_t)~SEG_QUEUED;
-      if (!(ss->sub.flags[i] & SEG_DEAD)) r = recover_one(st, i);
+      ss->sub->flags[i] &= (uint8_t)~CT_SEG_QUEUED;
+      if (!(ss->sub->flags[i] & CT_SEG_DEAD)) r = recover_one(st, i);
     }
     if (!r) r = cl_seg_queue_missing(st);
     if (!r && !ss->nstack) break;

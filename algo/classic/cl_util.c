@@ -1,5 +1,5 @@
 /* cl_util.c -- small containers of the classic mode (vectors, a hash of
- * triples, stamps), naming, point kinds and the Steiner bounds. */
+ * triples, stamps), naming and the Steiner bounds. */
 #include "classic.h"
 
 #include <stdio.h>
@@ -116,17 +116,6 @@ const char *cl_facet_name(const cl_state *st, uint32_t f, char *buf, size_t n) {
   snprintf(buf, n, "classic: facet %u (%s)", pp->fct_in[pp->fct_in_start[f]] + (uint32_t)pp->plc->firstnumber,
            plc_where(pp->plc, pp->fct_line[f], w, sizeof w));
   return buf;
-}
-
-cdt3_status cl_set_kind(cl_state *st, uint32_t v, uint8_t kind) {
-  size_t k = (size_t)(v - st->T->ninput);
-  if (k >= st->cap_kind) {
-    size_t old = st->cap_kind;
-    if (core_grow(st->ctx, (void **)&st->kind, &st->cap_kind, k + 1, 1)) return CDT3_ELIMIT;
-    memset(st->kind + old, CDT3_POINT_SEGMENT, st->cap_kind - old);
-  }
-  st->kind[k] = kind;
-  return CDT3_OK;
 }
 
 cdt3_status cl_steiner_check(cl_state *st, const char *what) {

@@ -22,12 +22,13 @@
  *     REFINEREGION, no facet Steiner points in this phase: where the one-plane
  *     classification is inconsistent (warped facets) or no crossing tetrahedra
  *     exist, the run fails with CDT3_EFAIL and a message naming the facet.
- * Carving and output are those of algo/carve.
+ * Carving and output are those of algo/carve, on the same ct (ct.h).
  */
 #ifndef CDT3_CLASSIC_H
 #define CDT3_CLASSIC_H
 
-#include "../carve/carve.h"
+#include "carve.h"
+#include "segrec.h"
 
 #define CL_NONE UINT32_MAX
 
@@ -56,16 +57,15 @@ enum { CL_RULE_SPHERE, CL_RULE_PROJECTION, CL_RULE_MIDPOINT, CL_NRULES };
 
 typedef struct cl_state {
   cdt3_ctx *ctx;
+  ct *c;              /* the constrained tetrahedralization (not owned) */
   const plc_prep *pp; /* prepared without merging */
-  fct_set *fs;        /* facet triangulations, kept in step with T */
-  dt_tess *T;         /* the tetrahedralization */
-  seg_state *ss;      /* subsegments and the split machinery of phase 2 */
+  fct_set *fs;        /* c->fs: facet triangulations, kept in step with T */
+  dt_tess *T;         /* &c->T */
+  seg_state *ss;      /* phase 2's split machinery on c */
   core_rng rng;       /* the perturbations (seeded from the run seed) */
   uint64_t max_steiner; /* --max-steiner (0: none) */
   uint64_t bound;       /* internal bound on Steiner points */
   uint8_t *acute;       /* per input point: two segments meet under 89 degrees */
-  uint8_t *kind;        /* per Steiner point (id - ninput): cdt3_point_kind */
-  size_t cap_kind;
   /* counters, reported as events classic.* */
   uint64_t n_seg_steiner, rule[CL_NRULES], n_seg_missing, n_fct_steiner, n_cocirc_rounds,
       n_flips, n_flip_capped, n_subfaces, n_present, n_regions, n_cavities, n_enlarged,
@@ -110,8 +110,6 @@ static inline void cl_set(cl_stamp *m, uint32_t i) { m->s[i] = m->epoch; }
 void cl_stamp_free(cdt3_ctx *ctx, cl_stamp *m);
 /* "classic: facet F (NAME:LINE)" of facet f, ids as in the file. */
 const char *cl_facet_name(const cl_state *st, uint32_t f, char *buf, size_t n);
-/* Records the kind of new Steiner point v (id >= T->ninput). */
-cdt3_status cl_set_kind(cl_state *st, uint32_t v, uint8_t kind);
 /* CDT3_ELIMIT when one more Steiner point would pass --max-steiner or the
  * internal bound (what: the phase, for the message). */
 cdt3_status cl_steiner_check(cl_state *st, const char *what);

@@ -2,7 +2,7 @@
  * perturbs a PLC's coordinates, keeping its connectivity (algo/perturb). */
 #include "cli.h"
 
-#include "../perturb/perturb.h"
+#include "perturb.h"
 
 #include <stdio.h>
 #include <string.h>

@@ -1,2 +1,3 @@
-target_sources(cdt3 PRIVATE ctx.c fileio.c mesh.c pipeline.c stats.c)
+# core module: context, accounted allocator, errors, events, mesh container, stats, files.
+cdt3_module(core SOURCES ctx.c fileio.c mesh.c stats.c)
 cdt3_test(test_core SOURCES tests/test_core.c)

@@ -19,7 +19,8 @@ struct cdt3_ctx {
   char err[CORE_ERRLEN];
   cdt3_log_fn log;
   void *log_ud;
-  int mute_warnings;           /* drop level-0 lines (a rerun repeating phases that warned) */
+  int mute_warnings;           /* drop level-0 lines */
+  int oom;                     /* an allocation failed since the last core_oom_clear */
   cdt3_tmpfile_fn tmp_hook;    /* observer of temporary output files (fileio.c) */
   void *tmp_ud;
   cdt3_progress_fn progress;   /* cdt3_options.progress during cdt3_tetrahedralize, else NULL */
@@ -41,6 +42,15 @@ void *core_calloc(cdt3_ctx *ctx, size_t count, size_t size); /* overflow-checked
 /* Resizes p (NULL allocates); on failure p is untouched and still owned by the caller. */
 void *core_realloc(cdt3_ctx *ctx, void *p, size_t n);
 void core_free(cdt3_ctx *ctx, void *p);
+/* A copy of the n bytes at src (at least one byte is allocated), or NULL. */
+void *core_memdup(cdt3_ctx *ctx, const void *src, size_t n);
+/* Out of memory: every allocation failure sets ctx->oom (and the message);
+ * core_status turns any failure status into CDT3_ENOMEM while it is set, so
+ * that callers report it as such whatever status the failing path returned. */
+static inline void core_oom_clear(cdt3_ctx *ctx) { ctx->oom = 0; }
+static inline cdt3_status core_status(const cdt3_ctx *ctx, cdt3_status s) {
+  return s && ctx->oom ? CDT3_ENOMEM : s;
+}
 /* count*size with overflow check: returns 0 and sets *out, or CDT3_ELIMIT. */
 cdt3_status core_mul_size(cdt3_ctx *ctx, size_t count, size_t size, size_t *out);
 /* Grows a dynamic array *p of *cap elements of size elt so that it holds at

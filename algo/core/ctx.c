@@ -68,7 +68,8 @@ void *core_realloc(cdt3_ctx *ctx, void *p, size_t n) {
   char *raw = p ? (char *)p - CORE_HDR : NULL;
   char *q = ctx->alloc(ctx->alloc_ud, raw, p ? old + CORE_HDR : 0, n + CORE_HDR);
   if (!q) {
-    core_error(ctx, CDT3_ELIMIT, "out of memory (allocating %zu bytes)", n);
+    ctx->oom = 1;
+    core_error(ctx, CDT3_ENOMEM, "out of memory (allocating %zu bytes)", n);
     return NULL;
   }
   memcpy(q, &n, sizeof n);
@@ -85,6 +86,12 @@ void *core_calloc(cdt3_ctx *ctx, size_t count, size_t size) {
   void *p = core_malloc(ctx, n);
   if (p) memset(p, 0, n);
   return p;
+}
+
+void *core_memdup(cdt3_ctx *ctx, const void *src, size_t n) {
+  void *d = core_malloc(ctx, n ? n : 1);
+  if (d && n) memcpy(d, src, n);
+  return d;
 }
 
 void core_free(cdt3_ctx *ctx, void *p) {

@@ -27,6 +27,7 @@ static const char *status_name(cdt3_status st) {
   case CDT3_ELIMIT: return "limit";
   case CDT3_EIO: return "io";
   case CDT3_ECANCEL: return "cancelled";
+  case CDT3_ENOMEM: return "out_of_memory";
   }
   return "unknown";
 }

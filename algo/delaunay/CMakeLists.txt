@@ -1,6 +1,6 @@
 # delaunay module: phase 1 (Delaunay tetrahedralization) and the mutable
 # tetrahedralization the later phases edit.
-target_sources(cdt3 PRIVATE dt_core.c dt_sort.c dt_walk.c dt_cavity.c dt_insert.c dt_build.c dt_replace.c
+cdt3_module(delaunay DEPS core predicates SOURCES dt_core.c dt_sort.c dt_walk.c dt_cavity.c dt_insert.c dt_build.c dt_replace.c
                             dt_export.c)
 
 # dt_check.c is the exact checker every test runs on its tetrahedralizations.
@@ -12,6 +12,6 @@ cdt3_test(test_dt_pipeline SOURCES tests/test_dt_pipeline.c)
 if(CDT3_TESTS)
   add_executable(dt_perf tests/dt_perf.c)
   target_link_libraries(dt_perf PRIVATE cdt3)
-  target_include_directories(dt_perf PRIVATE ${PROJECT_SOURCE_DIR}/algo)
+  cdt3_internal_includes(dt_perf)
   set_target_properties(dt_perf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 endif()

@@ -63,8 +63,8 @@
 #ifndef CDT3_DELAUNAY_H
 #define CDT3_DELAUNAY_H
 
-#include "../core/core.h"
-#include "../predicates/predicates.h"
+#include "core.h"
+#include "predicates.h"
 
 #include <stdint.h>
 
@@ -120,6 +120,10 @@ typedef struct dt_tess {
 cdt3_status dt_init(dt_tess *T, cdt3_ctx *ctx, const double *xyz, uint32_t n, uint64_t seed);
 /* Frees everything T owns (T itself is the caller's). */
 void dt_free(dt_tess *T);
+/* A deep copy of src (built or not) into dst (fresh: dt_free it): the same
+ * points, ranks, tets in the same slots, free list, constraint bits and
+ * vertex map, so that every later call behaves on dst as on src. */
+cdt3_status dt_copy(const dt_tess *src, dt_tess *dst);
 /* Sets the tie-break ranks of the input points (copied): rank must be a
  * permutation of 0..ninput-1; call before dt_build (no tets, no appended
  * points). CDT3_EFAIL (nothing changed) otherwise; CDT3_ELIMIT out of memory. */

@@ -108,6 +108,34 @@ void dt_free(dt_tess *T) {
   memset(T, 0, sizeof *T);
 }
 
+static void *dup_array(cdt3_ctx *ctx, const void *src, size_t n, cdt3_status *st) {
+  if (!src || *st) return NULL;
+  void *d = core_memdup(ctx, src, n);
+  if (!d) *st = CDT3_ENOMEM;
+  return d;
+}
+
+cdt3_status dt_copy(const dt_tess *src, dt_tess *dst) {
+  cdt3_ctx *ctx = src->ctx;
+  memset(dst, 0, sizeof *dst);
+  *dst = *src;
+  dst->xyz = NULL, dst->vert = dst->adj = dst->vtet = dst->dups = dst->rank = dst->gid = NULL;
+  dst->flags = NULL;
+  dst->scr = NULL;
+  cdt3_status st = CDT3_OK;
+  size_t nt = src->cap_tets;
+  dst->xyz = dup_array(ctx, src->xyz, 3 * src->cap_points * sizeof(double), &st);
+  dst->vert = dup_array(ctx, src->vert, 4 * nt * sizeof(uint32_t), &st);
+  dst->adj = dup_array(ctx, src->adj, 4 * nt * sizeof(uint32_t), &st);
+  dst->flags = dup_array(ctx, src->flags, nt, &st);
+  dst->vtet = dup_array(ctx, src->vtet, src->cap_points * sizeof(uint32_t), &st);
+  dst->dups = dup_array(ctx, src->dups, 2 * (size_t)src->ndups * sizeof(uint32_t), &st);
+  dst->rank = dup_array(ctx, src->rank, (size_t)src->ninput * sizeof(uint32_t), &st);
+  if (!st) st = dt_scratch_init(dst);
+  if (st) dt_free(dst);
+  return st;
+}
+
 cdt3_status dt_grow(dt_tess *T, void **p, size_t *cap, size_t need, size_t elt) {
   return core_grow(T->ctx, p, cap, need, elt);
 }

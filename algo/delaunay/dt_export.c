@@ -6,7 +6,7 @@
  * the big arrays ever exists, so the peak stays that of the build. */
 #include "dt_internal.h"
 
-#include "../core/mesh.h"
+#include "mesh.h"
 
 #include <string.h>
 

@@ -1,7 +1,5 @@
-# facets module: facet triangulation (2D CDT); facet recovery (phase 3) joins here.
-target_sources(cdt3 PRIVATE cdt2d.c fctset.c)
-cdt3_test(test_cdt2d SOURCES tests/test_cdt2d.c)
-target_sources(cdt3 PRIVATE fr_hash.c fr_surf.c fr_segs.c fr_insert.c fr_region.c fr_cross.c
+# facets module: phase 3, facet recovery.
+cdt3_module(facets DEPS segments SOURCES fr_surf.c fr_segs.c fr_insert.c fr_region.c fr_cross.c
                             fr_cavity.c fr_remesh.c fr_refine.c fr_flip.c fr_queue.c)
 cdt3_script_test(facets_fuzz_repro algo/facets/tests/test_fuzz_repro.sh)
 cdt3_script_test(facets_slab_routes algo/facets/tests/test_slab_routes.sh LABELS slow)

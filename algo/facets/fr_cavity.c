@@ -40,11 +40,11 @@ typedef struct bface {
 typedef struct work {
   bface *bf;
   size_t nbf, cap_bf;
-  fr_vec grow;      /* 2 per tet to add: the outer tet, the half (0 top) that needs it */
-  fr_vec newv;      /* 4 per new tet (global ids) */
-  fr_vec mface[2];  /* 3 per face on the facet, counterclockwise, per half */
-  fr_vec vh;        /* vertices of one half */
-  fr_vec interior;  /* interior vertices of C, with their side (2 per) */
+  ct_vec grow;      /* 2 per tet to add: the outer tet, the half (0 top) that needs it */
+  ct_vec newv;      /* 4 per new tet (global ids) */
+  ct_vec mface[2];  /* 3 per face on the facet, counterclockwise, per half */
+  ct_vec vh;        /* vertices of one half */
+  ct_vec interior;  /* interior vertices of C, with their side (2 per) */
   int top;          /* the component that is the top half */
 } work;
 
@@ -56,12 +56,12 @@ static fr_res why(fr_state *st, fr_res r, const char *what) {
 
 static void work_free(cdt3_ctx *ctx, work *w) {
   core_free(ctx, w->bf);
-  fr_vec_free(ctx, &w->grow);
-  fr_vec_free(ctx, &w->newv);
-  fr_vec_free(ctx, &w->mface[0]);
-  fr_vec_free(ctx, &w->mface[1]);
-  fr_vec_free(ctx, &w->vh);
-  fr_vec_free(ctx, &w->interior);
+  ct_vec_free(ctx, &w->grow);
+  ct_vec_free(ctx, &w->newv);
+  ct_vec_free(ctx, &w->mface[0]);
+  ct_vec_free(ctx, &w->mface[1]);
+  ct_vec_free(ctx, &w->vh);
+  ct_vec_free(ctx, &w->interior);
 }
 
 static int cmp_u64(const void *a, const void *b) {
@@ -78,8 +78,8 @@ static void sort3(const uint32_t v[3], uint32_t o[3]) {
 }
 
 static int flat3(const fr_state *st, const uint32_t v[3]) {
-  return fr_cofacet(&st->surf, st->facet, v[0]) && fr_cofacet(&st->surf, st->facet, v[1]) &&
-         fr_cofacet(&st->surf, st->facet, v[2]);
+  return ct_cofacet(&st->c->surf, st->facet, v[0]) && ct_cofacet(&st->c->surf, st->facet, v[1]) &&
+         ct_cofacet(&st->c->surf, st->facet, v[2]);
 }
 
 /* ---- step 1: the boundary of C and its two halves */
@@ -92,7 +92,7 @@ static fr_res manifold(fr_state *st, work *w, uint32_t x, uint32_t y) {
   if (g < 0) return FR_ERROR;
   if (!g) return why(st, FR_FAIL, "cavity boundary not a manifold");
   for (uint32_t k = 0; k < n; k++)
-    if (!fr_tis(st, st->tmp.a[k]) && fr_push2(st->ctx, &w->grow, st->tmp.a[k], 2)) return FR_ERROR;
+    if (!fr_tis(st, st->tmp.a[k]) && ct_push2(st->ctx, &w->grow, st->tmp.a[k], 2)) return FR_ERROR;
   st->n_manifold++;
   return why(st, FR_FAIL, "cavity boundary not a manifold");
 }
@@ -100,7 +100,7 @@ static fr_res manifold(fr_state *st, work *w, uint32_t x, uint32_t y) {
 /* Subface s has an edge on the region's boundary loop: giving it up would let
  * the cavity wrap around that edge (then no longer on its boundary). */
 static int on_region_boundary(const fr_state *st, uint32_t s) {
-  const uint32_t *v = st->surf.v + 3 * (size_t)s;
+  const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
   for (size_t k = 0; k < st->bnd.n; k += 2) {
     uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
     for (int i = 0; i < 3; i++) {
@@ -120,15 +120,15 @@ static int on_region_boundary(const fr_state *st, uint32_t s) {
  * growth queued, or FR_OK when there is none to queue. */
 static fr_res grow_sector(fr_state *st, work *w, uint32_t a, uint32_t b) {
   dt_tess *T = st->T;
-  uint32_t s = fr_surf_dedge(&st->surf, st->facet, a, b), n;
-  if (s == FR_NONE) return FR_OK;
+  uint32_t s = ct_surf_dedge(&st->c->surf, st->facet, a, b), n;
+  if (s == CT_NONE) return FR_OK;
   int g = fr_ring(st, a, b, &n);
   if (g < 0) return FR_ERROR;
   if (!g) return FR_OK;
   const uint32_t *ring = st->tmp.a;
   for (uint32_t k = 0; k < n; k++)
     if (fr_tis(st, ring[k])) return FR_OK; /* C wraps around ab: not this case */
-  const uint32_t *sv = st->surf.v + 3 * (size_t)s;
+  const uint32_t *sv = st->c->surf.v + 3 * (size_t)s;
   uint32_t c = sv[0] != a && sv[0] != b ? sv[0] : sv[1] != a && sv[1] != b ? sv[1] : sv[2];
   const double *A = dt_point(T, a), *B = dt_point(T, b), *C = dt_point(T, c);
   uint32_t k0 = n;
@@ -154,7 +154,7 @@ static fr_res grow_sector(fr_state *st, work *w, uint32_t a, uint32_t b) {
         w->grow.n = before; /* the sector reaches the hull: leave it */
         return FR_OK;
       }
-      if ((dir == 0 || j > 0) && !fr_tis(st, u) && fr_push2(st->ctx, &w->grow, u, 2)) return FR_ERROR;
+      if ((dir == 0 || j > 0) && !fr_tis(st, u) && ct_push2(st->ctx, &w->grow, u, 2)) return FR_ERROR;
       uint32_t u2 = ring[dir ? (k + n - 1) % n : (k + 1) % n];
       int i = 0;
       while (i < 4 && dt_nbr(T, u, i) != u2) i++;
@@ -185,8 +185,8 @@ static fr_res boundary(fr_state *st, work *w) {
            * recovered after this region. Not one with an edge on the region's
            * boundary: C would wrap around that edge. */
           const uint32_t *tv = T->vert + 4 * (size_t)t;
-          uint32_t s = fr_surf_find(&st->surf, tv[dt_face_vert[i][0]], tv[dt_face_vert[i][1]], tv[dt_face_vert[i][2]]);
-          if (s == FR_NONE || st->surf.fct[s] == st->facet || on_region_boundary(st, s))
+          uint32_t s = ct_surf_find(&st->c->surf, tv[dt_face_vert[i][0]], tv[dt_face_vert[i][1]], tv[dt_face_vert[i][2]]);
+          if (s == CT_NONE || st->c->surf.fct[s] == st->facet || on_region_boundary(st, s))
             return why(st, FR_FAIL, "a subface inside the cavity");
           if (fr_surf_unrecover(st, s)) return FR_ERROR;
           st->n_cavity_unrecover++;
@@ -202,53 +202,53 @@ static fr_res boundary(fr_state *st, work *w) {
     }
   }
   /* directed edges of dC (h2) and the undirected loop L (h3) */
-  frh_clear(ctx, &st->h2);
-  frh_clear(ctx, &st->h3);
+  ct_hash_clear(ctx, &st->h2);
+  ct_hash_clear(ctx, &st->h3);
   for (size_t k = 0; k < w->nbf; k++)
     for (int c = 0; c < 3; c++) {
       uint32_t x = w->bf[k].v[c], y = w->bf[k].v[(c + 1) % 3];
-      if (frh_get(&st->h2, x, y, 0) != FR_NONE) return manifold(st, w, x, y);
-      if (frh_put(ctx, &st->h2, x, y, 0, (uint32_t)k)) return FR_ERROR;
+      if (ct_hash_get(&st->h2, x, y, 0) != CT_NONE) return manifold(st, w, x, y);
+      if (ct_hash_put(ctx, &st->h2, x, y, 0, (uint32_t)k)) return FR_ERROR;
     }
   for (size_t k = 0; k < st->bnd.n; k += 2) {
     uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
-    if (frh_get(&st->h2, a, b, 0) == FR_NONE && frh_get(&st->h2, b, a, 0) == FR_NONE) {
+    if (ct_hash_get(&st->h2, a, b, 0) == CT_NONE && ct_hash_get(&st->h2, b, a, 0) == CT_NONE) {
       /* typically every tet around ab is in C: the facet goes on across
        * ab with missing subfaces that C crosses too; the caller may retry
        * with those subfaces in the region (st->wrapped) */
-      uint32_t g = fr_segs_find(&st->segs, a, b);
-      if (g == FR_NONE) st->wrapped = 1;
+      uint32_t g = ct_seg_find(&st->c->segs, a, b);
+      if (g == CT_NONE) st->wrapped = 1;
       else st->wrap_seg = g; /* kept when the cavity grows on */
-      if (g != FR_NONE && st->seg_rules) {
+      if (g != CT_NONE && st->seg_rules) {
         fr_res gr = grow_sector(st, w, a, b);
         if (gr != FR_OK) return gr;
       }
       return why(st, FR_FAIL, "region boundary not on the cavity boundary");
     }
-    if (frh_put(ctx, &st->h3, a < b ? a : b, a < b ? b : a, 0, 1)) return FR_ERROR;
+    if (ct_hash_put(ctx, &st->h3, a < b ? a : b, a < b ? b : a, 0, 1)) return FR_ERROR;
   }
   /* flood dC across edges not on L */
   int ncomp = 0;
-  fr_vec *stack = &st->tmp2;
+  ct_vec *stack = &st->tmp2;
   for (size_t k0 = 0; k0 < w->nbf; k0++) {
     if (w->bf[k0].comp >= 0) continue;
     if (ncomp == 2) return why(st, FR_FAIL, "cavity boundary in more than two parts");
     w->bf[k0].comp = ncomp;
     stack->n = 0;
-    if (fr_push(ctx, stack, (uint32_t)k0)) return FR_ERROR;
+    if (ct_push(ctx, stack, (uint32_t)k0)) return FR_ERROR;
     while (stack->n) {
       bface *b = &w->bf[stack->a[--stack->n]];
       for (int c = 0; c < 3; c++) {
         uint32_t x = b->v[c], y = b->v[(c + 1) % 3];
-        if (frh_get(&st->h3, x < y ? x : y, x < y ? y : x, 0) != FR_NONE) continue;
-        uint32_t m = frh_get(&st->h2, y, x, 0);
-        if (m == FR_NONE) return why(st, FR_FAIL, "cavity boundary open");
+        if (ct_hash_get(&st->h3, x < y ? x : y, x < y ? y : x, 0) != CT_NONE) continue;
+        uint32_t m = ct_hash_get(&st->h2, y, x, 0);
+        if (m == CT_NONE) return why(st, FR_FAIL, "cavity boundary open");
         if (w->bf[m].comp >= 0) {
           if (w->bf[m].comp != ncomp) return why(st, FR_FAIL, "cavity boundary parts touch");
           continue;
         }
         w->bf[m].comp = ncomp;
-        if (fr_push(ctx, stack, m)) return FR_ERROR;
+        if (ct_push(ctx, stack, m)) return FR_ERROR;
       }
     }
     ncomp++;
@@ -265,7 +265,7 @@ static fr_res boundary(fr_state *st, work *w) {
   for (size_t k = 0; k < w->nbf; k++)
     for (int c = 0; c < 3; c++) {
       uint32_t v = w->bf[k].v[c];
-      if (st->vloc[v] == 3 && !fr_cofacet(&st->surf, st->facet, v)) return why(st, FR_WRONG_SIDE, "a vertex in both halves");
+      if (st->vloc[v] == 3 && !ct_cofacet(&st->c->surf, st->facet, v)) return why(st, FR_WRONG_SIDE, "a vertex in both halves");
     }
   int vote[2] = {0, 0}; /* votes for component 0 / 1 being the top */
   for (size_t k = 0; k < st->xedge.n; k += 2)
@@ -288,7 +288,7 @@ static fr_res boundary(fr_state *st, work *w) {
       st->vloc[v] = 0;
       int side = fr_in_region_v(st, v) ? 0 : fr_region_side(st, v);
       if (side == 2 || (side == 0 && !fr_in_region_v(st, v))) return why(st, FR_WRONG_SIDE, "an interior vertex on no side");
-      if (fr_push2(ctx, &w->interior, v, (uint32_t)(side + 1))) return FR_ERROR;
+      if (ct_push2(ctx, &w->interior, v, (uint32_t)(side + 1))) return FR_ERROR;
     }
   return FR_OK;
 }
@@ -299,17 +299,17 @@ static fr_res half(fr_state *st, work *w, int h) {
   cdt3_ctx *ctx = st->ctx;
   int comp = h == 0 ? w->top : 1 - w->top; /* h 0: top, 1: bottom */
   int want = h == 0 ? 2 : 0;               /* interior side code: side + 1 */
-  fr_vec *vh = &w->vh;
+  ct_vec *vh = &w->vh;
   vh->n = 0;
   for (size_t k = 0; k < w->nbf; k++)
     if (w->bf[k].comp == comp)
       for (int c = 0; c < 3; c++)
-        if (fr_push(ctx, vh, w->bf[k].v[c])) return FR_ERROR;
+        if (ct_push(ctx, vh, w->bf[k].v[c])) return FR_ERROR;
   for (size_t k = 0; k < st->rverts.n; k++)
-    if (fr_push(ctx, vh, st->rverts.a[k])) return FR_ERROR;
+    if (ct_push(ctx, vh, st->rverts.a[k])) return FR_ERROR;
   for (size_t k = 0; k < w->interior.n; k += 2)
     if ((w->interior.a[k + 1] == (uint32_t)want || w->interior.a[k + 1] == 1) &&
-        fr_push(ctx, vh, w->interior.a[k]))
+        ct_push(ctx, vh, w->interior.a[k]))
       return FR_ERROR;
   /* Local ids in T's tie-break order (dt_rank): the half's Delaunay breaks
    * ties by local id, so it then agrees with T's perturbation. */
@@ -325,10 +325,10 @@ static fr_res half(fr_state *st, work *w, int h) {
   if (n < 4 || n >= DT_NONE / 8) return why(st, FR_FAIL, "a half with fewer than 4 vertices");
   double *xyz = core_malloc(ctx, 3 * n * sizeof(double));
   if (!xyz) return FR_ERROR;
-  frh_clear(ctx, &st->h1); /* global -> local */
+  ct_hash_clear(ctx, &st->h1); /* global -> local */
   for (size_t k = 0; k < n; k++) {
     memcpy(xyz + 3 * k, dt_point(st->T, vh->a[k]), 3 * sizeof(double));
-    if (frh_put(ctx, &st->h1, vh->a[k], 0, 0, (uint32_t)k)) {
+    if (ct_hash_put(ctx, &st->h1, vh->a[k], 0, 0, (uint32_t)k)) {
       core_free(ctx, xyz);
       return FR_ERROR;
     }
@@ -348,22 +348,22 @@ static fr_res half(fr_state *st, work *w, int h) {
   fr_res res = FR_OK;
   /* boundary faces of the half in D: the inner tets, or the growth */
   uint8_t *mark = core_calloc(ctx, (size_t)D.ntets + 1, 1); /* 1 in H, 2 boundary-face hash */
-  fr_vec *stack = &st->tmp2;
+  ct_vec *stack = &st->tmp2;
   stack->n = 0;
-  fr_hash bh = {0};
+  ct_hash bh = {0};
   if (!mark) res = FR_ERROR;
   for (size_t k = 0; res == FR_OK && k < w->nbf; k++) {
     bface *b = &w->bf[k];
     if (b->comp != comp) continue;
     uint32_t l[3], key[3], t;
     int i;
-    for (int c = 0; c < 3; c++) l[c] = frh_get(&st->h1, b->v[c], 0, 0);
+    for (int c = 0; c < 3; c++) l[c] = ct_hash_get(&st->h1, b->v[c], 0, 0);
     if (!dt_find_face(&D, l[0], l[1], l[2], &t, &i)) {
-      if (fr_push2(ctx, &w->grow, b->outer >> 2, (uint32_t)h)) res = FR_ERROR;
+      if (ct_push2(ctx, &w->grow, b->outer >> 2, (uint32_t)h)) res = FR_ERROR;
       continue;
     }
     sort3(l, key);
-    if (frh_put(ctx, &bh, key[0], key[1], key[2], 1)) res = FR_ERROR;
+    if (ct_hash_put(ctx, &bh, key[0], key[1], key[2], 1)) res = FR_ERROR;
     uint32_t fv[3];
     for (int c = 0; c < 3; c++) fv[c] = D.vert[4 * (size_t)t + dt_face_vert[i][c]];
     int same = 0;
@@ -373,15 +373,15 @@ static fr_res half(fr_state *st, work *w, int h) {
     if (dt_is_ghost(&D, in)) res = why(st, FR_FAIL, "a boundary face of a half on its hull");
     if (res == FR_OK && !mark[in]) {
       mark[in] = 1;
-      if (fr_push(ctx, stack, in)) res = FR_ERROR;
+      if (ct_push(ctx, stack, in)) res = FR_ERROR;
     }
   }
   if (res == FR_OK && w->grow.n) res = FR_FAIL; /* the caller grows C */
   /* flood the half */
-  fr_vec tets = {0};
+  ct_vec tets = {0};
   while (res == FR_OK && stack->n) {
     uint32_t t = stack->a[--stack->n];
-    if (fr_push(ctx, &tets, t)) {
+    if (ct_push(ctx, &tets, t)) {
       res = FR_ERROR;
       break;
     }
@@ -391,7 +391,7 @@ static fr_res half(fr_state *st, work *w, int h) {
       uint32_t l[3], g[3], key[3];
       for (int c = 0; c < 3; c++) l[c] = D.vert[4 * (size_t)t + dt_face_vert[i][c]];
       sort3(l, key);
-      if (frh_get(&bh, key[0], key[1], key[2]) != FR_NONE) continue;
+      if (ct_hash_get(&bh, key[0], key[1], key[2]) != CT_NONE) continue;
       for (int c = 0; c < 3; c++) g[c] = vh->a[l[c]];
       if (flat3(st, g)) continue;
       if (dt_is_ghost(&D, u)) {
@@ -399,11 +399,11 @@ static fr_res half(fr_state *st, work *w, int h) {
         break;
       }
       mark[u] = 1;
-      if (fr_push(ctx, stack, u)) res = FR_ERROR;
+      if (ct_push(ctx, stack, u)) res = FR_ERROR;
     }
   }
   /* the half's tets, its faces on the facet, and the checks */
-  fr_vec *mf = &w->mface[h];
+  ct_vec *mf = &w->mface[h];
   mf->n = 0;
   size_t nb = 0;
   fr_vnew(st);
@@ -411,13 +411,13 @@ static fr_res half(fr_state *st, work *w, int h) {
     uint32_t t = tets.a[k];
     uint32_t g4[4];
     for (int c = 0; c < 4; c++) g4[c] = vh->a[D.vert[4 * (size_t)t + c]], fr_vset(st, g4[c]);
-    for (int c = 0; c < 4 && res == FR_OK; c++) res = fr_push(ctx, &w->newv, g4[c]) ? FR_ERROR : FR_OK;
+    for (int c = 0; c < 4 && res == FR_OK; c++) res = ct_push(ctx, &w->newv, g4[c]) ? FR_ERROR : FR_OK;
     for (int i = 0; i < 4 && res == FR_OK; i++) {
       if (mark[dt_nbr(&D, t, i)] == 1) continue;
       uint32_t l[3], g[3], key[3];
       for (int c = 0; c < 3; c++) l[c] = D.vert[4 * (size_t)t + dt_face_vert[i][c]], g[c] = vh->a[l[c]];
       sort3(l, key);
-      if (frh_get(&bh, key[0], key[1], key[2]) != FR_NONE) {
+      if (ct_hash_get(&bh, key[0], key[1], key[2]) != CT_NONE) {
         nb++;
         continue;
       }
@@ -427,7 +427,7 @@ static fr_res half(fr_state *st, work *w, int h) {
       }
       /* listed from inside the half: counterclockwise in projection for the
        * top half (its normal points up), clockwise for the bottom half */
-      int o = fr_orient2d(st, st->facet, g[0], g[1], g[2]);
+      int o = ct_orient2d(st->c, st->facet, g[0], g[1], g[2]);
       if (o == 0 || (o > 0) != (h == 0)) {
         res = why(st, FR_FAIL, "a half's face on the facet turns over");
         break;
@@ -436,7 +436,7 @@ static fr_res half(fr_state *st, work *w, int h) {
         uint32_t x = g[1];
         g[1] = g[2], g[2] = x;
       }
-      for (int c = 0; c < 3 && res == FR_OK; c++) res = fr_push(ctx, mf, g[c]) ? FR_ERROR : FR_OK;
+      for (int c = 0; c < 3 && res == FR_OK; c++) res = ct_push(ctx, mf, g[c]) ? FR_ERROR : FR_OK;
     }
   }
   if (res == FR_OK) {
@@ -446,8 +446,8 @@ static fr_res half(fr_state *st, work *w, int h) {
     for (size_t k = 0; res == FR_OK && k < vh->n; k++)
       if (!fr_vis(st, vh->a[k])) res = why(st, FR_FAIL, "a vertex outside its half");
   }
-  fr_vec_free(ctx, &tets);
-  frh_free(ctx, &bh);
+  ct_vec_free(ctx, &tets);
+  ct_hash_free(ctx, &bh);
   core_free(ctx, mark);
   dt_free(&D);
   return res;
@@ -457,37 +457,37 @@ static fr_res half(fr_state *st, work *w, int h) {
 
 static fr_res agree(fr_state *st, work *w) {
   cdt3_ctx *ctx = st->ctx;
-  fr_vec *a = &w->mface[0], *b = &w->mface[1];
+  ct_vec *a = &w->mface[0], *b = &w->mface[1];
   if (a->n != b->n) return why(st, FR_DISAGREE, "the halves disagree");
-  frh_clear(ctx, &st->h1);
+  ct_hash_clear(ctx, &st->h1);
   for (size_t k = 0; k < a->n; k += 3) {
     uint32_t key[3];
     sort3(a->a + k, key);
-    if (frh_put(ctx, &st->h1, key[0], key[1], key[2], 1)) return FR_ERROR;
+    if (ct_hash_put(ctx, &st->h1, key[0], key[1], key[2], 1)) return FR_ERROR;
   }
   for (size_t k = 0; k < b->n; k += 3) {
     uint32_t key[3];
     sort3(b->a + k, key);
-    if (frh_get(&st->h1, key[0], key[1], key[2]) == FR_NONE) return why(st, FR_DISAGREE, "the halves disagree");
+    if (ct_hash_get(&st->h1, key[0], key[1], key[2]) == CT_NONE) return why(st, FR_DISAGREE, "the halves disagree");
   }
   /* M's directed edges: those without their reverse must be exactly L */
-  frh_clear(ctx, &st->h2);
+  ct_hash_clear(ctx, &st->h2);
   fr_vnew(st);
   for (size_t k = 0; k < a->n; k += 3)
     for (int c = 0; c < 3; c++) {
-      if (frh_put(ctx, &st->h2, a->a[k + (size_t)c], a->a[k + (size_t)(c + 1) % 3], 0, 1)) return FR_ERROR;
+      if (ct_hash_put(ctx, &st->h2, a->a[k + (size_t)c], a->a[k + (size_t)(c + 1) % 3], 0, 1)) return FR_ERROR;
       fr_vset(st, a->a[k + (size_t)c]);
     }
   size_t nbnd = 0;
   for (size_t k = 0; k < a->n; k += 3)
     for (int c = 0; c < 3; c++) {
       uint32_t x = a->a[k + (size_t)c], y = a->a[k + (size_t)(c + 1) % 3];
-      if (frh_get(&st->h2, y, x, 0) == FR_NONE) nbnd++;
+      if (ct_hash_get(&st->h2, y, x, 0) == CT_NONE) nbnd++;
     }
   if (nbnd != st->bnd.n / 2) return why(st, FR_FAIL, "the halves' faces do not tile the region");
   for (size_t k = 0; k < st->bnd.n; k += 2) {
     uint32_t x = st->bnd.a[k], y = st->bnd.a[k + 1];
-    if (frh_get(&st->h2, x, y, 0) == FR_NONE || frh_get(&st->h2, y, x, 0) != FR_NONE)
+    if (ct_hash_get(&st->h2, x, y, 0) == CT_NONE || ct_hash_get(&st->h2, y, x, 0) != CT_NONE)
       return why(st, FR_FAIL, "the halves' faces do not tile the region");
   }
   for (size_t k = 0; k < st->rverts.n; k++)
@@ -508,7 +508,7 @@ static fr_res glue(fr_state *st, work *w) {
       uint32_t g[3], key[3];
       for (int c = 0; c < 3; c++) g[c] = w->newv.a[4 * k + dt_face_vert[i][c]];
       sort3(g, key);
-      if (frh_get(&st->h1, key[0], key[1], key[2]) != FR_NONE) flags[k] |= (uint8_t)(1u << i);
+      if (ct_hash_get(&st->h1, key[0], key[1], key[2]) != CT_NONE) flags[k] |= (uint8_t)(1u << i);
     }
   char saved[CORE_ERRLEN];
   memcpy(saved, ctx->err, sizeof saved);
@@ -520,12 +520,12 @@ static fr_res glue(fr_state *st, work *w) {
   }
   if (fr_fit(st)) return FR_ERROR;
   /* the region's subfaces: kept when M is the same triangulation */
-  fr_surf *S = &st->surf;
+  ct_surf *S = &st->c->surf;
   int same = w->mface[0].n == 3 * st->reg.n;
   for (size_t k = 0; same && k < st->reg.n; k++) {
     uint32_t key[3];
     sort3(S->v + 3 * (size_t)st->reg.a[k], key);
-    if (frh_get(&st->h1, key[0], key[1], key[2]) == FR_NONE) same = 0;
+    if (ct_hash_get(&st->h1, key[0], key[1], key[2]) == CT_NONE) same = 0;
   }
   if (same) {
     for (size_t k = 0; k < st->reg.n; k++)
@@ -533,8 +533,8 @@ static fr_res glue(fr_state *st, work *w) {
     return FR_OK;
   }
   st->n_replaced_tri += st->reg.n;
-  for (size_t k = 0; k < st->reg.n; k++) fr_surf_kill(st, st->reg.a[k]);
-  const fr_vec *m = &w->mface[0];
+  for (size_t k = 0; k < st->reg.n; k++) ct_surf_kill(st->c, st->reg.a[k]);
+  const ct_vec *m = &w->mface[0];
   for (size_t k = 0; k < m->n; k += 3) {
     uint32_t id;
     if (fr_surf_add(st, st->facet, m->a[k], m->a[k + 1], m->a[k + 2], &id)) return FR_ERROR;
@@ -578,7 +578,7 @@ fr_res fr_remesh_cavity(fr_state *st) {
           break;
         }
         fr_tset(st, u);
-        if (fr_push(ctx, &st->cav, u)) res = FR_ERROR;
+        if (ct_push(ctx, &st->cav, u)) res = FR_ERROR;
         /* the gap: the tet behind a face of one half brings a vertex that
          * lies on the other side of the region (or on both) */
         for (int c = 0; c < 4 && res == FR_OK; c++) {

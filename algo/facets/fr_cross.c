@@ -25,7 +25,7 @@ static int box_meets(const double *bx, const double *p, const double *q) {
  * so they are not inside the subface: crossing an edge means entering it)? */
 static int coplanar_cross(const fr_state *st, const double *P, const double *Q, const double *A,
                           const double *B, const double *C) {
-  int ku = st->surf.ku[st->facet], kv = st->surf.kv[st->facet];
+  int ku = st->c->surf.ku[st->facet], kv = st->c->surf.kv[st->facet];
   double p[2] = {P[ku], P[kv]}, q[2] = {Q[ku], Q[kv]};
   double t[3][2] = {{A[ku], A[kv]}, {B[ku], B[kv]}, {C[ku], C[kv]}};
   for (int e = 0; e < 3; e++) {
@@ -41,7 +41,7 @@ int fr_edge_crosses(fr_state *st, uint32_t p, uint32_t q, int *ptop) {
   const dt_tess *T = st->T;
   const double *P = dt_point(T, p), *Q = dt_point(T, q);
   if (!box_meets(st->rbox, P, Q)) return 0;
-  const fr_surf *S = &st->surf;
+  const ct_surf *S = &st->c->surf;
   for (size_t k = 0; k < st->reg.n; k++) {
     uint32_t s = st->reg.a[k];
     const uint32_t *v = S->v + 3 * (size_t)s;
@@ -65,8 +65,8 @@ int fr_edge_crosses(fr_state *st, uint32_t p, uint32_t q, int *ptop) {
     if (ty != PRED_ST_MEET || r.seg != PRED_SEG_INTERIOR) continue;
     int hit = r.tri == PRED_TRI_INTERIOR;
     if (r.tri == PRED_TRI_EDGE) {
-      uint32_t n = fr_surf_across(S, s, r.index);
-      hit = n != FR_NONE && fr_in_region_s(st, n);
+      uint32_t n = ct_surf_across(S, s, r.index);
+      hit = n != CT_NONE && fr_in_region_s(st, n);
     }
     if (hit) {
       *ptop = r.op > 0;
@@ -86,14 +86,14 @@ static fr_res try_edge(fr_state *st, uint32_t p, uint32_t q) {
    * the facet crosses it (a facet does not cross itself); a facet vertex
    * elsewhere is an ordinary vertex here: a warped facet can pass below it */
   if (fr_in_region_v(st, p) || fr_in_region_v(st, q)) return FR_OK;
-  if (fr_cofacet(&st->surf, f, p) && fr_cofacet(&st->surf, f, q)) return FR_OK;
+  if (ct_cofacet(&st->c->surf, f, p) && ct_cofacet(&st->c->surf, f, q)) return FR_OK;
   uint32_t a = p < q ? p : q, b = p < q ? q : p;
-  if (frh_get(&st->h1, a, b, 0) != FR_NONE) return FR_OK;
-  if (frh_put(st->ctx, &st->h1, a, b, 0, 1)) return FR_ERROR;
+  if (ct_hash_get(&st->h1, a, b, 0) != CT_NONE) return FR_OK;
+  if (ct_hash_put(st->ctx, &st->h1, a, b, 0, 1)) return FR_ERROR;
   int top = 0, c = fr_edge_crosses(st, p, q, &top);
   if (!c) return FR_OK;
-  if (c == 2) return fr_push2(st->ctx, &st->xflat, p, q) ? FR_ERROR : FR_OK;
-  if (fr_push2(st->ctx, &st->xedge, top ? p : q, top ? q : p)) return FR_ERROR;
+  if (c == 2) return ct_push2(st->ctx, &st->xflat, p, q) ? FR_ERROR : FR_OK;
+  if (ct_push2(st->ctx, &st->xedge, top ? p : q, top ? q : p)) return FR_ERROR;
   return FR_OK;
 }
 
@@ -116,7 +116,7 @@ fr_res fr_find_crossing(fr_state *st) {
   if (fr_fit(st)) return FR_ERROR;
   if (!st->tmp.cap && core_grow(ctx, (void **)&st->tmp.a, &st->tmp.cap, 64, sizeof(uint32_t)))
     return FR_ERROR;
-  frh_clear(ctx, &st->h1);
+  ct_hash_clear(ctx, &st->h1);
   fr_tnew(st);
   fr_res r = FR_OK;
   /* seeds around the boundary edges */
@@ -161,7 +161,7 @@ fr_res fr_find_crossing(fr_state *st) {
       if (fr_tis(st, t)) continue;
       if (dt_is_ghost(T, t)) return FR_FAIL; /* a crossing edge on the hull */
       fr_tset(st, t);
-      if (fr_push(ctx, &st->cav, t)) return FR_ERROR;
+      if (ct_push(ctx, &st->cav, t)) return FR_ERROR;
     }
     for (size_t j = first; r == FR_OK && j < st->cav.n; j++) {
       const uint32_t *tv = T->vert + 4 * (size_t)st->cav.a[j];

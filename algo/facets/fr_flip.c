@@ -66,19 +66,19 @@ static void put(const dt_tess *T, uint32_t *o, uint32_t a, uint32_t b, uint32_t 
 static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_t t, uint32_t u,
                        cdt3_status *err) {
   dt_tess *T = st->T;
-  fr_surf *S = &st->surf;
+  ct_surf *S = &st->c->surf;
   uint32_t xy[2], m = 0;
   for (int c = 0; c < 4; c++) {
     uint32_t v = T->vert[4 * (size_t)w + c];
     if (v != a && v != b) xy[m++] = v;
   }
   if (m != 2) return 0;
-  uint32_t s1 = fr_surf_find(S, a, b, xy[0]), s2 = fr_surf_find(S, a, b, xy[1]);
-  if (s1 == FR_NONE || s2 == FR_NONE || S->fct[s1] != S->fct[s2]) return 0;
-  if (!(S->fl[s1] & FR_S_DONE) || !(S->fl[s2] & FR_S_DONE)) return 0;
+  uint32_t s1 = ct_surf_find(S, a, b, xy[0]), s2 = ct_surf_find(S, a, b, xy[1]);
+  if (s1 == CT_NONE || s2 == CT_NONE || S->fct[s1] != S->fct[s2]) return 0;
+  if (!(S->fl[s1] & CT_S_DONE) || !(S->fl[s2] & CT_S_DONE)) return 0;
   uint32_t g = S->fct[s1];
   for (int c = 0; c < 4; c++)
-    if (!fr_cofacet(S, g, T->vert[4 * (size_t)w + c])) return 0;
+    if (!ct_cofacet(S, g, T->vert[4 * (size_t)w + c])) return 0;
   /* the constrained faces of t and u around ab must be exactly those two */
   int it = dt_local(T, w, a), ib = dt_local(T, w, b);
   for (int j = 0; j < 4; j++) {
@@ -89,8 +89,8 @@ static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_
   }
   /* strictly convex in projection: the diagonals ab and xy cross properly
    * (exact orient2d, no tolerance) */
-  int oa = fr_orient2d(st, g, xy[0], xy[1], a), ob = fr_orient2d(st, g, xy[0], xy[1], b);
-  int ox = fr_orient2d(st, g, a, b, xy[0]), oy = fr_orient2d(st, g, a, b, xy[1]);
+  int oa = ct_orient2d(st->c, g, xy[0], xy[1], a), ob = ct_orient2d(st->c, g, xy[0], xy[1], b);
+  int ox = ct_orient2d(st->c, g, a, b, xy[0]), oy = ct_orient2d(st->c, g, a, b, xy[1]);
   if (oa * ob >= 0 || ox * oy >= 0) return 0;
   /* the new subfaces, counterclockwise in G's projection */
   uint32_t nv[2][3] = {{xy[0], xy[1], a}, {xy[0], xy[1], b}};
@@ -99,8 +99,8 @@ static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_
       uint32_t x = nv[k][0];
       nv[k][0] = nv[k][1], nv[k][1] = x;
     }
-  fr_surf_kill(st, s1); /* clears their constraint bits */
-  fr_surf_kill(st, s2);
+  ct_surf_kill(st->c, s1); /* clears their constraint bits */
+  ct_surf_kill(st->c, s2);
   for (int k = 0; k < 2; k++) {
     uint32_t id;
     if ((*err = fr_surf_add(st, g, nv[k][0], nv[k][1], nv[k][2], &id))) return -1;
@@ -108,7 +108,7 @@ static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_
       char nm[400];
       *err = core_error(st->ctx, CDT3_EFAIL,
                         "%s: facet recovery: switched subface %u-%u-%u is no face (internal error)",
-                        fr_facet_name(st, g, nm, sizeof nm), nv[k][0] + (uint32_t)st->pp->plc->firstnumber,
+                        ct_facet_name(st->c, g, nm, sizeof nm), nv[k][0] + (uint32_t)st->pp->plc->firstnumber,
                         nv[k][1] + (uint32_t)st->pp->plc->firstnumber, nv[k][2] + (uint32_t)st->pp->plc->firstnumber);
       return -1;
     }
@@ -118,7 +118,7 @@ static int switch_flat(fr_state *st, uint32_t w, uint32_t a, uint32_t b, uint32_
 }
 
 static int flip_done(fr_state *st, const uint32_t *old, uint32_t nold, const uint32_t *newv, uint32_t nnew,
-                     fr_vec *stack) {
+                     ct_vec *stack) {
   uint32_t ids[16]; /* up to 2 (ER_MAX - 2) new tets */
   char saved[CORE_ERRLEN];
   memcpy(saved, st->ctx->err, sizeof saved);
@@ -129,7 +129,7 @@ static int flip_done(fr_state *st, const uint32_t *old, uint32_t nold, const uin
   }
   for (uint32_t k = 0; k < nnew; k++)
     for (int j = 0; j < 4; j++)
-      if (fr_push2(st->ctx, stack, ids[k], (uint32_t)j)) return -1;
+      if (ct_push2(st->ctx, stack, ids[k], (uint32_t)j)) return -1;
   return 1;
 }
 
@@ -207,7 +207,7 @@ static int er_rec(er_search *s) {
   return 0;
 }
 
-static int flip_remove_edge(fr_state *st, const uint32_t *ring, uint32_t n, uint32_t a, uint32_t b, fr_vec *stack) {
+static int flip_remove_edge(fr_state *st, const uint32_t *ring, uint32_t n, uint32_t a, uint32_t b, ct_vec *stack) {
   dt_tess *T = st->T;
   er_search s;
   memset(&s, 0, sizeof s);
@@ -216,12 +216,12 @@ static int flip_remove_edge(fr_state *st, const uint32_t *ring, uint32_t n, uint
   for (uint32_t k = 0; k < n; k++) {
     uint32_t r0 = ring[(k + n - 1) % n], r1 = ring[k];
     if (dt_is_ghost(T, r1)) return 0;
-    s.ap[k] = FR_NONE;
+    s.ap[k] = CT_NONE;
     for (int x = 0; x < 4; x++) {
       uint32_t v = T->vert[4 * (size_t)r1 + x];
       if (v != a && v != b && dt_local(T, r0, v) >= 0) s.ap[k] = v;
     }
-    if (s.ap[k] == FR_NONE) return 0;
+    if (s.ap[k] == CT_NONE) return 0;
   }
   /* the faces around ab inside the ring are no constraints */
   for (uint32_t k = 0; k < n; k++)
@@ -246,7 +246,7 @@ static int flip_remove_edge(fr_state *st, const uint32_t *ring, uint32_t n, uint
 /* Tries to flip face i of t (non-Delaunay, not a constraint). Pushes the
  * faces of the new tets on the stack. 1 flipped, 0 not flippable, -1 error
  * (*err: the status, which need not be CDT3_ELIMIT). */
-static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack, int phase3, cdt3_status *err) {
+static int flip(fr_state *st, uint32_t t, int i, ct_vec *stack, int phase3, cdt3_status *err) {
   dt_tess *T = st->T;
   uint32_t u = dt_nbr(T, t, i);
   uint32_t d = T->vert[4 * (size_t)t + i], e = T->vert[4 * (size_t)u + dt_nbr_face(T, t, i)];
@@ -276,8 +276,8 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack, int phase3, cdt3
       for (int c = 0; c < 3; c++) k = s[c] > 0 ? c : k;
     if (k < 0) return 0;
     uint32_t a = f[k], b = f[(k + 1) % 3], c3 = f[(k + 2) % 3];
-    uint32_t g = fr_segs_find(&st->segs, a, b);
-    if (g != FR_NONE) {
+    uint32_t g = ct_seg_find(&st->c->segs, a, b);
+    if (g != CT_NONE) {
       /* The only flip that repairs this face removes subsegment ab: ab is
        * no longer Delaunay here although no point lies in its diametral
        * sphere (seen on the diagonal of a nearly cocircular quadrilateral
@@ -285,7 +285,7 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack, int phase3, cdt3
        * corners up to rounding, and a new point just outside it). During
        * facet recovery ab is split once the current step is done
        * (fr_queue.c), as an encroached subsegment would be. */
-      if (phase3 && (*err = fr_push(st->ctx, &st->unsafe, g))) return -1;
+      if (phase3 && (*err = ct_push(st->ctx, &st->unsafe, g))) return -1;
       return 0;
     }
     uint32_t tt;
@@ -294,10 +294,10 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack, int phase3, cdt3
     uint32_t ring[ER_MAX], nring = dt_edge_ring(T, tt, ia, ib, ring, ER_MAX);
     if (nring >= 4 && nring <= ER_MAX) return flip_remove_edge(st, ring, nring, a, b, stack);
     if (nring != 3) return 0;
-    uint32_t w = FR_NONE;
+    uint32_t w = CT_NONE;
     for (int r = 0; r < 3; r++)
       if (ring[r] != t && ring[r] != u) w = ring[r];
-    if (w == FR_NONE || dt_is_ghost(T, w) || dt_local(T, w, d) < 0 || dt_local(T, w, e) < 0) return 0;
+    if (w == CT_NONE || dt_is_ghost(T, w) || dt_local(T, w, d) < 0 || dt_local(T, w, e) < 0) return 0;
     /* the three faces around ab inside the union must not be constraints --
      * unless the two on w are the subfaces of a facet on a flat tet w (its
      * four vertices on that facet): then the facet takes w's other two faces
@@ -331,14 +331,14 @@ static int flip(fr_state *st, uint32_t t, int i, fr_vec *stack, int phase3, cdt3
   else st->n_flip32++;
   for (uint32_t k = 0; k < nnew; k++)
     for (int j = 0; j < 4; j++)
-      if ((*err = fr_push2(st->ctx, stack, ids[k], (uint32_t)j))) return -1;
+      if ((*err = ct_push2(st->ctx, stack, ids[k], (uint32_t)j))) return -1;
   return 1;
 }
 
 static cdt3_status lawson(fr_state *st, uint32_t q, int phase3) {
   dt_tess *T = st->T;
   cdt3_ctx *ctx = st->ctx;
-  fr_vec stack = {0};
+  ct_vec stack = {0};
   /* seeds: every face of every tet around q (the link faces are where a
    * shrunk cavity left non-Delaunay faces) */
   uint32_t n = dt_vertex_star(T, q, st->tmp.a, (uint32_t)st->tmp.cap);
@@ -348,7 +348,7 @@ static cdt3_status lawson(fr_state *st, uint32_t q, int phase3) {
   }
   cdt3_status r = CDT3_OK;
   for (uint32_t k = 0; !r && k < n; k++)
-    for (int j = 0; !r && j < 4; j++) r = fr_push2(ctx, &stack, st->tmp.a[k], (uint32_t)j);
+    for (int j = 0; !r && j < 4; j++) r = ct_push2(ctx, &stack, st->tmp.a[k], (uint32_t)j);
   uint64_t guard = 0;
   while (!r && stack.n) {
     int i = (int)stack.a[--stack.n];
@@ -361,7 +361,7 @@ static cdt3_status lawson(fr_state *st, uint32_t q, int phase3) {
     if (f < 0) r = err ? err : CDT3_ELIMIT;
     if (f == 0) st->n_unflippable++;
   }
-  fr_vec_free(ctx, &stack);
+  ct_vec_free(ctx, &stack);
   return r;
 }
 
@@ -413,16 +413,16 @@ uint64_t fr_delaunay_count(fr_state *st, const uint8_t *keep, uint32_t first[3])
 
 cdt3_status fr_delaunay_repair(fr_state *st, const uint8_t *keep) {
   dt_tess *T = st->T;
-  fr_vec seeds = {0};
+  ct_vec seeds = {0};
   cdt3_status r = CDT3_OK;
   /* collect first: the flips change T under the scan */
   for (uint32_t t = 0; !r && t < T->ntets; t++) {
     if (dt_is_dead(T, t) || dt_is_ghost(T, t)) continue;
     for (int i = 0; !r && i < 4; i++)
-      if (bad_face(T, keep, t, i)) r = fr_push(st->ctx, &seeds, T->vert[4 * (size_t)t + dt_face_vert[i][0]]);
+      if (bad_face(T, keep, t, i)) r = ct_push(st->ctx, &seeds, T->vert[4 * (size_t)t + dt_face_vert[i][0]]);
   }
   /* after facet recovery: nothing is split any more */
   for (size_t k = 0; !r && k < seeds.n; k++) r = lawson(st, seeds.a[k], 0);
-  fr_vec_free(st->ctx, &seeds);
+  ct_vec_free(st->ctx, &seeds);
   return r;
 }

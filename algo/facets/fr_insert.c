@@ -12,12 +12,12 @@ cdt3_status fr_steiner_check(fr_state *st, uint32_t f) {
   if (st->max_steiner && st->steiner_before + made >= st->max_steiner)
     return core_error(st->ctx, CDT3_ELIMIT,
                       "%s: facet recovery needs more than %llu Steiner points (--max-steiner)",
-                      fr_facet_name(st, f, nm, sizeof nm), (unsigned long long)st->max_steiner);
+                      ct_facet_name(st->c, f, nm, sizeof nm), (unsigned long long)st->max_steiner);
   if (made >= st->bound)
     return core_error(st->ctx, CDT3_ELIMIT,
                       "%s: facet recovery stopped after %llu Steiner points (internal bound: "
                       "the refinement does not converge)",
-                      fr_facet_name(st, f, nm, sizeof nm), (unsigned long long)made);
+                      ct_facet_name(st->c, f, nm, sizeof nm), (unsigned long long)made);
   return CDT3_OK;
 }
 
@@ -33,7 +33,7 @@ static cdt3_status unblock(fr_state *st, const double *p, uint32_t hint) {
   dt_tess *T = st->T;
   cdt3_ctx *ctx = st->ctx;
   cdt3_status r = CDT3_OK;
-  fr_vec c = {0};
+  ct_vec c = {0};
   for (int round = 0; !r && round < 8; round++) {
     uint32_t t;
     int i1, i2, found = 0;
@@ -42,7 +42,7 @@ static cdt3_status unblock(fr_state *st, const double *p, uint32_t hint) {
     c.n = 0;
     fr_tnew(st);
     fr_tset(st, t);
-    r = fr_push(ctx, &c, t);
+    r = ct_push(ctx, &c, t);
     for (size_t k = 0; !r && k < c.n; k++) {
       uint32_t u = c.a[k];
       const uint32_t *v = T->vert + 4 * (size_t)u;
@@ -52,8 +52,8 @@ static cdt3_status unblock(fr_state *st, const double *p, uint32_t hint) {
           const uint8_t *fv = dt_face_vert[i];
           if (v[fv[0]] == DT_INF || v[fv[1]] == DT_INF || v[fv[2]] == DT_INF) continue;
           if (pred_orient3d(dt_point(T, v[fv[0]]), dt_point(T, v[fv[1]]), dt_point(T, v[fv[2]]), p) > 0) continue;
-          uint32_t s = fr_surf_find(&st->surf, v[fv[0]], v[fv[1]], v[fv[2]]);
-          if (s == FR_NONE) continue;
+          uint32_t s = ct_surf_find(&st->c->surf, v[fv[0]], v[fv[1]], v[fv[2]]);
+          if (s == CT_NONE) continue;
           r = fr_surf_unrecover(st, s);
           st->n_unblocked++;
           found = 1;
@@ -66,16 +66,17 @@ static cdt3_status unblock(fr_state *st, const double *p, uint32_t hint) {
                                                 dt_point(T, w[3]), p) > 0;
         if (!in) continue;
         fr_tset(st, n);
-        r = fr_push(ctx, &c, n);
+        r = ct_push(ctx, &c, n);
       }
     }
     if (!found) break;
   }
-  fr_vec_free(ctx, &c);
+  ct_vec_free(ctx, &c);
   return r;
 }
 
-cdt3_status fr_insert_point(fr_state *st, const double p[3], uint32_t hint, uint8_t kind, uint32_t *q) {
+cdt3_status fr_insert_point(fr_state *st, const double p[3], uint32_t hint, uint8_t kind, uint32_t carrier,
+                            uint32_t *q) {
   dt_tess *T = st->T;
   cdt3_status r = unblock(st, p, hint);
   if (r) return r;
@@ -90,15 +91,9 @@ cdt3_status fr_insert_point(fr_state *st, const double p[3], uint32_t hint, uint
   uint32_t v = res.vid;
   core_log(st->ctx, 2, "facets: Steiner point %u (kind %d) at %.17g %.17g %.17g: cavity %u tets%s", v, kind, p[0],
            p[1], p[2], res.removed, res.shrunk ? ", shrunk" : "");
-  size_t k = (size_t)(v - T->ninput);
-  if (k >= st->cap_kind) {
-    size_t old = st->cap_kind;
-    if (core_grow(st->ctx, (void **)&st->kind, &st->cap_kind, k + 1, 1)) return CDT3_ELIMIT;
-    for (size_t j = old; j < st->cap_kind; j++) st->kind[j] = CDT3_POINT_INTERIOR;
-  }
-  st->kind[k] = kind;
   *q = v;
-  r = fr_fit(st);
+  r = ct_set_prov(st->c, v, kind, carrier);
+  if (!r) r = fr_fit(st);
   /* constraint faces on the cavity's boundary (a facet bent around q, two
    * subfaces at a reflex edge) can leave new faces that are not locally
    * Delaunay, shrunk or not: repair them */
@@ -107,14 +102,3 @@ cdt3_status fr_insert_point(fr_state *st, const double p[3], uint32_t hint, uint
   return r;
 }
 
-uint8_t fr_point_kind(const fr_state *st, uint32_t v) {
-  if (v < st->T->ninput) return CDT3_POINT_INPUT;
-  size_t k = (size_t)(v - st->T->ninput);
-  return k < st->cap_kind ? st->kind[k] : CDT3_POINT_SEGMENT;
-}
-
-int fr_has_edge(fr_state *st, uint32_t a, uint32_t b) {
-  uint32_t t;
-  int ia, ib;
-  return dt_find_edge(st->T, a, b, &t, &ia, &ib);
-}

@@ -4,8 +4,87 @@
 #define CDT3_FR_INTERNAL_H
 
 #include "recover.h"
+#include "segrec.h"
 
-#define FR_TOMB (FR_NONE - 1)
+/* Phase 3's subface flags (above ct's CT_S_DEAD and CT_S_DONE). */
+enum {
+  FR_S_QUEUED = CT_S_WORK,         /* in the queue */
+  FR_S_POSTPONED = CT_S_WORK << 1, /* requeued once because none of its edges existed */
+  FR_S_DEFERRED = CT_S_WORK << 2   /* requeued once behind another facet's missing subfaces (fr_queue.c) */
+};
+
+typedef struct fr_state {
+  cdt3_ctx *ctx;
+  ct *c;           /* not owned */
+  const plc_prep *pp;
+  dt_tess *T;      /* &c->T */
+  uint8_t *acute;  /* per input point: phase 2's acute vertices */
+  ct_vec queue;    /* FIFO of subfaces from queue_head */
+  size_t queue_head;
+  ct_vec missing;  /* subsegments to re-recover */
+  ct_vec unsafe;   /* subsegments beside a non-Delaunay face no flip repairs: to split */
+  uint64_t max_steiner;   /* on the total (phases 2 and 3); 0: internal bound only */
+  uint64_t steiner_before; /* Steiner points made before phase 3 */
+  uint64_t bound;          /* internal bound on phase-3 Steiner points */
+  uint64_t seed;
+  int refine_proj; /* REFINEREGION splits a missing edge at the projection of a
+                      crossing vertex instead of its midpoint (routes with
+                      ROUTE_REFINE_PROJ, see pipeline.c) */
+  int split_near_mid; /* a subsegment split point closer than FR_SEG_TOO_CLOSE
+                         of the subsegment to its near end falls back to the
+                         midpoint too (as at the far end); routes with
+                         ROUTE_SEG_RULES (pipeline.c), see fr_segs.c */
+  int seg_rules;   /* REMESHCAVITY at the region's boundary segments: a
+                      region whose cavity wraps around one waits (once per
+                      subface) for the other facets' missing subfaces there
+                      instead of refining (fr_queue.c), and a cavity that no
+                      tet around one touches grows by the tets on the
+                      region's side of it (fr_cavity.c); routes with
+                      ROUTE_SEG_RULES (pipeline.c) */
+  double split_t;  /* where an edge is split when no rule steers the point
+                      (a subsegment's midpoint rule, REFINEREGION's midpoint):
+                      at split_t of the way from its first end. 0.5, or
+                      FR_SPLIT_OFF_CENTRE on routes with ROUTE_OFF_CENTRE
+                      (pipeline.c) */
+  /* counters reported as events facets.* */
+  uint64_t n_subfaces, n_present, n_regions, n_postponed, n_cavity, n_cavity_ok, n_enlarged,
+      n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,
+      n_encroach, n_steiner_facet, n_steiner_segment, n_seg_rerecovered, n_replaced_tri,
+      n_merge_dropped, n_flat_upper, n_flat_cross, n_shrunk, n_flip23, n_flip32, n_unflippable,
+      n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe, n_split_proj,
+      n_split_sphere, n_split_mid, n_flip_er, n_cavity_unrecover,
+      n_absorb, n_absorb_ok, n_refine_proj, n_split_near_mid, n_deferred, n_split_unfold, n_sector;
+  /* scratch: stamps (marked = equal to the epoch) of tets, vertices, region
+   * vertices and region subfaces; vloc[v]: a local id, valid while v is
+   * marked in vstamp */
+  uint32_t *tstamp, *vstamp, *rvstamp, *sstamp, *vloc;
+  size_t cap_tstamp, cap_vstamp, cap_sstamp;
+  uint32_t tepoch, vepoch;
+  /* the current region */
+  uint32_t facet;
+  ct_vec reg;      /* subfaces of the region */
+  ct_vec bnd;      /* 2 per directed boundary edge (region on its left) */
+  ct_vec inner;    /* 2 per missing interior edge */
+  ct_vec rverts;   /* the region's vertices */
+  uint32_t vreg_epoch; /* rvstamp == vreg_epoch: vertex of the region */
+  uint32_t sreg_epoch; /* sstamp == sreg_epoch: subface of the region */
+  double rbox[6];
+  /* the current cavity */
+  ct_vec cav;      /* tets */
+  ct_vec xedge;    /* 2 per crossing edge: top end, bottom end */
+  ct_vec xflat;    /* 2 per edge crossing the region in its plane */
+  const char *why;  /* why the last REMESHCAVITY / REMESHREGION attempt stopped */
+  int wrapped;      /* the last REMESHCAVITY found a region boundary edge (no
+                       subsegment) inside the cavity */
+  uint32_t wrap_seg; /* ... or this boundary subsegment, in any round of the
+                        last REMESHCAVITY (CT_NONE: none) */
+  int absorb;       /* fr_form_region also crosses existing edges (no
+                       subsegment) to missing subfaces */
+  ct_vec tmp, tmp2; /* scratch of single calls: never kept across calls */
+  ct_hash h1, h2, h3; /* scratch hashes of the region and cavity steps */
+  ct_hash hk;         /* scratch of the facet cavities of Steiner points */
+} fr_state;
+
 
 /* Region and cavity step outcomes. */
 typedef enum fr_res {
@@ -17,21 +96,6 @@ typedef enum fr_res {
   FR_FLAT_CROSSING, /* an edge in the facet's plane crosses the region (st->xflat) */
   FR_ERROR         /* a hard error (out of memory ...): status in the context */
 } fr_res;
-
-/* ---- fr_hash.c */
-cdt3_status frh_put(cdt3_ctx *ctx, fr_hash *h, uint32_t a, uint32_t b, uint32_t c, uint32_t val);
-/* The value of key (a, b, c), or FR_NONE. */
-uint32_t frh_get(const fr_hash *h, uint32_t a, uint32_t b, uint32_t c);
-void frh_del(fr_hash *h, uint32_t a, uint32_t b, uint32_t c);
-void frh_free(cdt3_ctx *ctx, fr_hash *h);
-/* Empties h (frees a large table, so that clearing stays cheap). */
-void frh_clear(cdt3_ctx *ctx, fr_hash *h);
-
-/* ---- vectors (fr_push, fr_vec_free: recover.h) */
-static inline cdt3_status fr_push2(cdt3_ctx *ctx, fr_vec *v, uint32_t x, uint32_t y) {
-  cdt3_status s = fr_push(ctx, v, x);
-  return s ? s : fr_push(ctx, v, y);
-}
 
 /* ---- stamps (fr_queue.c). fr_fit makes every stamp array cover T's tets and
  * points; the *_new calls start a new epoch (all marks cleared). */
@@ -51,31 +115,13 @@ static inline int fr_in_region_s(const fr_state *st, uint32_t s) {
 }
 
 /* ---- fr_surf.c: subfaces */
-/* Subfaces from the region triangles of every facet CDT of fs; projections
- * from the CDTs; facet membership of every CDT vertex. */
-cdt3_status fr_surf_init(fr_state *st, const fct_set *fs);
-void fr_surf_free(cdt3_ctx *ctx, fr_surf *S);
+/* Subfaces from the region triangles of every facet CDT of c->fs (freed
+ * afterwards); projections from the CDTs; facet membership of every CDT
+ * vertex; every subface queued. */
+cdt3_status fr_surf_init(fr_state *st);
 /* Appends subface (a, b, c) of facet f (counterclockwise in f's projection),
  * queued. *id may be NULL. */
 cdt3_status fr_surf_add(fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t c, uint32_t *id);
-/* Removes subface s (dead); when it was recovered, its constraint bit in T
- * is cleared. */
-void fr_surf_kill(fr_state *st, uint32_t s);
-/* The live subface of the same facet across the edge opposite corner i of
- * s, or FR_NONE. */
-uint32_t fr_surf_across(const fr_surf *S, uint32_t s, int i);
-/* The live subface of facet f holding the directed edge a -> b, or FR_NONE. */
-static inline uint32_t fr_surf_dedge(const fr_surf *S, uint32_t f, uint32_t a, uint32_t b) {
-  return frh_get(&S->edge, f, a, b);
-}
-/* Vertex v belongs to facet f (combinatorially: co-facet). */
-static inline int fr_cofacet(const fr_surf *S, uint32_t f, uint32_t v) {
-  return v != DT_INF && frh_get(&S->cof, f, v, 0) != FR_NONE;
-}
-/* Records v as a vertex of facet f (for fr_cofacet). */
-cdt3_status fr_surf_add_vertex(fr_state *st, uint32_t f, uint32_t v);
-/* orient2d of points a, b, c of T in facet f's projection. */
-int fr_orient2d(const fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t c);
 /* A Steiner point p on facet f, in two steps around its insertion into T.
  * fr_surf_cavity: the 2D Bowyer-Watson cavity K of p in f's subfaces (the
  * seeds, then neighbours across non-subsegment edges whose circumcircle holds
@@ -83,20 +129,20 @@ int fr_orient2d(const fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t
  * 3D cavity can cross them (on the plane, p in a circumsphere of a tet on a
  * subface means p in the subface's circumcircle). fr_surf_fill: after the
  * insertion (q = p's vertex) replaces K by the fan from q over K's boundary,
- * without the edge {a, b} when q splits that subsegment (a = b = FR_NONE
+ * without the edge {a, b} when q splits that subsegment (a = b = CT_NONE
  * otherwise); non-seed triangles whose outer edge would not face q are left
  * out of K first. The first *kseeds entries of K are the seeds (the valid,
  * distinct ones of seeds[]), nseeds of fr_surf_fill. CDT3_EFAIL when
  * a seed cannot be kept (q turns a subface over). Uses st->hk and st->tmp2. */
 cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int nseeds, const double *p,
-                           fr_vec *K, int *kseeds);
-cdt3_status fr_surf_fill(fr_state *st, uint32_t f, fr_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b);
+                           ct_vec *K, int *kseeds);
+cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b);
 /* The ring of tets around the edge ab of T into st->tmp (grown as needed),
  * *n of them: 1; 0 when ab is no edge of T; -1 when out of memory. */
 int fr_ring(fr_state *st, uint32_t a, uint32_t b, uint32_t *n);
 /* Would point p, splitting the edge {a, b} of subface s of facet f, turn s's
  * halves over in projection (p not strictly left of s's other two edges)?
- * Exact on p as rounded; 0 when s is FR_NONE. */
+ * Exact on p as rounded; 0 when s is CT_NONE. */
 int fr_surf_folds(const fr_state *st, uint32_t f, uint32_t s, uint32_t a, uint32_t b, const double p[3]);
 /* Queues subface s (live, not recovered, not queued). */
 cdt3_status fr_queue_push(fr_state *st, uint32_t s);
@@ -107,11 +153,6 @@ cdt3_status fr_surf_unrecover(fr_state *st, uint32_t s);
 int fr_surf_mark(fr_state *st, uint32_t s);
 
 /* ---- fr_segs.c: subsegments */
-cdt3_status fr_segs_init(fr_state *st, const seg_state *ss);
-void fr_segs_free(cdt3_ctx *ctx, fr_segs *G);
-static inline uint32_t fr_segs_find(const fr_segs *G, uint32_t a, uint32_t b) {
-  return a < b ? frh_get(&G->h, a, b, 0) : frh_get(&G->h, b, a, 0);
-}
 /* Splits live subsegment i at the point phase 2's rules take from reference
  * point ref (its projection, or the sphere rule at an acute end; ref NULL or
  * a point too near an end: the midpoint): the point goes into T (Bowyer-
@@ -127,11 +168,10 @@ cdt3_status fr_segs_recover(fr_state *st);
 /* ---- fr_insert.c: Steiner points */
 /* Checks the Steiner bounds before adding one; CDT3_ELIMIT naming facet f. */
 cdt3_status fr_steiner_check(fr_state *st, uint32_t f);
-/* Inserts p into T by Bowyer-Watson blocked at constraint faces; kind is the
- * new point's cdt3_point_kind. *q the new vertex. */
-cdt3_status fr_insert_point(fr_state *st, const double p[3], uint32_t hint, uint8_t kind, uint32_t *q);
-/* 1 when {a, b} is an edge of T. */
-int fr_has_edge(fr_state *st, uint32_t a, uint32_t b);
+/* Inserts p into T by Bowyer-Watson blocked at constraint faces; kind and
+ * carrier are the new point's provenance (ct_set_prov). *q the new vertex. */
+cdt3_status fr_insert_point(fr_state *st, const double p[3], uint32_t hint, uint8_t kind, uint32_t carrier,
+                            uint32_t *q);
 
 /* ---- fr_flip.c */
 /* Lawson flips (2-3, 3-2) of non-constraint faces that are not locally
@@ -178,7 +218,12 @@ fr_res fr_remesh_region(fr_state *st);
  * encroaches), subfaces requeued, lost subsegments recovered. */
 cdt3_status fr_refine_region(fr_state *st, uint32_t s);
 
-/* Message prefix "NAME:LINE: facet F" of merged facet f. */
-const char *fr_facet_name(const fr_state *st, uint32_t f, char *buf, size_t n);
+/* ---- fr_queue.c: the final Lawson repair (fr_delaunay_repair) before carving */
+/* The number of non-constraint faces between two finite tets whose far apex
+ * is strictly inside the circumsphere (exact, ties allowed). */
+uint64_t fr_delaunay_count(fr_state *st, const uint8_t *keep, uint32_t first[3]);
+/* Lawson flips (never across constraints) from a vertex of every face that
+ * fr_delaunay_count counts; faces no 2-3/3-2 flip repairs stay. */
+cdt3_status fr_delaunay_repair(fr_state *st, const uint8_t *keep);
 
 #endif

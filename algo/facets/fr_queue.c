@@ -14,10 +14,6 @@
 
 #include <string.h>
 
-const char *fr_facet_name(const fr_state *st, uint32_t f, char *buf, size_t n) {
-  return fct_name(st->pp, f, buf, n);
-}
-
 static cdt3_status grow_stamps(cdt3_ctx *ctx, uint32_t **a, size_t *cap, size_t need) {
   if (need <= *cap) return CDT3_OK;
   size_t old = *cap, c = *cap;
@@ -29,7 +25,7 @@ static cdt3_status grow_stamps(cdt3_ctx *ctx, uint32_t **a, size_t *cap, size_t 
 
 cdt3_status fr_fit(fr_state *st) {
   cdt3_ctx *ctx = st->ctx;
-  size_t nt = (size_t)st->T->ntets + 1, nv = (size_t)st->T->npoints + 1, ns = (size_t)st->surf.n + 1;
+  size_t nt = (size_t)st->T->ntets + 1, nv = (size_t)st->T->npoints + 1, ns = (size_t)st->c->surf.n + 1;
   if (grow_stamps(ctx, &st->tstamp, &st->cap_tstamp, nt)) return CDT3_ELIMIT;
   if (nv > st->cap_vstamp) {
     size_t c1 = st->cap_vstamp, c2 = st->cap_vstamp, c3 = st->cap_vstamp;
@@ -57,65 +53,55 @@ void fr_vnew(fr_state *st) {
   }
 }
 
-cdt3_status fr_init(fr_state *st, const plc_prep *pp, const fct_set *fs, const seg_state *ss,
-                    dt_tess *T, const cdt3_options *opt) {
+/* Sets up phase 3 on c after phase 2: subfaces from the facet CDTs'
+ * regions, every subface queued (facet by facet). */
+static cdt3_status fr_init(fr_state *st, ct *c, const fr_policy *pol) {
   memset(st, 0, sizeof *st);
-  st->ctx = pp->ctx;
-  st->pp = pp;
-  st->T = T;
-  st->seed = opt ? opt->seed : 1;
-  st->max_steiner = opt ? opt->max_steiner : 0;
-  st->steiner_before = ss->nsteiner;
+  st->ctx = c->ctx;
+  st->c = c;
+  st->pp = c->pp;
+  st->T = &c->T;
+  st->seed = c->seed;
+  st->steiner_before = c->T.npoints - c->T.ninput;
   st->split_t = 0.5;
-  cdt3_status r = CDT3_OK;
-  size_t nk = (size_t)(T->npoints - T->ninput);
-  if (nk) {
-    if (core_grow(st->ctx, (void **)&st->kind, &st->cap_kind, nk, 1)) r = CDT3_ELIMIT;
-    else memset(st->kind, CDT3_POINT_SEGMENT, st->cap_kind);
+  if (pol) {
+    st->max_steiner = pol->max_steiner;
+    st->refine_proj = pol->refine_proj;
+    st->split_near_mid = pol->split_near_mid;
+    st->seg_rules = pol->seg_rules;
+    if (pol->split_t > 0) st->split_t = pol->split_t;
   }
-  if (!r && ss->acute && pp->npoints) {
-    /* phase 3 splits subsegments by phase 2's rules, the sphere rule at
-     * acute vertices included */
-    st->acute = core_malloc(st->ctx, pp->npoints);
-    if (!st->acute) r = CDT3_ELIMIT;
-    else memcpy(st->acute, ss->acute, pp->npoints);
-  }
-  if (!r && !T->vtet) r = dt_vmap_build(T);
-  if (!r) r = fr_segs_init(st, ss);
-  if (!r) r = fr_surf_init(st, fs);
+  cdt3_status r = seg_acute_vertices(c->pp, &st->acute);
+  if (!r && !c->T.vtet) r = dt_vmap_build(&c->T);
+  if (!r) r = fr_surf_init(st);
   if (!r) r = fr_fit(st);
-  st->n_subfaces = st->surf.n;
+  st->n_subfaces = c->surf.n;
   /* Five phase-3 Steiner points per point and subface (at least 2000): a
    * generous bound for a refinement that converges, reached in seconds
-   * rather than hours when it cascades (stacked thin warped slabs, fuzz
-   * cases of slab_stack_10_thin: 44 input points, stopped near 2000-4000
-   * here where TetGen 1.5 needs about 750; each step costs more as the
-   * missing regions grow). An error at the bound is exit 4, never a mesh. */
-  uint64_t b = 5 * ((uint64_t)T->npoints + st->surf.n);
+   * rather than hours when it does not. An error at the bound is exit 4,
+   * never a mesh. */
+  uint64_t b = 5 * ((uint64_t)c->T.npoints + c->surf.n);
   st->bound = b > 2000 ? b : 2000;
-  if (r) fr_free(st);
+  if (pol && pol->bound) st->bound = pol->bound;
   return r;
 }
 
-void fr_free(fr_state *st) {
+static void fr_free(fr_state *st) {
   cdt3_ctx *ctx = st->ctx;
   if (!ctx) return;
-  fr_surf_free(ctx, &st->surf);
-  fr_segs_free(ctx, &st->segs);
-  core_free(ctx, st->kind);
   core_free(ctx, st->acute);
-  fr_vec *v[] = {&st->queue, &st->missing, &st->unsafe, &st->reg, &st->bnd, &st->inner, &st->rverts,
+  ct_vec *v[] = {&st->queue, &st->missing, &st->unsafe, &st->reg, &st->bnd, &st->inner, &st->rverts,
                  &st->cav, &st->xedge, &st->xflat, &st->tmp, &st->tmp2};
-  for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) fr_vec_free(ctx, v[i]);
+  for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) ct_vec_free(ctx, v[i]);
   core_free(ctx, st->tstamp);
   core_free(ctx, st->vstamp);
   core_free(ctx, st->rvstamp);
   core_free(ctx, st->sstamp);
   core_free(ctx, st->vloc);
-  frh_free(ctx, &st->h1);
-  frh_free(ctx, &st->h2);
-  frh_free(ctx, &st->h3);
-  frh_free(ctx, &st->hk);
+  ct_hash_free(ctx, &st->h1);
+  ct_hash_free(ctx, &st->h2);
+  ct_hash_free(ctx, &st->h3);
+  ct_hash_free(ctx, &st->hk);
   memset(st, 0, sizeof *st);
 }
 
@@ -167,9 +153,9 @@ static void report(fr_state *st) {
 }
 
 static int any_edge(fr_state *st, uint32_t s) {
-  const uint32_t *v = st->surf.v + 3 * (size_t)s;
+  const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
   for (int i = 0; i < 3; i++)
-    if (fr_has_edge(st, v[i], v[(i + 1) % 3])) return 1;
+    if (ct_has_edge(st->c, v[i], v[(i + 1) % 3])) return 1;
   return 0;
 }
 
@@ -213,15 +199,15 @@ void fr_debug_hook(fr_state *st, const char *when) { FR_CHECK(st, when); }
  * is missing and the region refines as before. g: the subsegment ab. */
 static cdt3_status defer_behind(fr_state *st, uint32_t g, int *n) {
   const plc_prep *pp = st->pp;
-  uint32_t a = st->segs.ab[2 * (size_t)g], b = st->segs.ab[2 * (size_t)g + 1], sg = st->segs.seg[g];
+  uint32_t a = st->c->segs.ab[2 * (size_t)g], b = st->c->segs.ab[2 * (size_t)g + 1], sg = st->c->segs.seg[g];
   *n = 0;
   cdt3_status r = CDT3_OK;
   for (uint32_t k = pp->seg_fct_start[sg]; !r && k < pp->seg_fct_start[sg + 1]; k++) {
     uint32_t f = pp->seg_fct[k];
     if (f == st->facet) continue;
     for (int d = 0; !r && d < 2; d++) {
-      uint32_t s2 = d ? fr_surf_dedge(&st->surf, f, b, a) : fr_surf_dedge(&st->surf, f, a, b);
-      if (s2 == FR_NONE || (st->surf.fl[s2] & (FR_S_DONE | FR_S_DEAD))) continue;
+      uint32_t s2 = d ? ct_surf_dedge(&st->c->surf, f, b, a) : ct_surf_dedge(&st->c->surf, f, a, b);
+      if (s2 == CT_NONE || (st->c->surf.fl[s2] & (CT_S_DONE | CT_S_DEAD))) continue;
       (*n)++;
       r = fr_queue_push(st, s2);
     }
@@ -242,7 +228,7 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
   size_t ncross = st->cav.n;
   st->why = NULL;
   st->wrapped = 0;
-  st->wrap_seg = FR_NONE;
+  st->wrap_seg = CT_NONE;
   if (res == FR_OK) res = st->cav.n ? fr_remesh_cavity(st) : fr_remesh_region(st);
   if (res == FR_FAIL && st->wrapped) {
     /* the cavity wrapped around a boundary edge of the region: the facet's
@@ -274,16 +260,16 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
   /* A route that says OK must have recovered s (marked, or replaced by the
    * tetrahedralization's own faces). If not, believing it would form the same
    * region again and again without a Steiner point: refine instead. */
-  if (res == FR_OK && !(st->surf.fl[s] & (FR_S_DONE | FR_S_DEAD))) {
+  if (res == FR_OK && !(st->c->surf.fl[s] & (CT_S_DONE | CT_S_DEAD))) {
     st->n_false_ok++;
     res = FR_FAIL;
   }
   if (res == FR_OK) return CDT3_OK;
-  if (res == FR_FAIL && st->seg_rules && st->wrap_seg != FR_NONE && !(st->surf.fl[s] & FR_S_DEFERRED)) {
+  if (res == FR_FAIL && st->seg_rules && st->wrap_seg != CT_NONE && !(st->c->surf.fl[s] & FR_S_DEFERRED)) {
     int n = 0;
     cdt3_status r = defer_behind(st, st->wrap_seg, &n);
     if (r || n) {
-      st->surf.fl[s] |= FR_S_DEFERRED;
+      st->c->surf.fl[s] |= FR_S_DEFERRED;
       st->n_deferred++;
       return r ? r : fr_queue_push(st, s);
     }
@@ -301,11 +287,11 @@ static cdt3_status split_unsafe(fr_state *st) {
   cdt3_status r = CDT3_OK;
   while (!r && st->unsafe.n) {
     uint32_t g = st->unsafe.a[--st->unsafe.n];
-    if (st->segs.dead[g] || !fr_edge_nondelaunay(st, st->segs.ab[2 * (size_t)g], st->segs.ab[2 * (size_t)g + 1]))
+    if ((st->c->segs.flags[g] & CT_SEG_DEAD) || !fr_edge_nondelaunay(st, st->c->segs.ab[2 * (size_t)g], st->c->segs.ab[2 * (size_t)g + 1]))
       continue;
     st->n_seg_unsafe++;
     core_log(st->ctx, 2, "facets: subsegment %u-%u beside a face that is not locally Delaunay: split",
-             st->segs.ab[2 * (size_t)g], st->segs.ab[2 * (size_t)g + 1]);
+             st->c->segs.ab[2 * (size_t)g], st->c->segs.ab[2 * (size_t)g + 1]);
     r = fr_split_subseg(st, g, NULL, NULL);
     if (!r) r = fr_segs_recover(st);
   }
@@ -326,48 +312,62 @@ static cdt3_status check_done(fr_state *st) {
   char nm[400];
   const plc_prep *pp = st->pp;
   uint32_t base = (uint32_t)pp->plc->firstnumber;
-  for (uint32_t s = 0; s < st->surf.n; s++) {
-    if (st->surf.fl[s] & FR_S_DEAD) continue;
-    const uint32_t *v = st->surf.v + 3 * (size_t)s;
-    uint32_t g = fr_surf_find(&st->surf, v[0], v[1], v[2]);
-    if (g == FR_NONE || g == s || (st->surf.fl[g] & FR_S_DEAD)) continue;
-    uint32_t f = st->surf.fct[s], f2 = st->surf.fct[g];
+  for (uint32_t s = 0; s < st->c->surf.n; s++) {
+    if (st->c->surf.fl[s] & CT_S_DEAD) continue;
+    const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
+    uint32_t g = ct_surf_find(&st->c->surf, v[0], v[1], v[2]);
+    if (g == CT_NONE || g == s || (st->c->surf.fl[g] & CT_S_DEAD)) continue;
+    uint32_t f = st->c->surf.fct[s], f2 = st->c->surf.fct[g];
     return core_error(st->ctx, CDT3_EFAIL,
                       "%s: facet recovery: subface %u-%u-%u is also one of facet %u (line %u): the two "
                       "facets fold onto each other closer than the rounding of their Steiner points",
-                      fr_facet_name(st, f, nm, sizeof nm), v[0] + base, v[1] + base, v[2] + base,
+                      ct_facet_name(st->c, f, nm, sizeof nm), v[0] + base, v[1] + base, v[2] + base,
                       pp->fct_in[pp->fct_in_start[f2]] + base, pp->fct_line[f2]);
   }
-  for (uint32_t s = 0; s < st->surf.n; s++) {
-    uint8_t fl = st->surf.fl[s];
-    if (fl & FR_S_DEAD) continue;
-    const uint32_t *v = st->surf.v + 3 * (size_t)s;
+  for (uint32_t s = 0; s < st->c->surf.n; s++) {
+    uint8_t fl = st->c->surf.fl[s];
+    if (fl & CT_S_DEAD) continue;
+    const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
     uint32_t t;
     int i;
-    if (!(fl & FR_S_DONE) || !dt_find_face(st->T, v[0], v[1], v[2], &t, &i) || !dt_constraint(st->T, t, i))
+    if (!(fl & CT_S_DONE) || !dt_find_face(st->T, v[0], v[1], v[2], &t, &i) || !dt_constraint(st->T, t, i))
       return core_error(st->ctx, CDT3_EFAIL, "%s: facet recovery left subface %u-%u-%u missing",
-                        fr_facet_name(st, st->surf.fct[s], nm, sizeof nm),
+                        ct_facet_name(st->c, st->c->surf.fct[s], nm, sizeof nm),
                         v[0] + (uint32_t)st->pp->plc->firstnumber, v[1] + (uint32_t)st->pp->plc->firstnumber,
                         v[2] + (uint32_t)st->pp->plc->firstnumber);
   }
-  for (uint32_t g = 0; g < st->segs.n; g++) {
-    if (st->segs.dead[g]) continue;
-    uint32_t a = st->segs.ab[2 * (size_t)g], b = st->segs.ab[2 * (size_t)g + 1];
-    if (!fr_has_edge(st, a, b))
+  for (uint32_t g = 0; g < st->c->segs.n; g++) {
+    if ((st->c->segs.flags[g] & CT_SEG_DEAD)) continue;
+    uint32_t a = st->c->segs.ab[2 * (size_t)g], b = st->c->segs.ab[2 * (size_t)g + 1];
+    if (!ct_has_edge(st->c, a, b))
       return core_error(st->ctx, CDT3_EFAIL, "facet recovery left subsegment %u-%u missing",
                         a + (uint32_t)st->pp->plc->firstnumber, b + (uint32_t)st->pp->plc->firstnumber);
   }
   return CDT3_OK;
 }
 
-cdt3_status fr_recover(fr_state *st) {
+/* The faces facet recovery left not locally Delaunay: Lawson flips from each,
+ * up to three rounds; carving's guard then refuses what is left. */
+static cdt3_status final_repair(fr_state *st) {
+  uint32_t first[3];
+  uint64_t bad = fr_delaunay_count(st, NULL, first);
+  cdt3_status r = CDT3_OK;
+  for (int round = 0; !r && bad && round < 3; round++) {
+    core_event_add(st->ctx, "facets.delaunay_repair_rounds", 1);
+    r = fr_delaunay_repair(st, NULL);
+    bad = fr_delaunay_count(st, NULL, first);
+  }
+  return r;
+}
+
+static cdt3_status run(fr_state *st) {
   cdt3_status r = CDT3_OK;
   /* phase 2 leaves every subsegment an edge; make sure before relying on it */
-  for (uint32_t g = 0; !r && g < st->segs.n; g++)
-    if (!st->segs.dead[g] && !fr_has_edge(st, st->segs.ab[2 * (size_t)g], st->segs.ab[2 * (size_t)g + 1]))
-      r = fr_push(st->ctx, &st->missing, g);
+  for (uint32_t g = 0; !r && g < st->c->segs.n; g++)
+    if (!(st->c->segs.flags[g] & CT_SEG_DEAD) && !ct_has_edge(st->c, st->c->segs.ab[2 * (size_t)g], st->c->segs.ab[2 * (size_t)g + 1]))
+      r = ct_push(st->ctx, &st->missing, g);
   if (!r) r = fr_segs_recover(st);
-  fr_vec *q = &st->queue;
+  ct_vec *q = &st->queue;
   uint64_t since_progress = 0;
   while (!r && (st->unsafe.n || st->queue_head < q->n)) {
     if (st->unsafe.n) { /* between two steps: every subface consistent */
@@ -381,8 +381,8 @@ cdt3_status fr_recover(fr_state *st) {
       q->n -= st->queue_head;
       st->queue_head = 0;
     }
-    uint8_t *fl = &st->surf.fl[s];
-    if (*fl & (FR_S_DEAD | FR_S_DONE)) continue;
+    uint8_t *fl = &st->c->surf.fl[s];
+    if (*fl & (CT_S_DEAD | CT_S_DONE)) continue;
     *fl &= (uint8_t)~FR_S_QUEUED;
     if (fr_surf_mark(st, s)) {
       st->n_present++;
@@ -402,7 +402,16 @@ cdt3_status fr_recover(fr_state *st) {
     r = recover_one(st, s);
   }
   if (!r) r = check_done(st);
+  if (!r) r = final_repair(st);
   report(st);
+  return r;
+}
+
+cdt3_status fr_recover(ct *c, const fr_policy *pol) {
+  fr_state st;
+  cdt3_status r = fr_init(&st, c, pol);
+  if (!r) r = run(&st);
+  fr_free(&st);
   return r;
 }
 

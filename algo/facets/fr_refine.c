@@ -37,14 +37,14 @@ static double dist2(const double *a, const double *b) {
  * larger set, and encroachment is judged on it. */
 static cdt3_status conflicts(fr_state *st, const double *p, uint32_t hint) {
   dt_tess *T = st->T;
-  fr_vec *c = &st->tmp;
+  ct_vec *c = &st->tmp;
   c->n = 0;
   uint32_t t;
   int i1, i2;
   dt_locate(T, p, hint, &t, &i1, &i2);
   fr_tnew(st);
   fr_tset(st, t);
-  if (fr_push(st->ctx, c, t)) return CDT3_ELIMIT;
+  if (ct_push(st->ctx, c, t)) return CDT3_ELIMIT;
   for (size_t k = 0; k < c->n && k < 4096; k++) {
     uint32_t u = c->a[k];
     for (int i = 0; i < 4; i++) {
@@ -55,26 +55,26 @@ static cdt3_status conflicts(fr_state *st, const double *p, uint32_t hint) {
       int in = v[3] == DT_INF ? pred_orient3d(dt_point(T, v[0]), dt_point(T, v[1]), dt_point(T, v[2]), p) > 0
                               : pred_insphere(dt_point(T, v[0]), dt_point(T, v[1]), dt_point(T, v[2]),
                                               dt_point(T, v[3]), p) > 0;
-      if (in && fr_push(st->ctx, c, n)) return CDT3_ELIMIT;
+      if (in && ct_push(st->ctx, c, n)) return CDT3_ELIMIT;
     }
   }
   return CDT3_OK;
 }
 
 /* The longest subsegment on p's conflict region (an edge of one of its tets)
- * whose diametral sphere holds p strictly, or FR_NONE. */
+ * whose diametral sphere holds p strictly, or CT_NONE. */
 static uint32_t encroached(fr_state *st, const double *p, uint32_t hint, cdt3_status *err) {
-  const fr_segs *G = &st->segs;
+  const ct_segs *G = &st->c->segs;
   static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  uint32_t best = FR_NONE;
+  uint32_t best = CT_NONE;
   double bestlen = -1;
-  if ((*err = conflicts(st, p, hint))) return FR_NONE;
+  if ((*err = conflicts(st, p, hint))) return CT_NONE;
   for (size_t k = 0; k < st->tmp.n; k++) {
     const uint32_t *v = st->T->vert + 4 * (size_t)st->tmp.a[k];
     for (int e = 0; e < 6; e++) {
       if (v[E[e][0]] == DT_INF || v[E[e][1]] == DT_INF) continue;
-      uint32_t g = fr_segs_find(G, v[E[e][0]], v[E[e][1]]);
-      if (g == FR_NONE) continue;
+      uint32_t g = ct_seg_find(G, v[E[e][0]], v[E[e][1]]);
+      if (g == CT_NONE) continue;
       const double *A = dt_point(st->T, G->ab[2 * (size_t)g]), *B = dt_point(st->T, G->ab[2 * (size_t)g + 1]);
       double m[3] = {0.5 * (A[0] + B[0]), 0.5 * (A[1] + B[1]), 0.5 * (A[2] + B[2])};
       double len2 = dist2(A, B);
@@ -92,12 +92,12 @@ static cdt3_status requeue(fr_state *st) {
 }
 
 cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
-  fr_surf *S = &st->surf;
+  ct_surf *S = &st->c->surf;
   dt_tess *T = st->T;
   uint32_t f = st->facet;
   st->n_refine++;
   /* the point: midpoint of the longest missing edge */
-  uint32_t a = FR_NONE, b = FR_NONE;
+  uint32_t a = CT_NONE, b = CT_NONE;
   double best = -1;
   for (size_t k = 0; k < st->inner.n; k += 2) {
     uint32_t x = st->inner.a[k], y = st->inner.a[k + 1];
@@ -128,7 +128,7 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
       at_cross = 1;
     }
   }
-  if (a == FR_NONE) {
+  if (a == CT_NONE) {
     /* one subface, all edges present: its centroid when strictly inside in
      * projection, else the midpoint of its longest edge */
     const uint32_t *v = S->v + 3 * (size_t)s0;
@@ -172,8 +172,8 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
       }
       at_proj = bestc < 0;
     }
-    uint32_t g = fr_segs_find(&st->segs, a, b);
-    if (g != FR_NONE) {
+    uint32_t g = ct_seg_find(&st->c->segs, a, b);
+    if (g != CT_NONE) {
       cdt3_status r = fr_split_subseg(st, g, NULL, NULL);
       if (!r) r = fr_segs_recover(st);
       return r ? r : requeue(st);
@@ -186,7 +186,7 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
   cdt3_status er;
   uint32_t g = encroached(st, p, T->vtet[centroid ? S->v[3 * (size_t)s0] : a], &er);
   if (er) return er;
-  if (g != FR_NONE) {
+  if (g != CT_NONE) {
     st->n_encroach++;
     /* at p's projection: p then encroaches neither half */
     cdt3_status r = fr_split_subseg(st, g, p, NULL);
@@ -200,22 +200,22 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
     char nm[400];
     return core_error(st->ctx, CDT3_EFAIL,
                       "%s: facet recovery: edge %u-%u is too short to split in double precision",
-                      fr_facet_name(st, f, nm, sizeof nm), a + (uint32_t)st->pp->plc->firstnumber,
+                      ct_facet_name(st->c, f, nm, sizeof nm), a + (uint32_t)st->pp->plc->firstnumber,
                       b + (uint32_t)st->pp->plc->firstnumber);
   }
   /* the facet cavity of p: unmarked, so that it does not block the insertion */
-  uint32_t seeds[2] = {centroid ? s0 : fr_surf_dedge(S, f, a, b), centroid ? FR_NONE : fr_surf_dedge(S, f, b, a)};
-  fr_vec K = {0};
+  uint32_t seeds[2] = {centroid ? s0 : ct_surf_dedge(S, f, a, b), centroid ? CT_NONE : ct_surf_dedge(S, f, b, a)};
+  ct_vec K = {0};
   int ks = 0;
   r = fr_surf_cavity(st, f, seeds, 2, p, &K, &ks);
-  uint32_t hint = T->vtet[centroid ? S->v[3 * (size_t)s0] : a], q = FR_NONE;
+  uint32_t hint = T->vtet[centroid ? S->v[3 * (size_t)s0] : a], q = CT_NONE;
 #ifdef FR_DEBUG_CHECKS
   FR_DEBUG_HOOK(st, "before facet point");
 #endif
-  if (!r) r = fr_insert_point(st, p, hint, CDT3_POINT_FACET, &q);
+  if (!r) r = fr_insert_point(st, p, hint, CDT3_POINT_FACET, f, &q);
   if (!r) st->n_steiner_facet++;
-  if (!r) r = fr_surf_fill(st, f, &K, ks, q, FR_NONE, FR_NONE);
-  fr_vec_free(st->ctx, &K);
+  if (!r) r = fr_surf_fill(st, f, &K, ks, q, CT_NONE, CT_NONE);
+  ct_vec_free(st->ctx, &K);
   if (!r) r = fr_check_lost(st, q);
   if (!r) r = fr_segs_recover(st);
   return r ? r : requeue(st);

@@ -20,7 +20,7 @@ static void new_epochs(fr_state *st) {
 }
 
 fr_res fr_form_region(fr_state *st, uint32_t s0) {
-  fr_surf *S = &st->surf;
+  ct_surf *S = &st->c->surf;
   cdt3_ctx *ctx = st->ctx;
   if (fr_fit(st)) return FR_ERROR;
   new_epochs(st);
@@ -28,46 +28,46 @@ fr_res fr_form_region(fr_state *st, uint32_t s0) {
   uint32_t f = S->fct[s0];
   st->facet = f;
   st->sstamp[s0] = st->sreg_epoch;
-  if (fr_push(ctx, &st->reg, s0)) return FR_ERROR;
+  if (ct_push(ctx, &st->reg, s0)) return FR_ERROR;
   for (size_t k = 0; k < st->reg.n; k++) {
     uint32_t s = st->reg.a[k];
     for (int i = 0; i < 3; i++) {
       uint32_t a = S->v[3 * (size_t)s + (i + 1) % 3], b = S->v[3 * (size_t)s + (i + 2) % 3];
-      if (fr_has_edge(st, a, b)) {
-        uint32_t t = st->absorb && fr_segs_find(&st->segs, a, b) == FR_NONE ? fr_surf_dedge(S, f, b, a) : FR_NONE;
-        if (t == FR_NONE || (S->fl[t] & FR_S_DONE)) {
-          if (fr_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
+      if (ct_has_edge(st->c, a, b)) {
+        uint32_t t = st->absorb && ct_seg_find(&st->c->segs, a, b) == CT_NONE ? ct_surf_dedge(S, f, b, a) : CT_NONE;
+        if (t == CT_NONE || (S->fl[t] & CT_S_DONE)) {
+          if (ct_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
           continue;
         }
         /* st->absorb: the missing subface across joins; ab is an inner edge
          * that happens to exist */
-        if (a < b && fr_push2(ctx, &st->inner, a, b)) return FR_ERROR;
+        if (a < b && ct_push2(ctx, &st->inner, a, b)) return FR_ERROR;
         if (st->sstamp[t] != st->sreg_epoch) {
           st->sstamp[t] = st->sreg_epoch;
-          if (fr_push(ctx, &st->reg, t)) return FR_ERROR;
+          if (ct_push(ctx, &st->reg, t)) return FR_ERROR;
         }
         continue;
       }
-      uint32_t g = fr_segs_find(&st->segs, a, b);
-      if (g != FR_NONE) {
-        if (fr_push(ctx, &st->missing, g)) return FR_ERROR;
+      uint32_t g = ct_seg_find(&st->c->segs, a, b);
+      if (g != CT_NONE) {
+        if (ct_push(ctx, &st->missing, g)) return FR_ERROR;
         return FR_LOST_SEGMENT;
       }
-      uint32_t t = fr_surf_dedge(S, f, b, a);
-      if (t == FR_NONE || (S->fl[t] & FR_S_DONE)) {
+      uint32_t t = ct_surf_dedge(S, f, b, a);
+      if (t == CT_NONE || (S->fl[t] & CT_S_DONE)) {
         /* cannot happen in a consistent state: a missing edge that is no
          * subsegment has a subface on either side, neither recovered */
 #ifdef FR_DEBUG_CHECKS
         fprintf(stderr, "DEBUG region: missing edge %u-%u of subface %u has %s across\n", a, b, s,
-                t == FR_NONE ? "no subface" : "a recovered subface");
+                t == CT_NONE ? "no subface" : "a recovered subface");
 #endif
-        if (fr_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
+        if (ct_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
         continue;
       }
-      if (a < b && fr_push2(ctx, &st->inner, a, b)) return FR_ERROR;
+      if (a < b && ct_push2(ctx, &st->inner, a, b)) return FR_ERROR;
       if (st->sstamp[t] != st->sreg_epoch) {
         st->sstamp[t] = st->sreg_epoch;
-        if (fr_push(ctx, &st->reg, t)) return FR_ERROR;
+        if (ct_push(ctx, &st->reg, t)) return FR_ERROR;
       }
     }
   }
@@ -84,7 +84,7 @@ fr_res fr_form_region(fr_state *st, uint32_t s0) {
       }
       if (st->rvstamp[v] == st->vreg_epoch) continue;
       st->rvstamp[v] = st->vreg_epoch;
-      if (fr_push(ctx, &st->rverts, v)) return FR_ERROR;
+      if (ct_push(ctx, &st->rverts, v)) return FR_ERROR;
     }
   return FR_OK;
 }
@@ -94,7 +94,7 @@ int fr_region_side(fr_state *st, uint32_t v) {
   const double *p = dt_point(st->T, v);
   int pos = 0, neg = 0;
   for (size_t k = 0; k < st->reg.n && !(pos && neg); k++) {
-    const uint32_t *t = st->surf.v + 3 * (size_t)st->reg.a[k];
+    const uint32_t *t = st->c->surf.v + 3 * (size_t)st->reg.a[k];
     int o = pred_orient3d(dt_point(st->T, t[0]), dt_point(st->T, t[1]), dt_point(st->T, t[2]), p);
     if (o > 0) pos = 1;
     if (o < 0) neg = 1;

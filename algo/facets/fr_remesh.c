@@ -19,19 +19,19 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
   cdt3_ctx *ctx = st->ctx;
   dt_tess *T = st->T;
   uint32_t f = st->facet;
-  frh_clear(ctx, &st->h2); /* directed edges of the faces found */
-  frh_clear(ctx, &st->h3); /* directed boundary edges */
-  fr_vec *front = &st->tmp2, m = {0};
+  ct_hash_clear(ctx, &st->h2); /* directed edges of the faces found */
+  ct_hash_clear(ctx, &st->h3); /* directed boundary edges */
+  ct_vec *front = &st->tmp2, m = {0};
   front->n = 0;
   fr_res res = FR_OK;
   for (size_t k = 0; k < st->bnd.n && res == FR_OK; k += 2) {
     uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
-    if (frh_put(ctx, &st->h3, a, b, 0, 1) || fr_push2(ctx, front, a, b)) res = FR_ERROR;
+    if (ct_hash_put(ctx, &st->h3, a, b, 0, 1) || ct_push2(ctx, front, a, b)) res = FR_ERROR;
   }
   size_t limit = 4 * st->reg.n + 16;
   while (res == FR_OK && front->n) {
     uint32_t v = front->a[--front->n], u = front->a[--front->n];
-    if (frh_get(&st->h2, u, v, 0) != FR_NONE) continue;
+    if (ct_hash_get(&st->h2, u, v, 0) != CT_NONE) continue;
     uint32_t t;
     int iu, iv;
     if (!dt_find_edge(T, u, v, &t, &iu, &iv)) {
@@ -48,7 +48,7 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
     }
     /* the apexes of the faces of T on uv: the other vertices of the ring
      * (each in two consecutive ring tets) */
-    uint32_t x = FR_NONE, cand[64];
+    uint32_t x = CT_NONE, cand[64];
     int count = 0;
     for (uint32_t j = 0; j < n && count < 64; j++) {
       const uint32_t *tv = T->vert + 4 * (size_t)st->tmp.a[j];
@@ -57,7 +57,7 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
         if (y == u || y == v || y == DT_INF || !fr_in_region_v(st, y)) continue;
         int seen = 0;
         for (int i = 0; i < count && !seen; i++) seen = cand[i] == y;
-        if (seen || fr_orient2d(st, f, u, v, y) <= 0) continue;
+        if (seen || ct_orient2d(st->c, f, u, v, y) <= 0) continue;
         cand[count++] = y;
         x = y;
       }
@@ -83,7 +83,7 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
         int pos = pred_orient3d(U, V, X, dt_point(T, wf)) > 0;
         uint32_t above = pos ? wf : wo, below = pos ? wo : wf;
         uint32_t look = lower ? below : above;
-        if (look == DT_INF || !fr_cofacet(&st->surf, f, look)) up++, x = cand[k];
+        if (look == DT_INF || !ct_cofacet(&st->c->surf, f, look)) up++, x = cand[k];
 #ifdef FR_DEBUG_CHECKS
         fprintf(stderr, "DEBUG   face %u %u %u: apexes %u %u, above %u below %u\n", u, v, cand[k], w, w2, above, below);
 #endif
@@ -101,8 +101,8 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
           uint32_t y = tv[c];
           if (y == u || y == v) continue;
           fprintf(stderr, "DEBUG    ring tet %u vertex %u: region %d cofacet %d orient2d %d\n", st->tmp.a[j], y,
-                  y != DT_INF && fr_in_region_v(st, y), fr_cofacet(&st->surf, f, y),
-                  y == DT_INF ? 9 : fr_orient2d(st, f, u, v, y));
+                  y != DT_INF && fr_in_region_v(st, y), ct_cofacet(&st->c->surf, f, y),
+                  y == DT_INF ? 9 : ct_orient2d(st->c, f, u, v, y));
         }
       }
 #endif
@@ -111,12 +111,12 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
     }
     const uint32_t e[3][2] = {{u, v}, {v, x}, {x, u}};
     for (int k = 0; k < 3 && res == FR_OK; k++) {
-      if (frh_get(&st->h2, e[k][0], e[k][1], 0) != FR_NONE) res = FR_FAIL; /* overlap */
-      else if (frh_put(ctx, &st->h2, e[k][0], e[k][1], 0, 1)) res = FR_ERROR;
+      if (ct_hash_get(&st->h2, e[k][0], e[k][1], 0) != CT_NONE) res = FR_FAIL; /* overlap */
+      else if (ct_hash_put(ctx, &st->h2, e[k][0], e[k][1], 0, 1)) res = FR_ERROR;
     }
-    if (res == FR_OK && (fr_push(ctx, &m, u) || fr_push(ctx, &m, v) || fr_push(ctx, &m, x))) res = FR_ERROR;
+    if (res == FR_OK && (ct_push(ctx, &m, u) || ct_push(ctx, &m, v) || ct_push(ctx, &m, x))) res = FR_ERROR;
     for (int k = 1; k < 3 && res == FR_OK; k++)
-      if (frh_get(&st->h3, e[k][0], e[k][1], 0) == FR_NONE && fr_push2(ctx, front, e[k][1], e[k][0]))
+      if (ct_hash_get(&st->h3, e[k][0], e[k][1], 0) == CT_NONE && ct_push2(ctx, front, e[k][1], e[k][0]))
         res = FR_ERROR;
     if (m.n / 3 > limit) res = FR_FAIL;
   }
@@ -128,9 +128,9 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
       for (int c = 0; c < 3; c++) {
         uint32_t a = m.a[k + (size_t)c], b = m.a[k + (size_t)(c + 1) % 3];
         fr_vset(st, a);
-        if (frh_get(&st->h2, b, a, 0) == FR_NONE) {
+        if (ct_hash_get(&st->h2, b, a, 0) == CT_NONE) {
           nb++;
-          if (frh_get(&st->h3, a, b, 0) == FR_NONE) res = FR_FAIL;
+          if (ct_hash_get(&st->h3, a, b, 0) == CT_NONE) res = FR_FAIL;
         }
       }
     if (nb != st->bnd.n / 2) res = FR_FAIL;
@@ -139,14 +139,14 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
   }
   if (res == FR_OK) {
     st->n_replaced_tri += st->reg.n;
-    for (size_t k = 0; k < st->reg.n; k++) fr_surf_kill(st, st->reg.a[k]);
+    for (size_t k = 0; k < st->reg.n; k++) ct_surf_kill(st->c, st->reg.a[k]);
     for (size_t k = 0; res == FR_OK && k < m.n; k += 3) {
       uint32_t id;
       if (fr_surf_add(st, f, m.a[k], m.a[k + 1], m.a[k + 2], &id)) res = FR_ERROR;
       else if (!fr_surf_mark(st, id)) res = FR_FAIL;
     }
   }
-  fr_vec_free(ctx, &m);
+  ct_vec_free(ctx, &m);
   return res;
 }
 

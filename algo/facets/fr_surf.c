@@ -8,32 +8,16 @@
 #include <math.h>
 #include <string.h>
 
-static void sort3(uint32_t a, uint32_t b, uint32_t c, uint32_t o[3]) {
-  uint32_t t;
-  if (a > b) t = a, a = b, b = t;
-  if (b > c) t = b, b = c, c = t;
-  if (a > b) t = a, a = b, b = t;
-  o[0] = a, o[1] = b, o[2] = c;
-}
-
 static void uv(const fr_state *st, uint32_t f, uint32_t v, double o[2]) {
   const double *p = dt_point(st->T, v);
-  o[0] = p[st->surf.ku[f]];
-  o[1] = p[st->surf.kv[f]];
-}
-
-int fr_orient2d(const fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t c) {
-  double A[2], B[2], C[2];
-  uv(st, f, a, A);
-  uv(st, f, b, B);
-  uv(st, f, c, C);
-  return pred_orient2d(A, B, C);
+  o[0] = p[st->c->surf.ku[f]];
+  o[1] = p[st->c->surf.kv[f]];
 }
 
 int fr_surf_folds(const fr_state *st, uint32_t f, uint32_t s, uint32_t a, uint32_t b, const double p[3]) {
-  if (s == FR_NONE) return 0;
-  const uint32_t *v = st->surf.v + 3 * (size_t)s;
-  double P[2] = {p[st->surf.ku[f]], p[st->surf.kv[f]]};
+  if (s == CT_NONE) return 0;
+  const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
+  double P[2] = {p[st->c->surf.ku[f]], p[st->c->surf.kv[f]]};
   for (int i = 0; i < 3; i++) {
     uint32_t x = v[i], y = v[(i + 1) % 3];
     if ((x == a && y == b) || (x == b && y == a)) continue;
@@ -46,114 +30,36 @@ int fr_surf_folds(const fr_state *st, uint32_t f, uint32_t s, uint32_t a, uint32
 }
 
 cdt3_status fr_queue_push(fr_state *st, uint32_t s) {
-  uint8_t *fl = st->surf.fl;
-  if (fl[s] & (FR_S_DEAD | FR_S_DONE | FR_S_QUEUED)) return CDT3_OK;
+  uint8_t *fl = st->c->surf.fl;
+  if (fl[s] & (CT_S_DEAD | CT_S_DONE | FR_S_QUEUED)) return CDT3_OK;
   fl[s] |= FR_S_QUEUED;
-  return fr_push(st->ctx, &st->queue, s);
-}
-
-cdt3_status fr_surf_add_vertex(fr_state *st, uint32_t f, uint32_t v) {
-  return frh_put(st->ctx, &st->surf.cof, f, v, 0, 1);
+  return ct_push(st->ctx, &st->queue, s);
 }
 
 cdt3_status fr_surf_add(fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t c, uint32_t *id) {
-  fr_surf *S = &st->surf;
-  cdt3_ctx *ctx = st->ctx;
-  if (S->n >= FR_TOMB - 1) return core_error(ctx, CDT3_ELIMIT, "too many subfaces");
-  const uint32_t e[3][2] = {{a, b}, {b, c}, {c, a}};
-  for (int k = 0; k < 3; k++)
-    if (frh_get(&S->edge, f, e[k][0], e[k][1]) != FR_NONE) {
-      char nm[400];
-      return core_error(ctx, CDT3_EFAIL,
-                        "%s: facet recovery: two subfaces on the edge %u-%u (internal error)",
-                        fr_facet_name(st, f, nm, sizeof nm), e[k][0], e[k][1]);
-    }
-  if ((size_t)S->n + 1 > S->cap) {
-    size_t c1 = S->cap, c2 = S->cap, c3 = S->cap;
-    if (core_grow(ctx, (void **)&S->v, &c1, (size_t)S->n + 1, 3 * sizeof(uint32_t)) ||
-        core_grow(ctx, (void **)&S->fct, &c2, (size_t)S->n + 1, sizeof(uint32_t)) ||
-        core_grow(ctx, (void **)&S->fl, &c3, (size_t)S->n + 1, 1))
-      return CDT3_ELIMIT;
-    S->cap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
-  }
-  uint32_t s = S->n;
-  S->v[3 * (size_t)s] = a;
-  S->v[3 * (size_t)s + 1] = b;
-  S->v[3 * (size_t)s + 2] = c;
-  S->fct[s] = f;
-  S->fl[s] = 0;
-  uint32_t k3[3];
-  sort3(a, b, c, k3);
-  cdt3_status r = CDT3_OK;
-  for (int k = 0; !r && k < 3; k++) r = frh_put(ctx, &S->edge, f, e[k][0], e[k][1], s);
-  if (!r) r = frh_put(ctx, &S->face, k3[0], k3[1], k3[2], s);
-  if (!r && S->nlist[f] == S->caplist[f] &&
-      core_grow(ctx, (void **)&S->list[f], &S->caplist[f], S->nlist[f] + 1, sizeof(uint32_t)))
-    r = CDT3_ELIMIT;
-  if (r) return r;
-  S->list[f][S->nlist[f]++] = s;
-  S->n++;
-  if (id) *id = s;
-  return fr_queue_push(st, s);
-}
-
-void fr_surf_kill(fr_state *st, uint32_t s) {
-  fr_surf *S = &st->surf;
-  const uint32_t *v = S->v + 3 * (size_t)s;
-  uint32_t f = S->fct[s];
-  if (S->fl[s] & FR_S_DEAD) return;
-  if (S->fl[s] & FR_S_DONE) {
-    uint32_t t;
-    int i;
-    if (dt_find_face(st->T, v[0], v[1], v[2], &t, &i)) dt_set_constraint(st->T, t, i, 0);
-  }
-  for (int k = 0; k < 3; k++)
-    if (frh_get(&S->edge, f, v[k], v[(k + 1) % 3]) == s) frh_del(&S->edge, f, v[k], v[(k + 1) % 3]);
-  uint32_t k3[3];
-  sort3(v[0], v[1], v[2], k3);
-  if (frh_get(&S->face, k3[0], k3[1], k3[2]) == s) frh_del(&S->face, k3[0], k3[1], k3[2]);
-  S->fl[s] = FR_S_DEAD;
-}
-
-uint32_t fr_surf_across(const fr_surf *S, uint32_t s, int i) {
-  const uint32_t *v = S->v + 3 * (size_t)s;
-  return frh_get(&S->edge, S->fct[s], v[(i + 2) % 3], v[(i + 1) % 3]);
-}
-
-uint32_t fr_surf_find(const fr_surf *S, uint32_t a, uint32_t b, uint32_t c) {
-  uint32_t k3[3];
-  sort3(a, b, c, k3);
-  return frh_get(&S->face, k3[0], k3[1], k3[2]);
+  uint32_t s;
+  cdt3_status r = ct_surf_add(st->c, f, a, b, c, &s);
+  if (!r && id) *id = s;
+  return r ? r : fr_queue_push(st, s);
 }
 
 int fr_surf_mark(fr_state *st, uint32_t s) {
-  const uint32_t *v = st->surf.v + 3 * (size_t)s;
-  uint32_t t;
-  int i;
-  if (!dt_find_face(st->T, v[0], v[1], v[2], &t, &i)) return 0;
-  dt_set_constraint(st->T, t, i, 1);
-  st->surf.fl[s] = (uint8_t)((st->surf.fl[s] & ~(FR_S_QUEUED | FR_S_POSTPONED)) | FR_S_DONE);
+  if (!ct_surf_mark(st->c, s)) return 0;
+  st->c->surf.fl[s] &= (uint8_t)~(FR_S_QUEUED | FR_S_POSTPONED);
   return 1;
 }
 
 cdt3_status fr_surf_unrecover(fr_state *st, uint32_t s) {
-  fr_surf *S = &st->surf;
-  if (S->fl[s] & FR_S_DEAD) return CDT3_OK;
-  if (S->fl[s] & FR_S_DONE) {
-    const uint32_t *v = S->v + 3 * (size_t)s;
-    uint32_t t;
-    int i;
-    if (dt_find_face(st->T, v[0], v[1], v[2], &t, &i)) dt_set_constraint(st->T, t, i, 0);
-    S->fl[s] &= (uint8_t)~FR_S_DONE;
-  }
+  if (st->c->surf.fl[s] & CT_S_DEAD) return CDT3_OK;
+  ct_surf_unmark(st->c, s);
   return fr_queue_push(st, s);
 }
 
 /* ------------------------------------------------------------ Steiner points */
 
 static int incircle_pt(const fr_state *st, uint32_t f, uint32_t s, const double *p) {
-  const uint32_t *v = st->surf.v + 3 * (size_t)s;
-  double A[2], B[2], C[2], P[2] = {p[st->surf.ku[f]], p[st->surf.kv[f]]};
+  const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
+  double A[2], B[2], C[2], P[2] = {p[st->c->surf.ku[f]], p[st->c->surf.kv[f]]};
   uv(st, f, v[0], A);
   uv(st, f, v[1], B);
   uv(st, f, v[2], C);
@@ -165,7 +71,7 @@ static int incircle_pt(const fr_state *st, uint32_t f, uint32_t s, const double 
  * so the 2D test alone does not decide this). */
 static int face_conflicts(fr_state *st, uint32_t s, const double *p) {
   dt_tess *T = st->T;
-  const uint32_t *v = st->surf.v + 3 * (size_t)s;
+  const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
   uint32_t t;
   int i;
   if (!dt_find_face(T, v[0], v[1], v[2], &t, &i)) return 0;
@@ -178,33 +84,33 @@ static int face_conflicts(fr_state *st, uint32_t s, const double *p) {
   return 0;
 }
 
-static int in_cav(const fr_state *st, uint32_t s) { return frh_get(&st->hk, s, 0, 0) != FR_NONE; }
+static int in_cav(const fr_state *st, uint32_t s) { return ct_hash_get(&st->hk, s, 0, 0) != CT_NONE; }
 
 cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int nseeds, const double *p,
-                           fr_vec *K, int *kseeds) {
-  fr_surf *S = &st->surf;
+                           ct_vec *K, int *kseeds) {
+  ct_surf *S = &st->c->surf;
   cdt3_ctx *ctx = st->ctx;
   K->n = 0;
-  frh_clear(ctx, &st->hk);
+  ct_hash_clear(ctx, &st->hk);
   for (int k = 0; k < nseeds; k++) {
-    if (seeds[k] == FR_NONE || in_cav(st, seeds[k])) continue;
-    if (frh_put(ctx, &st->hk, seeds[k], 0, 0, 1) || fr_push(ctx, K, seeds[k])) return CDT3_ELIMIT;
+    if (seeds[k] == CT_NONE || in_cav(st, seeds[k])) continue;
+    if (ct_hash_put(ctx, &st->hk, seeds[k], 0, 0, 1) || ct_push(ctx, K, seeds[k])) return CDT3_ELIMIT;
   }
   *kseeds = (int)K->n;
   for (size_t k = 0; k < K->n; k++) {
     uint32_t t = K->a[k];
     for (int i = 0; i < 3; i++) {
       uint32_t u = S->v[3 * (size_t)t + i], v = S->v[3 * (size_t)t + (i + 1) % 3];
-      if (fr_segs_find(&st->segs, u, v) != FR_NONE) continue;
-      uint32_t n = frh_get(&S->edge, f, v, u);
-      if (n == FR_NONE || in_cav(st, n)) continue;
-      if (incircle_pt(st, f, n, p) <= 0 && !((S->fl[n] & FR_S_DONE) && face_conflicts(st, n, p))) continue;
-      if (frh_put(ctx, &st->hk, n, 0, 0, 1) || fr_push(ctx, K, n)) return CDT3_ELIMIT;
+      if (ct_seg_find(&st->c->segs, u, v) != CT_NONE) continue;
+      uint32_t n = ct_hash_get(&S->edge, f, v, u);
+      if (n == CT_NONE || in_cav(st, n)) continue;
+      if (incircle_pt(st, f, n, p) <= 0 && !((S->fl[n] & CT_S_DONE) && face_conflicts(st, n, p))) continue;
+      if (ct_hash_put(ctx, &st->hk, n, 0, 0, 1) || ct_push(ctx, K, n)) return CDT3_ELIMIT;
     }
   }
   cdt3_status r = CDT3_OK;
   for (size_t k = 0; !r && k < K->n; k++)
-    if (S->fl[K->a[k]] & FR_S_DONE) r = fr_surf_unrecover(st, K->a[k]);
+    if (S->fl[K->a[k]] & CT_S_DONE) r = fr_surf_unrecover(st, K->a[k]);
   return r;
 }
 
@@ -212,47 +118,47 @@ static cdt3_status fold_error(fr_state *st, uint32_t f, uint32_t q) {
   char nm[400];
   return core_error(st->ctx, CDT3_EFAIL,
                     "%s: facet recovery: Steiner point %u turns a subface over in projection",
-                    fr_facet_name(st, f, nm, sizeof nm), q + (uint32_t)st->pp->plc->firstnumber);
+                    ct_facet_name(st->c, f, nm, sizeof nm), q + (uint32_t)st->pp->plc->firstnumber);
 }
 
-cdt3_status fr_surf_fill(fr_state *st, uint32_t f, fr_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b) {
-  fr_surf *S = &st->surf;
+cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b) {
+  ct_surf *S = &st->c->surf;
   cdt3_ctx *ctx = st->ctx;
   /* K's boundary must see q strictly on its left: drop the (non-seed)
    * triangles whose outer edge does not, until none is left */
   for (int changed = 1; changed;) {
     changed = 0;
-    frh_clear(ctx, &st->hk);
+    ct_hash_clear(ctx, &st->hk);
     for (size_t k = 0; k < K->n; k++)
-      if (frh_put(ctx, &st->hk, K->a[k], 0, 0, 1)) return CDT3_ELIMIT;
+      if (ct_hash_put(ctx, &st->hk, K->a[k], 0, 0, 1)) return CDT3_ELIMIT;
     for (size_t k = 0; k < K->n && !changed; k++) {
       uint32_t t = K->a[k];
       for (int i = 0; i < 3 && !changed; i++) {
         uint32_t u = S->v[3 * (size_t)t + i], v = S->v[3 * (size_t)t + (i + 1) % 3];
-        uint32_t n = frh_get(&S->edge, f, v, u);
-        if (n != FR_NONE && in_cav(st, n) && fr_segs_find(&st->segs, u, v) == FR_NONE) continue;
+        uint32_t n = ct_hash_get(&S->edge, f, v, u);
+        if (n != CT_NONE && in_cav(st, n) && ct_seg_find(&st->c->segs, u, v) == CT_NONE) continue;
         if ((u == a && v == b) || (u == b && v == a)) continue;
-        if (fr_orient2d(st, f, u, v, q) > 0) continue;
+        if (ct_orient2d(st->c, f, u, v, q) > 0) continue;
         if (k < (size_t)nseeds) return fold_error(st, f, q);
         K->a[k] = K->a[--K->n]; /* drop it; it stays a subface and is queued */
         changed = 1;
       }
     }
   }
-  fr_vec *nt = &st->tmp2;
+  ct_vec *nt = &st->tmp2;
   nt->n = 0;
   for (size_t k = 0; k < K->n; k++) {
     uint32_t t = K->a[k];
     for (int i = 0; i < 3; i++) {
       uint32_t u = S->v[3 * (size_t)t + i], v = S->v[3 * (size_t)t + (i + 1) % 3];
-      uint32_t n = frh_get(&S->edge, f, v, u);
-      if (n != FR_NONE && in_cav(st, n) && fr_segs_find(&st->segs, u, v) == FR_NONE) continue;
+      uint32_t n = ct_hash_get(&S->edge, f, v, u);
+      if (n != CT_NONE && in_cav(st, n) && ct_seg_find(&st->c->segs, u, v) == CT_NONE) continue;
       if ((u == a && v == b) || (u == b && v == a)) continue;
-      if (fr_push2(ctx, nt, u, v)) return CDT3_ELIMIT;
+      if (ct_push2(ctx, nt, u, v)) return CDT3_ELIMIT;
     }
   }
-  cdt3_status r = fr_surf_add_vertex(st, f, q);
-  for (size_t k = 0; k < K->n; k++) fr_surf_kill(st, K->a[k]);
+  cdt3_status r = ct_surf_add_vertex(st->c, f, q);
+  for (size_t k = 0; k < K->n; k++) ct_surf_kill(st->c, K->a[k]);
   for (size_t k = 0; !r && k < nt->n; k += 2) r = fr_surf_add(st, f, nt->a[k], nt->a[k + 1], q, NULL);
   nt->n = 0;
   return r;
@@ -266,7 +172,6 @@ cdt3_status fr_surf_fill(fr_state *st, uint32_t f, fr_vec *K, int nseeds, uint32
  * counterclockwise. */
 static cdt3_status plain_triangle(fr_state *st, uint32_t f) {
   const plc_prep *pp = st->pp;
-  fr_surf *S = &st->surf;
   const uint32_t *v = plc_prep_poly_verts(pp, pp->fct_poly[f]);
   const double *a = dt_point(st->T, v[0]), *b = dt_point(st->T, v[1]), *c = dt_point(st->T, v[2]);
   double x[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, y[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
@@ -279,17 +184,16 @@ static cdt3_status plain_triangle(fr_state *st, uint32_t f) {
     int t = ku;
     ku = kv, kv = t;
   }
-  S->ku[f] = (int8_t)ku;
-  S->kv[f] = (int8_t)kv;
+  ct_surf_set_proj(st->c, f, ku, kv);
   cdt3_status r = CDT3_OK;
-  for (int k = 0; !r && k < 3; k++) r = fr_surf_add_vertex(st, f, v[k]);
+  for (int k = 0; !r && k < 3; k++) r = ct_surf_add_vertex(st->c, f, v[k]);
   if (r) return r;
   /* the exact projected orientation decides (the rounded normal may not) */
-  int o = fr_orient2d(st, f, v[0], v[1], v[2]);
+  int o = ct_orient2d(st->c, f, v[0], v[1], v[2]);
   if (o == 0) {
     char nm[400];
     return core_error(st->ctx, CDT3_EFAIL, "%s: facet recovery: the triangle is degenerate in projection",
-                      fr_facet_name(st, f, nm, sizeof nm));
+                      ct_facet_name(st->c, f, nm, sizeof nm));
   }
   return o > 0 ? fr_surf_add(st, f, v[0], v[1], v[2], NULL) : fr_surf_add(st, f, v[0], v[2], v[1], NULL);
 }
@@ -300,7 +204,7 @@ static int in_polygon(const fr_state *st, uint32_t f, uint32_t p, const double P
   const cdt3_plc *plc = st->pp->plc;
   uint32_t n = plc_poly_nverts(plc, p);
   const uint32_t *v = plc_poly_verts(plc, p);
-  int ku = st->surf.ku[f], kv = st->surf.kv[f], in = 0;
+  int ku = st->c->surf.ku[f], kv = st->c->surf.kv[f], in = 0;
   for (uint32_t i = 0; i < n; i++) {
     const double *a3 = plc->xyz + 3 * (size_t)v[i], *b3 = plc->xyz + 3 * (size_t)v[(i + 1) % n];
     double A[2] = {a3[ku], a3[kv]}, B[2] = {b3[ku], b3[kv]};
@@ -323,7 +227,7 @@ static int in_polygon(const fr_state *st, uint32_t f, uint32_t p, const double P
 static int in_members(const fr_state *st, uint32_t f, const uint32_t *t) {
   const plc_prep *pp = st->pp;
   const cdt3_plc *plc = pp->plc;
-  int ku = st->surf.ku[f], kv = st->surf.kv[f];
+  int ku = st->c->surf.ku[f], kv = st->c->surf.kv[f];
   double P[2] = {0, 0};
   for (int k = 0; k < 3; k++) { /* Steiner points of phase 2 are only in T */
     const double *x = dt_point(st->T, t[k]);
@@ -337,18 +241,10 @@ static int in_members(const fr_state *st, uint32_t f, const uint32_t *t) {
   return 0;
 }
 
-cdt3_status fr_surf_init(fr_state *st, const fct_set *fs) {
-  fr_surf *S = &st->surf;
+cdt3_status fr_surf_init(fr_state *st) {
   cdt3_ctx *ctx = st->ctx;
+  const fct_set *fs = st->c->fs;
   uint32_t nf = fs->n;
-  S->nfct = nf;
-  size_t m = nf ? nf : 1;
-  S->ku = core_calloc(ctx, m, 1);
-  S->kv = core_calloc(ctx, m, 1);
-  S->list = core_calloc(ctx, m, sizeof(uint32_t *));
-  S->nlist = core_calloc(ctx, m, sizeof(size_t));
-  S->caplist = core_calloc(ctx, m, sizeof(size_t));
-  if (!S->ku || !S->kv || !S->list || !S->nlist || !S->caplist) return CDT3_ELIMIT;
   uint32_t *tri = NULL;
   size_t cap = 0;
   cdt3_status r = CDT3_OK;
@@ -358,10 +254,9 @@ cdt3_status fr_surf_init(fr_state *st, const fct_set *fs) {
       r = plain_triangle(st, f);
       continue;
     }
-    S->ku[f] = (int8_t)c->ku;
-    S->kv[f] = (int8_t)c->kv;
+    ct_surf_set_proj(st->c, f, c->ku, c->kv);
     for (uint32_t v = 0; !r && v < c->nv; v++)
-      if (c->glob[v] != PLC_NONE) r = fr_surf_add_vertex(st, f, c->glob[v]);
+      if (c->glob[v] != PLC_NONE) r = ct_surf_add_vertex(st->c, f, c->glob[v]);
     size_t n = 0;
     if (!r) r = fct_cdt_region(c, &tri, &n, &cap);
     int merged = st->pp->fct_in_start[f + 1] - st->pp->fct_in_start[f] > 1;
@@ -374,21 +269,9 @@ cdt3_status fr_surf_init(fr_state *st, const fct_set *fs) {
     }
   }
   core_free(ctx, tri);
+  /* the CDTs only seed the subfaces */
+  fct_set_free(st->c->fs);
+  st->c->fs = NULL;
   return r;
 }
 
-void fr_surf_free(cdt3_ctx *ctx, fr_surf *S) {
-  core_free(ctx, S->v);
-  core_free(ctx, S->fct);
-  core_free(ctx, S->fl);
-  frh_free(ctx, &S->edge);
-  frh_free(ctx, &S->face);
-  frh_free(ctx, &S->cof);
-  for (uint32_t f = 0; S->list && f < S->nfct; f++) core_free(ctx, S->list[f]);
-  core_free(ctx, S->list);
-  core_free(ctx, S->nlist);
-  core_free(ctx, S->caplist);
-  core_free(ctx, S->ku);
-  core_free(ctx, S->kv);
-  memset(S, 0, sizeof *S);
-}

@@ -24,16 +24,21 @@ extern "C" {
 #define CDT3_VERSION_PATCH 0
 #define CDT3_VERSION_STRING "0.1.0"
 
-/* Status codes double as the CLI's exit codes. */
+/* Status codes double as the CLI's exit codes (cdt3_exit_code: CDT3_ENOMEM
+ * exits with 4, a resource limit, like CDT3_ELIMIT). */
 typedef enum cdt3_status {
   CDT3_OK = 0,      /* done */
   CDT3_EFAIL = 1,   /* meshing failed (or a phase is not implemented) */
   CDT3_EUSAGE = 2,  /* bad arguments or options */
   CDT3_EINPUT = 3,  /* bad input file: unreadable, malformed, or an invalid PLC */
-  CDT3_ELIMIT = 4,  /* a resource limit: out of memory, size overflow, --max-steiner */
+  CDT3_ELIMIT = 4,  /* a resource limit: size overflow, --max-steiner */
   CDT3_EIO = 5,     /* an output file could not be written */
-  CDT3_ECANCEL = 6  /* the progress callback asked to stop (cdt3_options.progress): no output */
+  CDT3_ECANCEL = 6, /* the progress callback asked to stop (cdt3_options.progress): no output */
+  CDT3_ENOMEM = 7   /* out of memory (the allocator returned NULL); exit code 4 */
 } cdt3_status;
+
+/* The CLI's exit code of a status: the status itself, 4 for CDT3_ENOMEM. */
+static inline int cdt3_exit_code(cdt3_status s) { return s == CDT3_ENOMEM ? 4 : (int)s; }
 
 /* Pluggable allocator, Lua style: alloc(ud, NULL, 0, n) allocates, alloc(ud, p,
  * old, n) resizes, alloc(ud, p, old, 0) frees and returns NULL. Must return NULL

@@ -1,4 +1,5 @@
-target_sources(cdt3 PRIVATE io.c io_text.c io_tetgen.c io_node.c io_poly.c io_smesh.c io_off.c io_obj.c io_medit.c io_stl.c io_ply.c io_write_plc.c io_write_mesh.c io_vtu.c io_neigh.c io_read_mesh.c)
+# io module: readers and writers, one file per format.
+cdt3_module(io DEPS core plc SOURCES io.c io_text.c io_tetgen.c io_node.c io_poly.c io_smesh.c io_off.c io_obj.c io_medit.c io_stl.c io_ply.c io_write_plc.c io_write_mesh.c io_vtu.c io_neigh.c io_read_mesh.c)
 cdt3_test(test_io_read SOURCES tests/test_io_read.c)
 cdt3_test(test_io_write SOURCES tests/test_io_write.c)
 cdt3_test(test_io_corpus SOURCES tests/test_io_corpus.c)

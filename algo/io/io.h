@@ -14,9 +14,9 @@
 #ifndef CDT3_IO_H
 #define CDT3_IO_H
 
-#include "../core/core.h"
-#include "../core/fileio.h"
-#include "../plc/plc.h"
+#include "core.h"
+#include "fileio.h"
+#include "plc.h"
 
 #include <stddef.h>
 #include <stdint.h>

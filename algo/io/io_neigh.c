@@ -1,7 +1,7 @@
 /* io_neigh.c -- tetrahedron neighbours of an output mesh (for TetGen's
  * .neigh): faces matched by their sorted vertex triples, bucketed by the
  * smallest vertex (a counting sort), each bucket sorted by the other two. */
-#include "../core/mesh.h"
+#include "mesh.h"
 #include "io.h"
 
 #include <string.h>

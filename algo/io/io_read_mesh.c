@@ -6,7 +6,7 @@
  * the region. Face and edge markers are read; the input facet of a face is not
  * in the files, so face_facet is -1 for every face. Declared counts are
  * bounded by the file size before anything is allocated from them. */
-#include "../core/mesh.h"
+#include "mesh.h"
 #include "io_tetgen.h"
 
 #include <errno.h>

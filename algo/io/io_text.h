@@ -5,7 +5,7 @@
 #ifndef CDT3_IO_TEXT_H
 #define CDT3_IO_TEXT_H
 
-#include "../core/core.h"
+#include "core.h"
 
 #include <stddef.h>
 #include <stdint.h>

@@ -6,7 +6,7 @@
  * section, raw (not base64), compressed by zlib in blocks of VTU_BLOCK bytes
  * behind a UInt64 header; or ASCII, every value as text (%.17g for doubles:
  * bit-exact). Point ids are 0-based (VTK's convention). */
-#include "../core/mesh.h"
+#include "mesh.h"
 #include "io.h"
 
 #include <stdio.h>

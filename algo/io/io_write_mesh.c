@@ -3,8 +3,8 @@
  * (always 1-based), VTK XML .vtu (io_vtu.c), Medit .mesh (ASCII, double
  * precision). All files of one call form one fileio group: they appear
  * together or not at all. Coordinates use %.17g (bit-exact). */
-#include "../core/fileio.h"
-#include "../core/mesh.h"
+#include "fileio.h"
+#include "mesh.h"
 #include "io.h"
 
 #include <math.h>

@@ -1,7 +1,7 @@
 /* io_write_plc.c -- PLC writers: TetGen .poly/.smesh/.node and OFF. Every
  * coordinate is printed with %.17g, which strtod reads back bit-identically;
  * files are written atomically (fileio_write_atomic). */
-#include "../core/fileio.h"
+#include "fileio.h"
 #include "io.h"
 
 #include <stdio.h>

@@ -19,7 +19,7 @@
 #ifndef CDT3_PERTURB_H
 #define CDT3_PERTURB_H
 
-#include "../plc/plc.h"
+#include "plc.h"
 
 typedef enum ptb_mode { PTB_ROTATE = 0, PTB_JITTER = 1, PTB_FLOAT32 = 2, PTB_SNAP = 3 } ptb_mode;
 

@@ -4,7 +4,7 @@
  * (projections drop one coordinate, so they are exact too) or a comparison of
  * coordinates; the grid only prunes candidate pairs. */
 #include "prep.h"
-#include "../predicates/predicates.h"
+#include "predicates.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,7 +1,7 @@
 /* clean.c -- the one rule for duplicates: points with identical coordinates
  * are one point (the lowest id), and whatever collapses then is dropped. */
 #include "prep.h"
-#include "../predicates/predicates.h"
+#include "predicates.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -17,7 +17,7 @@
 #ifndef CDT3_PLC_H
 #define CDT3_PLC_H
 
-#include "../core/core.h"
+#include "core.h"
 
 struct cdt3_plc {
   cdt3_ctx *ctx;

@@ -2,7 +2,7 @@
  * (clean.c), structural checks of polygons, segment derivation, and the
  * merged facets' polygons (the merging decision itself is in merge.c). */
 #include "prep.h"
-#include "../predicates/predicates.h"
+#include "predicates.h"
 
 #include <math.h>
 #include <stdio.h>

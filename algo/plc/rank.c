@@ -16,7 +16,7 @@
  * which is linear in the segment-facet incidences (quadratic only in the
  * number of facets on one segment). */
 #include "prep.h"
-#include "../predicates/predicates.h"
+#include "predicates.h"
 
 #include <string.h>
 

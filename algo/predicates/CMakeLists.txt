@@ -1,5 +1,5 @@
 # predicates module: exact geometric predicates (filter, exact, symbolic).
-target_sources(cdt3 PRIVATE predicates.c exact.c exact_dd.c exact_diff.c exact_raw.c exact_big.c expansion.c bigint.c
+cdt3_module(predicates DEPS core SOURCES predicates.c exact.c exact_dd.c exact_diff.c exact_raw.c exact_big.c expansion.c bigint.c
                             sos.c classify.c)
 
 # Exactness against GMP: 100k randomized near-degenerate cases (seconds), and

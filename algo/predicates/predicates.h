@@ -49,7 +49,7 @@
 #ifndef CDT3_PREDICATES_H
 #define CDT3_PREDICATES_H
 
-#include "../core/core.h"
+#include "core.h"
 #include "pred_filter.h"
 
 #include <stdint.h>

@@ -12,7 +12,7 @@
 #ifndef CDT3_SEGDT_H
 #define CDT3_SEGDT_H
 
-#include "../delaunay/delaunay.h"
+#include "delaunay.h"
 
 typedef dt_tess segdt;
 

@@ -2,11 +2,12 @@
  * whole tetrahedralization of the convex hull, its hull triangles as faces
  * (facet -1), the subsegments as edges. */
 #include "segrec.h"
-#include "../core/mesh.h"
+#include "mesh.h"
 
-cdt3_status seg_hull_mesh(const seg_state *st, cdt3_mesh **out) {
-  const segdt *d = st->dt;
-  cdt3_ctx *ctx = st->ctx;
+cdt3_status seg_hull_mesh(const ct *c, cdt3_mesh **out) {
+  const segdt *d = &c->T;
+  cdt3_ctx *ctx = c->ctx;
+  const ct_segs *G = &c->segs;
   uint32_t inf = segdt_inf(d), nv = segdt_nverts(d), nslots = segdt_ntet_slots(d);
   uint32_t ntet = 0, nhull = 0, nedge = 0;
   *out = NULL;
@@ -18,14 +19,14 @@ cdt3_status seg_hull_mesh(const seg_state *st, cdt3_mesh **out) {
     else
       ntet++;
   }
-  for (uint32_t i = 0; i < st->sub.n; i++) nedge += !(st->sub.flags[i] & SEG_DEAD);
+  for (uint32_t i = 0; i < G->n; i++) nedge += !(G->flags[i] & CT_SEG_DEAD);
   cdt3_mesh *m = mesh_new(ctx, nv, ntet, nhull, nedge, 0);
   if (!m) return CDT3_ELIMIT;
-  const plc_prep *pp = st->pp;
+  const plc_prep *pp = c->pp;
   for (uint32_t v = 0; v < nv; v++) {
     const double *x = segdt_xyz(d, v);
     for (int k = 0; k < 3; k++) m->xyz[3 * (size_t)v + k] = x[k];
-    m->kind[v] = v < pp->npoints ? CDT3_POINT_INPUT : CDT3_POINT_SEGMENT;
+    m->kind[v] = ct_kind(c, v);
     m->point_marker[v] = v < pp->npoints ? pp->plc->point_marker[v] : 0;
   }
   uint32_t a = 0, b = 0;
@@ -48,11 +49,11 @@ cdt3_status seg_hull_mesh(const seg_state *st, cdt3_mesh **out) {
     }
   }
   uint32_t e = 0;
-  for (uint32_t i = 0; i < st->sub.n; i++) {
-    if (st->sub.flags[i] & SEG_DEAD) continue;
-    m->edge[2 * (size_t)e] = st->sub.ab[2 * (size_t)i];
-    m->edge[2 * (size_t)e + 1] = st->sub.ab[2 * (size_t)i + 1];
-    m->edge_marker[e] = pp->seg_marker[st->sub.seg[i]];
+  for (uint32_t i = 0; i < G->n; i++) {
+    if (G->flags[i] & CT_SEG_DEAD) continue;
+    m->edge[2 * (size_t)e] = G->ab[2 * (size_t)i];
+    m->edge[2 * (size_t)e + 1] = G->ab[2 * (size_t)i + 1];
+    m->edge_marker[e] = pp->seg_marker[G->seg[i]];
     e++;
   }
   *out = m;

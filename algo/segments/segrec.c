@@ -12,7 +12,7 @@
  * costs at least one more point. All geometric decisions are exact
  * predicates; only the choice of split point uses floating point. */
 #include "segrec.h"
-#include "../predicates/predicates.h"
+#include "predicates.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -24,131 +24,20 @@
  * subsegment to its far endpoint (else: midpoint). */
 #define SEG_TOO_CLOSE 0.2
 
-/* ------------------------------------------------------------ subsegments */
-
-static uint64_t pair_key(uint32_t a, uint32_t b) {
-  if (a > b) {
-    uint32_t t = a;
-    a = b, b = t;
-  }
-  return ((uint64_t)a << 32 | b) + 1;
-}
-
-static size_t key_slot(uint64_t k, size_t cap) {
-  k ^= k >> 33;
-  k *= 0xff51afd7ed558ccdull;
-  k ^= k >> 33;
-  return (size_t)(k & (cap - 1));
-}
-
-uint32_t seg_sub_find(const seg_sub *s, uint32_t a, uint32_t b) {
-  if (!s->hcap) return NONE;
-  uint64_t k = pair_key(a, b);
-  for (size_t i = key_slot(k, s->hcap);; i = (i + 1) & (s->hcap - 1)) {
-    if (s->hkey[i] == 0) return NONE;
-    if (s->hkey[i] == k) return s->hval[i];
-  }
-}
-
-static cdt3_status hash_grow(cdt3_ctx *ctx, seg_sub *s) {
-  size_t ncap = s->hcap ? 2 * s->hcap : 64;
-  uint64_t *k = core_calloc(ctx, ncap, sizeof(uint64_t));
-  uint32_t *v = core_malloc(ctx, ncap * sizeof(uint32_t));
-  if (!k || !v) {
-    core_free(ctx, k);
-    core_free(ctx, v);
-    return CDT3_ELIMIT;
-  }
-  for (size_t i = 0; i < s->hcap; i++)
-    if (s->hkey[i] > 1) { /* 1 marks a deleted slot (never a key: keys are > 1 or == 1 for {0,0}) */
-      size_t j = key_slot(s->hkey[i], ncap);
-      while (k[j]) j = (j + 1) & (ncap - 1);
-      k[j] = s->hkey[i], v[j] = s->hval[i];
-    }
-  core_free(ctx, s->hkey);
-  core_free(ctx, s->hval);
-  s->hkey = k, s->hval = v, s->hcap = ncap;
-  return CDT3_OK;
-}
-
-/* Adds subsegment {a, b} of segment seg; *id its index. */
-static cdt3_status sub_add(cdt3_ctx *ctx, seg_sub *s, uint32_t a, uint32_t b, uint32_t seg,
-                           uint32_t *id) {
-  size_t need = (size_t)s->n + 1;
-  if (need > s->cap) {
-    size_t c1 = s->cap, c2 = s->cap, c3 = s->cap, c4 = s->cap;
-    if (core_grow(ctx, (void **)&s->ab, &c1, need, 2 * sizeof(uint32_t)) ||
-        core_grow(ctx, (void **)&s->seg, &c2, need, sizeof(uint32_t)) ||
-        core_grow(ctx, (void **)&s->flags, &c3, need, 1) ||
-        core_grow(ctx, (void **)&s->next, &c4, need, 2 * sizeof(uint32_t)))
-      return CDT3_ELIMIT;
-    s->cap = c1;
-  }
-  uint32_t m = a > b ? a : b;
-  if (m >= s->cap_head) {
-    size_t old = s->cap_head;
-    if (core_grow(ctx, (void **)&s->head, &s->cap_head, (size_t)m + 1, sizeof(uint32_t)))
-      return CDT3_ELIMIT;
-    for (size_t i = old; i < s->cap_head; i++) s->head[i] = NONE;
-  }
-  if (2 * (s->hn + 1) > s->hcap && hash_grow(ctx, s)) return CDT3_ELIMIT;
-  uint32_t i = s->n++;
-  s->ab[2 * (size_t)i] = a;
-  s->ab[2 * (size_t)i + 1] = b;
-  s->seg[i] = seg;
-  s->flags[i] = 0;
-  s->next[2 * (size_t)i] = s->head[a];
-  s->head[a] = 2 * i;
-  s->next[2 * (size_t)i + 1] = s->head[b];
-  s->head[b] = 2 * i + 1;
-  uint64_t k = pair_key(a, b);
-  size_t j = key_slot(k, s->hcap);
-  while (s->hkey[j] > 1) j = (j + 1) & (s->hcap - 1);
-  s->hkey[j] = k, s->hval[j] = i;
-  s->hn++;
-  *id = i;
-  return CDT3_OK;
-}
-
-/* Removes live subsegment i from the hash and the vertex lists. */
-static void sub_kill(seg_sub *s, uint32_t i) {
-  for (int side = 0; side < 2; side++) {
-    uint32_t v = s->ab[2 * (size_t)i + side], *p = &s->head[v];
-    while (*p != 2 * i + (uint32_t)side) p = &s->next[*p];
-    *p = s->next[2 * (size_t)i + side];
-  }
-  uint64_t k = pair_key(s->ab[2 * (size_t)i], s->ab[2 * (size_t)i + 1]);
-  size_t j = key_slot(k, s->hcap);
-  while (s->hkey[j] != k) j = (j + 1) & (s->hcap - 1);
-  s->hkey[j] = 1; /* tombstone: lookups go on past it */
-  s->flags[i] |= SEG_DEAD;
-}
-
-/* First entry of vertex v's subsegment list (NONE for a vertex on none: the
- * lists only reach as far as the largest vertex id of a subsegment). */
-static uint32_t sub_first(const seg_sub *s, uint32_t v) { return v < s->cap_head ? s->head[v] : NONE; }
-
-static void sub_free(cdt3_ctx *ctx, seg_sub *s) {
-  void *a[] = {s->ab, s->seg, s->flags, s->next, s->head, s->hkey, s->hval};
-  for (size_t i = 0; i < sizeof a / sizeof a[0]; i++) core_free(ctx, a[i]);
-  memset(s, 0, sizeof *s);
-}
-
 /* ------------------------------------------------------------ state */
 
 static cdt3_status push(seg_state *st, uint32_t i) {
-  if (st->sub.flags[i] & (SEG_QUEUED | SEG_DEAD)) return CDT3_OK;
+  if (st->sub->flags[i] & (CT_SEG_QUEUED | CT_SEG_DEAD)) return CDT3_OK;
   if (core_grow(st->ctx, (void **)&st->stack, &st->cap_stack, st->nstack + 1, sizeof(uint32_t)))
     return CDT3_ELIMIT;
   st->stack[st->nstack++] = i;
-  st->sub.flags[i] |= SEG_QUEUED;
+  st->sub->flags[i] |= CT_SEG_QUEUED;
   return CDT3_OK;
 }
 
 void seg_state_free(seg_state *st) {
   cdt3_ctx *ctx = st->ctx;
   if (!ctx) return;
-  sub_free(ctx, &st->sub);
   core_free(ctx, st->acute);
   core_free(ctx, st->vseg_start);
   core_free(ctx, st->vseg);
@@ -224,12 +113,12 @@ static int len_cmp(const void *pa, const void *pb) {
 
 /* Sorts the (shuffled) initial stack so that the shortest pops first. */
 static cdt3_status order_by_length(seg_state *st) {
-  const double *xyz = st->pp->plc->xyz;
+  const double *xyz = st->dt->xyz;
   len_key *k = core_malloc(st->ctx, (st->nstack + 1) * sizeof *k);
   if (!k) return CDT3_ELIMIT;
   for (size_t i = 0; i < st->nstack; i++) {
     uint32_t j = st->stack[i];
-    const double *a = xyz + 3 * (size_t)st->sub.ab[2 * (size_t)j], *b = xyz + 3 * (size_t)st->sub.ab[2 * (size_t)j + 1];
+    const double *a = xyz + 3 * (size_t)st->sub->ab[2 * (size_t)j], *b = xyz + 3 * (size_t)st->sub->ab[2 * (size_t)j + 1];
     k[i].len2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
     k[i].pos = (uint32_t)i;
     k[i].sub = j;
@@ -240,24 +129,21 @@ static cdt3_status order_by_length(seg_state *st) {
   return CDT3_OK;
 }
 
-cdt3_status seg_state_init(seg_state *st, const plc_prep *pp, fct_set *fs, segdt *dt,
-                           const cdt3_options *opt) {
+cdt3_status seg_state_init(seg_state *st, ct *c, const seg_policy *pol) {
   memset(st, 0, sizeof *st);
-  st->ctx = pp->ctx;
+  const plc_prep *pp = c->pp;
+  st->ctx = c->ctx;
+  st->c = c;
   st->pp = pp;
-  st->fs = fs;
-  st->dt = dt;
-  st->max_steiner = opt ? opt->max_steiner : 0;
-  core_rng_seed(&st->rng, (opt ? opt->seed : 1) ^ 0x5e6d5e6d5e6dull);
+  st->dt = &c->T;
+  st->sub = &c->segs;
+  if (pol) st->max_steiner = pol->max_steiner, st->bound = pol->bound, st->near_mid = pol->near_mid;
+  core_rng_seed(&st->rng, c->seed ^ 0x5e6d5e6d5e6dull);
   cdt3_status s = find_acute(st);
-  for (uint32_t i = 0; !s && i < pp->nsegs; i++) {
-    uint32_t id;
-    s = sub_add(st->ctx, &st->sub, pp->seg[2 * i], pp->seg[2 * i + 1], i, &id);
-  }
   /* The initial queue: shortest segments first (they need the fewest
    * points, and their points protect the longer ones), ties in a seeded
    * random order. */
-  for (uint32_t i = 0; !s && i < pp->nsegs; i++) s = push(st, i);
+  for (uint32_t i = 0; !s && i < st->sub->n; i++) s = push(st, i);
   for (size_t i = st->nstack; !s && i > 1; i--) {
     size_t j = (size_t)core_rng_below(&st->rng, i);
     uint32_t t = st->stack[i - 1];
@@ -265,6 +151,28 @@ cdt3_status seg_state_init(seg_state *st, const plc_prep *pp, fct_set *fs, segdt
   }
   if (!s) s = order_by_length(st);
   if (s) seg_state_free(st);
+  return s;
+}
+
+cdt3_status seg_recover(ct *c, const seg_policy *pol) {
+  seg_state st;
+  cdt3_status s = seg_state_init(&st, c, pol);
+  if (s) return s;
+  s = seg_run(&st);
+  seg_state_free(&st);
+  return s;
+}
+
+cdt3_status seg_acute_vertices(const plc_prep *pp, uint8_t **out) {
+  seg_state st;
+  memset(&st, 0, sizeof st);
+  st.ctx = pp->ctx;
+  st.pp = pp;
+  cdt3_status s = find_acute(&st);
+  *out = s ? NULL : st.acute;
+  if (s) core_free(pp->ctx, st.acute);
+  core_free(pp->ctx, st.vseg_start);
+  core_free(pp->ctx, st.vseg);
   return s;
 }
 
@@ -574,7 +482,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     }
   if (s) return s;
   /* The halves: is an end of i a vertex of the candidate's cavity? */
-  uint32_t a = st->sub.ab[2 * (size_t)i], b = st->sub.ab[2 * (size_t)i + 1], va = 0, vb = 0;
+  uint32_t a = st->sub->ab[2 * (size_t)i], b = st->sub->ab[2 * (size_t)i + 1], va = 0, vb = 0;
   for (size_t k = 0; k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
     uint32_t mk = st->tmask[st->cav[k]];
@@ -594,14 +502,14 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     for (int ix = 0; !s && ix < 4; ix++) {
       uint32_t x = t[ix];
       if (x == inf) continue;
-      for (uint32_t h = sub_first(&st->sub, x); h != NONE; h = st->sub.next[h]) {
-        uint32_t j = h / 2, y = st->sub.ab[2 * (size_t)j + 1 - h % 2];
+      for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
+        uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
         int iy;
-        if (j == i || (st->sub.flags[j] & SEG_SEEN) || (iy = corner_of(t, y)) < 0) continue;
+        if (j == i || (st->sub->flags[j] & SEG_SEEN) || (iy = corner_of(t, y)) < 0) continue;
         if ((s = core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t))))
           break;
         st->cand[st->ncand++] = j;
-        st->sub.flags[j] |= SEG_SEEN;
+        st->sub->flags[j] |= SEG_SEEN;
         uint32_t all = every, any = 0;
         ring_masks(st, st->cav[k], ix, iy, want_enc, &all, &any);
         const double *X = XYZ(x), *Y = XYZ(y);
@@ -618,7 +526,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
       }
     }
   }
-  for (size_t k = 0; k < st->ncand; k++) st->sub.flags[st->cand[k]] &= (uint8_t)~SEG_SEEN;
+  for (size_t k = 0; k < st->ncand; k++) st->sub->flags[st->cand[k]] &= (uint8_t)~SEG_SEEN;
   return s;
 }
 
@@ -635,11 +543,11 @@ static const char *vname(const seg_state *st, uint32_t v, char *buf, size_t n) {
 
 static cdt3_status seg_fail(const seg_state *st, uint32_t i, const char *what, uint32_t v) {
   char w[300], n1[64], n2[64], n3[64];
-  uint32_t s = st->sub.seg[i];
+  uint32_t s = st->sub->seg[i];
   plc_where(st->pp->plc, st->pp->seg_line[s], w, sizeof w);
   return core_error(st->ctx, CDT3_EFAIL, "%s: segment recovery: subsegment %s-%s: %s%s%s", w,
-                    vname(st, st->sub.ab[2 * (size_t)i], n1, sizeof n1),
-                    vname(st, st->sub.ab[2 * (size_t)i + 1], n2, sizeof n2), what,
+                    vname(st, st->sub->ab[2 * (size_t)i], n1, sizeof n1),
+                    vname(st, st->sub->ab[2 * (size_t)i + 1], n2, sizeof n2), what,
                     v != NONE ? " " : "", v != NONE ? vname(st, v, n3, sizeof n3) : "");
 }
 
@@ -652,7 +560,7 @@ static int same_point(const double *p, const double *q) {
 static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t hint,
                             uint32_t *out) {
   segdt *d = st->dt;
-  uint32_t a = st->sub.ab[2 * (size_t)i], b = st->sub.ab[2 * (size_t)i + 1], sg = st->sub.seg[i];
+  uint32_t a = st->sub->ab[2 * (size_t)i], b = st->sub->ab[2 * (size_t)i + 1], sg = st->sub->seg[i];
   if (same_point(p, XYZ(a)) || same_point(p, XYZ(b)))
     return seg_fail(st, i, "too short to split in double precision", NONE);
   if (st->max_steiner && st->nsteiner >= st->max_steiner) {
@@ -672,15 +580,16 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
   cdt3_status s = segdt_insert(d, p, hint, &q);
   if (s) return s;
   st->nsteiner++;
+  if ((s = ct_set_prov(st->c, q, CDT3_POINT_SEGMENT, sg))) return s;
   /* The facets of the segment get the point on their constrained edge. */
   for (uint32_t k = st->pp->seg_fct_start[sg]; k < st->pp->seg_fct_start[sg + 1]; k++) {
     fct_cdt *c;
-    if ((s = fct_set_get(st->fs, st->pp->seg_fct[k], &c)) || (s = fct_cdt_split_edge(c, a, b, q, XYZ(q))))
+    if ((s = fct_set_get(st->c->fs, st->pp->seg_fct[k], &c)) || (s = fct_cdt_split_edge(c, a, b, q, XYZ(q))))
       return s;
   }
   uint32_t h1, h2;
-  sub_kill(&st->sub, i);
-  if ((s = sub_add(st->ctx, &st->sub, a, q, sg, &h1)) || (s = sub_add(st->ctx, &st->sub, q, b, sg, &h2)) ||
+  ct_seg_kill(st->sub, i);
+  if ((s = ct_seg_add(st->ctx, st->sub, a, q, sg, &h1)) || (s = ct_seg_add(st->ctx, st->sub, q, b, sg, &h2)) ||
       (s = push(st, h1)) || (s = push(st, h2)))
     return s;
   /* Subsegments destroyed by the insertion had both ends on the cavity's
@@ -705,10 +614,10 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
   }
   for (size_t k = 0; !s && k < st->ncand; k++) {
     uint32_t x = st->cand[k];
-    for (uint32_t e = sub_first(&st->sub, x); !s && e != NONE; e = st->sub.next[e]) {
-      uint32_t j = e / 2, y = st->sub.ab[2 * (size_t)j + 1 - e % 2];
+    for (uint32_t e = ct_seg_first(st->sub, x); !s && e != NONE; e = st->sub->next[e]) {
+      uint32_t j = e / 2, y = st->sub->ab[2 * (size_t)j + 1 - e % 2];
       /* each pair once; both ends must neighbour q */
-      if (y < x || st->vstamp[y] != st->vepoch || (st->sub.flags[j] & (SEG_DEAD | SEG_QUEUED)))
+      if (y < x || st->vstamp[y] != st->vepoch || (st->sub->flags[j] & (CT_SEG_DEAD | CT_SEG_QUEUED)))
         continue;
       int yes;
       s = has_edge(st, x, y, &yes);
@@ -726,18 +635,18 @@ cdt3_status seg_split(seg_state *st, uint32_t i, const double *p, uint32_t *v) {
   segdt *d = st->dt;
   double mid[3];
   if (!p) {
-    const double *A = XYZ(st->sub.ab[2 * (size_t)i]), *B = XYZ(st->sub.ab[2 * (size_t)i + 1]);
+    const double *A = XYZ(st->sub->ab[2 * (size_t)i]), *B = XYZ(st->sub->ab[2 * (size_t)i + 1]);
     for (int k = 0; k < 3; k++) mid[k] = A[k] + 0.5 * (B[k] - A[k]);
     p = mid;
     st->rule[SEG_RULE_MIDPOINT]++;
   }
-  return split_at(st, i, p, segdt_vertex_tet(d, st->sub.ab[2 * (size_t)i]), v);
+  return split_at(st, i, p, segdt_vertex_tet(d, st->sub->ab[2 * (size_t)i]), v);
 }
 
 /* Recovers subsegment i (popped from the queue). */
 static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
   segdt *d = st->dt;
-  uint32_t a = st->sub.ab[2 * (size_t)i], b = st->sub.ab[2 * (size_t)i + 1];
+  uint32_t a = st->sub->ab[2 * (size_t)i], b = st->sub->ab[2 * (size_t)i + 1];
   int yes;
   cdt3_status s = has_edge(st, a, b, &yes);
   if (s || yes) return s;
@@ -765,7 +674,7 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
     for (int e = 0; e < 6; e++) {
       uint32_t u = t[E[e][0]], w = t[E[e][1]];
       if (u == inf || w == inf || u == a || u == b || w == a || w == b) continue;
-      if (seg_sub_find(&st->sub, u, w) != NONE && open_segments_meet(A, B, XYZ(u), XYZ(w))) {
+      if (ct_seg_find(st->sub, u, w) != NONE && open_segments_meet(A, B, XYZ(u), XYZ(w))) {
         char n1[64], n2[64], what[200];
         snprintf(what, sizeof what, "crosses subsegment %s-%s", vname(st, u, n1, sizeof n1),
                  vname(st, w, n2, sizeof n2));
@@ -857,26 +766,26 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
   return split_at(st, i, cand[pick], st->tets[0], NULL);
 }
 
-cdt3_status seg_recover(seg_state *st) {
+cdt3_status seg_run(seg_state *st) {
   cdt3_status s = CDT3_OK;
   int first = !st->missing_initially && !st->nsteiner;
-  uint32_t ninit = first ? st->sub.n : 0;
+  uint32_t ninit = first ? st->sub->n : 0;
   for (int pass = 0; !s; pass++) {
     while (!s && st->nstack) {
       uint32_t i = st->stack[--st->nstack];
-      st->sub.flags[i] &= (uint8_t)~SEG_QUEUED;
-      if (st->sub.flags[i] & SEG_DEAD) continue;
+      st->sub->flags[i] &= (uint8_t)~CT_SEG_QUEUED;
+      if (st->sub->flags[i] & CT_SEG_DEAD) continue;
       s = recover_one(st, i, first && i < ninit);
       /* done: the subsegments not waiting; an estimate as splits add more */
-      if (!s) s = core_tick(st->ctx, st->sub.n - st->nstack, st->sub.n);
+      if (!s) s = core_tick(st->ctx, st->sub->n - st->nstack, st->sub->n);
     }
     if (s) break;
     /* Every live subsegment must be an edge now; queue any that is not. */
     size_t before = st->nstack;
-    for (uint32_t i = 0; !s && i < st->sub.n; i++) {
-      if (st->sub.flags[i] & SEG_DEAD) continue;
+    for (uint32_t i = 0; !s && i < st->sub->n; i++) {
+      if (st->sub->flags[i] & CT_SEG_DEAD) continue;
       int yes;
-      s = has_edge(st, st->sub.ab[2 * (size_t)i], st->sub.ab[2 * (size_t)i + 1], &yes);
+      s = has_edge(st, st->sub->ab[2 * (size_t)i], st->sub->ab[2 * (size_t)i + 1], &yes);
       if (!s && !yes) s = push(st, i);
     }
     if (s || st->nstack == before) break;

@@ -40,7 +40,7 @@
 #                          (D). Must be certified.
 #   repair_round.poly      slab_stack_10_thin jittered by 1e-6 (seed 32): the
 #                          faces are repaired before carving (event
-#                          carve.delaunay_repair_rounds > 0: the path that
+#                          facets.delaunay_repair_rounds > 0: the path that
 #                          truncated_jitter used to exercise) and certified;
 #                          it also recovers a region only after absorbing the
 #                          missing subfaces beyond an edge its cavity wrapped
@@ -128,7 +128,7 @@ fixed() {
 }
 
 run repair_round
-rep=$(event "$tmp/repair_round.json" carve.delaunay_repair_rounds)
+rep=$(event "$tmp/repair_round.json" facets.delaunay_repair_rounds)
 echo "repair_round: exit $rc, repair rounds $rep $msg"
 [ "$rep" -gt 0 ] || { echo "FAIL repair_round: no repair round: the case no longer exercises the fix"; fail=1; }
 ab=$(event "$tmp/repair_round.json" facets.region_absorbed_ok)

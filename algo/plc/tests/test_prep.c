@@ -5,7 +5,7 @@
  * of merging: a folded sliver's edge inside a group, a fan wrapping past
  * itself; a thin sliver never merged). */
 #include "delaunay/delaunay.h"
-#include "facets/cdt2d.h"
+#include "cdt2d/cdt2d.h"
 #include "plc/prep.h"
 #include "test.h"
 

@@ -72,9 +72,9 @@ static inline int dt_check(const segdt *d, const seg_state *st, const char *what
   for (uint32_t p = 0; p < pp->npoints; p++)
     if (pp->rep[p] == p && !seen[p]) BAD("point %u is not a vertex", p);
   /* Every live subsegment is an edge: search the star of one end. */
-  for (uint32_t i = 0; i < st->sub.n; i++) {
-    if (st->sub.flags[i] & SEG_DEAD) continue;
-    uint32_t a = st->sub.ab[2 * i], b = st->sub.ab[2 * i + 1];
+  for (uint32_t i = 0; i < st->sub->n; i++) {
+    if (st->sub->flags[i] & CT_SEG_DEAD) continue;
+    uint32_t a = st->sub->ab[2 * i], b = st->sub->ab[2 * i + 1];
     size_t n = 0, found = 0;
     nb[n++] = segdt_vertex_tet(d, a);
     for (size_t k = 0; k < n && !found; k++) {
@@ -97,11 +97,11 @@ static inline int dt_check(const segdt *d, const seg_state *st, const char *what
   /* Each segment's live subsegments chain from one end to the other. */
   for (uint32_t s = 0; s < pp->nsegs; s++) {
     uint32_t a = pp->seg[2 * s], b = pp->seg[2 * s + 1], cur = a, steps = 0, prev = PLC_NONE;
-    while (cur != b && steps++ <= st->sub.n) {
+    while (cur != b && steps++ <= st->sub->n) {
       uint32_t nxt = PLC_NONE;
-      for (uint32_t e = st->sub.head[cur]; e != PLC_NONE; e = st->sub.next[e]) {
-        uint32_t j = e / 2, y = st->sub.ab[2 * j + 1 - e % 2];
-        if (!(st->sub.flags[j] & SEG_DEAD) && st->sub.seg[j] == s && y != prev) nxt = y;
+      for (uint32_t e = st->sub->head[cur]; e != PLC_NONE; e = st->sub->next[e]) {
+        uint32_t j = e / 2, y = st->sub->ab[2 * j + 1 - e % 2];
+        if (!(st->sub->flags[j] & CT_SEG_DEAD) && st->sub->seg[j] == s && y != prev) nxt = y;
       }
       if (nxt == PLC_NONE) break;
       prev = cur, cur = nxt;

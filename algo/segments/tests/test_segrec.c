@@ -12,7 +12,7 @@
  *                          the phase-2 hull mesh as PREFIX.node/.ele/.face/.edge
  * Prints one line per input: Steiner points on segments and by rule. */
 #define _POSIX_C_SOURCE 200809L
-#include "../../facets/tests/cdt2d_check.h"
+#include "../../cdt2d/tests/cdt2d_check.h"
 #include "dt_check.h"
 #include "test.h"
 
@@ -36,44 +36,49 @@ typedef struct result {
 static cdt3_status run(const cdt3_plc *plc, const cdt3_options *opt, const char *name, result *res) {
   plc_prep *pp = NULL;
   fct_set *fs = NULL;
-  segdt *dt = NULL;
+  ct ct0;
+  segdt *dt = &ct0.T;
   seg_state st;
   memset(&st, 0, sizeof st);
+  memset(&ct0, 0, sizeof ct0);
   memset(res, 0, sizeof *res);
   cdt3_status s = plc_prep_build(ctx, plc, opt, &pp);
   if (!s) s = plc_check_segments(pp);
   if (!s) s = fct_set_build(pp, opt->seed, &fs);
-  if (!s) s = segdt_build(ctx, plc->xyz, plc->npoints, opt->seed, &dt);
-  if (!s) s = seg_state_init(&st, pp, fs, dt, opt);
+  if (!s) s = ct_init(&ct0, pp, fs, opt->seed); /* owns fs */
+  if (!s) fs = ct0.fs;
+  if (!s) s = ct_delaunay(&ct0, NULL, 1);
+  seg_policy pol = {opt->max_steiner, 0, 0};
+  if (!s) s = seg_state_init(&st, &ct0, &pol);
   uint64_t missing_d0 = 0;
   for (uint32_t k = 0; !s && k < pp->nsegs; k++) {
     uint32_t t;
     int ia, ib;
     missing_d0 += !dt_find_edge(dt, pp->seg[2 * k], pp->seg[2 * k + 1], &t, &ia, &ib);
   }
-  if (!s) s = seg_recover(&st);
+  if (!s) s = seg_run(&st);
   if (!s) {
     CHECKF(dt_check(dt, &st, name) == 0, "%s", name);
     for (uint32_t f = 0; f < fs->n; f++)
       if (fs->cdt[f]) CHECKF(cdt2d_check(fs->cdt[f], name) == 0, "%s facet %u", name, f);
-    for (uint32_t i = 0; i < st.sub.n; i++) {
-      if (st.sub.flags[i] & SEG_DEAD) continue;
-      uint32_t sg = st.sub.seg[i];
+    for (uint32_t i = 0; i < st.sub->n; i++) {
+      if (st.sub->flags[i] & CT_SEG_DEAD) continue;
+      uint32_t sg = st.sub->seg[i];
       for (uint32_t k = pp->seg_fct_start[sg]; k < pp->seg_fct_start[sg + 1]; k++) {
         const fct_cdt *c = fs->cdt[pp->seg_fct[k]];
         if (!c) { /* a deferred triangle: its segments were never split */
-          CHECKF(pp->seg[2 * sg] == st.sub.ab[2 * i] || pp->seg[2 * sg] == st.sub.ab[2 * i + 1], "%s", name);
-          CHECKF(pp->seg[2 * sg + 1] == st.sub.ab[2 * i] || pp->seg[2 * sg + 1] == st.sub.ab[2 * i + 1], "%s", name);
+          CHECKF(pp->seg[2 * sg] == st.sub->ab[2 * i] || pp->seg[2 * sg] == st.sub->ab[2 * i + 1], "%s", name);
+          CHECKF(pp->seg[2 * sg + 1] == st.sub->ab[2 * i] || pp->seg[2 * sg + 1] == st.sub->ab[2 * i + 1], "%s", name);
           continue;
         }
-        CHECKF(fct_cdt_is_constrained(c, st.sub.ab[2 * i], st.sub.ab[2 * i + 1]),
-               "%s: subsegment %u-%u not in facet %u's CDT", name, st.sub.ab[2 * i], st.sub.ab[2 * i + 1],
+        CHECKF(fct_cdt_is_constrained(c, st.sub->ab[2 * i], st.sub->ab[2 * i + 1]),
+               "%s: subsegment %u-%u not in facet %u's CDT", name, st.sub->ab[2 * i], st.sub->ab[2 * i + 1],
                pp->seg_fct[k]);
       }
     }
     if (write_prefix) {
       cdt3_mesh *m;
-      cdt3_status w = seg_hull_mesh(&st, &m);
+      cdt3_status w = seg_hull_mesh(&ct0, &m);
       if (!w) w = cdt3_mesh_write(ctx, m, write_prefix, CDT3_FMT_TETGEN);
       CHECKF(w == CDT3_OK, "%s", cdt3_ctx_error(ctx));
       cdt3_mesh_free(m);
@@ -93,8 +98,8 @@ static cdt3_status run(const cdt3_plc *plc, const cdt3_options *opt, const char 
     printf("%-28s status %d: %s\n", name, s, cdt3_ctx_error(ctx));
   }
   seg_state_free(&st);
-  segdt_free(dt);
-  fct_set_free(fs);
+  if (ct0.ctx) ct_free(&ct0);
+  else fct_set_free(fs);
   plc_prep_free(pp);
   return s;
 }

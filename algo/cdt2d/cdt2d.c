@@ -4,7 +4,7 @@
  * of the segment), region marking by flood fill. Every geometric decision is
  * an exact orient2d/incircle on projected input coordinates. */
 #include "cdt2d.h"
-#include "../predicates/predicates.h"
+#include "predicates.h"
 
 #include <math.h>
 #include <stdarg.h>

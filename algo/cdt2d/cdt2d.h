@@ -38,7 +38,7 @@
 #ifndef CDT3_CDT2D_H
 #define CDT3_CDT2D_H
 
-#include "../plc/prep.h"
+#include "prep.h"
 
 enum { FCT_CON0 = 1, FCT_IN = 8, FCT_DEAD = 16, FCT_MARK = 32 };
 
@@ -148,5 +148,7 @@ cdt3_status fct_set_get(fct_set *s, uint32_t f, fct_cdt **out);
 /* Builds every deferred CDT: afterwards s->cdt[f] is non-NULL for all f. */
 cdt3_status fct_set_complete(fct_set *s);
 void fct_set_free(fct_set *s);
+/* A deep copy of s (the CDTs built so far, with their own scratch). */
+cdt3_status fct_set_copy(const fct_set *s, fct_set **out);
 
 #endif

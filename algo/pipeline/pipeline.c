@@ -3,14 +3,10 @@
 #include <stdio.h>
 #include "core.h"
 #include "mesh.h"
-#include "../delaunay/delaunay.h"
-#include "../carve/carve.h"
-#include "../classic/classic.h"
-#include "../facets/cdt2d.h"
-#include "../facets/recover.h"
-#include "../plc/plc.h"
-#include "../plc/prep.h"
-#include "../segments/segrec.h"
+#include "carve.h"
+#include "classic.h"
+#include "recover.h"
+#include "segrec.h"
 
 #include <string.h>
 
@@ -80,44 +76,51 @@ enum {
  * 3 each. */
 #define ROUTE_LAST_BOUND 2000
 
+/* Steiner points of c by kind into st (for runs that end before the output
+ * mesh counts them). */
+static void count_steiner(const ct *c, cdt3_stats *st) {
+  uint64_t k[4] = {0, 0, 0, 0};
+  for (uint32_t v = c->T.ninput; v < c->T.npoints; v++) k[ct_kind(c, v) & 3]++;
+  st->steiner_segment = k[CDT3_POINT_SEGMENT];
+  st->steiner_facet = k[CDT3_POINT_FACET];
+  st->steiner_interior = k[CDT3_POINT_INTERIOR];
+  st->steiner_total = st->steiner_segment + st->steiner_facet + st->steiner_interior;
+}
+
 /* Phase 3 (facet recovery), carving and the output mesh, on the phase-2
- * result, by route's rules (ROUTE_*). Times and Steiner counts go to st;
+ * result in c, by route's rules (ROUTE_*). Times and Steiner counts go to st;
  * *p3fail = 1 when facet recovery failed or left faces that are not locally
  * Delaunay. */
-static cdt3_status facets_and_carve(cdt3_ctx *ctx, const plc_prep *pp, const fct_set *fs,
-                                    const seg_state *ss, dt_tess *T, const cdt3_options *opt,
-                                    cdt3_mesh **out, cdt3_stats *st, int route, int *p3fail) {
-  fr_state fr;
+static cdt3_status facets_and_carve(cdt3_ctx *ctx, ct *c, const cdt3_options *opt, cdt3_mesh **out,
+                                    cdt3_stats *st, int route, int *p3fail) {
   double t3 = core_now();
-  cdt3_status status = fr_init(&fr, pp, fs, ss, T, opt);
-  if (status) return status;
-  status = core_phase(ctx, "facets");
-  fr.refine_proj = (route & ROUTE_REFINE_PROJ) != 0;
-  fr.split_near_mid = (route & ROUTE_SEG_RULES) != 0;
-  fr.seg_rules = (route & ROUTE_SEG_RULES) != 0;
-  if (route & ROUTE_OFF_CENTRE) fr.split_t = FR_SPLIT_OFF_CENTRE;
-  if (route & ROUTE_PHASE2_MID) fr.bound = ROUTE_LAST_BOUND;
-  if (!status) status = fr_recover(&fr);
+  fr_policy pol;
+  memset(&pol, 0, sizeof pol);
+  pol.max_steiner = opt->max_steiner;
+  pol.refine_proj = (route & ROUTE_REFINE_PROJ) != 0;
+  pol.split_near_mid = (route & ROUTE_SEG_RULES) != 0;
+  pol.seg_rules = (route & ROUTE_SEG_RULES) != 0;
+  if (route & ROUTE_OFF_CENTRE) pol.split_t = FR_SPLIT_OFF_CENTRE;
+  if (route & ROUTE_PHASE2_MID) pol.bound = ROUTE_LAST_BOUND;
+  cdt3_status status = core_phase(ctx, "facets");
+  if (!status) status = fr_recover(c, &pol);
   *p3fail = status != CDT3_OK && status != CDT3_ECANCEL;
   st->time_facets = core_now() - t3;
-  st->steiner_segment = ss->nsteiner + fr.n_steiner_segment;
-  st->steiner_facet = fr.n_steiner_facet;
-  st->steiner_total = st->steiner_segment + st->steiner_facet;
+  count_steiner(c, st);
   if (!status) status = core_phase(ctx, "carve");
   if (!status) {
     double t4 = core_now();
     cv_result cv;
-    status = cv_carve(&fr, opt, &cv);
-    /* carving's last check: faces facet recovery left not locally Delaunay
+    status = cv_carve(c, opt, &cv);
+    /* carving's guard: faces facet recovery left not locally Delaunay
      * (carve.non_delaunay_faces) are a phase-3 outcome too */
     if (status == CDT3_EFAIL && core_event_get(ctx, "carve.non_delaunay_faces")) *p3fail = 1;
     if (!status) {
-      status = cv_output(&fr, &cv, out, st);
+      status = cv_output(c, &cv, out, st);
       cv_result_free(ctx, &cv);
     }
     st->time_carve = core_now() - t4;
   }
-  fr_free(&fr);
   return status;
 }
 
@@ -144,10 +147,8 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
                             cdt3_mesh **out, cdt3_stats *st, int route, int *p3fail) {
   plc_prep *pp = NULL;
   fct_set *fs = NULL;
-  dt_tess T;
-  int have_dt = 0;
-  seg_state ss;
-  memset(&ss, 0, sizeof ss);
+  ct c;
+  memset(&c, 0, sizeof c);
   *out = NULL;
   /* a later route repeats preparation and phases 1-2 exactly: their warnings
    * were printed by the first route */
@@ -160,41 +161,36 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {
     double t1 = core_now();
-    status = dt_init(&T, ctx, plc->xyz, plc->npoints, opt->seed);
-    have_dt = !status;
+    status = ct_init(&c, pp, fs, opt->seed); /* c owns fs from here */
+    fs = NULL;
     /* segment-aware tie-break: cocircular quads of triangular facets resolve
      * to their segment diagonal where possible (fewer phase-2 Steiner points) */
     uint32_t *rank = NULL;
     if (!status) status = plc_tiebreak_rank(pp, &rank, NULL);
-    if (!status && rank) status = dt_set_rank(&T, rank);
+    if (!status) status = ct_delaunay(&c, rank, opt->threads);
     core_free(ctx, rank);
-    if (!status && pp->ndup) status = dt_set_skip(&T, pp->rep); /* merged points are no vertex */
-    dt_build_opt bo = {opt->threads > 0 ? opt->threads : 1};
-    if (!status) status = dt_build(&T, &bo);
-    if (!status) status = dt_vmap_build(&T);
     st->time_delaunay = core_now() - t1;
     status = core_error_prefix(ctx, status, plc->name);
   }
   if (!status) status = core_phase(ctx, "segments");
   if (!status) {
     double t2 = core_now();
-    status = seg_state_init(&ss, pp, fs, &T, opt);
-    if (route & ROUTE_PHASE2_MID) ss.near_mid = 1, ss.bound = ROUTE_LAST_BOUND;
-    if (!status) status = seg_recover(&ss);
+    seg_policy sp = {opt->max_steiner, 0, 0};
+    if (route & ROUTE_PHASE2_MID) sp.near_mid = 1, sp.bound = ROUTE_LAST_BOUND;
+    status = seg_recover(&c, &sp);
     st->time_segments = core_now() - t2;
-    st->steiner_segment = st->steiner_total = ss.nsteiner;
+    count_steiner(&c, st);
   }
-  if (!status) status = fct_set_complete(fs); /* phase 3 reads every facet's CDT */
+  if (!status) status = fct_set_complete(c.fs); /* phase 3 reads every facet's CDT */
   ctx->mute_warnings = 0;
-  if (!status) status = facets_and_carve(ctx, pp, fs, &ss, &T, opt, out, st, route, p3fail);
+  if (!status) status = facets_and_carve(ctx, &c, opt, out, st, route, p3fail);
 #if CDT3_CHECKS
   if (!status && pp->ndup && (status = check_merged_unused(ctx, pp, *out))) {
     cdt3_mesh_free(*out);
     *out = NULL;
   }
 #endif
-  seg_state_free(&ss);
-  if (have_dt) dt_free(&T);
+  ct_free(&c);
   fct_set_free(fs);
   plc_prep_free(pp);
   return status;

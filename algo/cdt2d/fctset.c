@@ -1,7 +1,9 @@
 /* fctset.c -- the CDTs of all facets of a prepared PLC, and the exact
  * facet validity checks that need a triangulation of every facet. */
 #include "cdt2d.h"
-#include "../predicates/predicates.h"
+#include "predicates.h"
+
+#include <string.h>
 
 void fct_set_free(fct_set *s) {
   if (!s) return;
@@ -9,6 +11,59 @@ void fct_set_free(fct_set *s) {
   core_free(s->ctx, s->cdt);
   fct_ws_free(s->ws);
   core_free(s->ctx, s);
+}
+
+static void *dup(cdt3_ctx *ctx, const void *src, size_t n, cdt3_status *st) {
+  if (*st) return NULL;
+  void *d = src ? core_memdup(ctx, src, n) : core_calloc(ctx, n ? n : 1, 1);
+  if (!d) *st = CDT3_ENOMEM;
+  return d;
+}
+
+static cdt3_status cdt_copy(const fct_cdt *c, fct_ws *ws, fct_cdt **out) {
+  cdt3_ctx *ctx = c->ctx;
+  cdt3_status st = CDT3_OK;
+  fct_cdt *d = core_malloc(ctx, sizeof *d);
+  if (!d) return CDT3_ELIMIT;
+  *d = *c;
+  d->ws = ws;
+  d->ws_owned = 0;
+  d->glob = dup(ctx, c->glob, c->cap_v * sizeof(uint32_t), &st);
+  d->uv = dup(ctx, c->uv, 2 * c->cap_v * sizeof(double), &st);
+  d->vcorner = dup(ctx, c->vcorner, c->cap_v * sizeof(uint32_t), &st);
+  d->tv = dup(ctx, c->tv, 3 * c->cap_t * sizeof(uint32_t), &st);
+  d->tn = dup(ctx, c->tn, 3 * c->cap_t * sizeof(uint32_t), &st);
+  d->tf = dup(ctx, c->tf, c->cap_t, &st);
+  d->hkey = dup(ctx, c->hkey, c->hcap * sizeof(uint32_t), &st);
+  d->hval = dup(ctx, c->hval, c->hcap * sizeof(uint32_t), &st);
+  if (st) {
+    void *a[] = {d->glob, d->uv, d->vcorner, d->tv, d->tn, d->tf, d->hkey, d->hval};
+    for (size_t i = 0; i < sizeof a / sizeof a[0]; i++) core_free(ctx, a[i]);
+    core_free(ctx, d);
+    return st;
+  }
+  *out = d;
+  return CDT3_OK;
+}
+
+cdt3_status fct_set_copy(const fct_set *s, fct_set **out) {
+  cdt3_ctx *ctx = s->ctx;
+  *out = NULL;
+  fct_set *d = core_calloc(ctx, 1, sizeof *d);
+  if (!d) return CDT3_ELIMIT;
+  *d = *s;
+  d->cdt = core_calloc(ctx, s->n ? s->n : 1, sizeof(fct_cdt *));
+  d->ws = fct_ws_new(ctx);
+  cdt3_status st = d->cdt && d->ws ? CDT3_OK : CDT3_ELIMIT;
+  if (!d->cdt) d->n = 0;
+  for (uint32_t f = 0; !st && f < s->n; f++)
+    if (s->cdt[f]) st = cdt_copy(s->cdt[f], d->ws, &d->cdt[f]);
+  if (st) {
+    fct_set_free(d);
+    return st;
+  }
+  *out = d;
+  return CDT3_OK;
 }
 
 /* 1 when some vertex of the facet is off the plane of its first region

@@ -4,7 +4,7 @@
 #ifndef CDT3_CDT2D_CHECK_H
 #define CDT3_CDT2D_CHECK_H
 
-#include "facets/cdt2d.h"
+#include "cdt2d/cdt2d.h"
 #include "predicates/predicates.h"
 
 #include <stdio.h>

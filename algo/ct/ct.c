@@ -1,0 +1,483 @@
+/* ct.c -- the constrained tetrahedralization's stores: the three-word hash,
+ * id vectors, subsegments, subfaces, provenance, lifetime and copies. */
+#include "ct.h"
+
+#include <string.h>
+
+/* ---------------------------------------------------------------- hash */
+
+static size_t slot(uint32_t a, uint32_t b, uint32_t c, size_t cap) {
+  uint64_t h = (uint64_t)a * 0x9E3779B97F4A7C15ull ^ (uint64_t)b * 0xC2B2AE3D27D4EB4Full ^
+               (uint64_t)c * 0x165667B19E3779F9ull;
+  h ^= h >> 29;
+  return (size_t)(h & (cap - 1));
+}
+
+static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
+  uint32_t *k = core_malloc(ctx, ncap * 3 * sizeof(uint32_t));
+  uint32_t *v = core_malloc(ctx, ncap * sizeof(uint32_t));
+  if (!k || !v) {
+    core_free(ctx, k);
+    core_free(ctx, v);
+    return CDT3_ENOMEM;
+  }
+  for (size_t i = 0; i < ncap; i++) v[i] = CT_NONE;
+  for (size_t i = 0; i < h->cap; i++) {
+    if (h->val[i] >= CT_TOMB) continue;
+    const uint32_t *q = h->key + 3 * i;
+    size_t j = slot(q[0], q[1], q[2], ncap);
+    while (v[j] != CT_NONE) j = (j + 1) & (ncap - 1);
+    memcpy(k + 3 * j, q, 3 * sizeof(uint32_t));
+    v[j] = h->val[i];
+  }
+  core_free(ctx, h->key);
+  core_free(ctx, h->val);
+  h->key = k;
+  h->val = v;
+  h->cap = ncap;
+  h->used = h->n;
+  return CDT3_OK;
+}
+
+cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint32_t c, uint32_t val) {
+  if (2 * (h->used + 1) > h->cap) {
+    size_t ncap = h->cap ? h->cap : 64;
+    while (4 * (h->n + 1) > ncap) ncap *= 2; /* live keys at most 1/4 after rebuilding */
+    if (rehash(ctx, h, ncap)) return CDT3_ENOMEM;
+  }
+  size_t j = slot(a, b, c, h->cap), tomb = SIZE_MAX;
+  for (;; j = (j + 1) & (h->cap - 1)) {
+    uint32_t x = h->val[j];
+    if (x == CT_NONE) break;
+    if (x == CT_TOMB) {
+      if (tomb == SIZE_MAX) tomb = j;
+      continue;
+    }
+    const uint32_t *q = h->key + 3 * j;
+    if (q[0] == a && q[1] == b && q[2] == c) {
+      h->val[j] = val;
+      return CDT3_OK;
+    }
+  }
+  if (tomb != SIZE_MAX) j = tomb;
+  else h->used++;
+  h->key[3 * j] = a;
+  h->key[3 * j + 1] = b;
+  h->key[3 * j + 2] = c;
+  h->val[j] = val;
+  h->n++;
+  return CDT3_OK;
+}
+
+uint32_t ct_hash_get(const ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
+  if (!h->cap) return CT_NONE;
+  for (size_t j = slot(a, b, c, h->cap);; j = (j + 1) & (h->cap - 1)) {
+    uint32_t x = h->val[j];
+    if (x == CT_NONE) return CT_NONE;
+    if (x == CT_TOMB) continue;
+    const uint32_t *q = h->key + 3 * j;
+    if (q[0] == a && q[1] == b && q[2] == c) return x;
+  }
+}
+
+void ct_hash_del(ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
+  if (!h->cap) return;
+  for (size_t j = slot(a, b, c, h->cap);; j = (j + 1) & (h->cap - 1)) {
+    uint32_t x = h->val[j];
+    if (x == CT_NONE) return;
+    if (x == CT_TOMB) continue;
+    const uint32_t *q = h->key + 3 * j;
+    if (q[0] == a && q[1] == b && q[2] == c) {
+      h->val[j] = CT_TOMB;
+      h->n--;
+      return;
+    }
+  }
+}
+
+void ct_hash_free(cdt3_ctx *ctx, ct_hash *h) {
+  core_free(ctx, h->key);
+  core_free(ctx, h->val);
+  memset(h, 0, sizeof *h);
+}
+
+void ct_hash_clear(cdt3_ctx *ctx, ct_hash *h) {
+  if (h->cap > 4096) {
+    ct_hash_free(ctx, h);
+    return;
+  }
+  for (size_t i = 0; i < h->cap; i++) h->val[i] = CT_NONE;
+  h->n = h->used = 0;
+}
+
+static void *dup(cdt3_ctx *ctx, const void *src, size_t n, cdt3_status *st) {
+  if (!src || *st) return NULL;
+  void *d = core_memdup(ctx, src, n);
+  if (!d) *st = CDT3_ENOMEM;
+  return d;
+}
+
+cdt3_status ct_hash_copy(cdt3_ctx *ctx, const ct_hash *src, ct_hash *dst) {
+  cdt3_status st = CDT3_OK;
+  *dst = *src;
+  dst->key = dup(ctx, src->key, src->cap * 3 * sizeof(uint32_t), &st);
+  dst->val = dup(ctx, src->val, src->cap * sizeof(uint32_t), &st);
+  if (st) ct_hash_free(ctx, dst);
+  return st;
+}
+
+/* ---------------------------------------------------------------- vectors */
+
+cdt3_status ct_push(cdt3_ctx *ctx, ct_vec *v, uint32_t x) {
+  if (v->n == v->cap && core_grow(ctx, (void **)&v->a, &v->cap, v->n + 1, sizeof(uint32_t)))
+    return CDT3_ENOMEM;
+  v->a[v->n++] = x;
+  return CDT3_OK;
+}
+
+void ct_vec_free(cdt3_ctx *ctx, ct_vec *v) {
+  core_free(ctx, v->a);
+  memset(v, 0, sizeof *v);
+}
+
+static cdt3_status vec_copy(cdt3_ctx *ctx, const ct_vec *src, ct_vec *dst) {
+  cdt3_status st = CDT3_OK;
+  dst->n = src->n;
+  dst->cap = src->n;
+  dst->a = src->n ? dup(ctx, src->a, src->n * sizeof(uint32_t), &st) : NULL;
+  if (st) dst->n = dst->cap = 0;
+  return st;
+}
+
+/* ---------------------------------------------------------------- subsegments */
+
+cdt3_status ct_seg_add(cdt3_ctx *ctx, ct_segs *G, uint32_t a, uint32_t b, uint32_t seg, uint32_t *id) {
+  size_t need = (size_t)G->n + 1;
+  if (G->n >= CT_TOMB / 2 - 1) return core_error(ctx, CDT3_ELIMIT, "too many subsegments");
+  if (need > G->cap) {
+    size_t c1 = G->cap, c2 = G->cap, c3 = G->cap, c4 = G->cap;
+    if (core_grow(ctx, (void **)&G->ab, &c1, need, 2 * sizeof(uint32_t)) ||
+        core_grow(ctx, (void **)&G->seg, &c2, need, sizeof(uint32_t)) ||
+        core_grow(ctx, (void **)&G->flags, &c3, need, 1) ||
+        core_grow(ctx, (void **)&G->next, &c4, need, 2 * sizeof(uint32_t)))
+      return CDT3_ENOMEM;
+    size_t c = c1 < c2 ? c1 : c2;
+    c = c < c3 ? c : c3;
+    G->cap = c < c4 ? c : c4;
+  }
+  uint32_t m = a > b ? a : b;
+  if (m >= G->cap_head) {
+    size_t old = G->cap_head;
+    if (core_grow(ctx, (void **)&G->head, &G->cap_head, (size_t)m + 1, sizeof(uint32_t))) return CDT3_ENOMEM;
+    for (size_t i = old; i < G->cap_head; i++) G->head[i] = CT_NONE;
+  }
+  uint32_t i = G->n;
+  if (ct_hash_put(ctx, &G->h, a < b ? a : b, a < b ? b : a, 0, i)) return CDT3_ENOMEM;
+  G->n++;
+  G->ab[2 * (size_t)i] = a;
+  G->ab[2 * (size_t)i + 1] = b;
+  G->seg[i] = seg;
+  G->flags[i] = 0;
+  G->next[2 * (size_t)i] = G->head[a];
+  G->head[a] = 2 * i;
+  G->next[2 * (size_t)i + 1] = G->head[b];
+  G->head[b] = 2 * i + 1;
+  if (id) *id = i;
+  return CDT3_OK;
+}
+
+void ct_seg_kill(ct_segs *G, uint32_t i) {
+  if (G->flags[i] & CT_SEG_DEAD) return;
+  for (int side = 0; side < 2; side++) {
+    uint32_t v = G->ab[2 * (size_t)i + side], *p = &G->head[v];
+    while (*p != 2 * i + (uint32_t)side) p = &G->next[*p];
+    *p = G->next[2 * (size_t)i + side];
+  }
+  uint32_t a = G->ab[2 * (size_t)i], b = G->ab[2 * (size_t)i + 1];
+  ct_hash_del(&G->h, a < b ? a : b, a < b ? b : a, 0);
+  G->flags[i] = CT_SEG_DEAD;
+}
+
+static void segs_free(cdt3_ctx *ctx, ct_segs *G) {
+  core_free(ctx, G->ab);
+  core_free(ctx, G->seg);
+  core_free(ctx, G->flags);
+  core_free(ctx, G->next);
+  core_free(ctx, G->head);
+  ct_hash_free(ctx, &G->h);
+  memset(G, 0, sizeof *G);
+}
+
+static cdt3_status segs_copy(cdt3_ctx *ctx, const ct_segs *s, ct_segs *d) {
+  cdt3_status st = CDT3_OK;
+  *d = *s;
+  d->ab = dup(ctx, s->ab, 2 * s->cap * sizeof(uint32_t), &st);
+  d->seg = dup(ctx, s->seg, s->cap * sizeof(uint32_t), &st);
+  d->flags = dup(ctx, s->flags, s->cap, &st);
+  d->next = dup(ctx, s->next, 2 * s->cap * sizeof(uint32_t), &st);
+  d->head = dup(ctx, s->head, s->cap_head * sizeof(uint32_t), &st);
+  memset(&d->h, 0, sizeof d->h);
+  if (!st) st = ct_hash_copy(ctx, &s->h, &d->h);
+  return st;
+}
+
+/* ---------------------------------------------------------------- subfaces */
+
+static void sort3(uint32_t a, uint32_t b, uint32_t c, uint32_t o[3]) {
+  uint32_t t;
+  if (a > b) t = a, a = b, b = t;
+  if (b > c) t = b, b = c, c = t;
+  if (a > b) t = a, a = b, b = t;
+  o[0] = a, o[1] = b, o[2] = c;
+}
+
+void ct_surf_set_proj(ct *c, uint32_t f, int ku, int kv) {
+  c->surf.ku[f] = (int8_t)ku;
+  c->surf.kv[f] = (int8_t)kv;
+}
+
+cdt3_status ct_surf_add_vertex(ct *c, uint32_t f, uint32_t v) {
+  return ct_hash_put(c->ctx, &c->surf.cof, f, v, 0, 1);
+}
+
+cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, uint32_t *id) {
+  ct_surf *S = &c->surf;
+  cdt3_ctx *ctx = c->ctx;
+  if (S->n >= CT_TOMB - 1) return core_error(ctx, CDT3_ELIMIT, "too many subfaces");
+  const uint32_t e[3][2] = {{a, b}, {b, cc}, {cc, a}};
+  for (int k = 0; k < 3; k++)
+    if (ct_hash_get(&S->edge, f, e[k][0], e[k][1]) != CT_NONE) {
+      char nm[400];
+      return core_error(ctx, CDT3_EFAIL, "%s: two subfaces on the edge %u-%u (internal error)",
+                        ct_facet_name(c, f, nm, sizeof nm), e[k][0], e[k][1]);
+    }
+  if ((size_t)S->n + 1 > S->cap) {
+    size_t c1 = S->cap, c2 = S->cap, c3 = S->cap;
+    if (core_grow(ctx, (void **)&S->v, &c1, (size_t)S->n + 1, 3 * sizeof(uint32_t)) ||
+        core_grow(ctx, (void **)&S->fct, &c2, (size_t)S->n + 1, sizeof(uint32_t)) ||
+        core_grow(ctx, (void **)&S->fl, &c3, (size_t)S->n + 1, 1))
+      return CDT3_ENOMEM;
+    S->cap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
+  }
+  uint32_t s = S->n;
+  S->v[3 * (size_t)s] = a;
+  S->v[3 * (size_t)s + 1] = b;
+  S->v[3 * (size_t)s + 2] = cc;
+  S->fct[s] = f;
+  S->fl[s] = 0;
+  uint32_t k3[3];
+  sort3(a, b, cc, k3);
+  cdt3_status r = CDT3_OK;
+  for (int k = 0; !r && k < 3; k++) r = ct_hash_put(ctx, &S->edge, f, e[k][0], e[k][1], s);
+  if (!r) r = ct_hash_put(ctx, &S->face, k3[0], k3[1], k3[2], s);
+  if (!r) r = ct_push(ctx, &S->list[f], s);
+  if (r) return r;
+  S->n++;
+  if (id) *id = s;
+  return CDT3_OK;
+}
+
+void ct_surf_unmark(ct *c, uint32_t s) {
+  ct_surf *S = &c->surf;
+  if (!(S->fl[s] & CT_S_DONE)) return;
+  const uint32_t *v = S->v + 3 * (size_t)s;
+  uint32_t t;
+  int i;
+  if (dt_find_face(&c->T, v[0], v[1], v[2], &t, &i)) dt_set_constraint(&c->T, t, i, 0);
+  S->fl[s] &= (uint8_t)~CT_S_DONE;
+}
+
+void ct_surf_kill(ct *c, uint32_t s) {
+  ct_surf *S = &c->surf;
+  if (S->fl[s] & CT_S_DEAD) return;
+  ct_surf_unmark(c, s);
+  const uint32_t *v = S->v + 3 * (size_t)s;
+  uint32_t f = S->fct[s];
+  for (int k = 0; k < 3; k++)
+    if (ct_hash_get(&S->edge, f, v[k], v[(k + 1) % 3]) == s) ct_hash_del(&S->edge, f, v[k], v[(k + 1) % 3]);
+  uint32_t k3[3];
+  sort3(v[0], v[1], v[2], k3);
+  if (ct_hash_get(&S->face, k3[0], k3[1], k3[2]) == s) ct_hash_del(&S->face, k3[0], k3[1], k3[2]);
+  S->fl[s] = CT_S_DEAD;
+}
+
+uint32_t ct_surf_across(const ct_surf *S, uint32_t s, int i) {
+  const uint32_t *v = S->v + 3 * (size_t)s;
+  return ct_hash_get(&S->edge, S->fct[s], v[(i + 2) % 3], v[(i + 1) % 3]);
+}
+
+uint32_t ct_surf_find(const ct_surf *S, uint32_t a, uint32_t b, uint32_t cc) {
+  uint32_t k3[3];
+  sort3(a, b, cc, k3);
+  return ct_hash_get(&S->face, k3[0], k3[1], k3[2]);
+}
+
+int ct_surf_mark(ct *c, uint32_t s) {
+  const uint32_t *v = c->surf.v + 3 * (size_t)s;
+  uint32_t t;
+  int i;
+  if (!dt_find_face(&c->T, v[0], v[1], v[2], &t, &i)) return 0;
+  dt_set_constraint(&c->T, t, i, 1);
+  c->surf.fl[s] |= CT_S_DONE;
+  return 1;
+}
+
+int ct_orient2d(const ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc) {
+  int ku = c->surf.ku[f], kv = c->surf.kv[f];
+  const double *pa = dt_point(&c->T, a), *pb = dt_point(&c->T, b), *pc = dt_point(&c->T, cc);
+  double A[2] = {pa[ku], pa[kv]}, B[2] = {pb[ku], pb[kv]}, C[2] = {pc[ku], pc[kv]};
+  return pred_orient2d(A, B, C);
+}
+
+static void surf_free(cdt3_ctx *ctx, ct_surf *S) {
+  core_free(ctx, S->v);
+  core_free(ctx, S->fct);
+  core_free(ctx, S->fl);
+  ct_hash_free(ctx, &S->edge);
+  ct_hash_free(ctx, &S->face);
+  ct_hash_free(ctx, &S->cof);
+  for (uint32_t f = 0; S->list && f < S->nfct; f++) ct_vec_free(ctx, &S->list[f]);
+  core_free(ctx, S->list);
+  core_free(ctx, S->ku);
+  core_free(ctx, S->kv);
+  memset(S, 0, sizeof *S);
+}
+
+static cdt3_status surf_init(cdt3_ctx *ctx, ct_surf *S, uint32_t nf) {
+  size_t m = nf ? nf : 1;
+  S->nfct = nf;
+  S->ku = core_calloc(ctx, m, 1);
+  S->kv = core_calloc(ctx, m, 1);
+  S->list = core_calloc(ctx, m, sizeof(ct_vec));
+  return S->ku && S->kv && S->list ? CDT3_OK : CDT3_ENOMEM;
+}
+
+static cdt3_status surf_copy(cdt3_ctx *ctx, const ct_surf *s, ct_surf *d) {
+  cdt3_status st = CDT3_OK;
+  memset(d, 0, sizeof *d);
+  if ((st = surf_init(ctx, d, s->nfct))) return st;
+  d->n = s->n;
+  d->cap = s->n;
+  d->v = dup(ctx, s->v, 3 * (size_t)s->n * sizeof(uint32_t), &st);
+  d->fct = dup(ctx, s->fct, (size_t)s->n * sizeof(uint32_t), &st);
+  d->fl = dup(ctx, s->fl, s->n, &st);
+  if (!st && s->nfct) memcpy(d->ku, s->ku, s->nfct), memcpy(d->kv, s->kv, s->nfct);
+  for (uint32_t f = 0; !st && f < s->nfct; f++) st = vec_copy(ctx, &s->list[f], &d->list[f]);
+  if (!st) st = ct_hash_copy(ctx, &s->edge, &d->edge);
+  if (!st) st = ct_hash_copy(ctx, &s->face, &d->face);
+  if (!st) st = ct_hash_copy(ctx, &s->cof, &d->cof);
+  return st;
+}
+
+/* ---------------------------------------------------------------- the object */
+
+cdt3_status ct_init(ct *c, const plc_prep *pp, fct_set *fs, uint64_t seed) {
+  memset(c, 0, sizeof *c);
+  c->ctx = pp->ctx;
+  c->pp = pp;
+  c->fs = fs;
+  c->seed = seed;
+  cdt3_status st = dt_init(&c->T, pp->ctx, pp->plc->xyz, pp->plc->npoints, seed);
+  if (!st) st = surf_init(c->ctx, &c->surf, pp->nfacets);
+  return st;
+}
+
+void ct_free(ct *c) {
+  cdt3_ctx *ctx = c->ctx;
+  if (!ctx) return;
+  dt_free(&c->T);
+  segs_free(ctx, &c->segs);
+  surf_free(ctx, &c->surf);
+  core_free(ctx, c->kind);
+  core_free(ctx, c->carrier);
+  fct_set_free(c->fs);
+  memset(c, 0, sizeof *c);
+}
+
+cdt3_status ct_copy(const ct *src, ct *dst) {
+  cdt3_ctx *ctx = src->ctx;
+  memset(dst, 0, sizeof *dst);
+  dst->ctx = ctx;
+  dst->pp = src->pp;
+  dst->seed = src->seed;
+  cdt3_status st = dt_copy(&src->T, &dst->T);
+  if (st) {
+    memset(&dst->T, 0, sizeof dst->T);
+    ct_free(dst);
+    return st;
+  }
+  st = segs_copy(ctx, &src->segs, &dst->segs);
+  if (!st) st = surf_copy(ctx, &src->surf, &dst->surf);
+  dst->cap_prov = src->cap_prov;
+  dst->kind = dup(ctx, src->kind, src->cap_prov, &st);
+  dst->carrier = dup(ctx, src->carrier, src->cap_prov * sizeof(uint32_t), &st);
+  if (!st && src->fs) st = fct_set_copy(src->fs, &dst->fs);
+  if (st) ct_free(dst);
+  return st;
+}
+
+cdt3_status ct_delaunay(ct *c, const uint32_t *rank, int threads) {
+  cdt3_status st = rank ? dt_set_rank(&c->T, rank) : CDT3_OK;
+  if (!st && c->pp->ndup) st = dt_set_skip(&c->T, c->pp->rep); /* merged points are no vertex */
+  dt_build_opt bo = {threads > 0 ? threads : 1};
+  if (!st) st = dt_build(&c->T, &bo);
+  if (!st) st = dt_vmap_build(&c->T);
+  const plc_prep *pp = c->pp;
+  for (uint32_t i = 0; !st && i < pp->nsegs; i++)
+    st = ct_seg_add(c->ctx, &c->segs, pp->seg[2 * (size_t)i], pp->seg[2 * (size_t)i + 1], i, NULL);
+  return st;
+}
+
+/* ---------------------------------------------------------------- provenance */
+
+cdt3_status ct_set_prov(ct *c, uint32_t v, uint8_t kind, uint32_t carrier) {
+  if (v < c->T.ninput) return CDT3_OK;
+  size_t k = (size_t)(v - c->T.ninput);
+  if (k >= c->cap_prov) {
+    size_t c1 = c->cap_prov, c2 = c->cap_prov;
+    if (core_grow(c->ctx, (void **)&c->kind, &c1, k + 1, 1) ||
+        core_grow(c->ctx, (void **)&c->carrier, &c2, k + 1, sizeof(uint32_t)))
+      return CDT3_ENOMEM;
+    size_t cap = c1 < c2 ? c1 : c2;
+    for (size_t j = c->cap_prov; j < cap; j++) c->kind[j] = CDT3_POINT_INTERIOR, c->carrier[j] = CT_NONE;
+    c->cap_prov = cap;
+  }
+  c->kind[k] = kind;
+  c->carrier[k] = carrier;
+  return CDT3_OK;
+}
+
+uint8_t ct_kind(const ct *c, uint32_t v) {
+  if (v < c->T.ninput) return CDT3_POINT_INPUT;
+  size_t k = (size_t)(v - c->T.ninput);
+  return k < c->cap_prov ? c->kind[k] : CDT3_POINT_INTERIOR;
+}
+
+uint32_t ct_carrier(const ct *c, uint32_t v) {
+  if (v < c->T.ninput) return CT_NONE;
+  size_t k = (size_t)(v - c->T.ninput);
+  return k < c->cap_prov ? c->carrier[k] : CT_NONE;
+}
+
+/* ---------------------------------------------------------------- queries */
+
+int ct_has_edge(ct *c, uint32_t a, uint32_t b) {
+  uint32_t t;
+  int ia, ib;
+  return dt_find_edge(&c->T, a, b, &t, &ia, &ib);
+}
+
+int ct_ring(ct *c, uint32_t a, uint32_t b, ct_vec *out, uint32_t *n) {
+  uint32_t t;
+  int ia, ib;
+  if (!dt_find_edge(&c->T, a, b, &t, &ia, &ib)) return 0;
+  *n = dt_edge_ring(&c->T, t, ia, ib, out->a, (uint32_t)out->cap);
+  if (*n > out->cap) {
+    if (core_grow(c->ctx, (void **)&out->a, &out->cap, *n, sizeof(uint32_t))) return -1;
+    *n = dt_edge_ring(&c->T, t, ia, ib, out->a, (uint32_t)out->cap);
+  }
+  out->n = *n;
+  return 1;
+}
+
+const char *ct_facet_name(const ct *c, uint32_t f, char *buf, size_t n) { return fct_name(c->pp, f, buf, n); }
