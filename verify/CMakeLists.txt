@@ -48,7 +48,7 @@ vf_test(test_vf_gaps SOURCES tests/test_vf_gaps.c)
 # corpus file in verify_plcread_corpus (the script passes the files).
 vf_test(test_vf_plcread SOURCES tests/test_vf_plcread.c)
 if(TARGET test_vf_plcread) # not with CDT3_TESTS=OFF
-  target_include_directories(test_vf_plcread PRIVATE ${PROJECT_SOURCE_DIR}/algo)
+  cdt3_internal_includes(test_vf_plcread)
 endif()
 # 65000 separate parts: more location work than the first version's cap allowed
 vf_test(test_vf_gaps_many_parts EXE test_vf_gaps ARGS --many-parts LABELS slow)

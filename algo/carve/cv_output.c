@@ -81,24 +81,18 @@ cdt3_status cv_output(const ct *c, const cv_result *res, cdt3_mesh **out, cdt3_s
     core_free(ctx, ekeep);
     return err;
   }
-  /* carriers (the claims): a segment point's segment from a subsegment at
-   * it, a facet point's facet from a subface at it (both live) */
-  for (uint32_t e = 0; e < fr->segs.n; e++) {
-    if (fr->segs.dead[e]) continue;
-    const uint32_t *s2 = pp->seg + 2 * (size_t)fr->segs.seg[e];
-    for (int c = 0; c < 2; c++) {
-      uint32_t v = fr->segs.ab[2 * (size_t)e + c], w = nid[v];
-      if (v < ni || w == FR_NONE || fr_point_kind(fr, v) != CDT3_POINT_SEGMENT) continue;
-      m->carrier[2 * (size_t)w] = s2[0];
-      m->carrier[2 * (size_t)w + 1] = s2[1];
-    }
-  }
-  for (uint32_t s = 0; s < S->n; s++) {
-    if (S->fl[s] & FR_S_DEAD) continue;
-    for (int c = 0; c < 3; c++) {
-      uint32_t v = S->v[3 * (size_t)s + c], w = nid[v];
-      if (v < ni || w == FR_NONE || fr_point_kind(fr, v) != CDT3_POINT_FACET) continue;
-      m->carrier[2 * (size_t)w] = pp->fct_in[pp->fct_in_start[S->fct[s]]];
+  /* carriers (the claims), from each Steiner point's provenance: a segment
+   * point's prepared segment (its two input endpoints), a facet point's
+   * merged facet (its lowest input facet) */
+  for (uint32_t v = ni; v < np; v++) {
+    uint32_t w = nid[v], car = ct_carrier(c, v);
+    if (w == CT_NONE || car == CT_NONE) continue;
+    uint8_t kd = ct_kind(c, v);
+    if (kd == CDT3_POINT_SEGMENT) {
+      m->carrier[2 * (size_t)w] = pp->seg[2 * (size_t)car];
+      m->carrier[2 * (size_t)w + 1] = pp->seg[2 * (size_t)car + 1];
+    } else if (kd == CDT3_POINT_FACET) {
+      m->carrier[2 * (size_t)w] = pp->fct_in[pp->fct_in_start[car]];
     }
   }
   m->facet_rep = core_malloc(ctx, ((size_t)pp->nfacets_in + 1) * sizeof(uint32_t));

@@ -41,5 +41,5 @@ int cli_convert(int argc, char **argv) {
   cdt3_plc_free(plc);
   cdt3_ctx_free(ctx);
   cli_outputs_free(&outs);
-  return st;
+  return cdt3_exit_code(st);
 }

@@ -227,5 +227,5 @@ int cli_mesh(int argc, char **argv) {
   cdt3_ctx_free(ctx);
   cli_outputs_free(&outs);
   free(owned_prefix);
-  return (int)status;
+  return cdt3_exit_code(status);
 }

@@ -102,5 +102,5 @@ int cli_perturb(int argc, char **argv) {
             rep.diag > 0 ? rep.max_disp / rep.diag : 0.0);
   cdt3_plc_free(plc);
   cdt3_ctx_free(ctx);
-  return (int)st;
+  return cdt3_exit_code(st);
 }

@@ -37,6 +37,8 @@ void cdt3_ctx_free(cdt3_ctx *ctx) {
 }
 
 const char *cdt3_ctx_error(const cdt3_ctx *ctx) { return ctx ? ctx->err : "no context"; }
+int cdt3_exit_code(cdt3_status s) { return s == CDT3_ENOMEM ? 4 : (int)s; }
+
 size_t cdt3_ctx_bytes(const cdt3_ctx *ctx) { return ctx->bytes; }
 size_t cdt3_ctx_peak_bytes(const cdt3_ctx *ctx) { return ctx->peak; }
 void cdt3_ctx_reset_peak(cdt3_ctx *ctx) { ctx->peak = ctx->bytes; }

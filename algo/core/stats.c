@@ -77,7 +77,7 @@ static int stats_body(FILE *f, void *arg) {
   }
   fputs(s->nevents ? "\n  },\n" : "},\n", f);
   fprintf(f, "  \"status\": \"%s\",\n  \"exit_code\": %d,\n  \"message\": ",
-          status_name(j->status), (int)j->status);
+          status_name(j->status), cdt3_exit_code(j->status));
   json_string(f, j->message);
   fputs("\n}\n", f);
   return 0;

@@ -38,7 +38,7 @@ typedef enum cdt3_status {
 } cdt3_status;
 
 /* The CLI's exit code of a status: the status itself, 4 for CDT3_ENOMEM. */
-static inline int cdt3_exit_code(cdt3_status s) { return s == CDT3_ENOMEM ? 4 : (int)s; }
+int cdt3_exit_code(cdt3_status s);
 
 /* Pluggable allocator, Lua style: alloc(ud, NULL, 0, n) allocates, alloc(ud, p,
  * old, n) resizes, alloc(ud, p, old, 0) frees and returns NULL. Must return NULL

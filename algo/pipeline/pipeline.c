@@ -218,6 +218,7 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
   memset(st, 0, sizeof *st);
   *out = NULL;
   core_events_clear(ctx);
+  core_oom_clear(ctx);
   double t0 = core_now();
   ctx->progress = opt ? opt->progress : NULL;
   ctx->progress_ud = opt ? opt->progress_ud : NULL;
@@ -278,7 +279,7 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
     static const int routes[] = {P, S, S | P, O, O | P, O | S, O | S | P, O | P | ROUTE_PHASE2_MID};
     char prev_err[CORE_ERRLEN];
     for (int k = 0; k < (int)(sizeof routes / sizeof routes[0]) && status && p3fail && !*out &&
-                    opt->max_steiner == 0 && (status == CDT3_EFAIL || status == CDT3_ELIMIT);
+                    opt->max_steiner == 0 && !ctx->oom && (status == CDT3_EFAIL || status == CDT3_ELIMIT);
          k++) {
       int route = routes[k], last = (route & ROUTE_PHASE2_MID) != 0;
       char off[160] = "", mid2[200] = "";
@@ -316,5 +317,5 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
   ctx->progress = NULL;
   ctx->progress_ud = NULL;
   stats_finish(ctx, st, t0);
-  return status;
+  return core_status(ctx, status);
 }

@@ -60,7 +60,7 @@ class InputError(Error, ValueError):
 
 
 class LimitError(Error, MemoryError):
-    """Status 4: a resource limit (memory, size, max_steiner)."""
+    """Status 4: a resource limit (size, max_steiner), or 7: out of memory."""
     status = 4
 
 
@@ -75,7 +75,7 @@ class Cancelled(Error):
 
 
 _ERRORS = {1: MeshingError, 2: UsageError, 3: InputError, 4: LimitError, 5: OutputError,
-           6: Cancelled}
+           6: Cancelled, 7: LimitError}
 
 
 class _Context:
