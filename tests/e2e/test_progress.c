@@ -37,8 +37,14 @@ static void on_log(void *ud, int level, const char *line) {
   rec *r = ud;
   if (level == 1) {
     r->info_lines++;
+    /* "PHASE: T s": a phase's name, then its time (other info lines, e.g.
+     * the validity checks' times, name no phase) */
+    static const char *const names[] = {"prepare", "delaunay", "segments", "facets", "carve"};
     const char *s = strstr(line, ": ");
-    if (s && strstr(s, " s") && strspn(s + 2, "0123456789.") > 0) r->phase_lines++;
+    int phase = 0;
+    for (int k = 0; s && k < 5; k++)
+      phase |= (size_t)(s - line) == strlen(names[k]) && !strncmp(line, names[k], (size_t)(s - line));
+    if (phase && strstr(s, " s") && strspn(s + 2, "0123456789.") > 0) r->phase_lines++;
   }
 }
 
