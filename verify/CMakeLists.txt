@@ -12,7 +12,7 @@ add_library(cdt3verify STATIC
   src/vf_topo.c src/vf_tedge.c src/vf_locate.c src/vf_domain.c src/vf_tri2d.c src/vf_geom.c src/vf_angle.c src/vf_region.c
   src/vf_facet.c src/vf_facet_extra.c src/vf_verify.c src/vf_check_v.c src/vf_check_t.c
   src/vf_check_s.c src/vf_check_f.c src/vf_check_d.c src/vf_check_n.c src/vf_check_r.c
-  src/vf_report.c)
+  src/vf_report.c src/vf_ftri.c src/vf_check_p.c)
 target_include_directories(cdt3verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${GMP_INCLUDE_DIR})
 target_link_libraries(cdt3verify PUBLIC ${GMP_LIBRARY} Threads::Threads m)
 target_compile_definitions(cdt3verify PUBLIC VF_VERSION="${PROJECT_VERSION}")
@@ -54,6 +54,8 @@ endif()
 vf_test(test_vf_gaps_many_parts EXE test_vf_gaps ARGS --many-parts LABELS slow)
 cdt3_script_test(verify_plcread_corpus verify/tests/plcread_corpus.sh)
 cdt3_script_test(verify_cli verify/tests/cli.sh)
+cdt3_script_test(verify_plc_check verify/tests/plc_check.sh)
+cdt3_script_test(verify_plc_corpus verify/tests/plc_corpus.sh)
 cdt3_script_test(verify_issue7 verify/tests/issue7.sh)
 cdt3_script_test(verify_enclosed_ring verify/tests/enclosed_ring.sh)
 cdt3_script_test(verify_open_faces verify/tests/open_faces.sh)

@@ -3,6 +3,7 @@
  * optionally writes the JSON certificate. */
 #include "vf_json.h"
 #include "vf_mesh.h"
+#include "vf_hash.h"
 #include "vf_input.h"
 #include "vf_par.h"
 #include "vf_plc.h"
@@ -18,6 +19,7 @@ enum { EXIT_PASS = 0, EXIT_CHECK = 1, EXIT_USAGE = 2, EXIT_INPUT = 3, EXIT_INTER
 
 static const char *HELP =
     "usage: cdt3-verify --plc IN MESHPREFIX [options]\n"
+    "       cdt3-verify --plc IN --plc-only\n"
     "\n"
     "Certifies with exact arithmetic (GMP) that the TetGen-format mesh\n"
     "MESHPREFIX.node/.ele[/.face/.edge] (0- or 1-based, any attributes and markers)\n"
@@ -27,6 +29,12 @@ static const char *HELP =
     "then are dropped. MESHPREFIX may also be given as PREFIX.node or PREFIX.ele.\n"
     "\n"
     "Checks, in order; each needs the earlier ones it builds on, else it is SKIP:\n"
+    "  P  the PLC is valid, decided exactly from the PLC alone: facets (polygon\n"
+    "     facets by their triangulation in their projection) meet only in shared\n"
+    "     vertices and segments and do not overlap; no point lies in a facet or a\n"
+    "     segment it is not a vertex of; no segment crosses a facet or another\n"
+    "     segment. Else INVALID PLC naming the two elements and their file lines,\n"
+    "     exit 3, and no other check runs\n"
     "  V  every input point is a mesh point with bit-identical coordinates; no two\n"
     "     mesh points share coordinates (unused copies of a point the PLC repeats\n"
     "     are allowed); all ids valid\n"
@@ -51,6 +59,8 @@ static const char *HELP =
     "     exist): every cell (tets joined across non-subfaces) has its region's\n"
     "     attribute\n"
     "\n"
+    ;
+static const char *HELP2 =
     "options:\n"
     "  --plc IN         the input PLC (required)\n"
     "  --json FILE      write the certificate (results, counts, deviations, file\n"
@@ -64,6 +74,8 @@ static const char *HELP =
     "  --merge-angle D  also merge two facets whose dihedral angle at their\n"
     "                   segment is within D degrees of flat (TetGen 1.5's rule;\n"
     "                   its default -p needs 0.1); default 0: off\n"
+    "  --plc-only       run check P alone on IN (no mesh): exit 0 valid PLC,\n"
+    "                   3 invalid (or unreadable)\n"
     "  --hull           the mesh is the CDT of the convex hull (not carved); facets\n"
     "                   are internal constraints\n"
     "  --stats FILE     cdt3's stats JSON: its Steiner counts must match (N)\n"
@@ -79,8 +91,9 @@ static const char *HELP =
     "  -h, --help       this text;  --version  the version\n"
     "\n"
     "exit status: 0 every check passed; 1 a check failed; 2 usage error;\n"
-    "3 an input could not be read (message FILE:LINE: what); 4 out of memory or\n"
-    "the certificate could not be written.\n";
+    "3 an input could not be read (message FILE:LINE: what) or the PLC is invalid\n"
+    "(P failed: INVALID PLC); 4 out of memory or the certificate could not be\n"
+    "written.\n";
 
 static int usage(const char *msg) {
   fprintf(stderr, "cdt3-verify: %s\n(see cdt3-verify --help)\n", msg);
@@ -95,6 +108,46 @@ static int parse_double(const char *s, double *out) {
   return 0;
 }
 
+/* --plc-only: check P on the PLC alone. */
+static int plc_only(const char *path, vf_opts *opt, const char *json) {
+  vf_plcfile pf;
+  vf_plc plc;
+  vf_mesh mesh;
+  vf_state st;
+  char err[1200];
+  int rc = vf_plcfile_read(&pf, path, err, sizeof err);
+  if (rc) {
+    fprintf(stderr, "%s\n", err);
+    return rc == VF_RD_BAD ? EXIT_INPUT : EXIT_INTERNAL;
+  }
+  if (vf_plc_from_file(&plc, &pf, path, err, sizeof err)) {
+    fprintf(stderr, "cdt3-verify: %s\n", err);
+    return EXIT_INTERNAL;
+  }
+  memset(&mesh, 0, sizeof mesh);
+  rc = EXIT_INTERNAL;
+  vf_inputs in = {path, "", 0, NULL, 0, 0, 0};
+  double t0 = vf_seconds();
+  if (vf_fnv1a_file(path, &in.plc_hash)) {
+    fprintf(stderr, "%s: cannot read\n", path);
+    rc = EXIT_INPUT;
+  } else if (vf_run(&st, opt, &plc, &mesh, err, sizeof err)) {
+    fprintf(stderr, "cdt3-verify: %s\n", err);
+  } else {
+    in.time_total = vf_seconds() - t0;
+    vf_report_text(stdout, &st, opt->quiet);
+    rc = st.res[VF_CP].status == VF_PASS ? EXIT_PASS : EXIT_INPUT;
+    if (rc) fprintf(stderr, "cdt3-verify: %s\n", st.res[VF_CP].witness);
+    if (json && vf_report_json(json, &st, &in, err, sizeof err)) {
+      fprintf(stderr, "cdt3-verify: %s\n", err);
+      rc = EXIT_INTERNAL;
+    }
+  }
+  vf_free(&st);
+  vf_plc_free(&plc);
+  return rc;
+}
+
 int main(int argc, char **argv) {
   const char *plc_path = NULL, *prefix = NULL, *json = NULL, *stats = NULL, *dump = NULL;
   vf_opts opt = {.tol_rel = 1e-12, .merge_tol = 1e-8, .threads = 2};
@@ -105,6 +158,7 @@ int main(int argc, char **argv) {
     int more = i + 1 < argc;
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       fputs(HELP, stdout);
+      fputs(HELP2, stdout);
       return EXIT_PASS;
     } else if (!strcmp(a, "--version")) {
       printf("cdt3-verify %s\n", VF_VERSION);
@@ -137,6 +191,8 @@ int main(int argc, char **argv) {
       opt.threads = (int)t;
     } else if (!strcmp(a, "--ignore-claims")) {
       opt.ignore_claims = 1;
+    } else if (!strcmp(a, "--plc-only")) {
+      opt.plc_only = 1;
     } else if (!strcmp(a, "--hull")) {
       opt.hull = 1;
     } else if (!strcmp(a, "-q")) {
@@ -151,7 +207,9 @@ int main(int argc, char **argv) {
     }
   }
   if (!plc_path) return usage("--plc IN is required");
-  if (!prefix) return usage("the mesh prefix is required");
+  if (opt.plc_only && prefix) return usage("--plc-only takes no mesh prefix");
+  if (!prefix && !opt.plc_only) return usage("the mesh prefix is required");
+  if (opt.plc_only) return plc_only(plc_path, &opt, json);
   opt.dump_d = dump;
 
   /* PREFIX.node / PREFIX.ele given: strip the extension */
@@ -201,6 +259,10 @@ int main(int argc, char **argv) {
   in.time_total = vf_seconds() - t0;
   vf_report_text(stdout, &st, opt.quiet);
   rc = vf_all_pass(&st) ? EXIT_PASS : EXIT_CHECK;
+  if (st.res[VF_CP].status == VF_FAIL) { /* not a PLC any mesh can be certified for */
+    fprintf(stderr, "cdt3-verify: %s\n", st.res[VF_CP].witness);
+    rc = EXIT_INPUT;
+  }
   if (rc == EXIT_CHECK && have_js && !opt.hull) { /* a hint only: nothing is decided by it */
     int found;
     if (vf_json_get(&js, "events.carve.no_volume", &found) == 1 && found)

@@ -40,27 +40,13 @@ void vf_angle_free(vf_angle *A) {
   memset(A, 0, sizeof *A);
 }
 
-/* The coordinate axis of the largest |component| of n (exact). */
-static int major_axis(mpq_t n[3]) {
-  mpq_t a, b;
-  mpq_inits(a, b, NULL);
-  int k = 0;
-  for (int d = 1; d < 3; d++) {
-    mpq_abs(a, n[d]);
-    mpq_abs(b, n[k]);
-    if (mpq_cmp(a, b) > 0) k = d;
-  }
-  mpq_clears(a, b, NULL);
-  return k;
-}
-
 /* Fills A->side for every segment of facet f: one region build of f alone
  * on the coordinate plane of its Newell normal's largest component k.
  * 0 ok (sides 0 when the region is ill-defined), -1 oom. */
 static int facet_sides(vf_angle *A, uint32_t f, mpq_t n[3]) {
   vf_state *st = A->st;
   const vf_plc *p = st->plc;
-  int k = major_axis(n), ax = (k + 1) % 3, ay = (k + 2) % 3;
+  int k = vf_major_axis(n), ax = (k + 1) % 3, ay = (k + 2) % 3;
   uint32_t ns = A->fsoff[f + 1] - A->fsoff[f], nh = p->fhole[f + 1] - p->fhole[f];
   uint32_t *sg = vf_alloc(2 * (size_t)ns + 1, sizeof(uint32_t));
   uint8_t *inl = vf_alloc((size_t)ns + 1, 1), *inr = vf_alloc((size_t)ns + 1, 1);
@@ -117,7 +103,7 @@ static int into_facet(vf_angle *A, uint32_t s, uint32_t q, mpq_t u[3]) {
       mpq_set_d(t, a[d]);
       mpq_sub(e[d], e[d], t);
     }
-    int sg = mpq_sgn(n[major_axis(n)]) * A->side[q];
+    int sg = mpq_sgn(n[vf_major_axis(n)]) * A->side[q];
     for (int d = 0; d < 3; d++) {
       int i = (d + 1) % 3, j = (d + 2) % 3;
       mpq_mul(u[d], n[i], e[j]);

@@ -370,3 +370,16 @@ int vf_merge_maybe(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *
   *dev = slab / (2 * L);
   return !(slab - slack > 2 * tol * L * (1 + 1e-9));
 }
+
+int vf_major_axis(mpq_t n[3]) {
+  mpq_t a, b;
+  mpq_inits(a, b, NULL);
+  int k = 0;
+  for (int d = 1; d < 3; d++) {
+    mpq_abs(a, n[d]);
+    mpq_abs(b, n[k]);
+    if (mpq_cmp(a, b) > 0) k = d;
+  }
+  mpq_clears(a, b, NULL);
+  return k;
+}

@@ -31,6 +31,8 @@ void vf_q3_clear(mpq_t v[3]);
  * of >= 3 vertices), each signed to agree with the one of largest norm.
  * out[3] initialized. */
 void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]);
+/* The coordinate axis of n's largest |component| (exact; the first on ties). */
+int vf_major_axis(mpq_t n[3]);
 
 /* A plane measure over a vertex set: normal n (exact), centroid c (exact) and
  * the largest |n.(v-c)| over the set ("slab"), all in mpq. */

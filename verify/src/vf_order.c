@@ -6,8 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Spreads the low 21 bits of x to every third bit. */
-static uint64_t spread3(uint64_t x) {
+uint64_t vf_spread3(uint64_t x) {
   x &= 0x1fffff;
   x = (x | x << 32) & 0x1f00000000ffffULL;
   x = (x | x << 16) & 0x1f0000ff0000ffULL;
@@ -65,7 +64,7 @@ int vf_mesh_morton(vf_mesh *m) {
       double f = (m->xyz[3 * (size_t)v + a] - lo[a]) * sc[a];
       q[a] = f >= 0 && f <= 2097151.0 ? (uint64_t)f : f > 0 ? 2097151u : 0;
     }
-    key[v] = spread3(q[0]) | spread3(q[1]) << 1 | spread3(q[2]) << 2;
+    key[v] = vf_spread3(q[0]) | vf_spread3(q[1]) << 1 | vf_spread3(q[2]) << 2;
     orig[v] = v;
   }
   vf_sort_kv(key, orig, n, (1ULL << 63) - 1, tk, tv); /* stable: ties in file order */

@@ -13,5 +13,7 @@
  * point attributes; fills m->orig and m->label. Row order is kept. Equal keys
  * keep file order. 0 ok, -1 out of memory (m unchanged). */
 int vf_mesh_morton(vf_mesh *m);
+/* The low 21 bits of x spread to every third bit (one axis of a Morton key). */
+uint64_t vf_spread3(uint64_t x);
 
 #endif

@@ -1,6 +1,7 @@
 /* vf_plc.c -- the PLC as the verifier sees it (see vf_plc.h). */
 #include "vf_plc.h"
 
+#include "vf_num.h"
 #include "vf_util.h"
 
 #include <math.h>
@@ -22,12 +23,31 @@ static int cmp_u32(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+/* 1 when the polygons' corners vert[from .. to) include 3 or more points and
+ * all lie on one line (exact: every cross product with the first two distinct
+ * ones is 0 in all three coordinate planes). */
+static int zero_area(vf_num *nm, const vf_plc *p, uint32_t from, uint32_t to) {
+  int big = 0; /* a third point was seen */
+  const double *a = p->xyz + 3 * (size_t)p->vert[from], *b = NULL;
+  for (uint32_t j = from + 1; j < to && !b; j++)
+    if (p->vert[j] != p->vert[from]) b = p->xyz + 3 * (size_t)p->vert[j];
+  if (!b) return 0;
+  for (uint32_t j = from; j < to; j++) {
+    const double *c = p->xyz + 3 * (size_t)p->vert[j];
+    if (c == a || c == b) continue;
+    big = 1;
+    for (int k = 0; k < 3; k++)
+      if (vf_orient2d(nm, a, b, c, k, (k + 1) % 3) != 0) return 0;
+  }
+  return big;
+}
+
 int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, size_t errlen) {
   memset(p, 0, sizeof *p);
   p->file = *pf;
   memset(pf, 0, sizeof *pf);
   p->path = path;
-  p->first_collapsed = p->first_empty = VF_NONE;
+  p->first_collapsed = p->first_empty = p->first_zero = VF_NONE;
   const vf_plcfile *src = &p->file;
   uint32_t n = src->npoints;
   p->npoints = n;
@@ -85,6 +105,9 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
     goto oom;
   uint32_t ip = 0, iv = 0, ifv = 0;
   p->pvert[0] = 0;
+  vf_num nm;
+  vf_num_init(&nm);
+  vf_num_range(&nm, p->xyz, 3 * (size_t)n);
   for (uint32_t f = 0; f < nf; f++) {
     p->fpoly[f] = ip;
     p->fvoff[f] = ifv;
@@ -108,6 +131,15 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
       for (uint32_t j = first; j < iv; j++) p->fv[ifv++] = p->vert[j];
       p->pvert[++ip] = iv;
     }
+    int has_area = 0; /* a polygon of 3 or more corners */
+    for (uint32_t q = p->fpoly[f]; q < ip; q++) has_area |= p->pvert[q + 1] - p->pvert[q] >= 3;
+    if (has_area && zero_area(&nm, p, p->pvert[p->fpoly[f]], iv)) {
+      ip = p->fpoly[f]; /* all its corners on one line: the facet has no area */
+      iv = p->pvert[ip];
+      ifv = p->fvoff[f];
+      p->nzero++;
+      if (p->first_zero == VF_NONE) p->first_zero = f;
+    }
     if (ip == p->fpoly[f]) {
       p->nempty++;
       if (p->first_empty == VF_NONE) p->first_empty = f;
@@ -120,6 +152,7 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
       if (j == s || p->fv[j] != p->fv[w - 1]) p->fv[w++] = p->fv[j];
     ifv = w;
   }
+  vf_num_clear(&nm);
   p->fpoly[nf] = ip;
   p->fvoff[nf] = ifv;
   p->fhole[0] = 0;

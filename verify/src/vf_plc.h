@@ -11,8 +11,8 @@
  * it had, or a 2-corner polygon left with 1, has collapsed and is dropped; a
  * facet all of whose polygons collapsed keeps its id with no polygons (it
  * constrains nothing). Counted in ncollapsed / nempty, the first of each
- * kept for messages. Facets whose vertices are all collinear (zero area) are
- * decided by check P (vf_check_p.h). Segments are derived as TetGen derives
+ * kept for messages. A facet whose corners (3 or more points) all lie on one
+ * line has no area and is dropped the same way (nzero; exact test). Segments are derived as TetGen derives
  * them: every edge of every polygon with >= 2 vertices, plus the explicit
  * segments, each with the facets it bounds. */
 #ifndef VF_PLC_H
@@ -30,7 +30,8 @@ typedef struct vf_plc {
   uint32_t ndup;        /* points whose canon is not themselves */
   uint32_t ncollapsed;  /* polygons dropped because they collapsed */
   uint32_t nempty;      /* facets left with no polygon */
-  uint32_t first_collapsed, first_empty; /* facet ids, VF_NONE when none */
+  uint32_t nzero;       /* facets dropped because all their corners lie on one line */
+  uint32_t first_collapsed, first_empty, first_zero; /* facet ids, VF_NONE when none */
 
   uint32_t nfacets;
   uint32_t *fpoly;      /* nfacets+1: polygons fpoly[f] .. fpoly[f+1]-1 */

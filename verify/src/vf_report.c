@@ -28,7 +28,9 @@ void vf_report_text(FILE *out, const vf_state *st, int summary_only) {
     b[n] = NAMES[c];
     b[n + 1] = '\0';
   }
-  if (vf_all_pass(st))
+  if (st->opt->plc_only)
+    fprintf(out, "%s\n", st->res[VF_CP].status == VF_PASS ? "VALID PLC (check P held)" : "INVALID PLC");
+  else if (vf_all_pass(st))
     fprintf(out, "CERTIFIED: a %s CDT of the PLC (checks %s held)\n",
             st->opt->hull ? "convex-hull" : "carved", held);
   else

@@ -200,15 +200,18 @@ static int retry_finest_walk(vf_state *st) {
 static const char *NAMES = VF_CHECK_NAMES;
 
 /* needs[c]: bit mask of the checks that must pass before check c means anything */
+#define NP (1u << VF_CP)
 static const unsigned NEEDS[VF_NCHECKS] = {
-    0,                                                  /* V */
-    1u << VF_CV,                                        /* T */
-    (1u << VF_CV) | (1u << VF_CT),                      /* S */
-    (1u << VF_CV) | (1u << VF_CT) | (1u << VF_CS),      /* F */
-    (1u << VF_CV) | (1u << VF_CT),                      /* D */
-    (1u << VF_CV) | (1u << VF_CT) | (1u << VF_CS) | (1u << VF_CF), /* N */
-    (1u << VF_CV) | (1u << VF_CT) | (1u << VF_CS) | (1u << VF_CF) | (1u << VF_CN), /* R */
+    0,                                                       /* P */
+    NP,                                                      /* V */
+    NP | (1u << VF_CV),                                      /* T */
+    NP | (1u << VF_CV) | (1u << VF_CT),                      /* S */
+    NP | (1u << VF_CV) | (1u << VF_CT) | (1u << VF_CS),      /* F */
+    NP | (1u << VF_CV) | (1u << VF_CT),                      /* D */
+    NP | (1u << VF_CV) | (1u << VF_CT) | (1u << VF_CS) | (1u << VF_CF), /* N */
+    NP | (1u << VF_CV) | (1u << VF_CT) | (1u << VF_CS) | (1u << VF_CF) | (1u << VF_CN), /* R */
 };
+#undef NP
 
 int vf_run(vf_state *st, const vf_opts *opt, const vf_plc *plc, const vf_mesh *mesh,
            char *err, size_t errlen) {
@@ -237,13 +240,23 @@ int vf_run(vf_state *st, const vf_opts *opt, const vf_plc *plc, const vf_mesh *m
   }
   st->tol_abs = opt->tol_rel * st->diag;
   st->claims = mesh->has_claims && !opt->ignore_claims;
-  int (*fn[VF_NCHECKS])(vf_state *) = {vf_check_v, vf_check_t, vf_check_s, vf_check_f,
+  int (*fn[VF_NCHECKS])(vf_state *) = {vf_check_p, vf_check_v, vf_check_t, vf_check_s, vf_check_f,
                                        vf_check_d, vf_check_n, vf_check_r};
   for (int c = 0; c < VF_NCHECKS; c++) {
     vf_result *r = &st->res[c];
     unsigned bad = 0;
     for (int p = 0; p < c; p++)
       if ((NEEDS[c] >> p & 1) && st->res[p].status != VF_PASS) bad |= 1u << p;
+    if (opt->skip_p && c == VF_CP) {
+      r->status = VF_PASS;
+      snprintf(r->info, sizeof r->info, "not_run=skip_p");
+      continue;
+    }
+    if (opt->plc_only && c != VF_CP) {
+      r->status = VF_SKIP;
+      snprintf(r->skip, sizeof r->skip, "--plc-only");
+      continue;
+    }
     if (bad) {
       r->status = VF_SKIP;
       size_t n = 0;

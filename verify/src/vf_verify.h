@@ -1,7 +1,8 @@
 /* vf_verify.h -- the verifier's run: options, the state every check reads and
  * fills, the per-check results, and one entry point per check. Checks run in
- * the order V T S F D N R; each states which earlier checks it needs and is
- * reported SKIP when one of them did not pass. */
+ * the order P V T S F D N R; each states which earlier checks it needs and is
+ * reported SKIP when one of them did not pass. P (the PLC is valid) reads only
+ * the PLC, and every other check needs it. */
 #ifndef VF_VERIFY_H
 #define VF_VERIFY_H
 
@@ -13,8 +14,8 @@
 #include <stdint.h>
 
 enum { VF_PASS = 0, VF_FAIL = 1, VF_SKIP = 2 };
-enum { VF_CV, VF_CT, VF_CS, VF_CF, VF_CD, VF_CN, VF_CR, VF_NCHECKS };
-#define VF_CHECK_NAMES "VTSFDNR"
+enum { VF_CP, VF_CV, VF_CT, VF_CS, VF_CF, VF_CD, VF_CN, VF_CR, VF_NCHECKS };
+#define VF_CHECK_NAMES "PVTSFDNR"
 
 typedef struct vf_opts {
   double tol_rel;        /* Steiner deviation tolerance, relative to the PLC bbox diagonal */
@@ -28,6 +29,9 @@ typedef struct vf_opts {
   int threads;           /* threads for the large loops (>= 1); results do not depend on it */
   int ignore_claims;     /* 1: search as for a foreign mesh even when the mesher's claims
                             (PREFIX.claims) are there */
+  int plc_only;          /* run P alone (the mesh is not read: an empty one is given) */
+  int skip_p;            /* tests only: P counts as held without running, so that the
+                            mesh checks can be exercised on a PLC that is itself invalid */
 } vf_opts;
 
 typedef struct vf_result {
@@ -108,6 +112,7 @@ void vf_free(vf_state *st);
 int vf_all_pass(const vf_state *st);
 
 /* The checks; each fills st->res[its id]; -1 only on out of memory. */
+int vf_check_p(vf_state *st); /* vf_check_p.c */
 int vf_check_v(vf_state *st);
 int vf_check_t(vf_state *st);
 int vf_check_s(vf_state *st);

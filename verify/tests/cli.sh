@@ -100,7 +100,7 @@ expect_rc 2 "$V" --plc "$W/cube.poly" "$W/m" "$W/m"
 
 expect_rc 0 "$V" --plc "$W/cube.poly" "$W/m" --json "$W/cert.json"
 expect_out "^CERTIFIED"
-for c in V T S F D N; do expect_out "^$c PASS"; done
+for c in P V T S F D N; do expect_out "^$c PASS"; done
 expect_rc 0 "$V" --plc "$W/cube.poly" "$W/m.node" -q
 expect_out "^CERTIFIED"
 expect_rc 0 "$V" --hull --plc "$W/cube.poly" "$W/m"
@@ -109,7 +109,7 @@ if /usr/bin/python3 - "$W/cert.json" <<'PY'
 import json, sys
 c = json.load(open(sys.argv[1]))
 assert c["certified"] is True, c
-assert c["held"] == list("VTSFDNR"), c["held"]
+assert c["held"] == list("PVTSFDNR"), c["held"]
 assert len(c["mesh"]["node"]) == 16 and len(c["plc"]["fnv1a64"]) == 16
 assert c["checks"]["T"]["counts"]["tets"] == 6
 assert c["checks"]["D"]["result"] == "pass"

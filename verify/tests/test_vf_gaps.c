@@ -39,6 +39,10 @@ typedef struct gcase {
   double merge_angle; /* --merge-angle (0: off) */
 } gcase;
 
+/* Set for a case whose PLC is itself invalid: P is skipped, so that the mesh
+ * checks are exercised on it too. */
+static int skip_p;
+
 /* ------------------------------------------------------------ building */
 
 typedef struct pdesc {
@@ -150,10 +154,11 @@ static int run(gcase *g, char *w, size_t wn) {
   opt.merge_tol = 1e-8;
   opt.hull = g->hull;
   opt.merge_angle = g->merge_angle;
+  opt.skip_p = skip_p;
   opt.threads = 2;
   vf_state st;
   char err[256];
-  REQUIRE(vf_mesh_morton(&g->mesh) == 0);
+  if (!g->mesh.orig) REQUIRE(vf_mesh_morton(&g->mesh) == 0);
   REQUIRE(vf_run(&st, &opt, &g->plc, &g->mesh, err, sizeof err) == 0);
   int got = -1;
   for (int c = 0; c < VF_NCHECKS && got < 0; c++)
@@ -250,7 +255,12 @@ static void case_fans(void) {
     gcase g = {k ? "two fans overlapping at an edge" : "two fans apart at an edge", {0}, {0}, 0, 0};
     make_plc(&g, &d);
     make_mesh(&g, 2, T, nr, (const uint32_t(*)[3])rows);
-    expect(&g, k ? VF_CT : -1, "around"); /* the fans, or the boundary faces, around the edge */
+    /* the overlapping fans' boundary is itself an invalid PLC: P, run first,
+     * says so; without P, T must still catch the overlapping mesh */
+    expect(&g, k ? VF_CP : -1, k ? "INVALID PLC" : "");
+    skip_p = k;
+    if (k) expect(&g, VF_CT, "around");
+    skip_p = 0;
     free_case(&g);
   }
 }
@@ -276,7 +286,10 @@ static void case_perturbation(void) {
     gcase g = {k ? "overlap seen by the 2nd perturbation term" : "one tet alone", {0}, {0}, 0, 0};
     make_plc(&g, &d);
     make_mesh(&g, nt, (const uint32_t(*)[4])T, nr, (const uint32_t(*)[3])rows);
-    expect(&g, k ? VF_CT : -1, "covers the outside of boundary face");
+    expect(&g, k ? VF_CP : -1, k ? "INVALID PLC" : "");
+    skip_p = k;
+    if (k) expect(&g, VF_CT, "covers the outside of boundary face");
+    skip_p = 0;
     free_case(&g);
   }
 }
@@ -394,7 +407,10 @@ static void case_many_parts(void) {
     gcase g = {k ? "65000 parts, the last two overlap" : "65000 separate parts", {0}, {0}, 0, 0};
     make_plc(&g, &d);
     make_mesh(&g, n, (const uint32_t(*)[4])T, 4 * n, (const uint32_t(*)[3])rows);
-    expect(&g, k ? VF_CT : -1, "covers the outside of boundary face");
+    expect(&g, k ? VF_CP : -1, k ? "INVALID PLC" : "");
+    skip_p = k;
+    if (k) expect(&g, VF_CT, "covers the outside of boundary face");
+    skip_p = 0;
     free_case(&g);
   }
   free(X);
@@ -755,7 +771,7 @@ static void case_close_segments(void) {
 int main(int argc, char **argv) {
   if (argc > 1 && !strcmp(argv[1], "--many-parts")) {
     case_many_parts();
-    CHECK(ncases == 2 && nok == 2);
+    CHECK(ncases == 3 && nok == 3);
     return test_done("test_vf_gaps --many-parts");
   }
   case_in_facet_segment();
@@ -773,6 +789,6 @@ int main(int argc, char **argv) {
   case_close_segments();
   case_locate_grid();
   printf("gap cases: %d, as expected: %d\n", ncases, nok);
-  CHECK(ncases == 31);
+  CHECK(ncases == 33);
   return test_done("test_vf_gaps");
 }

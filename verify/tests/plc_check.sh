@@ -1,0 +1,349 @@
+#!/usr/bin/env bash
+# plc_check.sh -- check P (cdt3-verify --plc-only) on hand-made PLCs: invalid
+# ones (crossing facets, a vertex on a facet's interior, a segment through a
+# facet, coplanar overlapping facets, T-junctions, a duplicated facet, crossing
+# free segments, a point on a facet, a facet folding in its projection) must
+# be refused with exit 3 and an INVALID PLC message naming the right two
+# elements with their FILE:LINE; valid ones (a vertex 1e-300 or one subnormal
+# step off a facet, a warped quad, a wall standing on an in-facet segment,
+# repeated vertices, zero-area and collapsed triangles, a free segment) must
+# pass; and a full run of cdt3-verify on an invalid PLC exits 3 with no
+# CERTIFIED and the certificate saying certified: false.
+source "$(dirname "$0")/lib.sh"
+# case NAME FILE-CONTENT EXPECTED-RC REGEX...: every regex must match the output
+case_() {
+  local name=$1 body=$2 want=$3
+  shift 3
+  local f="$W/$name"
+  printf '%s' "$body" >"$f"
+  "$V" --plc "$f" --plc-only >"$W/out" 2>&1
+  local rc=$? ok=1
+  [ "$rc" -eq "$want" ] || ok=0
+  for re in "$@"; do grep -qE -- "$re" "$W/out" || ok=0; done
+  if [ $ok = 1 ]; then
+    pass=$((pass + 1))
+    printf '  %-28s exit %d  %s\n' "$name" "$rc" "$(grep -o 'INVALID PLC:.*\|VALID PLC.*' "$W/out" | head -1 | cut -c1-150)"
+  else
+    fails=$((fails + 1))
+    echo "FAIL: $name: exit $rc (want $want), wanted /$*/ in:"
+    sed 's/^/    /' "$W/out" | head -12
+  fi
+}
+F="$W/" # file names in messages start with this
+
+# A: a triangle in z = 0 (in the OFF files of 6 points, facet 0 is line 9)
+A='0 0 0
+4 0 0
+0 4 0
+'
+case_ crossing.off "OFF
+6 2 0
+${A}1 1 -1
+1 1 1
+1 -2 0
+3 0 1 2
+3 3 4 5
+" 3 "INVALID PLC: facet 0 \(${F}crossing.off:9\) and facet 1 \(${F}crossing.off:10\) intersect"
+
+case_ vertex_touch.off "OFF
+6 2 0
+${A}1 1 0
+1 2 1
+2 1 1
+3 0 1 2
+3 3 4 5
+" 3 "INVALID PLC: facet 1 \(${F}vertex_touch.off:10\) and facet 0 \(${F}vertex_touch.off:9\) intersect: point 3 \(1, 1, 0\) of the first lies on the second"
+
+case_ near_touch.off "OFF
+6 2 0
+${A}1 1 1e-300
+1 2 1
+2 1 1
+3 0 1 2
+3 3 4 5
+" 0 "^VALID PLC"
+
+case_ subnormal_above.off "OFF
+6 2 0
+${A}1 1 4.9406564584124654e-324
+1 2 1
+2 1 1
+3 0 1 2
+3 3 4 5
+" 0 "^VALID PLC"
+
+case_ subnormal_below.off "OFF
+6 2 0
+${A}1 1 -4.9406564584124654e-324
+1 2 1
+2 1 1
+3 0 1 2
+3 3 4 5
+" 3 "INVALID PLC: facet 0 .* and facet 1 .* intersect"
+
+case_ overlap_shared_edge.off "OFF
+4 2 0
+0 0 0
+4 0 0
+0 4 0
+1 1 0
+3 0 1 2
+3 0 1 3
+" 3 "INVALID PLC: facet 0 \(${F}overlap_shared_edge.off:7\) and facet 1 \(${F}overlap_shared_edge.off:8\) overlap"
+
+case_ overlap_coplanar.off "OFF
+6 2 0
+${A}1 1 0
+3 1 0
+1 3 0
+3 0 1 2
+3 3 4 5
+" 3 "INVALID PLC: facet 1 .*:10\) and facet 0 .*:9\) intersect: point 3 \(1, 1, 0\)"
+
+case_ duplicate_facet.off "OFF
+4 3 0
+${A}0 0 1
+3 0 1 2
+3 0 1 3
+3 2 1 0
+" 3 "INVALID PLC: facet 0 \(${F}duplicate_facet.off:7\) and facet 2 \(${F}duplicate_facet.off:9\) overlap: both hold"
+
+# T-junction: (1,0,0) lies on the edge (0,0,0)-(2,0,0) of facet 0
+case_ t_junction.off "OFF
+5 3 0
+0 0 0
+2 0 0
+1 2 0
+1 0 0
+1 -1 0
+3 0 1 2
+3 0 3 4
+3 3 1 4
+" 3 "INVALID PLC: facet 1 \(${F}t_junction.off:9\) and facet 0 \(${F}t_junction.off:8\) intersect: point 3 \(1, 0, 0\)"
+
+# a segment (a facet of one 2-corner polygon) through a triangle facet
+case_ seg_through.poly "5 3 0 0
+1 0 0 0
+2 4 0 0
+3 0 4 0
+4 1 1 -1
+5 1 1 1
+2
+1
+3 1 2 3
+1
+2 4 5
+0
+" 3 "INVALID PLC: segment 4-5 \(points at ${F}seg_through.poly:5 and ${F}seg_through.poly:6\) meets facet 0 \(${F}seg_through.poly:8\)"
+
+# a segment ending on a facet's interior at a point the facet does not have
+case_ seg_end_on_facet.poly "5 3 0 0
+1 0 0 0
+2 4 0 0
+3 0 4 0
+4 1 1 0
+5 1 1 1
+2
+1
+3 1 2 3
+1
+2 4 5
+0
+" 3 "INVALID PLC: point 4 \(${F}seg_end_on_facet.poly:5\) lies in facet 0 \(${F}seg_end_on_facet.poly:8\)"
+
+case_ free_segment_apart.poly "5 3 0 0
+1 0 0 0
+2 4 0 0
+3 0 4 0
+4 1 1 1e-9
+5 1 1 1
+2
+1
+3 1 2 3
+1
+2 4 5
+0
+" 0 "^VALID PLC" "loose_segments=1"
+
+case_ segments_cross.poly "4 3 0 0
+1 0 0 0
+2 2 2 0
+3 0 2 0
+4 2 0 0
+2
+1
+2 1 2
+1
+2 3 4
+0
+" 3 "INVALID PLC: segment 1-2 .* and segment 3-4 .* intersect"
+
+# an isolated point of the .poly lying on a facet
+case_ point_on_facet.poly "4 3 0 0
+1 0 0 0
+2 4 0 0
+3 0 4 0
+4 1 1 0
+1
+1
+3 1 2 3
+0
+" 3 "INVALID PLC: point 4 \(${F}point_on_facet.poly:5\) lies in facet 0 \(${F}point_on_facet.poly:7\)"
+
+# a floor square with two points in it (1-corner polygons) and a wall standing
+# on the segment between them: an in-facet constraint, valid; the same wall
+# on points the floor does not list: a point in the facet's interior
+floor='8 3 0 0
+1 0 0 0
+2 4 0 0
+3 4 4 0
+4 0 4 0
+5 1 2 0
+6 3 2 0
+7 3 2 1
+8 1 2 1
+2
+'
+case_ wall_in_facet.poly "${floor}3
+4 1 2 3 4
+1 5
+1 6
+1
+4 5 6 7 8
+0
+" 0 "^VALID PLC"
+case_ wall_not_in_facet.poly "${floor}1
+4 1 2 3 4
+1
+4 5 6 7 8
+0
+" 3 "INVALID PLC: facet 1 \(${F}wall_not_in_facet.poly:13\) and facet 0 \(${F}wall_not_in_facet.poly:11\) intersect: point 5 \(1, 2, 0\)"
+
+# a cube with one quad warped by 1e-9 (not coplanar): valid
+case_ warped_cube.poly "8 3 0 0
+1 0 0 0
+2 1 0 0
+3 1 1 0
+4 0 1 0
+5 0 0 1
+6 1 0 1
+7 1 1 1.000000001
+8 0 1 1
+6
+1
+4 1 4 3 2
+1
+4 5 6 7 8
+1
+4 1 2 6 5
+1
+4 2 3 7 6
+1
+4 3 4 8 7
+1
+4 4 1 5 8
+0
+" 0 "^VALID PLC"
+
+# a bowtie facet: its polygon crosses itself
+case_ bowtie.poly "4 3 0 0
+1 0 0 0
+2 1 1 0
+3 1 0 0
+4 0 1 0
+1
+1
+4 1 2 3 4
+0
+" 3 "INVALID PLC: in facet 0 \(${F}bowtie.poly:7\), segments .* cross"
+
+# the cube of issue 15: vertex 8 repeats vertex 6; and two zero-area triangles
+case_ repeated_vertex.off "OFF
+9 12 0
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+1 1 1
+3 0 2 1
+3 0 3 2
+3 4 5 6
+3 4 6 7
+3 0 1 5
+3 0 5 4
+3 1 2 8
+3 1 8 5
+3 2 3 7
+3 2 7 6
+3 3 0 4
+3 3 4 7
+" 0 "^VALID PLC" "merged_points=1"
+
+case_ collapsed.off "OFF
+5 5 0
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+0 0 1
+3 0 2 1
+3 0 1 3
+3 1 2 3
+3 2 0 3
+3 3 4 1
+" 0 "^VALID PLC" "merged_points=1 collapsed_polygons=1 zero_area_facets=0 empty_facets=1"
+
+# a zero-area triangle is dropped: between two closed halves of a split edge
+# (its long edge then is no segment) valid; with its middle corner on another
+# facet's edge it leaves a T-junction
+case_ zero_area.off "OFF
+5 7 0
+0 0 0
+2 0 0
+1 0 0
+1 2 0
+1 1 2
+3 0 2 3
+3 2 1 3
+3 0 4 2
+3 2 4 1
+3 0 3 4
+3 1 4 3
+3 0 1 2
+" 0 "^VALID PLC" "zero_area_facets=1"
+case_ zero_area_t_junction.off "OFF
+5 5 0
+0 0 0
+2 0 0
+0 2 0
+0 0 2
+1 0 0
+3 0 2 1
+3 0 1 3
+3 1 2 3
+3 2 0 3
+3 0 4 1
+" 3 "INVALID PLC: point 4 \(${F}zero_area_t_junction.off:7\) lies in facet 0 \(${F}zero_area_t_junction.off:8\)" \
+   "zero_area_facets=1"
+
+# a whole run on an invalid PLC: no certificate, exit 3
+printf '4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n' >"$W/tet.node"
+printf '1 4 0\n1 1 2 3 4\n' >"$W/tet.ele"
+cp "$W/crossing.off" "$W/bad.off"
+"$V" --plc "$W/bad.off" "$W/tet" --json "$W/cert.json" >"$W/out" 2>&1
+rc=$?
+if [ $rc = 3 ] && grep -q "^P FAIL" "$W/out" && ! grep -q "^CERTIFIED" "$W/out" &&
+   grep -q "^cdt3-verify: INVALID PLC: facet 0" "$W/out" && grep -q '"certified": false' "$W/cert.json" &&
+   grep -q '^V SKIP (P failed)' "$W/out"; then
+  pass=$((pass + 1))
+else
+  fails=$((fails + 1))
+  echo "FAIL: full run on an invalid PLC: exit $rc"
+  sed 's/^/    /' "$W/out" | head -12
+fi
+echo "$pass passed, $fails failed"
+[ $fails = 0 ]
