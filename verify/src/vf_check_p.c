@@ -666,6 +666,12 @@ static int make_items(pctx *c) {
   for (uint32_t v = 0; v < p->npoints; v++)
     if (p->canon[v] == v && !used[v]) c->nloose_pt++;
   size_t n = c->ntri + c->nloose_seg + c->nloose_pt;
+  if (!c->ntri && !c->nloose_seg) { /* points alone (distinct): nothing to test */
+    c->nitems = 0;
+    free(used);
+    free(sl);
+    return 0;
+  }
   if (n >= (1u << 30)) { /* item ids keep two bits for the kind */
     free(used);
     free(sl);

@@ -328,6 +328,41 @@ static int insert(tr *T, uint32_t a, uint32_t b, uint32_t w[4], int probe, uint3
   return VF_FT_OK;
 }
 
+/* Lawson's flips: every edge that is no constraint and not locally Delaunay
+ * (the apex across it strictly inside the circumcircle) is flipped, until none
+ * is left: the constrained Delaunay triangulation of the projection (ties
+ * kept as they are). Flips never cross a constraint, so every cell keeps its
+ * triangles. 0 ok, -1 oom. */
+static int delaunize(tr *T) {
+  vf_u32v q = {0};
+  int rc = -1;
+  for (uint32_t t = 0; t < T->nt; t++)
+    for (int i = 0; i < 3; i++) {
+      uint32_t nb = T->tn[3 * t + i];
+      if (nb == VF_NONE || nb < t || T->tc[3 * t + i]) continue;
+      if (vf_u32v_push(&q, T->tv[3 * t + (i + 1) % 3]) || vf_u32v_push(&q, T->tv[3 * t + (i + 2) % 3]))
+        goto out;
+    }
+  while (q.n) {
+    uint32_t y = q.v[--q.n], x = q.v[--q.n], t;
+    int i = find_edge(T, x, y, &t);
+    if (i == -2) goto out;
+    if (i < 0 || T->tc[3 * t + i] || T->tn[3 * t + i] == VF_NONE) continue;
+    uint32_t nb = T->tn[3 * t + i], p = T->tv[3 * t + i], e1 = T->tv[3 * t + (i + 1) % 3],
+             e2 = T->tv[3 * t + (i + 2) % 3], o = T->tv[3 * nb + edge_idx(T, nb, e1, e2)];
+    if (vf_incircle2d(T->nm, T->pt[p], T->pt[e1], T->pt[e2], T->pt[o], T->ax, T->ay) <= 0) continue;
+    if (orient(T, p, o, e1) * orient(T, p, o, e2) >= 0) continue; /* not strictly convex */
+    flip(T, t, i);
+    uint32_t four[8] = {p, e1, e1, o, o, e2, e2, p};
+    for (int k = 0; k < 8; k++)
+      if (vf_u32v_push(&q, four[k])) goto out;
+  }
+  rc = 0;
+out:
+  vf_u32v_free(&q);
+  return rc;
+}
+
 static int local_of(const uint32_t *vid, uint32_t nv, uint32_t id) {
   uint32_t lo = 0, hi = nv;
   while (lo < hi) {
@@ -495,6 +530,10 @@ int vf_ftri_build(vf_ftri *out, vf_num *nm, const vf_plc *p, uint32_t f, const u
     }
   }
   for (int i = 0; i < 4; i++) out->w[i] = VF_NONE;
+  if (delaunize(&T)) {
+    rc = VF_FT_NOMEM;
+    goto done;
+  }
   /* output */
   rc = VF_FT_NOMEM;
   out->tri = vf_alloc(3 * (size_t)T.nt + 1, sizeof(uint32_t));

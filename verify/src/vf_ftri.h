@@ -9,7 +9,10 @@
  * reaching the convex hull across such an edge is unbounded). Then every
  * candidate segment (another facet's edge, an explicit segment) whose two
  * ends are vertices of the facet and whose interior lies in the region is
- * inserted too: an in-facet constraint, as F treats it. The facet, as P sees
+ * inserted too: an in-facet constraint, as F treats it. Last, Lawson's flips
+ * make it the constrained Delaunay triangulation of the projection (exact
+ * incircle; cospherical ties left as they fall), so that no needle spans a
+ * vertex it nearly passes through. The facet, as P sees
  * it, is the union of the kept triangles with their vertices' real 3D
  * coordinates: for a planar facet its region exactly; for a facet whose
  * vertices are not coplanar, one piecewise linear surface through them whose

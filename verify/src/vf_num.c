@@ -9,6 +9,7 @@
 #define VF_O3D_BOUND ((7.0 + 56.0 * VF_EPS) * VF_EPS)
 #define VF_ISP_BOUND ((16.0 + 224.0 * VF_EPS) * VF_EPS)
 #define VF_CCW_BOUND ((3.0 + 16.0 * VF_EPS) * VF_EPS)
+#define VF_ICC_BOUND ((10.0 + 96.0 * VF_EPS) * VF_EPS)
 #define VF_SLACK 0x1p-600
 
 void vf_num_init(vf_num *nm) {
@@ -258,6 +259,57 @@ int vf_orient2d(vf_num *nm, const double *a, const double *b, const double *c, i
 exact:
   nm->n_exact[VF_P_ORIENT2D]++;
   return orient2d_exact(nm, a, b, c, i, j);
+}
+
+/* ---------------------------------------------------------------- incircle (2D) */
+
+static int incircle_exact(vf_num *nm, const double *a, const double *b, const double *c,
+                          const double *d, int i, int j) {
+  const double *v[8] = {&a[i], &a[j], &b[i], &b[j], &c[i], &c[j], &d[i], &d[j]};
+  int emin = vf_num_emin(v, 8);
+  mpz_t *z = nm->z;
+  for (int k = 0; k < 8; k++) vf_num_mpz(z[k], *v[k], emin);
+  /* (p - d) for p = a, b, c in z8..13, their squared lengths in z14..16 */
+  for (int p = 0; p < 3; p++) {
+    mpz_sub(z[8 + 2 * p], z[2 * p], z[6]);
+    mpz_sub(z[9 + 2 * p], z[2 * p + 1], z[7]);
+    mpz_mul(z[14 + p], z[8 + 2 * p], z[8 + 2 * p]);
+    mpz_addmul(z[14 + p], z[9 + 2 * p], z[9 + 2 * p]);
+  }
+  /* det = la (bx cy - cx by) + lb (cx ay - ax cy) + lc (ax by - bx ay) */
+  mpz_t *t = z + 17;
+  mpz_mul(t[0], z[10], z[13]);
+  mpz_submul(t[0], z[12], z[11]);
+  mpz_mul(t[1], z[12], z[9]);
+  mpz_submul(t[1], z[8], z[13]);
+  mpz_mul(t[2], z[8], z[11]);
+  mpz_submul(t[2], z[10], z[9]);
+  mpz_mul(t[3], z[14], t[0]);
+  mpz_addmul(t[3], z[15], t[1]);
+  mpz_addmul(t[3], z[16], t[2]);
+  return mpz_sgn(t[3]);
+}
+
+int vf_incircle2d(vf_num *nm, const double *a, const double *b, const double *c,
+                  const double *d, int i, int j) {
+  if (nm->filter_ok) {
+    /* Shewchuk's incircle, stage A */
+    double adx = a[i] - d[i], bdx = b[i] - d[i], cdx = c[i] - d[i];
+    double ady = a[j] - d[j], bdy = b[j] - d[j], cdy = c[j] - d[j];
+    double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy, alift = adx * adx + ady * ady;
+    double cdxady = cdx * ady, adxcdy = adx * cdy, blift = bdx * bdx + bdy * bdy;
+    double adxbdy = adx * bdy, bdxady = bdx * ady, clift = cdx * cdx + cdy * cdy;
+    double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    double perm = (fabs(bdxcdy) + fabs(cdxbdy)) * alift + (fabs(cdxady) + fabs(adxcdy)) * blift +
+                  (fabs(adxbdy) + fabs(bdxady)) * clift;
+    double bound = VF_ICC_BOUND * perm + VF_SLACK;
+    if (det > bound || -det > bound) {
+      nm->n_filter[VF_P_INCIRCLE]++;
+      return sgn(det);
+    }
+  }
+  nm->n_exact[VF_P_INCIRCLE]++;
+  return incircle_exact(nm, a, b, c, d, i, j);
 }
 
 /* ---------------------------------------------------------------- rare exact helpers */

@@ -20,7 +20,7 @@
 #include <gmp.h>
 #include <stdint.h>
 
-enum { VF_P_ORIENT3D, VF_P_INSPHERE, VF_P_ORIENT2D, VF_NPRED };
+enum { VF_P_ORIENT3D, VF_P_INSPHERE, VF_P_ORIENT2D, VF_P_INCIRCLE, VF_NPRED };
 
 typedef struct vf_num {
   int filter_ok;               /* 1 while all coordinates are in the filter's range */
@@ -47,6 +47,11 @@ int vf_insphere(vf_num *nm, const double *a, const double *b, const double *c,
 /* 2D orientation of the projections (coordinates i and j of 3D points):
  * sign det[b-a, c-a] in the (i, j) plane; > 0 counterclockwise. */
 int vf_orient2d(vf_num *nm, const double *a, const double *b, const double *c, int i, int j);
+
+/* For a, b, c counterclockwise in the (i, j) plane: +1 when d is strictly
+ * inside their circumcircle, -1 strictly outside, 0 on it (projections). */
+int vf_incircle2d(vf_num *nm, const double *a, const double *b, const double *c,
+                  const double *d, int i, int j);
 
 /* Exact conversion: z = x * 2^-e for the common exponent e of vf_num_emin(). */
 int vf_num_emin(const double *const *vals, int n);

@@ -13,11 +13,6 @@ static int same_xyz(const double *a, const double *b) {
   return memcmp(a, b, 3 * sizeof(double)) == 0;
 }
 
-static int cmp_u64(const void *a, const void *b) {
-  uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
-  return (x > y) - (x < y);
-}
-
 static int cmp_u32(const void *a, const void *b) {
   uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
   return (x > y) - (x < y);
@@ -146,7 +141,16 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
     }
     /* distinct sorted vertex set of the facet */
     uint32_t s = p->fvoff[f];
-    qsort(p->fv + s, ifv - s, sizeof(uint32_t), cmp_u32);
+    if (ifv - s <= 16) { /* the usual triangle or quad: insertion sort */
+      for (uint32_t j = s + 1; j < ifv; j++)
+        for (uint32_t k = j; k > s && p->fv[k - 1] > p->fv[k]; k--) {
+          uint32_t x = p->fv[k];
+          p->fv[k] = p->fv[k - 1];
+          p->fv[k - 1] = x;
+        }
+    } else {
+      qsort(p->fv + s, ifv - s, sizeof(uint32_t), cmp_u32);
+    }
     uint32_t w = s;
     for (uint32_t j = s; j < ifv; j++)
       if (j == s || p->fv[j] != p->fv[w - 1]) p->fv[w++] = p->fv[j];
@@ -210,9 +214,31 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
       rec[2 * r + 1] = UINT32_MAX;
       r++;
     }
-    qsort(rec, r, 2 * sizeof(uint64_t), cmp_u64); /* by key, then facet id (16-byte rows) */
-    /* qsort with a 16-byte element comparing the first 8 bytes leaves facet
-     * order unspecified inside a run; sort each run's facets below. */
+    { /* by key, stably (radix): inside a run the facets stay ascending, explicit last */
+      uint64_t *rk = vf_alloc(r + 1, sizeof(uint64_t)), *tk = vf_alloc(r + 1, sizeof(uint64_t));
+      uint32_t *val = vf_alloc(r + 1, sizeof(uint32_t)), *tv = vf_alloc(r + 1, sizeof(uint32_t));
+      if (!rk || !tk || !val || !tv) {
+        free(rk);
+        free(tk);
+        free(val);
+        free(tv);
+        free(rec);
+        goto oom;
+      }
+      for (size_t i = 0; i < r; i++) {
+        rk[i] = rec[2 * i];
+        val[i] = (uint32_t)rec[2 * i + 1];
+      }
+      vf_sort_kv(rk, val, r, (uint64_t)n << 32 | n, tk, tv);
+      for (size_t i = 0; i < r; i++) {
+        rec[2 * i] = rk[i];
+        rec[2 * i + 1] = val[i];
+      }
+      free(rk);
+      free(tk);
+      free(val);
+      free(tv);
+    }
     size_t nseg = 0;
     for (size_t i = 0; i < r; i++)
       if (i == 0 || rec[2 * i] != rec[2 * i - 2]) nseg++;
@@ -238,7 +264,7 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
         else
           p->sf[nsf++] = (uint32_t)rec[2 * j + 1];
       }
-      qsort(p->sf + first, nsf - first, sizeof(uint32_t), cmp_u32);
+      /* (ascending already: the sort above is stable and records go by facet) */
       size_t w = first;
       for (size_t k = first; k < nsf; k++)
         if (k == first || p->sf[k] != p->sf[w - 1]) p->sf[w++] = p->sf[k];

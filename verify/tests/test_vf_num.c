@@ -99,6 +99,43 @@ static int q_insphere(const double *a, const double *b, const double *c, const d
   return s;
 }
 
+/* sign of the incircle determinant in the (i, j) plane, for a b c in either
+ * orientation: +1 when d is inside the circle through them */
+static int q_incircle(const double *a, const double *b, const double *c, const double *d, int i,
+                      int j) {
+  mpq_t m[3][3], t, det, u;
+  const double *p[3] = {a, b, c};
+  for (int r = 0; r < 3; r++)
+    for (int k = 0; k < 3; k++) mpq_init(m[r][k]);
+  mpq_inits(t, det, u, NULL);
+  for (int r = 0; r < 3; r++) {
+    mpq_set_d(m[r][0], p[r][i]);
+    mpq_set_d(t, d[i]);
+    mpq_sub(m[r][0], m[r][0], t);
+    mpq_set_d(m[r][1], p[r][j]);
+    mpq_set_d(t, d[j]);
+    mpq_sub(m[r][1], m[r][1], t);
+    mpq_mul(m[r][2], m[r][0], m[r][0]);
+    mpq_mul(t, m[r][1], m[r][1]);
+    mpq_add(m[r][2], m[r][2], t);
+  }
+  mpq_set_ui(det, 0, 1);
+  for (int k = 0; k < 3; k++) { /* expansion along the first row, by the rule of Sarrus */
+    mpq_mul(t, m[0][k], m[1][(k + 1) % 3]);
+    mpq_mul(t, t, m[2][(k + 2) % 3]);
+    mpq_add(det, det, t);
+    mpq_mul(u, m[0][k], m[1][(k + 2) % 3]);
+    mpq_mul(u, u, m[2][(k + 1) % 3]);
+    mpq_sub(det, det, u);
+  }
+  double a2[3] = {a[i], a[j], 0}, b2[3] = {b[i], b[j], 0}, c2[3] = {c[i], c[j], 0}, t2[3] = {a[i], a[j], 1};
+  int s = mpq_sgn(det) * q_orient3d(a2, b2, c2, t2);
+  for (int r = 0; r < 3; r++)
+    for (int k = 0; k < 3; k++) mpq_clear(m[r][k]);
+  mpq_clears(t, det, u, NULL);
+  return s;
+}
+
 static void point(double *p, int mode, double scale) {
   for (int k = 0; k < 3; k++) {
     double x = rnd();
@@ -120,6 +157,10 @@ int main(void) {
   CHECK(vf_insphere(&nm, o, x, y, z, on) == 0); /* (1,1,1) is on the sphere through o,x,y,z */
   CHECK(vf_orient2d(&nm, o, x, y, 0, 1) == 1);
   CHECK(vf_orient2d(&nm, o, y, x, 0, 1) == -1);
+  double mid2[3] = {0.5, 0.5, 9}, far2[3] = {2, 2, 0}, on2[3] = {1, 1, 0};
+  CHECK(vf_incircle2d(&nm, o, x, y, mid2, 0, 1) == 1);
+  CHECK(vf_incircle2d(&nm, o, x, y, far2, 0, 1) == -1);
+  CHECK(vf_incircle2d(&nm, o, x, y, on2, 0, 1) == 0); /* (1,1) is on the circle through o, x, y */
 
   int bad = 0, n = 0;
   static const double scales[] = {1, 1e-10, 1e25, 1e-120, 1e150};
@@ -143,6 +184,11 @@ int main(void) {
       /* orient2d in (i, j) equals orient3d of the lifted triangle with a point above */
       double t2[3] = {a2[0], a2[1], 1};
       bad += o2 != q_orient3d(a2, b2, c2, t2);
+      if (o2 != 0) { /* incircle needs a b c counterclockwise */
+        const double *pa = o2 > 0 ? p[0] : p[1], *pb = o2 > 0 ? p[1] : p[0];
+        int ic = vf_incircle2d(&nm2, pa, pb, p[2], p[3], it % 3, (it + 1) % 3);
+        bad += ic != q_incircle(pa, pb, p[2], p[3], it % 3, (it + 1) % 3);
+      }
       if (o3 != 0) {
         int i3 = vf_insphere(&nm2, p[0], p[1], p[2], p[3], p[4]);
         int qi = o3 > 0 ? q_insphere(p[0], p[1], p[2], p[3], p[4])
@@ -158,6 +204,7 @@ int main(void) {
            (unsigned long long)nm2.n_exact[1], (unsigned long long)nm2.n_exact[2],
            nm2.filter_ok ? "on" : "off (out of range)");
     if (si < 3) CHECK(nm2.filter_ok && nm2.n_exact[VF_P_INSPHERE] > 0 && nm2.n_filter[VF_P_INSPHERE] > 0);
+    if (si < 3) CHECK(nm2.n_exact[VF_P_INCIRCLE] > 0 && nm2.n_filter[VF_P_INCIRCLE] > 0);
     if (si >= 3) CHECK(!nm2.filter_ok);
     vf_num_clear(&nm2);
   }
