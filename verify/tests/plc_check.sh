@@ -219,6 +219,19 @@ case_ wall_not_in_facet.poly "${floor}1
 0
 " 3 "INVALID PLC: facet 1 \(${F}wall_not_in_facet.poly:13\) and facet 0 \(${F}wall_not_in_facet.poly:11\) intersect: point 5 \(1, 2, 0\)"
 
+# a floor of two coplanar triangles (the merge rule joins them across their
+# diagonal 1-3) and a wall standing on the other diagonal 2-4, across 1-3: an
+# in-facet constraint of the merged floor, valid; the same with 1-3 also a
+# facet of its own (a 2-corner polygon: then it is on three facets and stays),
+# the wall crosses it: invalid
+merged_floor() { # extra facets
+  printf '6 3 0 0\n1 0 0 0\n2 4 0 0\n3 4 4 0\n4 0 4 0\n5 4 0 1\n6 0 4 1\n%s\n1\n3 1 2 3\n1\n3 1 3 4\n1\n4 2 4 6 5\n%s0\n' "$1" "$2"
+}
+case_ wall_on_merged.poly "$(merged_floor 3 '')" 0 "^VALID PLC" "merge_groups=1 group_constraints=1"
+case_ wall_on_kept_diagonal.poly "$(merged_floor 4 '1
+2 1 3
+')" 3 "INVALID PLC: facet [01] .* and facet 2 .* intersect" "merge_groups=0"
+
 # a cube with one quad warped by 1e-9 (not coplanar): valid
 case_ warped_cube.poly "8 3 0 0
 1 0 0 0
