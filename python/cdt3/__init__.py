@@ -443,10 +443,11 @@ def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1
 
 class Certificate:
     """What cdt3-verify found. certified: True when every check held (a CDT
-    of the PLC); held: the checks that held ("V", "T", "S", "F", "D", "N",
-    "R"); checks: per check its JSON record (result, violations, witness,
+    of the PLC); held: the checks that held ("P", "V", "T", "S", "F", "D",
+    "N", "R"); checks: per check its JSON record (result, violations, witness,
     counts); summary: the verifier's last line; report: its whole text
-    output; exit_code: 0 certified, 1 a check failed, 3 an unreadable input;
+    output; exit_code: 0 certified, 1 a check failed, 3 an unreadable input or an
+    invalid PLC;
     json: the whole certificate."""
 
     def __init__(self, exit_code, report, data):

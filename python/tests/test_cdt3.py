@@ -48,7 +48,7 @@ def test_cube_six_tets_certified():
     assert m.stats["time_s"]["total"] >= 0 and isinstance(m.stats["events"], dict)
     cert = cdt3.verify(m.plc, m)
     assert cert and cert.certified and cert.exit_code == 0
-    assert cert.held == ["V", "T", "S", "F", "D", "N", "R"]
+    assert cert.held == ["P", "V", "T", "S", "F", "D", "N", "R"]
     assert cert.checks["D"]["result"] == "pass"
     assert cert.summary.startswith("CERTIFIED")
     # positively oriented
