@@ -19,6 +19,10 @@ same meshes.
   campaign.py compare --work DIR TAG...
       counts per source and mesher: certified / rejected / bad input / other
       for each tag, and every case whose verdict differs between the tags.
+  campaign.py times --work DIR TAG [--min S]
+      verify time / mesher time for the meshes the mesher took >= S seconds for.
+  (verify takes --mesher M to run only one mesher's meshes, --extra ARG to pass
+  an option such as --ignore-claims.)
 
 Stdlib only; run with /usr/bin/python3.
 """
@@ -181,7 +185,9 @@ def cmd_verify(a):
             continue
         if a.only and a.only not in c["prefix"] + c["name"]:
             continue
-        argv = [a.verify, "--plc", c["plc"], c["prefix"], "--threads", "1"]
+        if a.mesher and c["mesher"] != a.mesher:
+            continue
+        argv = [a.verify, "--plc", c["plc"], c["prefix"], "--threads", "1"] + a.extra
         if c["hull"] == "1":
             argv.append("--hull")
         if c["mesher"] == "tetgen":
@@ -241,6 +247,29 @@ def cmd_compare(a):
     return 0
 
 
+def cmd_times(a):
+    """verify seconds / mesher seconds per mesher, over the meshes the mesher
+    took at least --min seconds for (one run each; the machine's load varies)."""
+    work = os.path.abspath(a.work)
+    with open(os.path.join(work, "verdicts-%s.tsv" % a.tag), newline="") as fh:
+        vs = {r["prefix"]: r for r in csv.DictReader(fh, delimiter="\t")}
+    rows = {}
+    for c in cases(work):
+        v = vs.get(c["prefix"])
+        if c["mesh_rc"] != "0" or v is None or float(c["mesh_s"]) < a.min:
+            continue
+        rows.setdefault(c["mesher"], []).append((float(v["seconds"]) / float(c["mesh_s"]),
+                                                 float(c["mesh_s"]), float(v["seconds"]), c["name"]))
+    for mesher, rs in sorted(rows.items()):
+        rs.sort()
+        med = rs[len(rs) // 2][0]
+        print("%-7s %4d meshes >= %.2g s: verify/mesh median %.3f, max %.3f (%s: %.2f s / %.2f s)"
+              % (mesher, len(rs), a.min, med, rs[-1][0], rs[-1][3], rs[-1][2], rs[-1][1]))
+        for r in rs[-5:]:
+            print("        %.3f  %-40s mesh %.2f s verify %.2f s" % (r[0], r[3][:40], r[1], r[2]))
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -258,11 +287,17 @@ def main():
     v.add_argument("--tag", required=True)
     v.add_argument("--timeout", type=float, default=600)
     v.add_argument("--only")
+    v.add_argument("--mesher", help="only the meshes of this mesher (cdt3, tetgen)")
+    v.add_argument("--extra", action="append", default=[], help="an extra verifier argument")
+    t = sub.add_parser("times")
+    t.add_argument("--work", required=True)
+    t.add_argument("tag")
+    t.add_argument("--min", type=float, default=0.1, help="meshes the mesher took this long for")
     c = sub.add_parser("compare")
     c.add_argument("--work", required=True)
     c.add_argument("tags", nargs="+")
     a = ap.parse_args()
-    return {"mesh": cmd_mesh, "verify": cmd_verify, "compare": cmd_compare}[a.cmd](a)
+    return {"mesh": cmd_mesh, "verify": cmd_verify, "compare": cmd_compare, "times": cmd_times}[a.cmd](a)
 
 
 if __name__ == "__main__":

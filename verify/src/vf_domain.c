@@ -239,12 +239,34 @@ static int grid_build(rayctx *rc, int axis) {
         if (x < lo[k]) lo[k] = x;
         if (x > hi[k]) hi[k] = x;
       }
-  uint32_t side = (uint32_t)sqrt((double)rc->ntri + 1) + 1;
-  if (side > 2048) side = 2048;
+  /* cells about the size of a mean triangle's box (so each triangle lands in
+   * a few cells), at most 2048 a side and about 16 per triangle in all */
+  double ext[2] = {0, 0};
+  for (uint32_t t = 0; t < rc->ntri; t++)
+    for (int k = 0; k < 2; k++) {
+      double a = P(rc->tri[3 * (size_t)t])[uv[k]], b = a;
+      for (int q = 1; q < 3; q++) {
+        double x = P(rc->tri[3 * (size_t)t + q])[uv[k]];
+        a = x < a ? x : a;
+        b = x > b ? x : b;
+      }
+      ext[k] += b - a;
+    }
+  double budget = 16.0 * rc->ntri + 16;
+  for (int k = 0; k < 2; k++) {
+    double span = hi[k] - lo[k], mean = rc->ntri ? ext[k] / rc->ntri : 0;
+    double n = span > 0 && mean > 0 ? span / mean : 1;
+    if (n > 2048) n = 2048;
+    if (n < 1) n = 1;
+    g->n[k] = (uint32_t)n;
+  }
+  while ((double)g->n[0] * g->n[1] > budget) {
+    int k = g->n[0] >= g->n[1] ? 0 : 1;
+    g->n[k] = (g->n[k] + 1) / 2;
+  }
   for (int k = 0; k < 2; k++) {
     g->lo[k] = rc->ntri ? lo[k] : 0;
-    g->n[k] = side;
-    g->sc[k] = rc->ntri && hi[k] > lo[k] ? side / (hi[k] - lo[k]) : 0;
+    g->sc[k] = rc->ntri && hi[k] > lo[k] ? g->n[k] / (hi[k] - lo[k]) : 0;
   }
   size_t nc = (size_t)g->n[0] * g->n[1];
   g->off = calloc(nc + 1, sizeof(uint32_t));
@@ -271,6 +293,9 @@ static int grid_build(rayctx *rc, int axis) {
         }
     }
     if (pass == 0) {
+      uint64_t sum = 0;
+      for (size_t c = 0; c < nc; c++) sum += g->off[c + 1];
+      if (sum > UINT32_MAX - 1) return -1; /* cannot be bucketed: out of memory, in effect */
       for (size_t c = 0; c < nc; c++) g->off[c + 1] += g->off[c];
       total = g->off[nc];
       g->item = malloc((total + 1) * sizeof(uint32_t));
@@ -282,6 +307,40 @@ static int grid_build(rayctx *rc, int axis) {
   }
   g->built = 1;
   return 0;
+}
+
+/* The axes in order of how few triangles a ray along them is expected to
+ * meet in its grid cell (sum over triangles of the fraction of the cross
+ * section their box covers): rays are cast along the first. */
+static void axis_order(const rayctx *rc, int order[3]) {
+  vf_state *st = rc->st;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  double ext[3] = {0, 0, 0}, cost[3];
+  for (uint32_t t = 0; t < rc->ntri; t++)
+    for (int k = 0; k < 3; k++) {
+      double a = INFINITY, b = -INFINITY;
+      for (int q = 0; q < 3; q++) {
+        double x = P(rc->tri[3 * (size_t)t + q])[k];
+        a = x < a ? x : a;
+        b = x > b ? x : b;
+      }
+      lo[k] = a < lo[k] ? a : lo[k];
+      hi[k] = b > hi[k] ? b : hi[k];
+      ext[k] += b - a;
+    }
+  for (int k = 0; k < 3; k++) {
+    int u = (k + 1) % 3, v = (k + 2) % 3;
+    double fu = hi[u] > lo[u] ? ext[u] / (hi[u] - lo[u]) : rc->ntri;
+    double fv = hi[v] > lo[v] ? ext[v] / (hi[v] - lo[v]) : rc->ntri;
+    cost[k] = fu * fv; /* about ntri^2 times the mean cross-section fraction */
+    order[k] = k;
+  }
+  for (int i = 1; i < 3; i++)
+    for (int j = i; j > 0 && cost[order[j]] < cost[order[j - 1]]; j--) {
+      int x = order[j];
+      order[j] = order[j - 1];
+      order[j - 1] = x;
+    }
 }
 
 /* A hit: the ray's parameter s = N / (n . D), exactly (n . D as its three
@@ -474,22 +533,27 @@ int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
     }
   }
   dc->patches = np;
-  /* per patch: the first order whose extreme vertex is on this patch only */
+  /* per patch: the first order whose extreme vertex is on this patch only,
+   * the orders of the axis whose rays meet fewest triangles first */
+  ray.st = st;
+  ray.ntri = sf->ntri;
+  ray.tri = bt;
+  int ax[3];
+  axis_order(&ray, ax);
   pd = vf_alloc((size_t)np + 1, sizeof(int));
   qbox = vf_alloc(6 * (size_t)np + 1, sizeof(double));
   if (!pd || !qbox) goto out;
   for (uint32_t k = 0; k < np; k++) {
     uint32_t p = roots[k];
     pd[k] = -1;
-    for (int d = 0; d < 6 && pd[k] < 0; d++)
+    for (int i = 0; i < 6 && pd[k] < 0; i++) {
+      int d = 2 * ax[i / 2] + i % 2; /* the best axis first, both signs */
       if (vpatch[ext[6 * (size_t)p + d]] == p) pd[k] = d;
+    }
     uint32_t v = pd[k] >= 0 ? ext[6 * (size_t)p + pd[k]] : bt[3 * (size_t)p];
     for (int q = 0; q < 3; q++) qbox[6 * (size_t)k + q] = qbox[6 * (size_t)k + 3 + q] = P(v)[q];
   }
   if (vf_locate_candidates(m, np, qbox, st->opt->threads, &cd)) goto out;
-  ray.st = st;
-  ray.ntri = sf->ntri;
-  ray.tri = bt;
   for (uint32_t k = 0; k < np; k++) {
     uint32_t p = roots[k];
     const uint32_t *f = bt + 3 * (size_t)p;
@@ -532,7 +596,7 @@ int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
     uint32_t ht, node = INF;
     int from_pos;
     const double *x = pl->vhole_xyz + 3 * (size_t)h;
-    int tr = ray_first(&ray, x, 0, VF_NONE, &ht, &from_pos);
+    int tr = ray_first(&ray, x, 2 * ax[0], VF_NONE, &ht, &from_pos);
     if (tr < 0) goto out;
     if (ht != VF_NONE) node = from_pos ? sf->pos[ht] : sf->neg[ht];
     if (tr > 0 || node == VF_NONE) continue; /* in a tet (T reports it) or undecided: locates nothing */
