@@ -22,8 +22,10 @@
 #define P(v) (m->xyz + 3 * (size_t)(v))
 
 /* One merge decision per facet pair (segments share pairs): the pairs of
- * every non-explicit segment on exactly two facets, sorted, decided once
- * (floating-point pre-rejection, then exact). */
+ * every non-explicit segment on exactly two facets (with the mesher's claims
+ * rep, only those it merged: the others are constraints whatever the
+ * criterion says), sorted, decided once (floating-point pre-rejection, then
+ * exact). */
 typedef struct mpair {
   uint64_t key; /* F << 32 | G, F < G */
   int ok;
@@ -35,7 +37,7 @@ static int mpair_cmp(const void *a, const void *b) {
   return (x->key > y->key) - (x->key < y->key);
 }
 
-static mpair *merge_pairs(const vf_plc *p, double tol, size_t *np) {
+static mpair *merge_pairs(const vf_plc *p, double tol, const uint32_t *rep, size_t *np) {
   size_t n = 0;
   for (uint32_t s = 0; s < p->nsegs; s++)
     n += !p->seg_explicit[s] && p->sfoff[s + 1] - p->sfoff[s] == 2;
@@ -43,7 +45,8 @@ static mpair *merge_pairs(const vf_plc *p, double tol, size_t *np) {
   if (!mp) return NULL;
   n = 0;
   for (uint32_t s = 0; s < p->nsegs; s++)
-    if (!p->seg_explicit[s] && p->sfoff[s + 1] - p->sfoff[s] == 2) {
+    if (!p->seg_explicit[s] && p->sfoff[s + 1] - p->sfoff[s] == 2 &&
+        (!rep || rep[p->sf[p->sfoff[s]]] == rep[p->sf[p->sfoff[s] + 1]])) {
       uint64_t f = p->sf[p->sfoff[s]], g = p->sf[p->sfoff[s] + 1];
       mp[n].key = f < g ? f << 32 | g : g << 32 | f;
       mp[n].ok = -1;
@@ -487,7 +490,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   if (!st->chain_off || !st->seg_state || !st->vseg) return -1;
   for (uint32_t v = 0; v < m->npoints; v++) st->vseg[v] = VF_NONE;
   size_t npairs = 0;
-  mpair *mp = merge_pairs(p, st->opt->merge_tol, &npairs);
+  mpair *mp = merge_pairs(p, st->opt->merge_tol, sc ? sc->rep : NULL, &npairs);
   if (!mp) return -1;
   vf_angle ang;
   memset(&ang, 0, sizeof ang);
