@@ -40,6 +40,44 @@ void vf_angle_free(vf_angle *A) {
   memset(A, 0, sizeof *A);
 }
 
+/* Facet f's Newell normal in doubles (polygons' signs agreeing with the
+ * first of largest norm); 0 when it is tiny against its coordinates (no
+ * trustworthy direction). */
+static int newell_d(const vf_plc *p, uint32_t f, double out[3]) {
+  double best = -1, bn[3] = {0, 0, 0}, scale = 0;
+  out[0] = out[1] = out[2] = 0;
+  for (int pass = 0; pass < 2; pass++)
+    for (uint32_t q = p->fpoly[f]; q < p->fpoly[f + 1]; q++) {
+      uint32_t n = p->pvert[q + 1] - p->pvert[q];
+      if (n < 3) continue;
+      const uint32_t *v = p->vert + p->pvert[q];
+      const double *o = p->xyz + 3 * (size_t)v[0];
+      double c[3] = {0, 0, 0};
+      for (uint32_t i = 1; i + 1 < n; i++) {
+        const double *a = p->xyz + 3 * (size_t)v[i], *b = p->xyz + 3 * (size_t)v[i + 1];
+        double x[3] = {a[0] - o[0], a[1] - o[1], a[2] - o[2]};
+        double y[3] = {b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+        c[0] += x[1] * y[2] - x[2] * y[1];
+        c[1] += x[2] * y[0] - x[0] * y[2];
+        c[2] += x[0] * y[1] - x[1] * y[0];
+        double m = fabs(x[0]) + fabs(x[1]) + fabs(x[2]) + fabs(y[0]) + fabs(y[1]) + fabs(y[2]);
+        scale += m * m;
+      }
+      double nn = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+      if (pass == 0) {
+        if (nn > best) {
+          best = nn;
+          memcpy(bn, c, sizeof bn);
+        }
+      } else {
+        double sg = c[0] * bn[0] + c[1] * bn[1] + c[2] * bn[2] >= 0 ? 1 : -1;
+        for (int k = 0; k < 3; k++) out[k] += sg * c[k];
+      }
+    }
+  double nn = out[0] * out[0] + out[1] * out[1] + out[2] * out[2];
+  return nn > 1e-12 * scale * scale / 4 && nn > 0;
+}
+
 /* Fills A->side for every segment of facet f: one region build of f alone
  * on the coordinate plane of its Newell normal's largest component k.
  * 0 ok (sides 0 when the region is ill-defined), -1 oom. */
@@ -92,8 +130,7 @@ static int into_facet(vf_angle *A, uint32_t s, uint32_t q, mpq_t u[3]) {
     mpq_init(e[d]);
   }
   mpq_init(t);
-  vf_facet_newell(p, f, n);
-  int rc = 1;
+  int rc = vf_facet_normal(st, f, n) ? -1 : 1;
   if (A->side[q] == 2 && facet_sides(A, f, n)) rc = -1;
   if (rc == 1 && A->side[q] == 0) rc = 0;
   if (rc == 1) {
@@ -135,6 +172,18 @@ int vf_angle_mergeable(vf_angle *A, uint32_t s, double *dev) {
   const vf_plc *p = A->st->plc;
   *dev = INFINITY;
   if (p->seg_explicit[s] || p->sfoff[s + 1] - p->sfoff[s] != 2) return 0;
+  /* a fold or a flat pair has (anti)parallel normals: facets whose double
+   * Newell normals are farther than twice DEG (and 1e-6 rad) from that are
+   * no pair to merge; this only ever refuses, and exactly where the exact
+   * test would too (normals from doubles err by far less) */
+  double nf[3], ng[3];
+  if (newell_d(p, p->sf[p->sfoff[s]], nf) && newell_d(p, p->sf[p->sfoff[s] + 1], ng)) {
+    double d = nf[0] * ng[0] + nf[1] * ng[1] + nf[2] * ng[2];
+    double l = sqrt((nf[0] * nf[0] + nf[1] * nf[1] + nf[2] * nf[2]) *
+                    (ng[0] * ng[0] + ng[1] * ng[1] + ng[2] * ng[2]));
+    double lim = 2 * A->deg * (3.14159265358979323846 / 180.0) + 1e-6;
+    if (lim < 1.5 && fabs(d) < cos(lim) * l) return 0;
+  }
   mpq_t u[3], v[3], uv, uu, vv, c2;
   for (int d = 0; d < 3; d++) {
     mpq_init(u[d]);

@@ -178,7 +178,7 @@ static void group_normal(const vf_fctx *c, uint32_t g, mpq_t n[3]) {
   }
   mpq_inits(dot, t, NULL);
   for (uint32_t j = c->goff[g]; j < c->goff[g + 1]; j++) {
-    vf_facet_newell(c->p, c->gfac[j], nf);
+    if (vf_facet_normal(c->st, c->gfac[j], nf)) vf_facet_newell(c->p, c->gfac[j], nf);
     mpq_mul(dot, nf[0], n[0]);
     mpq_mul(t, nf[1], n[1]);
     mpq_add(dot, dot, t);

@@ -365,7 +365,17 @@ static int merge_groups(pctx *c, vf_num *nm) {
     if (p->seg_explicit[s] || p->sfoff[s + 1] - p->sfoff[s] != 2) continue;
     uint32_t f = p->sf[p->sfoff[s]], g = p->sf[p->sfoff[s] + 1];
     double dev;
-    int ok = vf_merge_maybe(p, f, g, o->merge_tol, &dev) && vf_merge_ok(p, f, g, o->merge_tol, &dev);
+    int ok = vf_merge_maybe(p, f, g, o->merge_tol, &dev);
+    if (ok) {
+      mpq_t nF[3], nG[3];
+      vf_q3_init(nF);
+      vf_q3_init(nG);
+      int bad = vf_facet_normal(c->st, f, nF) || vf_facet_normal(c->st, g, nG);
+      ok = !bad && vf_merge_ok(p, f, g, nF, nG, o->merge_tol, &dev);
+      vf_q3_clear(nF);
+      vf_q3_clear(nG);
+      if (bad) goto out;
+    }
     if (!ok && o->merge_angle > 0) ok = angle_ok(c, s, f, g, o->merge_angle);
     if (ok) {
       c->merged[s] = 1;

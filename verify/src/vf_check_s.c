@@ -37,7 +37,8 @@ static int mpair_cmp(const void *a, const void *b) {
   return (x->key > y->key) - (x->key < y->key);
 }
 
-static mpair *merge_pairs(const vf_plc *p, double tol, const uint32_t *rep, size_t *np) {
+static mpair *merge_pairs(vf_state *st, double tol, const uint32_t *rep, size_t *np) {
+  const vf_plc *p = st->plc;
   size_t n = 0;
   for (uint32_t s = 0; s < p->nsegs; s++)
     n += !p->seg_explicit[s] && p->sfoff[s + 1] - p->sfoff[s] == 2;
@@ -56,10 +57,23 @@ static mpair *merge_pairs(const vf_plc *p, double tol, const uint32_t *rep, size
   size_t w = 0;
   for (size_t i = 0; i < n; i++)
     if (i == 0 || mp[i].key != mp[w - 1].key) mp[w++] = mp[i];
+  mpq_t nf[3], ng[3];
+  vf_q3_init(nf);
+  vf_q3_init(ng);
   for (size_t i = 0; i < w; i++) {
     uint32_t f = (uint32_t)(mp[i].key >> 32), g = (uint32_t)mp[i].key;
-    mp[i].ok = vf_merge_maybe(p, f, g, tol, &mp[i].dev) && vf_merge_ok(p, f, g, tol, &mp[i].dev);
+    mp[i].ok = vf_merge_maybe(p, f, g, tol, &mp[i].dev);
+    if (!mp[i].ok) continue;
+    if (vf_facet_normal(st, f, nf) || vf_facet_normal(st, g, ng)) {
+      free(mp);
+      mp = NULL;
+      break;
+    }
+    mp[i].ok = vf_merge_ok(p, f, g, nf, ng, tol, &mp[i].dev);
   }
+  vf_q3_clear(nf);
+  vf_q3_clear(ng);
+  if (!mp) return NULL;
   *np = w;
   return mp;
 }
@@ -490,7 +504,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   if (!st->chain_off || !st->seg_state || !st->vseg) return -1;
   for (uint32_t v = 0; v < m->npoints; v++) st->vseg[v] = VF_NONE;
   size_t npairs = 0;
-  mpair *mp = merge_pairs(p, st->opt->merge_tol, sc ? sc->rep : NULL, &npairs);
+  mpair *mp = merge_pairs(st, st->opt->merge_tol, sc ? sc->rep : NULL, &npairs);
   if (!mp) return -1;
   vf_angle ang;
   memset(&ang, 0, sizeof ang);

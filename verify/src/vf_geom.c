@@ -109,6 +109,10 @@ static void poly_newell(const vf_plc *p, uint32_t q, mpq_t out[3]) {
 
 void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]) {
   uint32_t q0 = p->fpoly[f], q1 = p->fpoly[f + 1];
+  if (q1 - q0 == 1) { /* one polygon: its own normal */
+    poly_newell(p, q0, out);
+    return;
+  }
   mpq_t best[3], cur[3], nb, nc, dot;
   vf_q3_init(best);
   vf_q3_init(cur);
@@ -224,13 +228,16 @@ int vf_plane_excess(const vf_plane *pl, const double *x, double tol, double *exc
   return ok;
 }
 
-int vf_merge_ok(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *dev) {
+int vf_merge_ok(const vf_plc *p, uint32_t F, uint32_t G, mpq_t nF[3], mpq_t nG[3], double tol,
+                double *dev) {
   mpq_t nf[3], ng[3], dot, t, l2, lim;
   vf_q3_init(nf);
   vf_q3_init(ng);
   mpq_inits(dot, t, l2, lim, NULL);
-  vf_facet_newell(p, F, nf);
-  vf_facet_newell(p, G, ng);
+  for (int k = 0; k < 3; k++) {
+    mpq_set(nf[k], nF[k]);
+    mpq_set(ng[k], nG[k]);
+  }
   vf_q3_dot(dot, nf, ng);
   for (int k = 0; k < 3; k++) {
     if (mpq_sgn(dot) >= 0)

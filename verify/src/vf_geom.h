@@ -53,9 +53,11 @@ int vf_plane_excess(const vf_plane *pl, const double *x, double tol, double *exc
 /* The merge criterion of the project: facets F and G may be merged when every
  * vertex of F u G lies within tol * L of the plane through the vertex centroid
  * of F u G with normal N_F + s N_G (s = sign of N_F . N_G, + when 0), L = the
- * bounding-box diagonal of F u G. Returns 1 when it holds; *dev = the largest
- * distance / L (rounded). */
-int vf_merge_ok(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *dev);
+ * bounding-box diagonal of F u G. nF, nG: the facets' Newell normals
+ * (vf_facet_newell). Returns 1 when it holds; *dev = the largest distance / L
+ * (rounded). */
+int vf_merge_ok(const vf_plc *p, uint32_t F, uint32_t G, mpq_t nF[3], mpq_t nG[3], double tol,
+                double *dev);
 /* 0 when a floating-point evaluation of the same measure shows F u G far
  * beyond the tolerance (by more than its rounding can explain: then
  * vf_merge_ok fails too), 1 when vf_merge_ok must decide. *dev as there, rough. */

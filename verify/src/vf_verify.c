@@ -1,6 +1,8 @@
 /* vf_verify.c -- the run: order of the checks, prerequisites, timing, results. */
 #include "vf_verify.h"
 
+#include "vf_geom.h"
+
 #include "vf_util.h"
 
 #include <math.h>
@@ -46,6 +48,29 @@ void vf_info(vf_result *r, const char *fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(r->info + n, sizeof r->info - n, fmt, ap);
   va_end(ap);
+}
+
+int vf_facet_normal(vf_state *st, uint32_t f, mpq_t out[3]) {
+  uint32_t nf = st->plc->nfacets;
+  if (!st->fnorm) {
+    st->fnorm = vf_alloc(3 * (size_t)nf + 1, sizeof(mpq_t));
+    st->fnorm_ok = vf_zalloc((size_t)nf + 1, 1);
+    if (!st->fnorm || !st->fnorm_ok) {
+      free(st->fnorm);
+      free(st->fnorm_ok);
+      st->fnorm = NULL;
+      st->fnorm_ok = NULL;
+      return -1;
+    }
+  }
+  mpq_t *n = st->fnorm + 3 * (size_t)f;
+  if (!st->fnorm_ok[f]) {
+    for (int k = 0; k < 3; k++) mpq_init(n[k]);
+    vf_facet_newell(st->plc, f, n);
+    st->fnorm_ok[f] = 1;
+  }
+  for (int k = 0; k < 3; k++) mpq_set(out[k], n[k]);
+  return 0;
 }
 
 size_t vf_sub_lower(const vf_state *st, uint64_t key) {
@@ -292,6 +317,11 @@ int vf_all_pass(const vf_state *st) {
 
 void vf_free(vf_state *st) {
   vf_num_clear(&st->num);
+  for (uint32_t f = 0; st->fnorm && f < st->plc->nfacets; f++)
+    if (st->fnorm_ok[f])
+      for (int k = 0; k < 3; k++) mpq_clear(st->fnorm[3 * (size_t)f + k]);
+  free(st->fnorm);
+  free(st->fnorm_ok);
   free(st->plc2mesh);
   free(st->mesh2plc);
   free(st->used);

@@ -100,6 +100,10 @@ typedef struct vf_state {
   /* R */
   uint64_t region_bad;   /* tets whose attribute contradicts their cell's region */
 
+  /* per facet its exact Newell normal (vf_facet_newell), computed once */
+  mpq_t *fnorm;           /* 3 per facet */
+  uint8_t *fnorm_ok;
+
   vf_result res[VF_NCHECKS];
 } vf_state;
 
@@ -155,6 +159,10 @@ double vf_seg_tol(const vf_state *st, const double *a, const double *b);
  * above key (st->nsub when none): the subsegment uv is there when
  * sub_key[i] == key. */
 size_t vf_sub_lower(const vf_state *st, uint64_t key);
+
+/* Facet f's exact Newell normal into out (initialized), computed on the
+ * first call and kept (single-threaded callers). 0 ok, -1 out of memory. */
+int vf_facet_normal(vf_state *st, uint32_t f, mpq_t out[3]);
 
 /* Formats point p of the mesh as "id (x, y, z)" with 1-based-as-in-file ids. */
 const char *vf_pt(const vf_state *st, uint32_t v, char *buf, size_t n);
