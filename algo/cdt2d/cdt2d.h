@@ -139,10 +139,21 @@ typedef struct fct_set {
 } fct_set;
 
 /* Builds every facet's CDT (fct_cdt_build; plain triangles lazily) and then
- * runs plc_check_facets on their region triangles. Events
- * facets.cdt_triangles, facets.nonplanar (facets whose vertices are not
- * exactly coplanar). On failure *out is NULL. */
+ * runs plc_check_facets on their region triangles. A merged facet whose CDT
+ * folds marks its input facets in pp->unsafe: PLC_MERGE_UNSAFE (as when
+ * plc_check_facets finds a merge unsafe). Events facets.cdt_triangles,
+ * facets.nonplanar (facets whose vertices are not exactly coplanar). On
+ * failure *out is NULL. */
 cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out);
+/* The preparation a pipeline runs before phase 1: plc_prep_build,
+ * plc_check_segments and fct_set_build, made again with the facets of every
+ * merged facet that proves unsafe (PLC_MERGE_UNSAFE: its triangulation folds,
+ * or meets what its members do not) kept out of merging, until none does;
+ * one warning then names the first such facet, event
+ * plc.merge_unsafe_facets. *pp is the last round's (also on failure, when
+ * it was built: the caller frees it); *fs NULL on failure. */
+cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, plc_prep **pp,
+                        fct_set **fs);
 /* The CDT of facet f, built now if it was deferred. */
 cdt3_status fct_set_get(fct_set *s, uint32_t f, fct_cdt **out);
 /* Builds every deferred CDT: afterwards s->cdt[f] is non-NULL for all f. */

@@ -120,6 +120,7 @@ cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out) {
   uint32_t *tri = NULL, *tri_fct = NULL;
   size_t ntri = 0, cap = 0, capf = 0;
   uint64_t nonflat = 0;
+  uint32_t folded = 0;
   for (uint32_t f = 0; !st && f < s->n; f++) {
     size_t n0 = ntri;
     if (plain_triangle(pp, f)) { /* its region is itself */
@@ -131,6 +132,14 @@ cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out) {
       ntri++;
     } else {
       st = fct_cdt_build(pp, f, seed, s->ws, &s->cdt[f]);
+      if (st == CDT3_EINPUT && pp->fct_in_start[f + 1] - pp->fct_in_start[f] >= 2) {
+        /* a merged facet that folds in projection: the members' validity is
+         * checked apart from it, the merge is unsafe */
+        for (uint32_t k = pp->fct_in_start[f]; k < pp->fct_in_start[f + 1]; k++) pp->unsafe[pp->fct_in[k]] = 1;
+        folded++;
+        st = CDT3_OK;
+        continue;
+      }
       if (!st) st = fct_cdt_region(s->cdt[f], &tri, &ntri, &cap);
     }
     if (!st && core_grow(ctx, (void **)&tri_fct, &capf, ntri ? ntri : 1, sizeof(uint32_t)))
@@ -140,6 +149,7 @@ cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out) {
   }
   if (!st && ntri > UINT32_MAX)
     st = core_error(ctx, CDT3_ELIMIT, "too many facet triangles (%zu)", ntri);
+  if (!st && folded) st = PLC_MERGE_UNSAFE;
   if (!st) st = plc_check_facets(pp, (uint32_t)ntri, tri, tri_fct);
   core_free(ctx, tri);
   core_free(ctx, tri_fct);
@@ -151,4 +161,55 @@ cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out) {
   if (nonflat) core_event_add(ctx, "facets.nonplanar", nonflat);
   *out = s;
   return CDT3_OK;
+}
+
+cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, plc_prep **pp_out,
+                        fct_set **fs_out) {
+  *pp_out = NULL;
+  *fs_out = NULL;
+  uint8_t *keep = NULL;
+  uint32_t kept = 0, first = 0;
+  int mute = ctx->mute_warnings;
+  cdt3_status st;
+  for (;;) {
+    plc_prep *pp = NULL;
+    fct_set *fs = NULL;
+    st = plc_prep_build_keep(ctx, plc, opt, keep, &pp);
+    if (!st) st = plc_check_segments(pp);
+    if (!st) st = fct_set_build(pp, opt->seed, &fs);
+    if (st != PLC_MERGE_UNSAFE) {
+      *pp_out = pp; /* also on failure: the caller reads its counts */
+      *fs_out = fs;
+      break;
+    }
+    /* merge again with the unsafe groups' facets kept apart; each round keeps
+     * at least one more facet apart, so this ends */
+    uint32_t n = pp->plc->nfacets, nnew = 0;
+    st = CDT3_OK;
+    if (!keep && !(keep = core_calloc(ctx, n ? n : 1, 1))) st = CDT3_ELIMIT;
+    for (uint32_t f = 0; keep && f < n; f++)
+      if (pp->unsafe[f] && !keep[f]) {
+        if (!kept++ || f < first) first = f;
+        keep[f] = 1, nnew++;
+      }
+    plc_prep_free(pp);
+    if (st) break;
+    if (!nnew) {
+      st = core_error(ctx, CDT3_EFAIL, "%s: internal error: an unsafe merge kept nothing apart", plc->name);
+      break;
+    }
+    ctx->mute_warnings = 1; /* the next round repeats the same warnings */
+  }
+  ctx->mute_warnings = mute;
+  if (!st && kept) {
+    char w[300];
+    core_log(ctx, 0,
+             "%s: facet %u and %u other%s not merged: merged with their nearly coplanar neighbours "
+             "they would fold or meet another facet",
+             plc_where((*pp_out)->plc, (*pp_out)->plc->facet_line[first], w, sizeof w),
+             first + (uint32_t)plc->firstnumber, kept - 1, kept == 2 ? "" : "s");
+    core_event_add(ctx, "plc.merge_unsafe_facets", kept);
+  }
+  core_free(ctx, keep);
+  return st;
 }

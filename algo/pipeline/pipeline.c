@@ -154,9 +154,7 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
    * were printed by the first route */
   ctx->mute_warnings = route > 0;
   cdt3_status status = core_phase(ctx, "prepare");
-  if (!status) status = plc_prep_build(ctx, plc, opt, &pp);
-  if (!status) status = plc_check_segments(pp);
-  if (!status) status = fct_set_build(pp, opt->seed, &fs);
+  if (!status) status = fct_prepare(ctx, plc, opt, &pp, &fs);
   if (pp) st->facets_merged = pp->nfacets + pp->nline_facets; /* line facets stay (as segments) */
   if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {

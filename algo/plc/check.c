@@ -265,13 +265,43 @@ static int seg_on_facet(const plc_prep *pp, uint32_t s, uint32_t f) {
 /* The input facet that names merged facet m in messages (its lowest member). */
 static uint32_t facet_id(const plc_prep *pp, uint32_t m) { return pp->fct_in[pp->fct_in_start[m]]; }
 
-cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *tri,
-                             const uint32_t *tri_fct) {
+/* Point p is a vertex of merged facet m. */
+static int vertex_of_facet(const plc_prep *pp, uint32_t m, uint32_t p) {
+  for (uint32_t i = pp->poly_vert[pp->fct_poly[m]]; i < pp->poly_vert[pp->fct_poly[m + 1]]; i++)
+    if (pp->vert[i] == p) return 1;
+  return 0;
+}
+
+/* One pass of the facet checks over triangles tri[3t..] of merged facets
+ * tri_fct[t], named in messages by input facet tri_name[t]. Validity mode
+ * (unsafe NULL): the first hit is the error; a point of merged facet m on a
+ * triangle of m, a segment on m and two triangles of m are no hits (the merge
+ * rule: m is one facet). Safety mode: only hits on a triangle of a merged
+ * group (grouped[m]) count; each marks the group's input facets in unsafe[]
+ * and the pass goes on; *nunsafe counts the hits. */
+typedef struct fc_pass {
+  const plc_prep *pp;
+  uint32_t ntri;
+  const uint32_t *tri, *tri_fct, *tri_name;
+  const uint8_t *grouped; /* per merged facet */
+  uint8_t *unsafe;        /* per input facet; NULL: validity mode */
+  uint32_t nunsafe;
+} fc_pass;
+
+static void mark_group(fc_pass *r, uint32_t m) {
+  const plc_prep *pp = r->pp;
+  if (!r->grouped[m]) return;
+  for (uint32_t k = pp->fct_in_start[m]; k < pp->fct_in_start[m + 1]; k++) r->unsafe[pp->fct_in[k]] = 1;
+}
+
+static cdt3_status facet_pass(fc_pass *r) {
+  const plc_prep *pp = r->pp;
   cdt3_ctx *ctx = pp->ctx;
-  double t0 = core_now();
   const cdt3_plc *plc = pp->plc;
   const double *xyz = plc->xyz;
-  int base = plc->firstnumber;
+  const uint32_t *tri = r->tri, *tri_fct = r->tri_fct, *tri_name = r->tri_name;
+  uint32_t ntri = r->ntri;
+  int base = plc->firstnumber, safety = r->unsafe != NULL;
   if (!ntri) return CDT3_OK;
   double *box = core_malloc(ctx, (size_t)ntri * 6 * sizeof(double));
   if (!box) return CDT3_ELIMIT;
@@ -292,15 +322,22 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
     for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
       uint32_t t = g.item[k];
       const uint32_t *v = tri + 3 * (size_t)t;
-      if (v[0] == p || v[1] == p || v[2] == p || !box_overlap(pb, box + 6 * (size_t)t)) continue;
+      if (v[0] == p || v[1] == p || v[2] == p || !box_overlap(pb, box + 6 * (size_t)t) ||
+          (safety && !r->grouped[tri_fct[t]]))
+        continue;
       const double *a = xyz + 3 * (size_t)v[0], *b = xyz + 3 * (size_t)v[1], *cc = xyz + 3 * (size_t)v[2];
-      if (pred_orient3d(a, b, cc, x) == 0 && point_in_tri_2d(x, a, b, cc, tri_axis(a, b, cc))) {
-        uint32_t f = facet_id(pp, tri_fct[t]);
-        st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u (line %u) but is not one of its vertices",
-                        plc_where(plc, plc->point_line[p], w, sizeof w), p + base, f + base,
-                        plc->facet_line[f]);
-        break;
+      if (pred_orient3d(a, b, cc, x) != 0 || !point_in_tri_2d(x, a, b, cc, tri_axis(a, b, cc)) ||
+          (!safety && vertex_of_facet(pp, tri_fct[t], p)))
+        continue;
+      if (safety) {
+        mark_group(r, tri_fct[t]), r->nunsafe++;
+        continue;
       }
+      uint32_t f = tri_name[t];
+      st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u (line %u) but is not one of its vertices",
+                      plc_where(plc, plc->point_line[p], w, sizeof w), p + base, f + base,
+                      plc->facet_line[f]);
+      break;
     }
   }
   /* A segment meeting a facet it does not lie on. */
@@ -318,7 +355,7 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
             uint32_t t = g.item[k];
             const double *bt = box + 6 * (size_t)t;
             if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)t, x, y, z) ||
-                seg_on_facet(pp, s, tri_fct[t]))
+                (safety && !r->grouped[tri_fct[t]]) || seg_on_facet(pp, s, tri_fct[t]))
               continue;
             const uint32_t *v = tri + 3 * (size_t)t;
             int ia = -1, ib = -1;
@@ -338,22 +375,25 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
             else
               hit = seg_tri(P, Q, X(0), X(1), X(2));
 #undef X
-            if (hit) {
-              uint32_t f = facet_id(pp, tri_fct[t]);
-              seg_name(pp, s, sn, sizeof sn);
-              plc_where(plc, pp->seg_line[s], w, sizeof w);
-              if (pp->seg_fct_start[s + 1] > pp->seg_fct_start[s]) {
-                /* A facet's boundary meets another facet: the facets intersect. */
-                uint32_t f0 = facet_id(pp, pp->seg_fct[pp->seg_fct_start[s]]);
-                st = core_error(ctx, CDT3_EINPUT,
-                                "%s: facets %u and %u intersect (segment %s of facet %u crosses facet %u, line %u)",
-                                w, f0 + base, f + base, sn, f0 + base, f + base, plc->facet_line[f]);
-              } else {
-                st = core_error(ctx, CDT3_EINPUT, "%s: segment %s crosses facet %u (line %u)", w, sn,
-                                f + base, plc->facet_line[f]);
-              }
-              break;
+            if (!hit) continue;
+            if (safety) {
+              mark_group(r, tri_fct[t]), r->nunsafe++;
+              continue;
             }
+            uint32_t f = tri_name[t];
+            seg_name(pp, s, sn, sizeof sn);
+            plc_where(plc, pp->seg_line[s], w, sizeof w);
+            if (pp->seg_fct_start[s + 1] > pp->seg_fct_start[s]) {
+              /* A facet's boundary meets another facet: the facets intersect. */
+              uint32_t f0 = facet_id(pp, pp->seg_fct[pp->seg_fct_start[s]]);
+              st = core_error(ctx, CDT3_EINPUT,
+                              "%s: facets %u and %u intersect (segment %s of facet %u crosses facet %u, line %u)",
+                              w, f0 + base, f + base, sn, f0 + base, f + base, plc->facet_line[f]);
+            } else {
+              st = core_error(ctx, CDT3_EINPUT, "%s: segment %s crosses facet %u (line %u)", w, sn,
+                              f + base, plc->facet_line[f]);
+            }
+            break;
           }
         }
   }
@@ -370,27 +410,103 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
             uint32_t u = g.item[k];
             const double *bu = box + 6 * (size_t)u;
             if (u <= t || tri_fct[u] == tri_fct[t] || !box_overlap(bt, bu) ||
+                (safety && !r->grouped[tri_fct[t]] && !r->grouped[tri_fct[u]]) ||
                 !first_cell(ilo + 3 * (size_t)t, ilo + 3 * (size_t)u, x, y, z))
               continue;
-            if (tri_tri(xyz, tri + 3 * (size_t)t, tri + 3 * (size_t)u)) {
-              uint32_t f1 = facet_id(pp, tri_fct[t]), f2 = facet_id(pp, tri_fct[u]);
-              if (f1 > f2) {
-                uint32_t tmp = f1;
-                f1 = f2, f2 = tmp;
-              }
-              st = core_error(ctx, CDT3_EINPUT, "%s: facets %u and %u intersect (line %u)",
-                              plc_where(plc, plc->facet_line[f1], w, sizeof w), f1 + base,
-                              f2 + base, plc->facet_line[f2]);
-              break;
+            if (!tri_tri(xyz, tri + 3 * (size_t)t, tri + 3 * (size_t)u)) continue;
+            if (safety) {
+              mark_group(r, tri_fct[t]), mark_group(r, tri_fct[u]), r->nunsafe++;
+              continue;
             }
+            uint32_t f1 = tri_name[t], f2 = tri_name[u];
+            if (f1 > f2) {
+              uint32_t tmp = f1;
+              f1 = f2, f2 = tmp;
+            }
+            st = core_error(ctx, CDT3_EINPUT, "%s: facets %u and %u intersect (line %u)",
+                            plc_where(plc, plc->facet_line[f1], w, sizeof w), f1 + base, f2 + base,
+                            plc->facet_line[f2]);
+            break;
           }
         }
   }
   plc_grid_free(&g);
   core_free(ctx, box);
   core_free(ctx, ilo);
+  return st;
+}
+
+/* A merged group whose members are all triangles (one polygon of 3 corners). */
+static int triangle_group(const plc_prep *pp, uint32_t m) {
+  const cdt3_plc *plc = pp->plc;
+  uint32_t k0 = pp->fct_in_start[m], k1 = pp->fct_in_start[m + 1];
+  if (k1 - k0 < 2) return 0;
+  for (uint32_t k = k0; k < k1; k++) {
+    uint32_t f = pp->fct_in[k];
+    if (plc_facet_npolys(plc, f) != 1 || plc_poly_nverts(plc, plc->facet_poly[f]) != 3) return 0;
+  }
+  return 1;
+}
+
+cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *tri,
+                             const uint32_t *tri_fct) {
+  cdt3_ctx *ctx = pp->ctx;
+  const cdt3_plc *plc = pp->plc;
+  double t0 = core_now();
+  uint32_t nf = pp->nfacets, nm = 0, ngroups = 0;
+  uint8_t *grouped = core_calloc(ctx, (size_t)nf + 1, 1);
+  if (!grouped) return CDT3_ELIMIT;
+  for (uint32_t m = 0; m < nf; m++) {
+    grouped[m] = pp->fct_in_start[m + 1] - pp->fct_in_start[m] >= 2;
+    ngroups += grouped[m];
+  }
+  /* Validity, on the input facets: the triangles of a group of triangle
+   * members are those members (the merged facet's own triangulation is a
+   * choice of the mesher, which the next pass audits), other facets' are
+   * their triangulations. */
+  size_t cap = (size_t)ntri;
+  for (uint32_t m = 0; m < nf; m++)
+    if (grouped[m] && triangle_group(pp, m)) cap += pp->fct_in_start[m + 1] - pp->fct_in_start[m];
+  uint32_t *mt = core_malloc(ctx, (3 * cap + 3) * sizeof(uint32_t));
+  uint32_t *mf = core_malloc(ctx, (cap + 1) * sizeof(uint32_t));
+  uint32_t *mn = core_malloc(ctx, (cap + 1) * sizeof(uint32_t));
+  cdt3_status st = mt && mf && mn ? CDT3_OK : CDT3_ELIMIT;
+  for (uint32_t t = 0, m = 0; !st && m < nf; m++) { /* tri is in facet order */
+    uint32_t t1 = t;
+    while (t1 < ntri && tri_fct[t1] == m) t1++;
+    if (grouped[m] && triangle_group(pp, m)) {
+      for (uint32_t k = pp->fct_in_start[m]; k < pp->fct_in_start[m + 1]; k++) {
+        uint32_t f = pp->fct_in[k];
+        memcpy(mt + 3 * (size_t)nm, plc_poly_verts(plc, plc->facet_poly[f]), 3 * sizeof(uint32_t));
+        mf[nm] = m, mn[nm++] = f;
+      }
+    } else {
+      for (; t < t1; t++) {
+        memcpy(mt + 3 * (size_t)nm, tri + 3 * (size_t)t, 3 * sizeof(uint32_t));
+        mf[nm] = m, mn[nm++] = facet_id(pp, m);
+      }
+    }
+    t = t1;
+  }
+  fc_pass r = {pp, nm, mt, mf, mn, grouped, NULL, 0};
+  if (!st) st = facet_pass(&r);
+  /* Safety of the merging: a merged facet's triangulation lies within the
+   * merge tolerance of its members, so it may pass through a point, segment
+   * or facet that the members miss (a nearly flat part's top and bottom
+   * merged into two facets over one outline). Such groups are unsafe: the
+   * caller merges again without them (PLC_MERGE_UNSAFE). */
+  if (!st && ngroups) {
+    for (uint32_t t = 0; t < ntri; t++) mn[t] = facet_id(pp, tri_fct[t]);
+    fc_pass q = {pp, ntri, tri, tri_fct, mn, grouped, pp->unsafe, 0};
+    st = facet_pass(&q);
+    if (!st && q.nunsafe) st = PLC_MERGE_UNSAFE;
+  }
+  core_free(ctx, grouped);
+  core_free(ctx, mt);
+  core_free(ctx, mf);
+  core_free(ctx, mn);
   core_log(ctx, 1, "validity: points, segments and %u facet triangles checked against the facets in %.3f s",
-           ntri, core_now() - t0);
+           nm, core_now() - t0);
   return st;
 }
 

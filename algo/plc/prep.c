@@ -22,6 +22,7 @@ void plc_prep_free(plc_prep *pp) {
   if (!pp) return;
   cdt3_ctx *ctx = pp->ctx;
   cdt3_plc_free(pp->own_plc);
+  core_free(pp->ctx, pp->unsafe);
   void *a[] = {pp->rep,      pp->seg,        pp->seg_marker,    pp->seg_line,   pp->seg_flags,
                pp->seg_fct_start, pp->seg_fct, pp->fct_poly,  pp->poly_vert,  pp->vert,
                pp->fct_hole, pp->hole_xyz,   pp->fct_marker,    pp->fct_line,   pp->fct_in_start,
@@ -581,6 +582,11 @@ static cdt3_status build_segments(plc_prep *pp, const raw_segs *rs, const uint8_
 
 cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
                            plc_prep **out) {
+  return plc_prep_build_keep(ctx, plc, opt, NULL, out);
+}
+
+cdt3_status plc_prep_build_keep(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
+                                const uint8_t *keep_in, plc_prep **out) {
   *out = NULL;
   cdt3_options defopt;
   if (!opt) {
@@ -624,7 +630,9 @@ cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_option
     pp->nsegs_derived = rs.n;
     removed = core_calloc(ctx, rs.n ? rs.n : 1, 1);
     keep = core_calloc(ctx, plc->nfacets ? plc->nfacets : 1, 1);
-    if (!removed || !keep) st = CDT3_ELIMIT;
+    pp->unsafe = core_calloc(ctx, plc->nfacets ? plc->nfacets : 1, 1);
+    if (!removed || !keep || !pp->unsafe) st = CDT3_ELIMIT;
+    if (!st && keep_in) memcpy(keep, keep_in, plc->nfacets);
   }
   /* Merge, audit the groups exactly, and merge again without the unsafe
    * facets until the audit finds nothing new (each round keeps at least one

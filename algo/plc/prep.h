@@ -55,6 +55,10 @@
 #include "plc.h"
 
 #define PLC_NONE UINT32_MAX
+/* Internal status (never returned by the library's API): a merged facet proved
+ * unsafe; pp->unsafe names its input facets, and the preparation is to be
+ * made again with them kept out of merging (plc_prep_build_keep). */
+#define PLC_MERGE_UNSAFE ((cdt3_status)64)
 
 enum {
   PLC_SEG_EXPLICIT = 1, /* an explicit segment of the input */
@@ -104,6 +108,9 @@ typedef struct plc_prep {
   uint32_t facets_grouped; /* input facets that ended up in a group of >= 2 */
   double merge_max_dev;    /* largest dev / L among merged pairs (0 when none) */
   uint32_t merge_unsafe;   /* input facets kept out of merging by plc_merge_audit */
+  uint8_t *unsafe;         /* plc->nfacets: input facets whose merging plc_check_facets
+                              (or a merged facet's triangulation) found unsafe; written
+                              through a const pp by those checks, read by the caller */
   uint32_t merge_thin;     /* merge candidates never merged because they are thin */
 } plc_prep;
 
@@ -116,6 +123,10 @@ typedef struct plc_prep {
  * (merge_max_dev * 1e15, rounded). On failure *out is NULL. */
 cdt3_status plc_prep_build(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
                            plc_prep **out);
+/* plc_prep_build with the input facets keep[f] != 0 (plc->nfacets entries, or
+ * NULL) kept out of merging from the start. */
+cdt3_status plc_prep_build_keep(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
+                                const uint8_t *keep, plc_prep **out);
 void plc_prep_free(plc_prep *pp);
 
 static inline uint32_t plc_prep_facet_npolys(const plc_prep *pp, uint32_t f) {
@@ -137,11 +148,17 @@ uint32_t plc_prep_find_segment(const plc_prep *pp, uint32_t a, uint32_t b);
 cdt3_status plc_check_segments(const plc_prep *pp);
 
 /* Exact checks against the facets, given a triangulation of each merged facet
- * (ntri triangles tri[3t..3t+2] over representatives, tri_fct[t] its facet):
- * a vertex on a facet it does not belong to, a segment meeting a facet's
- * triangle outside their common vertices/edges (unless the segment lies on
- * that facet), two triangles of different facets meeting outside their common
- * vertices/edges. CDT3_EINPUT naming the elements. */
+ * (ntri triangles tri[3t..3t+2] over representatives, tri_fct[t] its facet,
+ * in facet order): a vertex on a facet it does not belong to, a segment
+ * meeting a facet's triangle outside their common vertices/edges (unless the
+ * segment lies on that facet), two triangles of different facets meeting
+ * outside their common vertices/edges. Validity is decided on the input
+ * facets (a group of triangle members by its members; the merge rule makes a
+ * group one facet: its own points, segments and members are exempt), so
+ * merging never changes the verdict: CDT3_EINPUT naming the input facets.
+ * Then the merged facets' triangulations are audited the same way: a hit on
+ * one marks its group's input facets in pp->unsafe and the result is
+ * PLC_MERGE_UNSAFE. */
 cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *tri,
                              const uint32_t *tri_fct);
 

@@ -10,7 +10,9 @@ perturbation fuzzer; a base is used when `cdt3 convert` gives an OFF file of
 triangles only), applies one to three random structural mutations and runs
 cdt3 mesh on it, then cdt3-verify on what it wrote, and the oracle (cgal-selfx:
 CGAL's self-intersection test, exact, after merging points with identical
-coordinates and dropping the triangles that then collapse). The mutations:
+coordinates and dropping the triangles that then collapse). When cdt3-verify
+has --plc-only, its check P decides each case too, a second oracle compared
+with both (counted, its disagreements listed; cases are classed by the first). The mutations:
 
   dup_vertex     a vertex repeated (a copy at the same coordinates) and used by
                  some of its faces
@@ -362,11 +364,31 @@ def classify(orc, res):
 
 
 def run_one(o, off, work):
-    """(class, oracle line, cdt3 result) of the OFF file off."""
+    """(class, oracle line, cdt3 result) of the OFF file off; res["p"] holds
+    the second oracle's verdict ("valid", "invalid", or "error ...") when
+    cdt3-verify has --plc-only."""
     cdt3 = meshers.Mesher("cdt3", "cdt3", os.path.join(o["bin"], "cdt3"))
     orc, oline, _ = run_oracle(o["oracle"], off, o["timeout"])
     res = meshers.run_case(cdt3, off, work, o["verifier"], o["timeout"])
+    if o.get("plc_only"):
+        prc, pout, _ = meshers.run_limited([o["verifier"], "--plc", off, "--plc-only"], os.path.dirname(off),
+                                           o["timeout"])
+        res["p"] = {0: "valid", 3: "invalid"}.get(prc, "error %s: %s" % (prc, meshers.tail(pout, 1)))
     return classify(orc, res), oline, res
+
+
+def p_verdicts(case, orc_invalid, res):
+    """The second oracle (cdt3-verify's check P) against the first and against
+    cdt3: None when it did not run."""
+    p = res.get("p")
+    if p is None:
+        return None
+    if p.startswith("error"):
+        return {"p": p, "vs_oracle": "p-error", "vs_cdt3": "p-error"}
+    p_inv = p == "invalid"
+    cdt3_inv = res["rc"] == 3
+    return {"p": p, "vs_oracle": "agree" if p_inv == orc_invalid else "disagree",
+            "vs_cdt3": "agree" if p_inv == cdt3_inv else "disagree"}
 
 
 def ddmin_faces(pts, tris, keeps, budget):
@@ -480,6 +502,11 @@ def parse(argv, repo):
     o["verifier"] = os.path.join(o["bin"], "cdt3-verify")
     if not os.access(os.path.join(o["bin"], "cdt3"), os.X_OK) or not os.access(o["verifier"], os.X_OK):
         usage("no cdt3 and cdt3-verify in %s" % o["bin"])
+    try:  # the verifier's own PLC check, a second oracle independent of both
+        h = subprocess.run([o["verifier"], "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=30)
+        o["plc_only"] = b"--plc-only" in h.stdout
+    except (OSError, subprocess.SubprocessError):
+        o["plc_only"] = False
     o["out"] = os.path.abspath(o["out"])
     return o
 
@@ -500,6 +527,7 @@ def main(argv, repo):
     print("fuzz --structural: %d triangle surfaces, oracle %s, seed %d" % (len(base_list), o["oracle"], o["seed"]))
     t0 = time.monotonic()
     counts, cases, i, seen = {}, [], 0, {}
+    pcounts = {"vs_oracle": {}, "vs_cdt3": {}}
     work_root = os.path.join(o["out"], "work")
     log = os.path.join(o["out"], "cases.jsonl")
     if os.path.exists(log):
@@ -514,6 +542,11 @@ def main(argv, repo):
         cls, oline, res = run_one(o, off, os.path.join(work, "cdt3"))
         case.update({"class": cls, "oracle": oline, "cdt3_rc": res["rc"], "cdt3": res["output"][-300:],
                      "seconds": res["seconds"], "faces": len(tris)})
+        pv = p_verdicts(case, oline.startswith("intersect"), res)
+        if pv:
+            case["check_p"] = pv
+            for k in ("vs_oracle", "vs_cdt3"):
+                pcounts[k][pv[k]] = pcounts[k].get(pv[k], 0) + 1
         counts[cls] = counts.get(cls, 0) + 1
         if cls in DISAGREE or cls in BAD:
             seen[cls] = seen.get(cls, 0) + 1
@@ -534,7 +567,11 @@ def main(argv, repo):
            "counts": counts, "agreement": (agree / compared) if compared else None,
            "seconds": round(time.monotonic() - t0, 1),
            "disagreements": [c for c in cases if c["class"] in DISAGREE + BAD],
-           "all_cases": [{k: c[k] for k in ("id", "base", "mutations", "class")} for c in cases]}
+           "all_cases": [{k: c[k] for k in ("id", "base", "mutations", "class")} for c in cases],
+           "check_p": pcounts if o.get("plc_only") else None,
+           "check_p_disagreements": [{k: c[k] for k in ("id", "base", "mutations", "class", "oracle", "cdt3",
+                                                        "check_p")}
+                                     for c in cases if c.get("check_p") and "agree" != c["check_p"]["vs_oracle"]]}
     with open(os.path.join(o["out"], "summary.json.tmp"), "w") as fh:
         json.dump(doc, fh, indent=1, sort_keys=True)
     os.replace(os.path.join(o["out"], "summary.json.tmp"), os.path.join(o["out"], "summary.json"))
@@ -543,4 +580,7 @@ def main(argv, repo):
     if compared:
         print("fuzz --structural: agreement with the oracle %d of %d (%.2f%%); %d disagreeing or bad"
               % (agree, compared, 100.0 * agree / compared, bad))
+    if o.get("plc_only"):
+        print("fuzz --structural: cdt3-verify's check P against the oracle: %s; against cdt3: %s"
+              % (pcounts["vs_oracle"], pcounts["vs_cdt3"]))
     return 1 if (o["fail_on_bad"] and bad) else 0

@@ -53,6 +53,19 @@ def main(paths):
     for k, v in EXPLAIN.items():
         print("- %s: %s" % (k, v))
     print()
+    for p, d in runs:
+        cp = d.get("check_p")
+        if not cp:
+            continue
+        name = "ASan+UBSan" if "asan" in p else "Release"
+        print("Second oracle, `cdt3-verify --plc-only` (the verifier's own exact PLC check P, no code of "
+              "cdt3's or CGAL's), %s run: against cgal-selfx %s; against cdt3 %s." % (
+                  name, ", ".join("%s %d" % kv for kv in sorted(cp["vs_oracle"].items())),
+                  ", ".join("%s %d" % kv for kv in sorted(cp["vs_cdt3"].items()))))
+        for c in d.get("check_p_disagreements", [])[:20]:
+            print("- case %d (%s): check P says %s, cgal-selfx: %s; %s" % (
+                c["id"], c["base"], c["check_p"]["p"], c["oracle"][:80], "; ".join(c["mutations"])[:160]))
+        print()
     cov = {}
     for _, d in runs:
         for case in d.get("all_cases", []):

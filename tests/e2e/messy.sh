@@ -7,6 +7,10 @@
 #   a face naming one vertex twice (OFF "3 4 4 5")                       exit 3 (a malformed record)
 #   a pinched .poly polygon (it passes twice through one point)          its loops, the spike a segment
 #   a triangle with three distinct collinear corners                     exit 3, the point on the segment named
+# and the merge rule never changes the verdict on the input facets:
+#   a tetrahedron 9e-9 thin (its top pair and bottom pair are each coplanar
+#   within the merge tolerance; merged, the two facets would cross)      kept apart, certified
+#   a point exactly on an edge of a sliver that merging would hide       exit 3, the point and facet named
 set -u
 source "$(dirname "$0")/lib.sh"
 e2e_begin
@@ -56,4 +60,8 @@ certified "$work/pinch.poly" pinched
 # three distinct collinear corners: exit 3 naming the point and the segment
 printf 'OFF\n5 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.5 0 0\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 1\n' >"$work/flat.off"
 refused "$work/flat.off" collinear "flat.off:12: facet 4 has zero area: its 3 vertices are collinear (point 4 lies on segment 0-1)"
+printf 'OFF\n4 4 0\n0 0 -8.867029649240052e-09\n1 0 0\n1 1 0\n0 1 0\n3 1 0 3\n3 1 3 2\n3 3 0 2\n3 1 2 0\n' >"$work/flat_tet.off"
+certified "$work/flat_tet.off" flat_tet "facet 0 and 3 others not merged: merged with their nearly coplanar neighbours they would fold or meet another facet"
+printf 'OFF\n6 3 0\n0.154508 0.0 0.475528\n0 0 0\n-0.293893 0.0 -0.404508\n-0.154508 0.0 -0.475528\n-0.0 0.0 -0.5\n-0.20558122392898268 -1.8148675152349415e-14 -0.4495049676547541\n3 3 4 0\n3 5 3 0\n3 5 2 1\n' >"$work/hidden.off"
+refused "$work/hidden.off" hidden_tjunction "hidden.off:4: point 1 lies on facet 0 (line 9) but is not one of its vertices"
 exit $fail
