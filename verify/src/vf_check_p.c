@@ -162,13 +162,21 @@ static int seg_seg2(vf_num *nm, const double *p, const double *q, const double *
          (d3 == 0 && within(r, s, p, i, j)) || (d4 == 0 && within(r, s, q, i, j));
 }
 
+/* A triangle's coordinate plane for 2D tests, found when first needed. */
+typedef struct tplane {
+  int i, j, s, done;
+} tplane;
+
+static void tplane_get(vf_num *nm, const double *const t[3], tplane *pl) {
+  if (!pl->done) plane_of(nm, t[0], t[1], t[2], &pl->i, &pl->j, &pl->s);
+  pl->done = 1;
+}
+
 /* The segment p q, without the ends marked excluded (each then a vertex of t,
- * index ep / eq, else -1), meets the closed triangle t. */
-static int seg_tri(vf_num *nm, const double *p, const double *q, int ep, int eq,
-                   const double *const t[3]) {
-  /* an excluded end is a corner of t: on its plane, no need to ask */
-  int op = ep >= 0 ? 0 : vf_orient3d(nm, t[0], t[1], t[2], p);
-  int oq = eq >= 0 ? 0 : vf_orient3d(nm, t[0], t[1], t[2], q);
+ * index ep / eq, else -1), meets the closed triangle t; op, oq: the sides of
+ * p and q of t's plane (orient3d, 0 for an excluded end). */
+static int seg_tri_o(vf_num *nm, const double *p, const double *q, int ep, int eq,
+                     const double *const t[3], int op, int oq, tplane *pl) {
   if ((op > 0 && oq > 0) || (op < 0 && oq < 0)) return 0;
   if (op && oq) { /* crosses the plane strictly inside p q */
     int pos = 0, neg = 0;
@@ -179,8 +187,8 @@ static int seg_tri(vf_num *nm, const double *p, const double *q, int ep, int eq,
     }
     return !(pos && neg);
   }
-  int i, j, s;
-  plane_of(nm, t[0], t[1], t[2], &i, &j, &s);
+  tplane_get(nm, t, pl);
+  int i = pl->i, j = pl->j, s = pl->s;
   if (op == 0 && oq != 0) return ep < 0 && in_tri2(nm, t, p, i, j, s);
   if (oq == 0 && op != 0) return eq < 0 && in_tri2(nm, t, q, i, j, s);
   /* in the plane of t */
@@ -195,6 +203,15 @@ static int seg_tri(vf_num *nm, const double *p, const double *q, int ep, int eq,
   for (int k = 0; k < 3; k++)
     if (seg_seg2(nm, p, q, t[k], t[(k + 1) % 3], i, j)) return 1;
   return 0;
+}
+
+static int seg_tri(vf_num *nm, const double *p, const double *q, int ep, int eq,
+                   const double *const t[3]) {
+  /* an excluded end is a corner of t: on its plane, no need to ask */
+  int op = ep >= 0 ? 0 : vf_orient3d(nm, t[0], t[1], t[2], p);
+  int oq = eq >= 0 ? 0 : vf_orient3d(nm, t[0], t[1], t[2], q);
+  tplane pl = {0, 0, 0, 0};
+  return seg_tri_o(nm, p, q, ep, eq, t, op, oq, &pl);
 }
 
 /* ---------------------------------------------------------------- merge groups */
@@ -590,30 +607,32 @@ static void tri_tri(const pctx *c, vf_num *nm, uint32_t t, uint32_t u, pviol *v)
     return;
   }
   /* 0 or 1 shared vertex: each triangle must stay on one side of the other's
-   * plane but for the shared vertex, else an edge test decides */
-  int pos = 0, neg = 0;
+   * plane but for the shared vertex, else an edge test decides (the sides of
+   * the corners computed once; a shared corner is on both planes) */
+  int sa[3] = {0, 0, 0}, sb[3] = {0, 0, 0}, pos = 0, neg = 0;
   for (int k = 0; k < 3; k++)
     if (ia[k] < 0) {
-      int o = vf_orient3d(nm, b[0], b[1], b[2], a[k]);
-      pos |= o >= 0, neg |= o <= 0;
+      sa[k] = vf_orient3d(nm, b[0], b[1], b[2], a[k]);
+      pos |= sa[k] >= 0, neg |= sa[k] <= 0;
     }
   if (!(pos && neg)) return;
   pos = neg = 0;
   for (int l = 0; l < 3; l++)
     if (ib[l] < 0) {
-      int o = vf_orient3d(nm, a[0], a[1], a[2], b[l]);
-      pos |= o >= 0, neg |= o <= 0;
+      sb[l] = vf_orient3d(nm, a[0], a[1], a[2], b[l]);
+      pos |= sb[l] >= 0, neg |= sb[l] <= 0;
     }
   if (!(pos && neg)) return;
   int hit = 0;
   uint32_t x[2] = {0, 0};
+  tplane pa = {0, 0, 0, 0}, pb = {0, 0, 0, 0};
   for (int k = 0; k < 3 && !hit; k++) {
     int k1 = (k + 1) % 3;
-    if (seg_tri(nm, a[k], a[k1], ia[k], ia[k1], b)) hit = 1, x[0] = A[k], x[1] = A[k1];
+    if (seg_tri_o(nm, a[k], a[k1], ia[k], ia[k1], b, sa[k], sa[k1], &pb)) hit = 1, x[0] = A[k], x[1] = A[k1];
   }
   for (int l = 0; l < 3 && !hit; l++) {
     int l1 = (l + 1) % 3;
-    if (seg_tri(nm, b[l], b[l1], ib[l], ib[l1], a)) hit = 1, x[0] = B[l], x[1] = B[l1];
+    if (seg_tri_o(nm, b[l], b[l1], ib[l], ib[l1], a, sb[l], sb[l1], &pa)) hit = 1, x[0] = B[l], x[1] = B[l1];
   }
   if (!hit || corner_on(c, nm, A, B, ia, eg, ef, v) || corner_on(c, nm, B, A, ib, ef, eg, v)) return;
   record(v, V_TT_MEET, ef, eg, x, 2);
@@ -1143,29 +1162,43 @@ int vf_check_p(vf_state *st) {
   pviol bad = {UINT64_MAX, 0, 0, 0, {VF_NONE, VF_NONE, VF_NONE, VF_NONE}};
   int rc = -1;
   if (facet_triangles(&c, &st->num, &bad)) goto out;
-  if (merge_groups(&c, &st->num)) goto out;
   if (make_items(&c)) goto out;
   /* the join: top pairs as tasks, one private state per chunk */
-  ptask T;
-  memset(&T, 0, sizeof T);
-  T.c = &c;
   vf_u32v tp = {0};
   if (c.nitems && top_pairs(&c, &tp, 256)) goto out;
-  T.pairs = tp.v;
-  T.npairs = tp.n / 2;
-  int chunks = vf_par_chunks(st->opt->threads, T.npairs, 4);
-  for (int k = 0; k < chunks; k++) {
-    vf_num_fork(&T.nm[k], &st->num);
-    T.v[k].key = UINT64_MAX;
-  }
-  if (T.npairs) vf_par_for(chunks, T.npairs, run_chunk, &T);
   uint64_t ntest = 0;
   pviol best = bad;
-  for (int k = 0; k < chunks; k++) {
-    vf_num_merge(&st->num, &T.nm[k]);
-    vf_num_clear(&T.nm[k]);
-    ntest += T.ntest[k];
-    if (before(&T.v[k], &best)) best = T.v[k];
+  /* The merge groups can only excuse a contact (in-facet constraints of a
+   * merged group): they are formed, and the pairs tested again with them, only
+   * when the first pass found one. */
+  for (int pass = 0; pass < 2; pass++) {
+    if (pass == 1) {
+      if (best.key == UINT64_MAX) break;
+      if (merge_groups(&c, &st->num)) {
+        vf_u32v_free(&tp);
+        goto out;
+      }
+      if (!c.ngcon) break; /* nothing to excuse: the first pass's verdict stands */
+      best = bad;
+      ntest = 0;
+    }
+    ptask T;
+    memset(&T, 0, sizeof T);
+    T.c = &c;
+    T.pairs = tp.v;
+    T.npairs = tp.n / 2;
+    int chunks = vf_par_chunks(st->opt->threads, T.npairs, 4);
+    for (int k = 0; k < chunks; k++) {
+      vf_num_fork(&T.nm[k], &st->num);
+      T.v[k].key = UINT64_MAX;
+    }
+    if (T.npairs) vf_par_for(chunks, T.npairs, run_chunk, &T);
+    for (int k = 0; k < chunks; k++) {
+      vf_num_merge(&st->num, &T.nm[k]);
+      vf_num_clear(&T.nm[k]);
+      ntest += T.ntest[k];
+      if (before(&T.v[k], &best)) best = T.v[k];
+    }
   }
   vf_u32v_free(&tp);
   if (best.key != UINT64_MAX) report(&c, &best, r);
@@ -1173,7 +1206,8 @@ int vf_check_p(vf_state *st) {
              "pairs_tested=%llu",
           p->nfacets, c.ntri, p->nsegs, p->npoints - p->ndup, (unsigned long long)c.nloose_seg,
           (unsigned long long)c.nloose_pt, (unsigned long long)ntest);
-  vf_info(r, "merge_groups=%u group_constraints=%zu", c.ngroups2, c.ngcon);
+  if (c.gid) vf_info(r, "merge_groups=%u group_constraints=%zu", c.ngroups2, c.ngcon);
+  else vf_info(r, "merge_groups=not_needed");
   vf_info(r, "merged_points=%u collapsed_polygons=%u zero_area_facets=%u empty_facets=%u", p->ndup,
           p->ncollapsed, p->nzero, p->nempty);
   rc = 0;

@@ -3,6 +3,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 /* Shewchuk's epsilon: half an ulp of 1 for IEEE doubles (2^-53). */
 #define VF_EPS 0x1p-53
@@ -60,6 +61,177 @@ void vf_num_mpz(mpz_t z, double x, int emin) {
 
 static int sgn(double x) { return (x > 0) - (x < 0); }
 
+/* ---------------------------------------------------------------- expansions
+ *
+ * Exact arithmetic on floating-point expansions (Shewchuk 1997, sections 2-3):
+ * a value is a sum of nonoverlapping doubles, least significant first; with
+ * round-to-nearest IEEE doubles (no contraction: -ffp-contract=off) and no
+ * overflow or underflow -- which the filter's range guarantees -- every step
+ * is exact, and the sign of the value is the sign of its last component. */
+
+#define VF_SPLITTER 134217729.0 /* 2^27 + 1 */
+
+static void two_sum(double a, double b, double *x, double *y) {
+  double s = a + b, bv = s - a, av = s - bv;
+  *x = s;
+  *y = (a - av) + (b - bv);
+}
+
+static void two_diff(double a, double b, double *x, double *y) {
+  double s = a - b, bv = a - s, av = s + bv;
+  *x = s;
+  *y = (a - av) + (bv - b);
+}
+
+/* x + y = a + b exactly, for |a| >= |b| (or a = 0). */
+static void fast_two_sum(double a, double b, double *x, double *y) {
+  double s = a + b;
+  *x = s;
+  *y = b - (s - a);
+}
+
+static void split(double a, double *hi, double *lo) {
+  double c = VF_SPLITTER * a, big = c - a;
+  *hi = c - big;
+  *lo = a - *hi;
+}
+
+/* x + y = a * b exactly (b already split into bhi + blo). */
+static void two_product_presplit(double a, double b, double bhi, double blo, double *x, double *y) {
+  double p = a * b, ahi, alo;
+  split(a, &ahi, &alo);
+  double e1 = p - ahi * bhi, e2 = e1 - alo * bhi, e3 = e2 - ahi * blo;
+  *x = p;
+  *y = alo * blo - e3;
+}
+
+/* h = e * b; returns its length (zero components dropped). */
+static int scale_exp(int elen, const double *e, double b, double *h) {
+  double bhi, blo, q, hh, p1, p0, sum;
+  split(b, &bhi, &blo);
+  two_product_presplit(e[0], b, bhi, blo, &q, &hh);
+  int n = 0;
+  if (hh != 0) h[n++] = hh;
+  for (int i = 1; i < elen; i++) {
+    two_product_presplit(e[i], b, bhi, blo, &p1, &p0);
+    two_sum(q, p0, &sum, &hh);
+    if (hh != 0) h[n++] = hh;
+    fast_two_sum(p1, sum, &q, &hh);
+    if (hh != 0) h[n++] = hh;
+  }
+  if (q != 0 || n == 0) h[n++] = q;
+  return n;
+}
+
+/* h = e + f (h may not alias them); returns its length (Shewchuk's
+ * fast_expansion_sum_zeroelim: strongly nonoverlapping in, and out). */
+static int sum_exp(int elen, const double *e, int flen, const double *f, double *h) {
+  int i = 0, j = 0, n = 0;
+  double q, qn, hh, en = e[0], fn = f[0];
+#define VF_NEXT_E (en = ++i < elen ? e[i] : 0)
+#define VF_NEXT_F (fn = ++j < flen ? f[j] : 0)
+  if ((fn > en) == (fn > -en)) {
+    q = en;
+    VF_NEXT_E;
+  } else {
+    q = fn;
+    VF_NEXT_F;
+  }
+  if (i < elen && j < flen) {
+    if ((fn > en) == (fn > -en)) {
+      fast_two_sum(en, q, &qn, &hh);
+      VF_NEXT_E;
+    } else {
+      fast_two_sum(fn, q, &qn, &hh);
+      VF_NEXT_F;
+    }
+    q = qn;
+    if (hh != 0) h[n++] = hh;
+    while (i < elen && j < flen) {
+      if ((fn > en) == (fn > -en)) {
+        two_sum(q, en, &qn, &hh);
+        VF_NEXT_E;
+      } else {
+        two_sum(q, fn, &qn, &hh);
+        VF_NEXT_F;
+      }
+      q = qn;
+      if (hh != 0) h[n++] = hh;
+    }
+  }
+  while (i < elen) {
+    two_sum(q, en, &qn, &hh);
+    VF_NEXT_E;
+    q = qn;
+    if (hh != 0) h[n++] = hh;
+  }
+  while (j < flen) {
+    two_sum(q, fn, &qn, &hh);
+    VF_NEXT_F;
+    q = qn;
+    if (hh != 0) h[n++] = hh;
+  }
+#undef VF_NEXT_E
+#undef VF_NEXT_F
+  if (q != 0 || n == 0) h[n++] = q;
+  return n;
+}
+
+/* h = e * f for f of at most two components. */
+static int mul_exp(int elen, const double *e, int flen, const double *f, double *h) {
+  double t0[64], t1[64];
+  int n0 = scale_exp(elen, e, f[0], t0);
+  if (flen == 1) {
+    memcpy(h, t0, (size_t)n0 * sizeof(double));
+    return n0;
+  }
+  int n1 = scale_exp(elen, e, f[1], t1);
+  return sum_exp(n0, t0, n1, t1, h);
+}
+
+/* a - b as an expansion of 1 or 2 components. */
+static int diff_exp(double a, double b, double *h) {
+  double x, y;
+  two_diff(a, b, &x, &y);
+  if (y == 0) {
+    h[0] = x;
+    return 1;
+  }
+  h[0] = y;
+  h[1] = x;
+  return 2;
+}
+
+/* (p q - r s) for 2-component expansions, into h (<= 16). */
+static int minor_exp(const double *p, int np, const double *q, int nq, const double *r, int nr,
+                     const double *s, int ns, double *h) {
+  double t1[8], t2[8];
+  int n1 = mul_exp(np, p, nq, q, t1), n2 = mul_exp(nr, r, ns, s, t2);
+  for (int k = 0; k < n2; k++) t2[k] = -t2[k];
+  return sum_exp(n1, t1, n2, t2, h);
+}
+
+/* Exact sign of orient3d (d as origin, as the filter) in expansions. */
+static int orient3d_expansion(const double *a, const double *b, const double *c, const double *d) {
+  double ad[3][2], bd[3][2], cd[3][2];
+  int na[3], nb[3], nc[3];
+  for (int k = 0; k < 3; k++) {
+    na[k] = diff_exp(a[k], d[k], ad[k]);
+    nb[k] = diff_exp(b[k], d[k], bd[k]);
+    nc[k] = diff_exp(c[k], d[k], cd[k]);
+  }
+  double m[16], x1[64], x2[64], x3[64], s12[128], det[192];
+  int nm = minor_exp(bd[0], nb[0], cd[1], nc[1], cd[0], nc[0], bd[1], nb[1], m);
+  int n1 = mul_exp(nm, m, na[2], ad[2], x1);
+  nm = minor_exp(cd[0], nc[0], ad[1], na[1], ad[0], na[0], cd[1], nc[1], m);
+  int n2 = mul_exp(nm, m, nb[2], bd[2], x2);
+  nm = minor_exp(ad[0], na[0], bd[1], nb[1], bd[0], nb[0], ad[1], na[1], m);
+  int n3 = mul_exp(nm, m, nc[2], cd[2], x3);
+  int n12 = sum_exp(n1, x1, n2, x2, s12);
+  int n = sum_exp(n12, s12, n3, x3, det);
+  return -sgn(det[n - 1]);
+}
+
 /* ---------------------------------------------------------------- orient3d */
 
 static int orient3d_exact(vf_num *nm, const double *a, const double *b, const double *c,
@@ -110,6 +282,7 @@ int vf_orient3d(vf_num *nm, const double *a, const double *b, const double *c,
     }
   }
   nm->n_exact[VF_P_ORIENT3D]++;
+  if (nm->filter_ok) return orient3d_expansion(a, b, c, d); /* in range: expansions are exact */
   return orient3d_exact(nm, a, b, c, d);
 }
 

@@ -11,7 +11,10 @@
  * lies in [2^-153, 2^101] and no product of the formulas below leaves the
  * normal range except through cancellation, whose absolute error is covered by
  * an added slack of 2^-600). Outside that range every call is exact.
- * When the filter cannot decide, the expression is evaluated in GMP integers:
+ * When the filter cannot decide, orient3d is evaluated in floating-point
+ * expansions (exact sums and products of doubles, Shewchuk's sections 2-3; exact
+ * in the filter's range), the others -- and orient3d out of range -- in GMP
+ * integers:
  * all inputs are scaled by one common power of two (a positive factor, which
  * keeps the sign of these homogeneous polynomials). */
 #ifndef VF_NUM_H

@@ -209,6 +209,29 @@ int main(void) {
     vf_num_clear(&nm2);
   }
   CHECKF(bad == 0, "%d of %d cases disagree with rational arithmetic", bad, n);
+  /* orient3d's exact stage in expansions (the filter on): points rounded onto
+   * random planes, some moved by an ulp -- nearly all of them undecided by the
+   * filter */
+  vf_num nm3;
+  vf_num_init(&nm3);
+  int bad3 = 0;
+  for (int it = 0; it < 20000; it++) {
+    double p[4][3], u[3], v[3], o0[3];
+    for (int k = 0; k < 3; k++) o0[k] = rnd() * 10 - 5, u[k] = rnd() - 0.5, v[k] = rnd() - 0.5;
+    for (int i = 0; i < 4; i++) {
+      double s = rnd() * 4 - 2, w = rnd() * 4 - 2;
+      for (int k = 0; k < 3; k++) p[i][k] = o0[k] + s * u[k] + w * v[k];
+      if (it % 4 == 0 && i == 3) p[i][it % 3] = nextafter(p[i][it % 3], it % 8 ? INFINITY : -INFINITY);
+    }
+    if (it % 5 == 0) memcpy(p[3], p[0], sizeof p[0]); /* a repeated point: exactly 0 */
+    vf_num_range(&nm3, &p[0][0], 12);
+    bad3 += vf_orient3d(&nm3, p[0], p[1], p[2], p[3]) != q_orient3d(p[0], p[1], p[2], p[3]);
+  }
+  printf("near-coplanar orient3d: %llu by the filter, %llu exact (expansions)\n",
+         (unsigned long long)nm3.n_filter[VF_P_ORIENT3D], (unsigned long long)nm3.n_exact[VF_P_ORIENT3D]);
+  CHECK(nm3.filter_ok && nm3.n_exact[VF_P_ORIENT3D] > 10000);
+  CHECKF(bad3 == 0, "%d of 20000 near-coplanar orient3d disagree with rational arithmetic", bad3);
+  vf_num_clear(&nm3);
   vf_num_clear(&nm);
   return test_done("test_vf_num");
 }
