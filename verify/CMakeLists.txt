@@ -18,6 +18,9 @@ target_link_libraries(cdt3verify PUBLIC ${GMP_LIBRARY} Threads::Threads m)
 target_compile_definitions(cdt3verify PUBLIC VF_VERSION="${PROJECT_VERSION}")
 
 add_executable(cdt3-verify src/main.c)
+if(CDT3_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 target_link_libraries(cdt3-verify PRIVATE cdt3verify)
 
 # Tests: exact predicates, the mutation suite, TetGen's outputs, the command line.

@@ -65,6 +65,11 @@ enum { VF_RD_OK = 0, VF_RD_BAD = 3, VF_RD_LIMIT = 4 };
  * unknown extension or an unreadable file); VF_RD_LIMIT when a count is beyond
  * 2^32 - 2 or memory runs out. pf is empty after a failure. */
 int vf_plcfile_read(vf_plcfile *pf, const char *path, char *err, size_t errlen);
+/* The same on data[0..size) in memory, format a name as above ("poly", "stl",
+ * ...; "medit" or "mesh"), messages naming the file `name`. A .poly/.smesh of
+ * 0 points is an error here (its .node is not available). */
+int vf_plcfile_read_mem(vf_plcfile *pf, const char *name, const char *format, const void *data,
+                        size_t size, char *err, size_t errlen);
 void vf_plcfile_free(vf_plcfile *pf);
 /* "FILE:LINE" (or "FILE:offset N") of point i / facet f / explicit segment s,
  * into buf; plc_path names the file read. */

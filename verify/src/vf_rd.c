@@ -389,12 +389,6 @@ int vf_rd_region(vf_rd *r, const double xyz[3], double attr, double maxvol) {
 
 /* ------------------------------------------------------------ entry */
 
-static int ext_is(const char *path, const char *ext) {
-  const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
-  if (!dot || (slash && dot < slash)) return 0;
-  return vf_rd_is(dot + 1, strlen(dot + 1), ext);
-}
-
 void vf_plcfile_free(vf_plcfile *pf) {
   void *a[] = {pf->xyz,     pf->pmarker, pf->ploc,      pf->fpoly,     pf->pvert,
                pf->vert,    pf->fmarker, pf->floc,      pf->fhole,     pf->fhole_xyz,
@@ -404,13 +398,36 @@ void vf_plcfile_free(vf_plcfile *pf) {
   memset(pf, 0, sizeof *pf);
 }
 
+/* The format of an extension (or, with names, also "medit"), -1 when unknown. */
+static int format_of(const char *ext, int names) {
+  static const char *const exts[] = {"node", "poly", "smesh", "off", "stl", "ply", "obj", "mesh"};
+  for (int i = 0; i < 8; i++)
+    if (vf_rd_is(ext, strlen(ext), exts[i])) return i;
+  return names && vf_rd_is(ext, strlen(ext), "medit") ? 7 : -1;
+}
+
+/* Parses data[0..size) (data[size] == 0) as format fmt. */
+static int parse(vf_plcfile *pf, const char *name, int fmt, const char *data, size_t size,
+                 const char *path_for_node, char *err, size_t errlen) {
+  vf_rd r;
+  vf_rd_init(&r, name, data, size, (fmt == 4 || fmt == 5) ? 0 : '#', pf, err, errlen);
+  switch (fmt) {
+  case 0: return vf_rd_node(&r);
+  case 1: return vf_rd_poly(&r, path_for_node);
+  case 2: return vf_rd_smesh(&r, path_for_node);
+  case 3: return vf_rd_off(&r);
+  case 4: return vf_rd_stl(&r, (const unsigned char *)data, size);
+  case 5: return vf_rd_ply(&r, (const unsigned char *)data, size);
+  case 6: return vf_rd_obj(&r);
+  default: return vf_rd_medit(&r);
+  }
+}
+
 int vf_plcfile_read(vf_plcfile *pf, const char *path, char *err, size_t errlen) {
   memset(pf, 0, sizeof *pf);
   pf->firstnumber = 1;
-  static const char *const exts[] = {"node", "poly", "smesh", "off", "stl", "ply", "obj", "mesh"};
-  int fmt = -1;
-  for (int i = 0; i < 8 && fmt < 0; i++)
-    if (ext_is(path, exts[i])) fmt = i;
+  const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
+  int fmt = dot && !(slash && dot < slash) ? format_of(dot + 1, 0) : -1;
   if (fmt < 0) {
     snprintf(err, errlen, "%s: unknown PLC format (expected .node .poly .smesh .off .stl .ply "
                           ".obj .mesh)", path);
@@ -419,20 +436,30 @@ int vf_plcfile_read(vf_plcfile *pf, const char *path, char *err, size_t errlen) 
   char *data;
   size_t size;
   if (vf_text_slurp(path, &data, &size, err, errlen)) return VF_RD_BAD;
-  vf_rd r;
-  vf_rd_init(&r, path, data, size, (fmt == 4 || fmt == 5) ? 0 : '#', pf, err, errlen);
-  int rc;
-  switch (fmt) {
-  case 0: rc = vf_rd_node(&r); break;
-  case 1: rc = vf_rd_poly(&r, path); break;
-  case 2: rc = vf_rd_smesh(&r, path); break;
-  case 3: rc = vf_rd_off(&r); break;
-  case 4: rc = vf_rd_stl(&r, (const unsigned char *)data, size); break;
-  case 5: rc = vf_rd_ply(&r, (const unsigned char *)data, size); break;
-  case 6: rc = vf_rd_obj(&r); break;
-  default: rc = vf_rd_medit(&r); break;
-  }
+  int rc = parse(pf, path, fmt, data, size, path, err, errlen);
   free(data);
+  if (rc) vf_plcfile_free(pf);
+  return rc;
+}
+
+int vf_plcfile_read_mem(vf_plcfile *pf, const char *name, const char *format, const void *data,
+                        size_t size, char *err, size_t errlen) {
+  memset(pf, 0, sizeof *pf);
+  pf->firstnumber = 1;
+  int fmt = format_of(format, 1);
+  if (fmt < 0) {
+    snprintf(err, errlen, "%s: unknown PLC format '%s'", name, format);
+    return VF_RD_BAD;
+  }
+  char *copy = malloc(size + 1); /* the parsers want a NUL after the data */
+  if (!copy) {
+    snprintf(err, errlen, "%s: out of memory while reading", name);
+    return VF_RD_LIMIT;
+  }
+  if (size) memcpy(copy, data, size);
+  copy[size] = '\0';
+  int rc = parse(pf, name, fmt, copy, size, NULL, err, errlen);
+  free(copy);
   if (rc) vf_plcfile_free(pf);
   return rc;
 }

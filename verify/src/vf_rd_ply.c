@@ -210,7 +210,7 @@ static int skip_prop(ply *y, const pprop *p) {
 }
 
 static int skip_elem(ply *y, const pelem *e) {
-  const pprop *pp = y->pr + e->p0;
+  const pprop *pp = e->np ? y->pr + e->p0 : NULL; /* (no properties: pr may be NULL) */
   if (!e->np) return 0;
   int fixed = !y->ascii;
   uint64_t row = 0;
@@ -232,7 +232,7 @@ static int skip_elem(ply *y, const pelem *e) {
 
 static int vertices(ply *y, const pelem *e) {
   vf_rd *r = y->r;
-  const pprop *pp = y->pr + e->p0;
+  const pprop *pp = e->np ? y->pr + e->p0 : NULL; /* (no properties: pr may be NULL) */
   static const char *const axis[3] = {"x", "y", "z"};
   long ix[3] = {-1, -1, -1};
   for (size_t k = 0; k < e->np; k++)
@@ -271,7 +271,7 @@ static int vertices(ply *y, const pelem *e) {
 
 static int faces(ply *y, const pelem *e) {
   vf_rd *r = y->r;
-  const pprop *pp = y->pr + e->p0;
+  const pprop *pp = e->np ? y->pr + e->p0 : NULL; /* (no properties: pr may be NULL) */
   long li = -1;
   for (size_t k = 0; k < e->np; k++)
     if (pp[k].list && (!strcmp(pp[k].name, "vertex_indices") || !strcmp(pp[k].name, "vertex_index")))

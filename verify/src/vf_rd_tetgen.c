@@ -98,6 +98,9 @@ static int point_section(vf_rd *r, const char *path) {
   int rc = points(r, &n);
   if (rc || n) return rc;
   vf_plcfile *pf = r->pf;
+  if (!path)
+    return vf_rd_fail(r, VF_RD_BAD, "the point count is 0, so this file needs its .node file, which "
+                                    "is not available here");
   const char *dot = strrchr(path, '.');
   size_t stem = dot ? (size_t)(dot - path) : strlen(path);
   if (stem + 6 > sizeof pf->node_path)

@@ -16,6 +16,7 @@
 #include "vf_plc.h"
 #include "vf_plcfile.h"
 #include "vf_rd.h"
+#include "vf_plccmp.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -29,50 +30,6 @@ static int nfiles, naccepted, nrejected, nmerged_cmp;
 /* 0 accepted, 1 bad input, 2 beyond a limit */
 static int cls_cdt3(cdt3_status st) { return st == CDT3_OK ? 0 : st == CDT3_ELIMIT ? 2 : 1; }
 static int cls_vf(int rc) { return rc == VF_RD_OK ? 0 : rc == VF_RD_LIMIT ? 2 : 1; }
-
-static int same_d(const double *a, const double *b, size_t n) {
-  return n == 0 || memcmp(a, b, n * sizeof(double)) == 0;
-}
-static int same_u(const uint32_t *a, const uint32_t *b, size_t n) {
-  return n == 0 || memcmp(a, b, n * sizeof(uint32_t)) == 0;
-}
-static int same_i(const int32_t *a, const int32_t *b, size_t n) {
-  return n == 0 || memcmp(a, b, n * sizeof(int32_t)) == 0;
-}
-static int same_loc(const uint64_t *a, const uint32_t *b, size_t n) {
-  for (size_t i = 0; i < n; i++)
-    if (a[i] != b[i]) return 0;
-  return 1;
-}
-
-/* The raw comparison: NULL when equal, else what differs. */
-static const char *diff_raw(const vf_plcfile *f, const cdt3_plc *c) {
-  if (f->npoints != c->npoints) return "number of points";
-  if (!same_d(f->xyz, c->xyz, 3 * (size_t)f->npoints)) return "point coordinates";
-  if (!same_i(f->pmarker, c->point_marker, f->npoints)) return "point markers";
-  if (!f->binary && !same_loc(f->ploc, c->point_line, f->npoints)) return "point lines";
-  if (f->nfacets != c->nfacets) return "number of facets";
-  if (f->nfacets) {
-    if (!same_u(f->fpoly, c->facet_poly, (size_t)f->nfacets + 1)) return "polygons per facet";
-    if (!same_u(f->pvert, c->poly_vert, (size_t)f->npolys + 1)) return "polygon sizes";
-    if (!same_u(f->vert, c->vert, f->nverts) || f->nverts != c->nverts) return "polygon corners";
-    if (!same_i(f->fmarker, c->facet_marker, f->nfacets)) return "facet markers";
-    if (!f->binary && !same_loc(f->floc, c->facet_line, f->nfacets)) return "facet lines";
-    if (!same_u(f->fhole, c->facet_hole, (size_t)f->nfacets + 1)) return "facet hole counts";
-    if (!same_d(f->fhole_xyz, c->fhole_xyz, 3 * (size_t)f->nfholes)) return "facet hole points";
-  }
-  if (f->nsegs != c->nsegments || !same_u(f->seg, c->seg, 2 * (size_t)f->nsegs)) return "segments";
-  if (!same_i(f->smarker, c->seg_marker, f->nsegs)) return "segment markers";
-  if (!same_loc(f->sloc, c->seg_line, f->nsegs)) return "segment lines";
-  if (f->nvholes != c->nholes || !same_d(f->vhole_xyz, c->hole_xyz, 3 * (size_t)f->nvholes))
-    return "volume holes";
-  if (f->nregions != c->nregions || !same_d(f->region_xyz, c->region_xyz, 3 * (size_t)f->nregions) ||
-      !same_d(f->region_attr, c->region_attr, f->nregions) ||
-      !same_d(f->region_maxvol, c->region_maxvol, f->nregions))
-    return "regions";
-  if (f->firstnumber != c->firstnumber && f->npoints) return "index base";
-  return NULL;
-}
 
 /* The PLCs after the verifier's merge rule, facet by facet as coordinates:
  * for a libcdt3 that merges repeated points itself (and drops what collapses). */

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # run.sh SECONDS [BUILD_DIR] -- builds the libFuzzer targets of the PLC readers
-# (clang, -fsanitize=fuzzer,address,undefined; -DCDT3_FUZZ=ON) in BUILD_DIR
+# (clang, -fsanitize=fuzzer,address,undefined; -DCDT3_FUZZ=ON) in BUILD_DIR,
+# each reader's own (fuzz_FMT) and the differential one (fuzz_plcdiff_FMT:
+# the verifier's reader must agree with libcdt3's, verify/fuzz),
 # (default: build-fuzz in the source tree; reused between runs) and runs each
 # target for SECONDS seconds, one after the other, seeded from seeds/FORMAT/
 # and from the team corpora files of that format when present
@@ -31,15 +33,16 @@ if [ ! -f "$bdir/CMakeCache.txt" ]; then
     >"$bdir.configure.log" 2>&1 || { cat "$bdir.configure.log"; exit 1; }
 fi
 targets=()
-for f in "${formats[@]}"; do targets+=(--target "fuzz_$f"); done
+for f in "${formats[@]}"; do targets+=(--target "fuzz_$f" --target "fuzz_plcdiff_$f"); done
 cmake --build "$bdir" -j2 "${targets[@]}" >"$bdir/fuzz-build.log" 2>&1 ||
   { tail -40 "$bdir/fuzz-build.log"; exit 1; }
 
 out="$bdir/fuzz"
 mkdir -p "$out/findings"
 total_runs=0 findings=0
-for f in "${formats[@]}"; do
-  work="$out/corpus/$f" extra="$out/corpora-seeds/$f"
+for t in "${formats[@]}" $(printf 'plcdiff_%s ' "${formats[@]}"); do
+  f=${t#plcdiff_}
+  work="$out/corpus/$t" extra="$out/corpora-seeds/$f"
   mkdir -p "$work" "$extra"
   ext=$f
   [ "$f" = medit ] && ext=mesh
@@ -51,9 +54,9 @@ for f in "${formats[@]}"; do
     node | poly | smesh) dict=(-dict="$here/dicts/tetgen.dict") ;;
     *) dict=(-dict="$here/dicts/$f.dict") ;;
   esac
-  log="$out/$f.log"
-  "$out/fuzz_$f" -max_total_time="$secs" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$out/findings/$f-" "${dict[@]}" \
+  log="$out/$t.log"
+  "$out/fuzz_$t" -max_total_time="$secs" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$out/findings/$t-" "${dict[@]}" \
     "$work" "$here/seeds/$f" "$extra" >"$log" 2>&1
   rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
@@ -61,11 +64,11 @@ for f in "${formats[@]}"; do
   total_runs=$((total_runs + runs))
   if [ $rc -ne 0 ]; then
     findings=$((findings + 1))
-    echo "fuzz_$f: FINDING after $runs runs (exit $rc); see $log and $out/findings/"
-    grep -m5 -E "ERROR|contract broken|runtime error|SUMMARY" "$log" | sed 's/^/  /'
+    echo "fuzz_$t: FINDING after $runs runs (exit $rc); see $log and $out/findings/"
+    grep -m5 -E "ERROR|contract broken|readers disagree|differ|runtime error|SUMMARY" "$log" | sed 's/^/  /'
   else
-    echo "fuzz_$f: $secs s, $runs runs, 0 findings, corpus $(ls "$work" | wc -l) inputs"
+    echo "fuzz_$t: $secs s, $runs runs, 0 findings, corpus $(ls "$work" | wc -l) inputs"
   fi
 done
-echo "fuzz total: ${#formats[@]} targets, $total_runs runs, $findings with findings"
+echo "fuzz total: $((2 * ${#formats[@]})) targets, $total_runs runs, $findings with findings"
 [ $findings -eq 0 ]
