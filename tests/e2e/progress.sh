@@ -29,23 +29,38 @@ echo "$(basename "$ex"): -v $nv lines, -vv $nvv lines"
 [ "$nvv" -gt "$nv" ] || no "-vv adds no debug lines"
 grep -q "region of" "$tmp/v" && no "-v prints debug lines"
 
-# a long run: 200,000 points
+# a long run: 400,000 points, about 2 s here (the phase lines appear once a
+# run has taken a second, so the checks of the default mode hold only for a
+# run that took longer: the summary line's time says whether this one did)
 /usr/bin/python3 -c "
 import random
 random.seed(3)
-n = 200000
+n = 400000
 print(n, 3, 0, 0)
 for i in range(n):
     print(i + 1, random.random(), random.random(), random.random())" > "$tmp/big.node"
+took() { sed -n 's/.* in \([0-9.]*\) s\r*$/\1/p' "$1" | tail -1; }
+long() { awk -v t="$(took "$1")" 'BEGIN { exit !(t != "" && t >= 1.05) }'; }
 "$bin" mesh "$tmp/big.node" -o "$tmp/b" 2> "$tmp/err"
 cat "$tmp/err"
-for p in read delaunay write; do
-  grep -q "^cdt3: $p: [0-9.]* s" "$tmp/err" || no "a long run has no '$p: T s' line"
-done
+[ -n "$(took "$tmp/err")" ] || no "a long run: no summary line with its time"
+if long "$tmp/err"; then
+  for p in read delaunay write; do
+    grep -q "^cdt3: $p: [0-9.]* s" "$tmp/err" || no "a long run has no '$p: T s' line"
+  done
+else
+  echo "NOTE: the long run took $(took "$tmp/err") s, under a second: its phase lines are not checked"
+fi
 grep -q $'\r' "$tmp/err" && no "progress line written into a pipe"
+# on a terminal: with -v the progress line shows from the start, so it must
+# show during the Delaunay phase whatever the machine's speed
+script -qec "$bin mesh $tmp/big.node -o $tmp/b -v" /dev/null > "$tmp/tty" 2>&1
+grep -q $'\r\e\\[Kcdt3: delaunay *[0-9]*%' "$tmp/tty" || { no "-v: no progress line on a terminal"; cat -v "$tmp/tty" | head -5; }
+grep -q "cdt3: delaunay: [0-9.]* s" "$tmp/tty" || no "terminal -v: no phase line"
 script -qec "$bin mesh $tmp/big.node -o $tmp/b" /dev/null > "$tmp/tty" 2>&1
-grep -q $'\r\e\\[Kcdt3: delaunay *[0-9]*%' "$tmp/tty" || { no "no progress line on a terminal"; cat -v "$tmp/tty" | head -5; }
-grep -q "cdt3: delaunay: [0-9.]* s" "$tmp/tty" || no "terminal: no phase line"
+if long "$tmp/tty"; then
+  grep -q "cdt3: delaunay: [0-9.]* s" "$tmp/tty" || no "terminal: no phase line"
+fi
 
 # cancellation
 rm -f "$tmp/b".*
