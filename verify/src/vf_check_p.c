@@ -54,6 +54,7 @@ typedef struct pviol {
   int kind;
   uint32_t a, b;    /* the two elements (numbers, see elem_name) */
   uint32_t x[4];    /* points of the contact, for the message */
+  uint64_t count;   /* violations recorded (the one kept is the first by before()) */
 } pviol;
 
 typedef struct pctx {
@@ -112,6 +113,8 @@ static void record(pviol *v, int kind, uint32_t a, uint32_t b, const uint32_t *x
   w.a = a;
   w.b = b;
   for (int i = 0; i < 4; i++) w.x[i] = i < nx ? x[i] : VF_NONE;
+  w.count = v->count + 1;
+  v->count++;
   if (before(&w, v)) *v = w;
 }
 
@@ -1159,7 +1162,7 @@ int vf_check_p(vf_state *st) {
   memset(&c, 0, sizeof c);
   c.st = st;
   c.p = p;
-  pviol bad = {UINT64_MAX, 0, 0, 0, {VF_NONE, VF_NONE, VF_NONE, VF_NONE}};
+  pviol bad = {UINT64_MAX, 0, 0, 0, {VF_NONE, VF_NONE, VF_NONE, VF_NONE}, 0};
   int rc = -1;
   if (facet_triangles(&c, &st->num, &bad)) goto out;
   if (make_items(&c)) goto out;
@@ -1193,15 +1196,21 @@ int vf_check_p(vf_state *st) {
       T.v[k].key = UINT64_MAX;
     }
     if (T.npairs) vf_par_for(chunks, T.npairs, run_chunk, &T);
+    uint64_t nv = best.count;
     for (int k = 0; k < chunks; k++) {
       vf_num_merge(&st->num, &T.nm[k]);
       vf_num_clear(&T.nm[k]);
       ntest += T.ntest[k];
+      nv += T.v[k].count;
       if (before(&T.v[k], &best)) best = T.v[k];
     }
+    best.count = nv;
   }
   vf_u32v_free(&tp);
-  if (best.key != UINT64_MAX) report(&c, &best, r);
+  if (best.key != UINT64_MAX) {
+    report(&c, &best, r);
+    r->nfail = best.count; /* every contact found (pairs of triangles, elements) */
+  }
   vf_info(r, "facets=%u triangles=%u segments=%u points=%u loose_segments=%llu loose_points=%llu "
              "pairs_tested=%llu",
           p->nfacets, c.ntri, p->nsegs, p->npoints - p->ndup, (unsigned long long)c.nloose_seg,

@@ -343,6 +343,33 @@ case_ zero_area_t_junction.off "OFF
 " 3 "INVALID PLC: point 4 \(${F}zero_area_t_junction.off:7\) lies in facet 0 \(${F}zero_area_t_junction.off:8\)" \
    "zero_area_facets=1"
 
+# many violations: the one reported and the counts do not depend on --threads
+{
+  echo OFF
+  echo "1200 400 0"
+  for i in $(seq 0 199); do
+    x=$((i * 3))
+    printf '%d 0 0\n%d 0 0\n%d 2 0\n' $x $((x + 2)) $x         # in z = 0
+    printf '%d.5 0.5 -1\n%d.5 0.5 1\n%d.5 0.5 0\n' $x $x $((x + 1)) # through it
+  done
+  for i in $(seq 0 199); do
+    v=$((i * 6))
+    printf '3 %d %d %d\n3 %d %d %d\n' $v $((v + 1)) $((v + 2)) $((v + 3)) $((v + 4)) $((v + 5))
+  done
+} >"$W/many.off"
+"$V" --plc "$W/many.off" --plc-only --threads 1 >"$W/t1" 2>&1
+r1=$?
+"$V" --plc "$W/many.off" --plc-only --threads 2 >"$W/t2" 2>&1
+r2=$?
+if [ $r1 = 3 ] && [ $r2 = 3 ] && cmp -s "$W/t1" "$W/t2" && grep -q "^P FAIL 200 violations; first: INVALID PLC: facet [01] " "$W/t1"; then
+  pass=$((pass + 1))
+else
+  fails=$((fails + 1))
+  echo "FAIL: --threads 1 and 2 differ or miss the 200 crossings (exit $r1, $r2):"
+  diff "$W/t1" "$W/t2" | head -5
+  head -3 "$W/t1"
+fi
+
 # a whole run on an invalid PLC: no certificate, exit 3
 printf '4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n' >"$W/tet.node"
 printf '1 4 0\n1 1 2 3 4\n' >"$W/tet.ele"
