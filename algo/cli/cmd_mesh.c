@@ -17,6 +17,18 @@ static const char usage[] =
     "                      baseline (classic)\n"
     "  --merge-tol T       merge adjacent facets coplanar within relative tolerance T\n"
     "                      (default 1e-8)\n"
+    "  --merge-angle A     also merge two adjacent triangles whose dihedral angle is\n"
+    "                      within A degrees of flat (default 0.1, TetGen -p's rule;\n"
+    "                      0: off). Either rule only joins a group whose vertices stay\n"
+    "                      within max(T, sin A) x its size of one plane, so a chain\n"
+    "                      of nearly flat pairs never drifts into a curved facet. Why\n"
+    "                      0.1: on 167 corpus and fetched models it certifies the same\n"
+    "                      140 as --merge-angle 0 and needs 6,555 Steiner points\n"
+    "                      instead of 17,563 (CAD triangle fans in float STL are not\n"
+    "                      coplanar within 1e-8; their segments are not Delaunay\n"
+    "                      edges), none more on any model; 0.5 saves another 11% but\n"
+    "                      drops creases TetGen keeps. cdt3-verify needs the same\n"
+    "                      --merge-tol and --merge-angle (its defaults are these)\n"
     "  --no-merge          never merge facets\n"
     "  --seed S            seed of every random choice (default 1); same input, options\n"
     "                      and seed give bit-identical output\n"
@@ -103,6 +115,10 @@ int cli_mesh(int argc, char **argv) {
     } else if (!strcmp(a, "--merge-tol")) {
       if (cli_parse_double(v, &opt.merge_tol) || opt.merge_tol < 0)
         return cli_fail(CDT3_EUSAGE, "--merge-tol takes a number >= 0");
+      opt.merge = 1, i++;
+    } else if (!strcmp(a, "--merge-angle")) {
+      if (cli_parse_double(v, &opt.merge_angle) || !(opt.merge_angle >= 0 && opt.merge_angle < 90))
+        return cli_fail(CDT3_EUSAGE, "--merge-angle takes degrees from 0 (off) to below 90");
       opt.merge = 1, i++;
     } else if (!strcmp(a, "--no-merge")) {
       opt.merge = 0;

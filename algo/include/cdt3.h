@@ -103,6 +103,9 @@ typedef struct cdt3_options {
   int threads;           /* threads the library may use; results do not depend on it; default 1 */
   cdt3_progress_fn progress; /* progress and cancellation (above); default NULL: none */
   void *progress_ud;         /* passed to progress */
+  double merge_angle;    /* degrees: also merge two triangular facets whose dihedral angle at their
+                            common segment is within this of flat (TetGen's rule); 0 = off;
+                            default 0.1 (cdt3 mesh --help says why) */
 } cdt3_options;
 
 void cdt3_options_default(cdt3_options *opt);

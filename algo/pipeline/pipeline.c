@@ -19,6 +19,7 @@ void cdt3_options_default(cdt3_options *opt) {
   opt->max_steiner = 0;
   opt->keep_hull = 0;
   opt->threads = 1;
+  opt->merge_angle = 0.1;
 }
 
 static void stats_finish(cdt3_ctx *ctx, cdt3_stats *st, double t0) {

@@ -147,8 +147,9 @@ static double line_dev(const cdt3_plc *plc, const uint32_t *rep, uint32_t f) {
 }
 
 /* The coplanarity test of F u G; returns 1 to merge and the relative
- * deviation; *thin: bit 0 (1) when F, bit 1 (2) when G is thin at the scale
- * of this test (line deviations lf, lg; then 0 is returned). */
+ * deviation (*rel, also when 0 is returned, unless thin); *thin: bit 0 (1)
+ * when F, bit 1 (2) when G is thin at the scale of this test (line
+ * deviations lf, lg; then 0 is returned). */
 static int coplanar_pair(const cdt3_plc *plc, const uint32_t *rep, const double *normals, uint32_t f,
                          uint32_t g, double lf, double lg, double tol, uint32_t *stamp, uint32_t mark,
                          uint32_t *vs, double *rel, int *thin) {
@@ -159,6 +160,7 @@ static int coplanar_pair(const cdt3_plc *plc, const uint32_t *rep, const double 
   double s = dot3(nf, ng) < 0 ? -1 : 1;
   double n[3] = {nf[0] + s * ng[0], nf[1] + s * ng[1], nf[2] + s * ng[2]};
   double len = sqrt(dot3(n, n));
+  *rel = INFINITY;
   if (!(len > 0) || !isfinite(len)) return 0;
   double c[3] = {0, 0, 0}, lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   for (uint32_t i = 0; i < nv; i++) {
@@ -188,6 +190,131 @@ static int coplanar_pair(const cdt3_plc *plc, const uint32_t *rep, const double 
   return dev <= tol * L * (1 - MERGE_MARGIN);
 }
 
+/* A facet of one polygon of 3 vertices (the angle rule's facets: their side
+ * of a segment is their polygon's, as cdt3-verify takes it, and the exact
+ * merge audit checks every triangle member for folds). */
+static int triangle_facet(const cdt3_plc *plc, uint32_t f) {
+  return plc->facet_poly[f + 1] - plc->facet_poly[f] == 1 && plc_poly_nverts(plc, plc->facet_poly[f]) == 3;
+}
+
+/* The dihedral angle's deviation from flat, in radians, of two facets at
+ * their common segment, from their sides sf, sg there (edge_side: the
+ * directions into the facets); INFINITY when undefined. */
+static double flat_dev(const double *sf, const double *sg) {
+  double c[3] = {sf[1] * sg[2] - sf[2] * sg[1], sf[2] * sg[0] - sf[0] * sg[2], sf[0] * sg[1] - sf[1] * sg[0]};
+  double x = -dot3(sf, sg), y = sqrt(dot3(c, c));
+  if (!(x > 0) || !isfinite(y)) return INFINITY;
+  return atan2(y, x);
+}
+
+/* ------------------------------------------------------------ groups */
+
+/* A merged group while the decision runs (stored at its root): the sum N of
+ * its members' normals (each signed to agree with N), the sum S of its
+ * members' vertices (a vertex counted once per member holding it) over k
+ * such vertices, its bounding box, its members as a list (next), and a
+ * bound dev on the distance of its vertices from the plane through S / k
+ * with normal N / |N| (plane_c, plane_n: that plane when dev was found). */
+typedef struct grp {
+  double N[3], S[3], lo[3], hi[3], plane_c[3], plane_n[3], dev;
+  uint32_t k, next, last;
+} grp;
+
+static double box_diag(const double *lo, const double *hi) {
+  double d[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+  return sqrt(dot3(d, d));
+}
+
+/* Largest distance of group r's vertices (its members' polygons) from the
+ * plane (c, unit n). */
+static double group_dev(const cdt3_plc *plc, const uint32_t *rep, const grp *G, uint32_t r, const double *c,
+                        const double *n) {
+  double dev = 0;
+  for (uint32_t f = r; f != PLC_NONE; f = G[f].next)
+    for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++)
+      for (uint32_t i = 0; i < plc_poly_nverts(plc, p); i++) {
+        const double *x = plc->xyz + 3 * (size_t)rep[plc_poly_verts(plc, p)[i]];
+        double q[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+        double e = fabs(dot3(q, n));
+        if (e > dev) dev = e;
+      }
+  return dev;
+}
+
+/* Joins groups a and b (roots) when their union keeps every vertex within
+ * D * L of its plane (L the union's bounding-box diagonal); returns 1 when
+ * joined. The larger group's vertices are re-measured only when the bound
+ * carried from its old plane (dev + L_a |n - n_a| + |(c_a - c) . n|) does not
+ * already show it; the smaller one's always are. */
+static int group_join(const cdt3_plc *plc, const uint32_t *rep, grp *G, uint32_t *parent, uint32_t a,
+                      uint32_t b, double D) {
+  if (G[a].k < G[b].k) {
+    uint32_t t = a;
+    a = b, b = t;
+  }
+  grp *A = &G[a], *B = &G[b];
+  double s = dot3(A->N, B->N) < 0 ? -1 : 1, N[3], S[3], lo[3], hi[3], c[3], n[3];
+  uint32_t k = A->k + B->k;
+  for (int d = 0; d < 3; d++) {
+    N[d] = A->N[d] + s * B->N[d];
+    S[d] = A->S[d] + B->S[d];
+    lo[d] = A->lo[d] < B->lo[d] ? A->lo[d] : B->lo[d];
+    hi[d] = A->hi[d] > B->hi[d] ? A->hi[d] : B->hi[d];
+    c[d] = S[d] / k;
+  }
+  double len = sqrt(dot3(N, N));
+  if (!(len > 0) || !isfinite(len)) return 0;
+  for (int d = 0; d < 3; d++) n[d] = N[d] / len;
+  double lim = D * box_diag(lo, hi) * (1 - MERGE_MARGIN);
+  double dn[3] = {n[0] - A->plane_n[0], n[1] - A->plane_n[1], n[2] - A->plane_n[2]};
+  double dc[3] = {A->plane_c[0] - c[0], A->plane_c[1] - c[1], A->plane_c[2] - c[2]};
+  double da = A->dev + box_diag(A->lo, A->hi) * sqrt(dot3(dn, dn)) + fabs(dot3(dc, n));
+  if (!(da <= lim)) da = group_dev(plc, rep, G, a, c, n);
+  if (!(da <= lim)) return 0;
+  double db = group_dev(plc, rep, G, b, c, n);
+  if (!(db <= lim)) return 0;
+  memcpy(A->N, N, sizeof N);
+  memcpy(A->S, S, sizeof S);
+  memcpy(A->lo, lo, sizeof lo);
+  memcpy(A->hi, hi, sizeof hi);
+  memcpy(A->plane_c, c, sizeof c);
+  memcpy(A->plane_n, n, sizeof n);
+  A->dev = da > db ? da : db;
+  A->k = k;
+  G[A->last].next = b; /* b's members follow a's */
+  A->last = B->last;
+  parent[b] = a;
+  return 1;
+}
+
+/* A merge candidate: segment s between input facets f < g, with the pair's
+ * relative deviation rel and dihedral deviation from flat ang (radians). */
+typedef struct mpair {
+  uint32_t f, g, s0, s1; /* candidates c[s0..s1) */
+  double rel, ang;
+  int by_angle; /* passes only by the angle rule */
+} mpair;
+
+static int mpair_cmp(const void *pa, const void *pb) {
+  const mpair *a = pa, *b = pb; /* flattest first, then by facets: deterministic */
+  double ka = a->rel < a->ang ? a->rel : a->ang, kb = b->rel < b->ang ? b->rel : b->ang;
+  if (ka != kb) return ka < kb ? -1 : 1;
+  if (a->f != b->f) return a->f < b->f ? -1 : 1;
+  return a->g < b->g ? -1 : a->g > b->g;
+}
+
+/* sin (the decision's parameter list names the segment-facet lists sin). */
+static double sine(double x) { return sin(x); }
+
+static int merge_candidate(const cdt3_plc *plc, uint32_t s, const uint8_t *flags, const uint32_t *sin_start,
+                           const uint32_t *sin, const uint8_t *keep) {
+  if (sin_start[s + 1] - sin_start[s] != 2 || (flags[s] & (PLC_SEG_EXPLICIT | PLC_SEG_LINE))) return 0;
+  uint32_t f = sin[sin_start[s]], g = sin[sin_start[s] + 1];
+  if (plc->facet_marker[f] != plc->facet_marker[g]) return 0;
+  if (plc->facet_hole[f + 1] != plc->facet_hole[f] || plc->facet_hole[g + 1] != plc->facet_hole[g]) return 0;
+  return !(keep && (keep[f] || keep[g]));
+}
+
 cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nseg,
                              const uint32_t *ab, const uint8_t *flags, const uint32_t *sin_start,
                              const uint32_t *sin, const uint8_t *keep, uint8_t *removed,
@@ -196,62 +323,44 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
   const cdt3_plc *plc = pp->plc;
   uint32_t nf = plc->nfacets;
   for (uint32_t f = 0; f < nf; f++) group[f] = f;
-  pp->segs_removed = 0;
-  pp->merge_max_dev = 0;
+  pp->segs_removed = pp->segs_removed_angle = pp->merge_refused = 0;
+  pp->merge_max_dev = pp->merge_max_angle = 0;
   pp->merge_thin = 0;
   if (!opt->merge) return CDT3_OK;
+  double theta = opt->merge_angle > 0 ? opt->merge_angle * (3.14159265358979323846 / 180) : 0;
+  /* The group bound: D * L (see prep.h). */
+  double D = opt->merge_tol > sine(theta) ? opt->merge_tol : sine(theta);
   size_t nc = 0;
-  for (uint32_t s = 0; s < nseg; s++) {
-    if (sin_start[s + 1] - sin_start[s] != 2 || (flags[s] & (PLC_SEG_EXPLICIT | PLC_SEG_LINE)))
-      continue;
-    uint32_t f = sin[sin_start[s]], g = sin[sin_start[s] + 1];
-    if (plc->facet_marker[f] != plc->facet_marker[g]) continue;
-    if (plc->facet_hole[f + 1] != plc->facet_hole[f] || plc->facet_hole[g + 1] != plc->facet_hole[g])
-      continue;
-    if (keep && (keep[f] || keep[g])) continue;
-    nc++;
-  }
+  for (uint32_t s = 0; s < nseg; s++) nc += merge_candidate(plc, s, flags, sin_start, sin, keep);
   if (!nc) return CDT3_OK;
   cand *c = core_malloc(ctx, nc * sizeof *c);
+  mpair *mp = core_malloc(ctx, nc * sizeof *mp);
   double *normals = core_malloc(ctx, (size_t)nf * 3 * sizeof(double));
   uint32_t *stamp = core_calloc(ctx, pp->npoints ? pp->npoints : 1, sizeof(uint32_t));
+  uint8_t *have_normal = core_calloc(ctx, nf, 1); /* bit 0 normal, bit 1 line deviation known, bit 2 thin */
+  double *ldev = core_malloc(ctx, (size_t)nf * sizeof(double));
+  grp *G = core_malloc(ctx, (size_t)nf * sizeof *G);
   uint32_t maxv = 0;
   for (uint32_t f = 0; f < nf; f++) {
     uint32_t k = plc->poly_vert[plc->facet_poly[f + 1]] - plc->poly_vert[plc->facet_poly[f]];
     if (k > maxv) maxv = k;
   }
   uint32_t *vs = core_malloc(ctx, (2 * (size_t)maxv + 1) * sizeof(uint32_t));
-  if (!c || !normals || !stamp || !vs) {
-    core_free(ctx, c);
-    core_free(ctx, normals);
-    core_free(ctx, stamp);
-    core_free(ctx, vs);
-    return CDT3_ELIMIT;
+  cdt3_status st = CDT3_OK;
+  if (!c || !mp || !normals || !stamp || !have_normal || !ldev || !G || !vs) {
+    st = CDT3_ELIMIT;
+    goto done;
   }
   nc = 0;
   for (uint32_t s = 0; s < nseg; s++) {
-    if (sin_start[s + 1] - sin_start[s] != 2 || (flags[s] & (PLC_SEG_EXPLICIT | PLC_SEG_LINE)))
-      continue;
-    uint32_t f = sin[sin_start[s]], g = sin[sin_start[s] + 1];
-    if (plc->facet_marker[f] != plc->facet_marker[g]) continue;
-    if (plc->facet_hole[f + 1] != plc->facet_hole[f] || plc->facet_hole[g + 1] != plc->facet_hole[g])
-      continue;
-    if (keep && (keep[f] || keep[g])) continue;
-    c[nc].f = f, c[nc].g = g, c[nc].s = s;
+    if (!merge_candidate(plc, s, flags, sin_start, sin, keep)) continue;
+    c[nc].f = sin[sin_start[s]], c[nc].g = sin[sin_start[s] + 1], c[nc].s = s;
     nc++;
   }
   qsort(c, nc, sizeof *c, cand_cmp);
-  uint8_t *have_normal = core_calloc(ctx, nf, 1); /* bit 0 normal, bit 1 line deviation known, bit 2 thin */
-  double *ldev = core_malloc(ctx, (size_t)nf * sizeof(double));
-  if (!have_normal || !ldev) {
-    core_free(ctx, have_normal);
-    core_free(ctx, ldev);
-    core_free(ctx, c);
-    core_free(ctx, normals);
-    core_free(ctx, stamp);
-    core_free(ctx, vs);
-    return CDT3_ELIMIT;
-  }
+  /* The pairs that pass a pair rule: the coplanarity test, or (both facets
+   * triangles) the dihedral angle within merge_angle of flat. */
+  size_t np = 0;
   uint32_t mark = 0;
   for (size_t i = 0; i < nc;) {
     size_t e = i + 1;
@@ -263,7 +372,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
       if (!(have_normal[h] & 1)) facet_normal(plc, pp->rep, h, normals + 3 * (size_t)h), have_normal[h] |= 1;
       if (!(have_normal[h] & 2)) ldev[h] = line_dev(plc, pp->rep, h), have_normal[h] |= 2;
     }
-    double rel = 0, sf[3], sg[3];
+    double rel = INFINITY, sf[3], sg[3];
     int thin = 0;
     /* Merged facets must meet from opposite sides of their common segment:
      * two on the same side overlap (a doubled or folded-back triangle), and
@@ -271,29 +380,87 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     const uint32_t *sab = ab + 2 * (size_t)c[i].s;
     edge_side(plc, pp->rep, f, sab[0], sab[1], sf);
     edge_side(plc, pp->rep, g, sab[0], sab[1], sg);
-    int merge = dot3(sf, sg) < 0 && coplanar_pair(plc, pp->rep, normals, f, g, ldev[f], ldev[g], opt->merge_tol,
-                                                  stamp, ++mark, vs, &rel, &thin);
+    int opposite = dot3(sf, sg) < 0;
+    int by_tol = opposite && coplanar_pair(plc, pp->rep, normals, f, g, ldev[f], ldev[g], opt->merge_tol,
+                                           stamp, ++mark, vs, &rel, &thin);
     for (int k = 0; k < 2; k++)
       if (thin >> k & 1) have_normal[fg[k]] |= 4;
-    if (merge) {
-      for (size_t k = i; k < e; k++) removed[c[k].s] = 1;
-      pp->segs_removed += (uint32_t)(e - i);
-      if (rel > pp->merge_max_dev) pp->merge_max_dev = rel;
-      uint32_t rf = uf_find(group, f), rg = uf_find(group, g);
-      if (rf < rg)
-        group[rg] = rf;
-      else if (rg < rf)
-        group[rf] = rg;
+    double ang = INFINITY;
+    if (theta > 0 && opposite && !thin && triangle_facet(plc, f) && triangle_facet(plc, g)) {
+      /* Within MERGE_MARGIN of the bound (and 1e-9 radians: the rounding
+       * of the sides) the exact criterion of cdt3-verify could disagree:
+       * not merged by this rule. */
+      ang = flat_dev(sf, sg);
+      if (!(ang + 1e-9 <= theta * (1 - MERGE_MARGIN))) ang = INFINITY;
+    }
+    if (by_tol || ang < INFINITY) {
+      mp[np].f = f, mp[np].g = g, mp[np].s0 = (uint32_t)i, mp[np].s1 = (uint32_t)e;
+      mp[np].rel = by_tol ? rel : INFINITY, mp[np].ang = ang, mp[np].by_angle = !by_tol;
+      np++;
     }
     i = e;
   }
-  for (uint32_t f = 0; f < nf; f++) group[f] = uf_find(group, f);
+  /* Groups, flattest pairs first; a pair whose union would leave the group
+   * bound is not merged (group_join). */
+  for (uint32_t f = 0; f < nf; f++) {
+    grp *q = &G[f];
+    memset(q, 0, sizeof *q);
+    q->next = PLC_NONE, q->last = f;
+    if (!(have_normal[f] & 1)) continue; /* never a candidate: never joined */
+    memcpy(q->N, normals + 3 * (size_t)f, sizeof q->N);
+    double len = sqrt(dot3(q->N, q->N));
+    int first = 1;
+    for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++)
+      for (uint32_t k = 0; k < plc_poly_nverts(plc, p); k++) {
+        const double *x = plc->xyz + 3 * (size_t)pp->rep[plc_poly_verts(plc, p)[k]];
+        for (int d = 0; d < 3; d++) {
+          q->S[d] += x[d];
+          if (first || x[d] < q->lo[d]) q->lo[d] = x[d];
+          if (first || x[d] > q->hi[d]) q->hi[d] = x[d];
+        }
+        q->k++, first = 0;
+      }
+    for (int d = 0; d < 3; d++) {
+      q->plane_c[d] = q->k ? q->S[d] / q->k : 0;
+      q->plane_n[d] = len > 0 ? q->N[d] / len : 0;
+    }
+    /* dev: from the facet's own plane (exact for a triangle up to rounding) */
+    q->dev = len > 0 ? group_dev(plc, pp->rep, G, f, q->plane_c, q->plane_n) : INFINITY;
+  }
+  qsort(mp, np, sizeof *mp, mpair_cmp);
+  for (size_t i = 0; i < np; i++) {
+    uint32_t rf = uf_find(group, mp[i].f), rg = uf_find(group, mp[i].g);
+    if (rf != rg && !group_join(plc, pp->rep, G, group, rf, rg, D)) {
+      pp->merge_refused++;
+      continue;
+    }
+    for (uint32_t k = mp[i].s0; k < mp[i].s1; k++) removed[c[k].s] = 1;
+    pp->segs_removed += mp[i].s1 - mp[i].s0;
+    if (mp[i].by_angle) {
+      pp->segs_removed_angle += mp[i].s1 - mp[i].s0;
+      if (mp[i].ang > pp->merge_max_angle) pp->merge_max_angle = mp[i].ang;
+    } else if (mp[i].rel > pp->merge_max_dev) {
+      pp->merge_max_dev = mp[i].rel;
+    }
+  }
+  pp->merge_max_angle *= 180 / 3.14159265358979323846;
+  /* Groups are numbered by their lowest input facet. */
+  for (uint32_t f = 0; f < nf; f++) G[f].last = uf_find(group, f);
+  for (uint32_t f = 0; f < nf; f++) G[f].next = PLC_NONE;
+  for (uint32_t f = 0; f < nf; f++) {
+    uint32_t r = G[f].last;
+    if (G[r].next == PLC_NONE || f < G[r].next) G[r].next = f;
+  }
+  for (uint32_t f = 0; f < nf; f++) group[f] = G[G[f].last].next;
   for (uint32_t f = 0; f < nf; f++) pp->merge_thin += (have_normal[f] & 4) != 0;
-  core_free(ctx, have_normal);
-  core_free(ctx, ldev);
-  core_free(ctx, c);
-  core_free(ctx, normals);
-  core_free(ctx, stamp);
+done:
   core_free(ctx, vs);
-  return CDT3_OK;
+  core_free(ctx, G);
+  core_free(ctx, ldev);
+  core_free(ctx, have_normal);
+  core_free(ctx, stamp);
+  core_free(ctx, normals);
+  core_free(ctx, mp);
+  core_free(ctx, c);
+  return st;
 }

@@ -673,6 +673,11 @@ cdt3_status plc_prep_build_keep(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
     core_event_add(ctx, "plc.facets_merged_groups", groups);
     core_event_set(ctx, "plc.merge_max_dev_e15", (uint64_t)llround(pp->merge_max_dev * 1e15));
   }
+  if (pp->segs_removed_angle) {
+    core_event_add(ctx, "plc.segments_removed_angle", pp->segs_removed_angle);
+    core_event_set(ctx, "plc.merge_angle_max_dev_e9", (uint64_t)llround(pp->merge_max_angle * 1e9));
+  }
+  if (pp->merge_refused) core_event_add(ctx, "plc.merge_group_refused", pp->merge_refused);
   if (pp->merge_unsafe) core_event_add(ctx, "plc.merge_unsafe_facets", pp->merge_unsafe);
   if (pp->merge_thin) core_event_add(ctx, "plc.merge_thin_facets", pp->merge_thin);
   *out = pp;

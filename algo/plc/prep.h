@@ -29,26 +29,44 @@
  *             area: they add segments (flag PLC_SEG_LINE, never removed) and
  *             vertices but no facet (in_fct[f] = PLC_NONE).
  *
- * Facet merging (the project's one definition; cdt3-verify uses the same). A
- * segment s is removed when it is not explicit, lies on exactly two input
- * facets F != G, both have area, no hole points, equal markers, neither is
- * thin (all its vertices within T * its bounding-box diagonal of one line,
- * the line through a diameter found in two farthest-vertex steps: a sliver
- * is within T of every plane through that line), F and G lie
- * on opposite sides of s (else they overlap: left to the facet checks), and
- * F u G is coplanar within T = merge_tol: with V the distinct vertices of F then of G
- * (polygon order), c their centroid (sum / |V|), L the diagonal of their
- * bounding box, nF (nG) the sum of F's (G's) polygon Newell normals, each
- * polygon's sign chosen to agree (dot >= 0) with the facet's first polygon of
- * largest norm, and n = nF + nG (nG negated when nF.nG < 0):
- *     max over v in V of |(v - c) . n| / |n|  <=  T * L.
+ * Facet merging (the project's definition; cdt3-verify accepts every segment
+ * it removes, by the same pair rules). A segment s is a merge candidate when
+ * it is not explicit, lies on exactly two input facets F != G, both have
+ * area, no hole points, equal markers, and F and G lie on opposite sides of s
+ * (else they overlap: left to the facet checks). A candidate passes a pair
+ * rule when
+ *   (coplanarity, --merge-tol T) neither facet is thin (all its vertices
+ *     within 2 T * L of one line, the line through a diameter found in two
+ *     farthest-vertex steps: a sliver is within T of every plane through that
+ *     line) and F u G is coplanar within T: with V the distinct vertices of F
+ *     then of G (polygon order), c their centroid (sum / |V|), L the diagonal
+ *     of their bounding box, nF (nG) the sum of F's (G's) polygon Newell
+ *     normals, each polygon's sign chosen to agree (dot >= 0) with the
+ *     facet's first polygon of largest norm, and n = nF + nG (nG negated when
+ *     nF.nG < 0):   max over v in V of |(v - c) . n| / |n|  <=  T * L;
+ *   or (dihedral angle, --merge-angle A > 0, TetGen's rule) F and G are
+ *     triangles, neither is thin, and the angle between the directions
+ *     into F and into G at s (uF = nF x (b - a) for the edge a -> b as F's
+ *     polygon runs, likewise uG) is within A of 180 degrees (triangles only:
+ *     the exact audit checks every triangle member of a group for folds).
  * Newell normal of polygon v0..vk-1, on coordinates relative to v0:
  *     n = sum_i (v_i - v0) x (v_{i+1} - v0), indices mod k (double arithmetic
- *     in this order). Merged facets are the connected groups of input facets
- * over removed segments. Facets with hole points are never merged (a hole of
- * one member could be filled by another). Facets the exact audit finds unsafe
- * (plc_merge_audit: folds and foreign segments in a group's projection) are
- * then kept out of merging, and the decision is made again without them. */
+ *     in this order). Both tests run in floating point and refuse pairs within
+ * a relative margin of 1e-3 of their bound, where cdt3-verify's exact
+ * evaluation could disagree. Groups: the pairs that pass are taken flattest
+ * first (smaller of the relative deviation and the angle, then by facet ids)
+ * and join their facets' groups only when the union stays within the group
+ * bound: every vertex of the group within D * L of the plane through the
+ * mean of its members' vertices with normal the sum of its members' normals
+ * (L the group's bounding-box diagonal, D = max(T, sin A)); a chain of
+ * pairs each within the pair rules can so never drift into a curved facet.
+ * A candidate between two facets already in one group is removed when its
+ * pair passes. Merged facets are the groups; group ids are the lowest input
+ * facet of each group. Facets with hole points are never merged (a hole of
+ * one member could be filled by another). Facets the exact audit finds
+ * unsafe (plc_merge_audit: folds and foreign segments in a group's
+ * projection) are then kept out of merging, and the decision is made again
+ * without them. */
 #ifndef CDT3_PREP_H
 #define CDT3_PREP_H
 
@@ -106,7 +124,10 @@ typedef struct plc_prep {
   uint32_t nsegs_derived;  /* segments before merging */
   uint32_t segs_removed;   /* by merging */
   uint32_t facets_grouped; /* input facets that ended up in a group of >= 2 */
-  double merge_max_dev;    /* largest dev / L among merged pairs (0 when none) */
+  double merge_max_dev;    /* largest dev / L among pairs merged by the coplanarity test (0 when none) */
+  uint32_t segs_removed_angle; /* of segs_removed: by the angle rule only */
+  double merge_max_angle;  /* largest deviation from flat (degrees) among pairs merged by the angle rule only */
+  uint32_t merge_refused;  /* pairs that passed a pair rule but whose union would leave the group bound */
   uint32_t merge_unsafe;   /* input facets kept out of merging by plc_merge_audit */
   uint8_t *unsafe;         /* plc->nfacets: input facets whose merging plc_check_facets
                               (or a merged facet's triangulation) found unsafe; written

@@ -372,7 +372,7 @@ def _stats_dict(st):
     }
 
 
-def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1e-8, merge=True,
+def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1e-8, merge_angle=0.1, merge=True,
                    keep_hull=False, algo="new", seed=1, max_steiner=0, segments=None,
                    facet_markers=None, point_markers=None, log=None, progress=None):
     """The constrained Delaunay tetrahedralization of a PLC.
@@ -385,8 +385,9 @@ def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1
     holes: volume hole points (h, 3). regions: (x, y, z, attribute) or
       (x, y, z, attribute, max_volume) rows; max_volume is ignored with a
       warning (cdt3 does no quality refinement).
-    merge_tol: relative tolerance for merging adjacent nearly-coplanar facets
-      (merge=False never merges). keep_hull: keep the CDT of the convex hull
+    merge_tol: relative tolerance for merging adjacent nearly-coplanar facets;
+      merge_angle: also merge two adjacent triangles within this many degrees
+      of flat (TetGen's rule; 0: off) (merge=False never merges). keep_hull: keep the CDT of the convex hull
       (no carving). algo: "new" (Si 2008) or "classic" (the TetGen 1.4.2
       baseline). seed: every random choice. max_steiner: LimitError beyond
       this many Steiner points (0: no limit). log(level, line): receives the
@@ -409,9 +410,12 @@ def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1
         raise UsageError("cdt3: algo must be 'new' or 'classic', not %r" % (algo,))
     if merge_tol < 0 or seed < 0 or max_steiner < 0:
         raise UsageError("cdt3: merge_tol, seed and max_steiner must be >= 0")
+    if not 0 <= merge_angle < 90:
+        raise UsageError("cdt3: merge_angle must be in degrees from 0 to below 90")
     opt = C.Options()
     C.options_default(ctypes.byref(opt))
     opt.algo, opt.merge, opt.merge_tol = algos[algo], 1 if merge else 0, float(merge_tol)
+    opt.merge_angle = float(merge_angle)
     opt.seed, opt.max_steiner, opt.keep_hull = int(seed), int(max_steiner), 1 if keep_hull else 0
     callback_error = []
     if progress is not None:
@@ -436,7 +440,7 @@ def tetrahedralize(points, facets=None, holes=None, regions=None, *, merge_tol=1
         ctx.check(status)
     finally:
         ctx.log = saved
-    options = {"merge_tol": merge_tol, "merge": merge, "keep_hull": keep_hull, "algo": algo,
+    options = {"merge_tol": merge_tol, "merge_angle": merge_angle, "merge": merge, "keep_hull": keep_hull, "algo": algo,
                "seed": seed, "max_steiner": max_steiner}
     return Mesh(ctx, out.value, plc, options, stats)
 
@@ -479,15 +483,15 @@ def verifier_path():
     return shutil.which("cdt3-verify")
 
 
-def verify(plc, mesh, *, hull=None, merge_tol=None, threads=None, timeout=None):
+def verify(plc, mesh, *, hull=None, merge_tol=None, merge_angle=None, threads=None, timeout=None):
     """Certifies with exact arithmetic that mesh is a CDT of plc, by running
     cdt3-verify on files in a temporary folder.
 
     plc: a cdt3.PLC or the path of a PLC file. mesh: a cdt3.Mesh (written with
     the mesher's claims) or the prefix of TetGen mesh files (PREFIX.node/.ele
     [/.face/.edge], any mesher's). hull: the mesh is the CDT of the convex hull
-    (default: what the Mesh's run did). merge_tol: the facet-merge tolerance
-    (default: the Mesh's, else 1e-8). Returns a cdt3.Certificate (False when a
+    (default: what the Mesh's run did). merge_tol, merge_angle: the
+    facet-merge rules (default: the Mesh's, else 1e-8 and 0.1). Returns a cdt3.Certificate (False when a
     check failed); raises cdt3.Error when the verifier cannot run."""
     exe = verifier_path()
     if not exe:
@@ -507,6 +511,8 @@ def verify(plc, mesh, *, hull=None, merge_tol=None, threads=None, timeout=None):
                     mesh.stats.get("events", {}).get("carve.no_volume", 0) == 1
             if merge_tol is None:
                 merge_tol = mesh.options.get("merge_tol")
+            if merge_angle is None:
+                merge_angle = mesh.options.get("merge_angle")
         else:
             prefix = os.fspath(mesh)
         args.append(prefix)
@@ -516,6 +522,8 @@ def verify(plc, mesh, *, hull=None, merge_tol=None, threads=None, timeout=None):
             args.append("--hull")
         if merge_tol is not None:
             args += ["--merge-tol", repr(float(merge_tol))]
+        if merge_angle is not None:
+            args += ["--merge-angle", repr(float(merge_angle))]
         if threads is not None:
             args += ["--threads", str(int(threads))]
         run = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)

@@ -55,7 +55,7 @@ class Options(ctypes.Structure):
     _fields_ = [("algo", ctypes.c_int), ("merge", ctypes.c_int), ("merge_tol", ctypes.c_double),
                 ("seed", ctypes.c_uint64), ("max_steiner", ctypes.c_uint64),
                 ("keep_hull", ctypes.c_int), ("threads", ctypes.c_int),
-                ("progress", PROGRESS_FN), ("progress_ud", ctypes.c_void_p)]
+                ("progress", PROGRESS_FN), ("progress_ud", ctypes.c_void_p), ("merge_angle", ctypes.c_double)]
 
 
 class Stats(ctypes.Structure):

@@ -73,7 +73,8 @@ static const char *HELP2 =
     "                   (default 1e-8)\n"
     "  --merge-angle D  also merge two facets whose dihedral angle at their\n"
     "                   segment is within D degrees of flat (TetGen 1.5's rule;\n"
-    "                   its default -p needs 0.1); default 0: off\n"
+    "                   its default -p needs 0.1); default 0.1, cdt3's default;\n"
+    "                   0: off\n"
     "  --plc-only       run check P alone on IN (no mesh): exit 0 valid PLC,\n"
     "                   3 invalid (or unreadable)\n"
     "  --hull           the mesh is the CDT of the convex hull (not carved); facets\n"
@@ -150,7 +151,7 @@ static int plc_only(const char *path, vf_opts *opt, const char *json) {
 
 int main(int argc, char **argv) {
   const char *plc_path = NULL, *prefix = NULL, *json = NULL, *stats = NULL, *dump = NULL;
-  vf_opts opt = {.tol_rel = 1e-12, .merge_tol = 1e-8, .threads = 2};
+  vf_opts opt = {.tol_rel = 1e-12, .merge_tol = 1e-8, .merge_angle = 0.1, .threads = 2};
   int ncpu = vf_par_ncpu();
   if (opt.threads > ncpu) opt.threads = ncpu;
   for (int i = 1; i < argc; i++) {

@@ -101,7 +101,11 @@ soup 1 > "$tmp/soup.off"
 check_merge "coplanar soup merges" "14 6" "$tmp/soup.off"
 check_merge "--no-merge" "14 14" "$tmp/soup.off" --no-merge
 soup 1.000001 > "$tmp/fold.off"
-check_merge "fold above tolerance kept" "14 9" "$tmp/fold.off"
-check_merge "fold within --merge-tol 1e-5" "14 6" "$tmp/fold.off" --merge-tol 1e-5
+check_merge "fold above tolerance kept (coplanarity rule alone)" "14 9" "$tmp/fold.off" --merge-angle 0
+check_merge "fold within --merge-tol 1e-5" "14 6" "$tmp/fold.off" --merge-tol 1e-5 --merge-angle 0
+check_merge "fold within 0.1 degree of flat: merged by default" "14 6" "$tmp/fold.off"
+soup 1.01 > "$tmp/fold2.off"
+check_merge "fold of 1.1 degrees kept by default" "14 9" "$tmp/fold2.off"
+check_merge "fold within --merge-angle 2" "14 6" "$tmp/fold2.off" --merge-angle 2
 echo "invalid_cli: $fail failed"
 [ $fail = 0 ]

@@ -3,7 +3,8 @@
  * (coplanar soup -> one facet, a fold above the tolerance kept, a randomly
  * rotated soup still merges, merging off, facets the exact audit keeps out
  * of merging: a folded sliver's edge inside a group, a fan wrapping past
- * itself; a thin sliver never merged). */
+ * itself; a thin sliver never merged; the dihedral-angle rule on a pair and
+ * a fold, and the group bound on a strip bent a little at every edge). */
 #include "delaunay/delaunay.h"
 #include "cdt2d/cdt2d.h"
 #include "plc/prep.h"
@@ -11,6 +12,8 @@
 
 #include <math.h>
 #include <string.h>
+
+#define TEST_PI 3.14159265358979323846
 
 static cdt3_ctx *ctx;
 
@@ -332,25 +335,137 @@ int main(void) {
     plc_prep_free(pp);
     cdt3_plc_free(plc);
   }
-  { /* a fold: the top centre lifted by 1e-6 (> tol 1e-8): top stays 4 facets;
-       lifted by 1e-10 (< tol): merged */
+  { /* a fold, coplanarity rule alone: the top centre lifted by 1e-6 (> tol
+       1e-8): top stays 4 facets; lifted by 1e-10 (< tol): merged */
+    cdt3_options opt;
+    cdt3_options_default(&opt);
+    opt.merge_angle = 0;
     cdt3_plc *plc = cube_soup(ident, 1, 1e-6);
-    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    REQUIRE(prepare(plc, &opt, &pp) == CDT3_OK);
     CHECK(pp->nfacets == 5 + 4 && pp->segs_removed == 5);
     plc_prep_free(pp);
     cdt3_plc_free(plc);
     plc = cube_soup(ident, 1, 1e-10);
-    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    REQUIRE(prepare(plc, &opt, &pp) == CDT3_OK);
     CHECK(pp->nfacets == 6 && pp->merge_max_dev > 0 && pp->merge_max_dev < 1e-8);
     plc_prep_free(pp);
     cdt3_plc_free(plc);
     /* with a larger tolerance the 1e-6 fold merges too */
-    cdt3_options opt;
-    cdt3_options_default(&opt);
     opt.merge_tol = 1e-5;
     plc = cube_soup(ident, 1, 1e-6);
     REQUIRE(prepare(plc, &opt, &pp) == CDT3_OK);
     CHECK(pp->nfacets == 6);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+    /* by default the dihedral rule merges it (1.1e-4 degrees from flat),
+       with its 4 segments counted as the angle rule's */
+    plc = cube_soup(ident, 1, 1e-6);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 6 && pp->segs_removed_angle == 4);
+    CHECKF(pp->merge_max_angle > 1e-4 && pp->merge_max_angle < 3e-4, "%g", pp->merge_max_angle);
+    CHECK(core_event_get(ctx, "plc.segments_removed_angle") == 4);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+    /* lifted by 0.01 (1.1 degrees): kept by default, merged within 2 degrees */
+    plc = cube_soup(ident, 1, 1e-2);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 5 + 4);
+    plc_prep_free(pp);
+    cdt3_options_default(&opt);
+    opt.merge_angle = 2;
+    REQUIRE(prepare(plc, &opt, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 6);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
+  { /* the angle rule on one pair: triangles 0 1 2 and 1 0 3 hinged at 0-1,
+       3 lifted to make the dihedral angle 0.05, 0.2 degrees from flat, and
+       folded back (3 on 0 1 2's side: never merged, whatever the angle) */
+    const double dev[3] = {0.05, 0.2, 0.05};
+    for (int k = 0; k < 3; k++) {
+      cdt3_plc *plc = new_plc();
+      double a = dev[k] * TEST_PI / 180;
+      pt(plc, 0, 0, 0);
+      pt(plc, 1, 0, 0);
+      pt(plc, 0.5, 1, 0);
+      pt(plc, 0.5, k == 2 ? 0.5 : -1, (k == 2 ? 0.5 : 1) * tan(a));
+      tri(plc, 1, 0, 1, 2);
+      tri(plc, 1, 1, 0, 3);
+      cdt3_status st = prepare(plc, NULL, &pp);
+      if (k == 2) { /* a folded pair overlaps: an invalid PLC or two facets */
+        CHECK(st != CDT3_OK || pp->nfacets == 2);
+      } else {
+        REQUIRE(st == CDT3_OK);
+        CHECKF(pp->nfacets == (k == 0 ? 1u : 2u), "%.2f degrees: %u facets", dev[k], pp->nfacets);
+        if (k == 0) CHECK(fabs(pp->merge_max_angle - 0.05) < 1e-9);
+      }
+      if (st == CDT3_OK) plc_prep_free(pp);
+      cdt3_plc_free(plc);
+    }
+  }
+  { /* the group bound: a strip of 100 quads (2 triangles each) along an arc,
+       each quad turned 0.09 degrees from the last (every pair within the
+       default 0.1 of flat, 9 degrees in all): the groups stop where they
+       would leave sin(0.1 deg) x their size of one plane, so the strip ends
+       as many facets, each nearly planar */
+    cdt3_plc *plc = new_plc();
+    const int n = 100;
+    double th = 0.09 * TEST_PI / 180, R = 0.1 / th;
+    for (int i = 0; i <= n; i++)
+      for (int j = 0; j < 2; j++) pt(plc, R * sin(i * th), j, R * (1 - cos(i * th)));
+    for (int i = 0; i < n; i++) {
+      uint32_t a = (uint32_t)(2 * i), b = a + 2, c = a + 3, d = a + 1;
+      tri(plc, 1, a, b, c);
+      tri(plc, 1, a, c, d);
+    }
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECKF(pp->nfacets >= 8 && pp->merge_refused > 0, "%u facets, %u refused", pp->nfacets, pp->merge_refused);
+    CHECK(core_event_get(ctx, "plc.merge_group_refused") == pp->merge_refused);
+    /* every merged facet within sin(0.1 deg) x its box diagonal of the plane
+       through its vertices' mean with its Newell normal (the bound's plane up
+       to the weighting: 1.5 x slack); merged by pairs alone the strip would
+       be one facet 0.2 off its plane */
+    double D = sin(0.1 * TEST_PI / 180);
+    for (uint32_t f = 0; f < pp->nfacets; f++) {
+      double c[3] = {0, 0, 0}, nrm[3] = {0, 0, 0}, lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+      uint32_t cnt = 0;
+      for (uint32_t p = pp->fct_poly[f]; p < pp->fct_poly[f + 1]; p++) {
+        uint32_t m = plc_prep_poly_nverts(pp, p);
+        const uint32_t *v = plc_prep_poly_verts(pp, p);
+        for (uint32_t k = 0; k < m; k++) {
+          const double *x = plc->xyz + 3 * (size_t)v[k], *y = plc->xyz + 3 * (size_t)v[(k + 1) % m];
+          nrm[0] += (x[1] - y[1]) * (x[2] + y[2]);
+          nrm[1] += (x[2] - y[2]) * (x[0] + y[0]);
+          nrm[2] += (x[0] - y[0]) * (x[1] + y[1]);
+          for (int d = 0; d < 3; d++) {
+            c[d] += x[d];
+            if (x[d] < lo[d]) lo[d] = x[d];
+            if (x[d] > hi[d]) hi[d] = x[d];
+          }
+          cnt++;
+        }
+      }
+      double ln = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]), dev = 0;
+      double L = sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      for (int d = 0; d < 3; d++) c[d] /= cnt;
+      for (uint32_t p = pp->fct_poly[f]; p < pp->fct_poly[f + 1]; p++)
+        for (uint32_t k = 0; k < plc_prep_poly_nverts(pp, p); k++) {
+          const double *x = plc->xyz + 3 * (size_t)plc_prep_poly_verts(pp, p)[k];
+          double e = fabs((x[0] - c[0]) * nrm[0] + (x[1] - c[1]) * nrm[1] + (x[2] - c[2]) * nrm[2]) / ln;
+          if (e > dev) dev = e;
+        }
+      CHECKF(dev <= 1.5 * D * L, "facet %u: %g off its plane, bound %g", f, dev, D * L);
+    }
+    plc_prep_free(pp);
+    /* without the angle rule nothing merges across the bends */
+    cdt3_options opt;
+    cdt3_options_default(&opt);
+    opt.merge_angle = 0;
+    REQUIRE(prepare(plc, &opt, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == (uint32_t)n);
     plc_prep_free(pp);
     cdt3_plc_free(plc);
   }
