@@ -373,20 +373,25 @@ static void summarize(const mesh_run *m, int s, sys_summary *o) {
   }
 }
 
-/* cdt3 system s against the TetGen system t, on the inputs both finished. */
+/* cdt3 system s against the TetGen system t, on the inputs both finished.
+ * Times: ratios only over the inputs on which both take >= BN_TIMED_S
+ * (timed; the others are mostly process start-up). Steiner points: totals,
+ * and the geometric mean of (s + 1) / (s_tetgen + 1) over the inputs where
+ * either count is > 0 (a pair of zeros says nothing). */
+#define BN_TIMED_S 0.1
 typedef struct vs_summary {
-  size_t both_ok, tetgen_fails_cdt3_verifies, tetgen_fails_cdt3_ok, cdt3_fails_tetgen_ok;
-  double time_ratio, internal_ratio, steiner_ratio_p1, steiner_cdt3, steiner_tetgen;
+  size_t both_ok, timed, steiner_n, tetgen_fails_cdt3_verifies, tetgen_fails_cdt3_ok, cdt3_fails_tetgen_ok;
+  double time_ratio, time_geomean, internal_ratio, steiner_geomean_p1;
+  uint64_t steiner_cdt3, steiner_tetgen;
 } vs_summary;
 
 static void compare(const mesh_run *m, int s, int t, vs_summary *v) {
   memset(v, 0, sizeof *v);
   size_t n = m->inputs.n;
   double *tr = malloc((n ? n : 1) * sizeof *tr), *ir = malloc((n ? n : 1) * sizeof *ir);
-  double *sr = malloc((n ? n : 1) * sizeof *sr), *sc = malloc((n ? n : 1) * sizeof *sc);
-  double *st = malloc((n ? n : 1) * sizeof *st);
-  size_t k = 0, ki = 0;
-  for (size_t i = 0; tr && ir && sr && sc && st && i < n; i++) {
+  double *sr = malloc((n ? n : 1) * sizeof *sr);
+  size_t ki = 0;
+  for (size_t i = 0; tr && ir && sr && i < n; i++) {
     const run_rec *a = &m->rec[i * (size_t)m->nsys + (size_t)s];
     const run_rec *b = &m->rec[i * (size_t)m->nsys + (size_t)t];
     int aok = !strcmp(a->status, "ok"), bok = !strcmp(b->status, "ok");
@@ -397,24 +402,23 @@ static void compare(const mesh_run *m, int s, int t, vs_summary *v) {
       if (bok) v->cdt3_fails_tetgen_ok++;
       continue;
     }
-    tr[k] = a->wall_s / b->wall_s;
-    sr[k] = ((double)a->steiner_total + 1) / ((double)b->steiner_total + 1);
-    sc[k] = (double)a->steiner_total;
-    st[k] = (double)b->steiner_total;
-    k++;
-    if (a->internal_s > 0 && b->internal_s > 0) ir[ki++] = a->internal_s / b->internal_s;
+    v->both_ok++;
+    if (a->wall_s >= BN_TIMED_S && b->wall_s >= BN_TIMED_S) {
+      tr[v->timed++] = a->wall_s / b->wall_s;
+      if (a->internal_s >= BN_TIMED_S && b->internal_s >= BN_TIMED_S) ir[ki++] = a->internal_s / b->internal_s;
+    }
+    v->steiner_cdt3 += a->steiner_total;
+    v->steiner_tetgen += b->steiner_total;
+    if (a->steiner_total || b->steiner_total)
+      sr[v->steiner_n++] = ((double)a->steiner_total + 1) / ((double)b->steiner_total + 1);
   }
-  v->both_ok = k;
-  v->time_ratio = tr ? bn_median(tr, k) : NAN;
+  v->time_geomean = tr ? bn_geomean(tr, v->timed) : NAN;
+  v->time_ratio = tr ? bn_median(tr, v->timed) : NAN;
   v->internal_ratio = ir ? bn_median(ir, ki) : NAN;
-  v->steiner_ratio_p1 = sr ? bn_median(sr, k) : NAN;
-  v->steiner_cdt3 = sc ? bn_median(sc, k) : NAN;
-  v->steiner_tetgen = st ? bn_median(st, k) : NAN;
+  v->steiner_geomean_p1 = sr ? bn_geomean(sr, v->steiner_n) : NAN;
   free(tr);
   free(ir);
   free(sr);
-  free(sc);
-  free(st);
 }
 
 static int tetgen_index(const mesh_run *m) {
@@ -463,15 +467,16 @@ void bn_mesh_print(const mesh_run *m) {
     if (s == t) continue;
     vs_summary v;
     compare(m, s, t, &v);
-    char tr[32], ir[32], sc[32], st[32], sr[32];
-    printf("%s vs tetgen: both finish on %zu; median time ratio %s (own totals %s); median "
-           "Steiner %s vs %s, median (s+1)/(s_tetgen+1) %s; tetgen fails and %s verifies: %zu "
-           "(finishes: %zu); %s fails and tetgen finishes: %zu\n",
-           m->sys[s].name, v.both_ok, fmt_num(tr, sizeof tr, v.time_ratio),
-           fmt_num(ir, sizeof ir, v.internal_ratio), fmt_num(sc, sizeof sc, v.steiner_cdt3),
-           fmt_num(st, sizeof st, v.steiner_tetgen), fmt_num(sr, sizeof sr, v.steiner_ratio_p1),
-           m->sys[s].name, v.tetgen_fails_cdt3_verifies, v.tetgen_fails_cdt3_ok, m->sys[s].name,
-           v.cdt3_fails_tetgen_ok);
+    char tr[32], tg[32], ir[32], sr[32];
+    printf("%s vs tetgen: both finish on %zu; on the %zu both take >= %g s: median time ratio %s, "
+           "geometric mean %s (own totals: median %s); Steiner points %llu vs %llu in total, "
+           "geometric mean of (s+1)/(s_tetgen+1) %s over the %zu where either is > 0; tetgen fails "
+           "and %s verifies: %zu (finishes: %zu); %s fails and tetgen finishes: %zu\n",
+           m->sys[s].name, v.both_ok, v.timed, BN_TIMED_S, fmt_num(tr, sizeof tr, v.time_ratio),
+           fmt_num(tg, sizeof tg, v.time_geomean), fmt_num(ir, sizeof ir, v.internal_ratio),
+           (unsigned long long)v.steiner_cdt3, (unsigned long long)v.steiner_tetgen,
+           fmt_num(sr, sizeof sr, v.steiner_geomean_p1), v.steiner_n, m->sys[s].name,
+           v.tetgen_fails_cdt3_verifies, v.tetgen_fails_cdt3_ok, m->sys[s].name, v.cdt3_fails_tetgen_ok);
   }
   if (!m->verify) printf("cdt3-verify not found: every output is unverified\n");
 }
@@ -566,11 +571,15 @@ static void write_json_body(const mesh_run *m, FILE *f) {
     compare(m, s, t, &v);
     bn_jw_obj(&w, m->sys[s].name);
     bn_jw_u64(&w, "both_ok", v.both_ok);
+    bn_jw_num(&w, "timed_min_s", BN_TIMED_S);
+    bn_jw_u64(&w, "timed", v.timed);
     bn_jw_num(&w, "median_time_ratio", v.time_ratio);
+    bn_jw_num(&w, "geomean_time_ratio", v.time_geomean);
     bn_jw_num(&w, "median_internal_time_ratio", v.internal_ratio);
-    bn_jw_num(&w, "median_steiner", v.steiner_cdt3);
-    bn_jw_num(&w, "median_steiner_tetgen", v.steiner_tetgen);
-    bn_jw_num(&w, "median_steiner_ratio_plus1", v.steiner_ratio_p1);
+    bn_jw_u64(&w, "steiner_total", v.steiner_cdt3);
+    bn_jw_u64(&w, "steiner_total_tetgen", v.steiner_tetgen);
+    bn_jw_u64(&w, "steiner_inputs", v.steiner_n);
+    bn_jw_num(&w, "geomean_steiner_ratio_plus1", v.steiner_geomean_p1);
     bn_jw_u64(&w, "tetgen_fails_cdt3_verifies", v.tetgen_fails_cdt3_verifies);
     bn_jw_u64(&w, "tetgen_fails_cdt3_ok", v.tetgen_fails_cdt3_ok);
     bn_jw_u64(&w, "cdt3_fails_tetgen_ok", v.cdt3_fails_tetgen_ok);

@@ -1,4 +1,4 @@
-/* bn_stats.c -- median, min, max. */
+/* bn_stats.c -- median, geometric mean, min, max. */
 #include "bn_stats.h"
 
 #include <math.h>
@@ -13,6 +13,13 @@ double bn_median(double *x, size_t n) {
   if (!n) return NAN;
   qsort(x, n, sizeof *x, cmp_double);
   return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+
+double bn_geomean(const double *x, size_t n) {
+  if (!n) return NAN;
+  double l = 0;
+  for (size_t i = 0; i < n; i++) l += log(x[i]);
+  return exp(l / (double)n);
 }
 
 double bn_min(const double *x, size_t n) {

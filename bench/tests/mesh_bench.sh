@@ -93,8 +93,10 @@ b = runs(d, 1)
 check(b["tetgen"]["status"] == "failed" and "no z coordinate" in b["tetgen"]["message"], "tetgen error: %s" % b["tetgen"])
 v = d["vs_tetgen"]["cdt3-new"]
 check(v["both_ok"] == 1, "both_ok")
-check(v["median_steiner"] == 3 and v["median_steiner_tetgen"] == 0 and v["median_steiner_ratio_plus1"] == 4, "steiner medians %s" % v)
-check(v["median_time_ratio"] is not None and v["median_time_ratio"] > 0, "time ratio")
+check(v["steiner_total"] == 3 and v["steiner_total_tetgen"] == 0 and v["steiner_inputs"] == 1 and
+      v["geomean_steiner_ratio_plus1"] == 4, "steiner totals %s" % v)
+# both runs take far less than 0.1 s: no time ratio, not a ratio of start-ups
+check(v["timed"] == 0 and v["median_time_ratio"] is None and v["geomean_time_ratio"] is None, "time ratio %s" % v)
 check(v["tetgen_fails_cdt3_verifies"] == 1 and v["cdt3_fails_tetgen_ok"] == 0, "fail counts %s" % v)
 check(d["summary"]["tetgen"]["success_rate"] == 0.5, "tetgen success rate")
 

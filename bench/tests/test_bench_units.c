@@ -189,6 +189,9 @@ static void test_stats(void) {
   CHECK(bn_median(x, 3) == 2);
   CHECK(bn_median(y, 4) == 2.5);
   CHECK(isnan(bn_median(x, 0)));
+  double g[] = {0.5, 2, 4};
+  CHECK(fabs(bn_geomean(g, 3) - cbrt(4.0)) < 1e-12 && fabs(bn_geomean(g, 2) - 1) < 1e-15);
+  CHECK(isnan(bn_geomean(g, 0)));
 }
 
 static void test_tgout(void) {

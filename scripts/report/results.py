@@ -361,16 +361,19 @@ def mesh_section(out, plotdir, run="mesh", title="PLCs: cdt3 vs TetGen", intro=N
         lines.append("")
     vs = d.get("vs_tetgen", {})
     if vs:
-        lines += ["| against TetGen | both finish | median time ratio | median Steiner (this / "
-                  "TetGen) | median (s+1)/(s_TetGen+1) | TetGen fails, this verifies | this "
-                  "fails, TetGen finishes |", "|---|---|---|---|---|---|---|"]
+        lines += ["| against TetGen | both finish | both >= 0.1 s | time ratio: median / geometric mean "
+                  "(those) | Steiner total (this / TetGen) | geometric mean (s+1)/(s_TetGen+1) (inputs) | "
+                  "TetGen fails, this verifies | this fails, TetGen finishes |",
+                  "|---|---|---|---|---|---|---|---|"]
         for name, v in vs.items():
-            lines.append("| {} | {} | {} | {} / {} | {} | {} | {} |".format(
-                name, v["both_ok"], fnum(v["median_time_ratio"]),
-                fnum(v["median_steiner"], "%g"), fnum(v["median_steiner_tetgen"], "%g"),
-                fnum(v["median_steiner_ratio_plus1"]), v["tetgen_fails_cdt3_verifies"],
-                v["cdt3_fails_tetgen_ok"]))
-        lines.append("")
+            lines.append("| {} | {} | {} | {} / {} | {} / {} | {} ({}) | {} | {} |".format(
+                name, v["both_ok"], v.get("timed", "-"), fnum(v["median_time_ratio"]),
+                fnum(v.get("geomean_time_ratio")), v.get("steiner_total", "-"),
+                v.get("steiner_total_tetgen", "-"), fnum(v.get("geomean_steiner_ratio_plus1")),
+                v.get("steiner_inputs", "-"), v["tetgen_fails_cdt3_verifies"], v["cdt3_fails_tetgen_ok"]))
+        lines += ["", "Time ratios are over the inputs on which both take at least 0.1 s of wall time "
+                  "(shorter runs are mostly process start-up); Steiner points as totals, and the "
+                  "geometric mean of (s+1)/(s_TetGen+1) over the inputs where either count is > 0.", ""]
     # per input
     lines += ["| input | category | " + " | ".join(systems) + " |",
               "|---|---|" + "---|" * len(systems)]
