@@ -24,12 +24,14 @@ run() {
   msg=$(tail -1 "$tmp/$name.err")
 }
 
-# certified NAME: 0 when cdt3-verify certifies the output (skips, 0, without a verifier)
+# certified NAME: 0 when cdt3-verify certifies the output (skips, 0, without a
+# verifier); VOPTS: verifier options matching the run's merge options
 certified() {
   [ -x "$bin/cdt3-verify" ] || return 0
   local hull=()
   [ "$(event "$tmp/$1.json" carve.no_volume)" = 1 ] && hull=(--hull)
-  if "$bin/cdt3-verify" "${hull[@]}" --plc "$d/$1.poly" "$tmp/$1" > "$tmp/$1.v" 2>&1; then
+  # shellcheck disable=SC2086 # VOPTS: verifier options of the run's merge rules, word-split
+  if "$bin/cdt3-verify" "${hull[@]}" ${VOPTS:-} --plc "$d/$1.poly" "$tmp/$1" > "$tmp/$1.v" 2>&1; then
     echo "$1: $(tail -1 "$tmp/$1.v")"
     return 0
   fi

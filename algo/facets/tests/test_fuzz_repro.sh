@@ -116,10 +116,10 @@ echo "issue6_j6: projection splits $pr, edge-removal flips $f44"
 [ "$pr" -gt 0 ] || { echo "FAIL issue6_j6: no projection split: the case no longer exercises the fix"; fail=1; }
 [ "$f44" -gt 0 ] || { echo "FAIL issue6_j6: no edge-removal flip: the case no longer exercises the fix"; fail=1; }
 
-# fixed NAME EVENT WHAT: NAME must mesh and be certified, with EVENT > 0
-# (WHAT happened: the case still exercises its fix).
+# fixed NAME EVENT WHAT [cdt3 options]: NAME must mesh and be certified, with
+# EVENT > 0 (WHAT happened: the case still exercises its fix).
 fixed() {
-  run "$1"
+  run "$1" "${@:4}"
   local n
   n=$(event "$tmp/$1.json" "$2")
   echo "$1: exit $rc, $3 $n $msg"
@@ -162,6 +162,10 @@ for name in degtri_leak fan_leak; do
     *) echo "FAIL $name: exit $rc (a crash?)"; fail=1 ;;
   esac
 done
-fixed part1_jitter facets.nondelaunay_segment_splits "non-Delaunay subsegment splits"
+# found with pairwise merging at 1e-8: the group bound (prep.h) keeps parts
+# of its jittered fan apart at 1e-8, and the dihedral rule merges all of it;
+# --merge-tol 2e-8 alone forms the groups it was found with
+VOPTS="--merge-tol 2e-8 --merge-angle 0" fixed part1_jitter facets.nondelaunay_segment_splits \
+  "non-Delaunay subsegment splits" --merge-angle 0 --merge-tol 2e-8
 [ $fail = 0 ] && echo "PASS"
 exit $fail
