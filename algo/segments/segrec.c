@@ -49,6 +49,7 @@ void seg_state_free(seg_state *st) {
   core_free(ctx, st->tstamp);
   core_free(ctx, st->vstamp);
   core_free(ctx, st->tmask);
+  core_free(ctx, st->ehint);
   memset(st, 0, sizeof *st);
 }
 
@@ -236,8 +237,9 @@ static cdt3_status star(seg_state *st, uint32_t v) {
 }
 
 /* Is {a, b} an edge of the tetrahedralization? Walks a's star (into
- * st->tets, in a fresh epoch) and stops at the first tet holding b. */
-static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes) {
+ * st->tets, in a fresh epoch) and stops at the first tet holding b (*where,
+ * when yes). */
+static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes, uint32_t *where) {
   segdt *d = st->dt;
   *yes = 0;
   cdt3_status s = stamps_fit(st);
@@ -248,7 +250,7 @@ static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes) {
     int c = -1;
     for (int i = 0; i < 4; i++) {
       if (t[i] == b) {
-        *yes = 1;
+        *yes = 1, *where = st->tets[k];
         return CDT3_OK;
       }
       if (t[i] == a) c = i;
@@ -260,6 +262,29 @@ static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes) {
     }
   }
   return s;
+}
+
+/* Is subsegment j an edge of the tetrahedralization? The tet where it was
+ * last found (st->ehint) answers at once when it is still live and holds
+ * both ends (any such tet is a witness); else has_edge, which renews it. */
+static cdt3_status sub_is_edge(seg_state *st, uint32_t j, int *yes) {
+  const segdt *d = st->dt;
+  uint32_t a = st->sub->ab[2 * (size_t)j], b = st->sub->ab[2 * (size_t)j + 1];
+  if (j >= st->cap_ehint) {
+    size_t old = st->cap_ehint;
+    if (core_grow(st->ctx, (void **)&st->ehint, &st->cap_ehint, (size_t)j + 1, sizeof(uint32_t)))
+      return CDT3_ELIMIT;
+    for (size_t k = old; k < st->cap_ehint; k++) st->ehint[k] = NONE;
+  }
+  uint32_t t = st->ehint[j];
+  if (t != NONE && t < segdt_ntet_slots(d) && segdt_tet_live(d, t)) {
+    const uint32_t *v = segdt_tet(d, t);
+    if (corner_of(v, a) >= 0 && corner_of(v, b) >= 0) {
+      *yes = 1;
+      return CDT3_OK;
+    }
+  }
+  return has_edge(st, a, b, yes, &st->ehint[j]);
 }
 
 /* ------------------------------------------------------------ crossing tets */
@@ -505,7 +530,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
       for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
         uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
         int iy;
-        if (j == i || (st->sub->flags[j] & SEG_SEEN) || (iy = corner_of(t, y)) < 0) continue;
+        if ((iy = corner_of(t, y)) < 0 || j == i || (st->sub->flags[j] & SEG_SEEN)) continue;
         if ((s = core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t))))
           break;
         st->cand[st->ncand++] = j;
@@ -620,7 +645,7 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
       if (y < x || st->vstamp[y] != st->vepoch || (st->sub->flags[j] & (CT_SEG_DEAD | CT_SEG_QUEUED)))
         continue;
       int yes;
-      s = has_edge(st, x, y, &yes);
+      s = sub_is_edge(st, j, &yes);
       if (!s && !yes) {
         st->rechecked++;
         s = push(st, j);
@@ -648,7 +673,7 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
   segdt *d = st->dt;
   uint32_t a = st->sub->ab[2 * (size_t)i], b = st->sub->ab[2 * (size_t)i + 1];
   int yes;
-  cdt3_status s = has_edge(st, a, b, &yes);
+  cdt3_status s = sub_is_edge(st, i, &yes);
   if (s || yes) return s;
   if (first_pass) st->missing_initially++;
   if ((s = crossing_tets(st, a, b))) return s;
@@ -785,7 +810,7 @@ cdt3_status seg_run(seg_state *st) {
     for (uint32_t i = 0; !s && i < st->sub->n; i++) {
       if (st->sub->flags[i] & CT_SEG_DEAD) continue;
       int yes;
-      s = has_edge(st, st->sub->ab[2 * (size_t)i], st->sub->ab[2 * (size_t)i + 1], &yes);
+      s = sub_is_edge(st, i, &yes);
       if (!s && !yes) s = push(st, i);
     }
     if (s || st->nstack == before) break;
