@@ -3,7 +3,7 @@ import json
 
 # Fields that differ from run to run on the same inputs: times, memory, load.
 TIMES = {"wall_s", "internal_s", "verify_s", "peak_rss_bytes", "loadavg_start", "loadavg_end",
-         "median_time_ratio", "median_internal_time_ratio"}
+         "median_time_ratio", "median_internal_time_ratio", "geomean_time_ratio", "timed"}
 
 
 def strip_times(x):
