@@ -6,11 +6,13 @@ add_library(cdt3 STATIC)
 set_target_properties(cdt3 PROPERTIES OUTPUT_NAME cdt3 POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE C)
 target_include_directories(cdt3 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:include>)
-# The library's own dependencies (zlib: the binary .vtu), also for the
-# pkg-config file and the CMake package (cmake/install.cmake).
+# The library's own dependencies (zlib: the binary .vtu; POSIX threads: the
+# parallel Delaunay phase), also for the pkg-config file and the CMake package
+# (cmake/install.cmake).
 find_package(ZLIB REQUIRED)
-set(CDT3_LIB_DEPS m ZLIB::ZLIB)
-set(CDT3_LIB_DEPS_LINK "-lm -lz" PARENT_SCOPE)
+find_package(Threads REQUIRED)
+set(CDT3_LIB_DEPS m ZLIB::ZLIB Threads::Threads)
+set(CDT3_LIB_DEPS_LINK "-lm -lz -pthread" PARENT_SCOPE)
 target_link_libraries(cdt3 PUBLIC ${CDT3_LIB_DEPS})
 
 add_subdirectory(core)

@@ -33,6 +33,8 @@ static const char usage[] =
     "                      'none' for cdt3 alone)\n"
     "  --repeat R          repetitions per system (default 3); median, min, max reported\n"
     "  --seed S            seed of the point generator (default 1)\n"
+    "  --threads N         threads cdt3 may use (default 1; its result does not depend\n"
+    "                      on N); CGAL and TetGen always run on one thread\n"
     "  --check             also compare the tetrahedra of cdt3 and CGAL (and TetGen and\n"
     "                      CGAL) as sets of sorted vertex quadruples\n"
     "  --json FILE         write the results as JSON\n"
@@ -52,6 +54,7 @@ typedef struct job_arg {
   const double *xyz;
   size_t n;
   int sys, other; /* the check job compares sys with other */
+  int threads;    /* cdt3's */
 } job_arg;
 
 /* What one system did over all repetitions. */
@@ -92,6 +95,7 @@ static void run_cdt3(const job_arg *a, bn_result *r, cdt3_ctx **ctx_out, cdt3_me
   }
   cdt3_options opt;
   cdt3_options_default(&opt);
+  opt.threads = a->threads;
   cdt3_stats stats;
   cdt3_mesh *mesh = NULL;
   cdt3_ctx_reset_peak(ctx);
@@ -198,7 +202,7 @@ static void job_check(void *arg, bn_result *r) {
 /* ------------------------------------------------------------------ options */
 
 typedef struct dt_opts {
-  uint64_t n, seed, repeat;
+  uint64_t n, seed, repeat, threads;
   bn_dist dist;
   int use[NSYS];
   int check;
@@ -229,6 +233,7 @@ static int parse_opts(int argc, char **argv, dt_opts *o) {
   memset(o, 0, sizeof *o);
   o->seed = 1;
   o->repeat = 3;
+  o->threads = 1;
   o->timeout = 900;
   o->progress_fd = 2;
   o->dist = BN_DIST_UNIFORM;
@@ -255,6 +260,10 @@ static int parse_opts(int argc, char **argv, dt_opts *o) {
       i++;
     } else if (!strcmp(a, "--seed")) {
       if (bn_parse_u64(v, &o->seed)) return bn_fail(2, "--seed takes an integer >= 0");
+      i++;
+    } else if (!strcmp(a, "--threads")) {
+      if (bn_parse_u64(v, &o->threads) || o->threads < 1 || o->threads > 256)
+        return bn_fail(2, "--threads takes an integer from 1 to 256");
       i++;
     } else if (!strcmp(a, "--check")) {
       o->check = 1;
@@ -314,9 +323,11 @@ static double bytes_per_tet(uint64_t bytes, uint64_t base, uint64_t tets) {
 
 static void print_report(const dt_report *rp) {
   const dt_opts *o = rp->o;
-  printf("cdt3-bench dt: %llu %s points (seed %llu), %llu repetition%s per system, alternating\n",
+  printf("cdt3-bench dt: %llu %s points (seed %llu), %llu repetition%s per system, alternating; "
+         "cdt3 on %llu thread%s\n",
          (unsigned long long)o->n, bn_dist_name(o->dist), (unsigned long long)o->seed,
-         (unsigned long long)o->repeat, o->repeat == 1 ? "" : "s");
+         (unsigned long long)o->repeat, o->repeat == 1 ? "" : "s", (unsigned long long)o->threads,
+         o->threads == 1 ? "" : "s");
   printf("baseline: a child that does nothing peaks at %.1f MB RSS (subtracted for bytes/tet); "
          "load average %.2f before, %.2f after\n\n",
          (double)rp->base_rss / 1e6, rp->load_start, rp->load_end);
@@ -378,6 +389,7 @@ static void write_json_body(const dt_report *rp, FILE *f) {
   bn_jw_str(&w, "dist", bn_dist_name(o->dist));
   bn_jw_u64(&w, "seed", o->seed);
   bn_jw_u64(&w, "repeat", o->repeat);
+  bn_jw_u64(&w, "cdt3_threads", o->threads);
   bn_jw_u64(&w, "rss_base_bytes", rp->base_rss);
   bn_jw_num(&w, "loadavg_start", rp->load_start);
   bn_jw_num(&w, "loadavg_end", rp->load_end);
@@ -568,7 +580,7 @@ int bn_dt_main(int argc, char **argv) {
   }
   bn_points_make(o.dist, o.seed, o.n, xyz);
   rp.load_start = bn_loadavg();
-  job_arg base = {xyz, (size_t)o.n, 0, 0};
+  job_arg base = {xyz, (size_t)o.n, 0, 0, (int)o.threads};
   bn_result res;
   bn_child_run(job_null, &base, o.timeout, &res, &rp.base_rss);
   int nused = 0;

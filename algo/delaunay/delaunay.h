@@ -102,15 +102,15 @@ typedef struct dt_tess {
    * Owned by T, set only by dt_set_rank before dt_build. */
   uint32_t *rank;
   /* internal: symbolic index per build slot during dt_build (NULL
-   * otherwise), scratch arrays, counters */
+   * otherwise); after a DT_LAYOUT_ANY build, the input id of each build slot
+   * (the tets' vertex ids and xyz are by build slot until dt_export renames
+   * them); the editing worker (scratch arrays, counters) */
   uint32_t *gid;
+  uint32_t *relabel;
   double box_lo[3], box_hi[3]; /* bounding box of all points */
   double seps3, seps5;         /* static filter bounds for that box (pred_static_eps) */
   core_rng rng;
-  uint64_t walk_rng;
-  pred_stats pst;
-  struct dt_scratch *scr;
-  uint64_t n_walk_steps, n_cavity_tets, n_new_tets, n_inserted;
+  struct dt_worker *w;
 } dt_tess;
 
 /* ---------------------------------------------------------------- lifetime */
@@ -140,18 +140,47 @@ static inline uint32_t dt_rank(const dt_tess *T, uint32_t v) {
 
 /* ---------------------------------------------------------------- phase 1 */
 
+/* Threads dt_build uses at most. */
+#define DT_MAXTHREADS 64
+
+/* Where the tets end up in T's slots (dt_build_opt.layout):
+ *   DT_LAYOUT_INSERTION  as one thread's insertion leaves them (threads are
+ *                        not used): the layout of earlier releases, which the
+ *                        later phases' results on small inputs depend on;
+ *   DT_LAYOUT_CANONICAL  canonical order and rotation (dt_canon.c), threads
+ *                        used: vert and adj depend on the points, ranks and
+ *                        seed only;
+ *   DT_LAYOUT_ANY        whatever the threads leave, vertices still named
+ *                        by insertion slot: T may only be exported (dt_export
+ *                        sorts the tets and renames them) or freed. */
+enum { DT_LAYOUT_INSERTION = 0, DT_LAYOUT_CANONICAL = 1, DT_LAYOUT_ANY = 2 };
+/* The layout the pipeline asks for with n points: canonical (and threads)
+ * from DT_CANONICAL_MIN points on, where parallel insertion pays. */
+#define DT_CANONICAL_MIN 65536u
+static inline int dt_layout_for(uint32_t n) {
+  return n >= DT_CANONICAL_MIN ? DT_LAYOUT_CANONICAL : DT_LAYOUT_INSERTION;
+}
+
 typedef struct dt_build_opt {
-  int threads;     /* >= 1; the result does not depend on it (reserved: 1 is used) */
+  int threads; /* >= 1 (at most DT_MAXTHREADS are used); the result does not depend on it */
+  int layout;  /* DT_LAYOUT_* */
 } dt_build_opt;
 
 /* Delaunay tetrahedralization of all points of T (which has no tets yet)
  * but those dt_set_skip leaves out: BRIO rounds with Hilbert order inside
- * each, walk from the last new tet. Without dt_set_skip, points that
- * coincide with an earlier one are not inserted (recorded in T->dups, warned
- * through core_log, event dt.duplicate_points). CDT3_EFAIL
- * with a clear message when fewer than 4 distinct points or all coplanar /
- * collinear; CDT3_ELIMIT when out of memory. Reports its events (dt.*, pred.*)
- * to the context. opt may be NULL. */
+ * each, walk from the last new tet; with opt->threads > 1 (and a layout other
+ * than DT_LAYOUT_INSERTION) the large rounds are inserted by that many POSIX
+ * threads at once (dt_par.c). Without dt_set_skip, points that coincide with
+ * an earlier one (in insertion order) are not inserted (recorded in T->dups
+ * in that order, warned through core_log, event dt.duplicate_points). The
+ * tets end as opt->layout says; with DT_LAYOUT_INSERTION or
+ * DT_LAYOUT_CANONICAL every array of T is a function of the points, ranks,
+ * skipped points and seed only, whatever the thread count. CDT3_EFAIL with a
+ * clear message when fewer than 4 distinct points or all coplanar /
+ * collinear; CDT3_ECANCEL when the progress callback asks to stop;
+ * CDT3_ELIMIT when out of memory. Reports its events (dt.*, pred.*; the
+ * counters of the walks and predicates depend on the threads) to the
+ * context. opt may be NULL (one thread, DT_LAYOUT_INSERTION). */
 cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt);
 
 /* ---------------------------------------------------------------- queries */
@@ -262,8 +291,9 @@ cdt3_status dt_replace(dt_tess *T, const uint32_t *old, uint32_t nold, const uin
  * still must be freed): every input point in order (CDT3_POINT_INPUT), then
  * Steiner points (kind given by kinds[v - ninput], or CDT3_POINT_INTERIOR when
  * kinds is NULL); all finite tets; with hull_faces the convex hull triangles
- * as faces (facet -1, marker 0). Frees T's arrays on the way so the peak stays
- * near the tetrahedralization's own. */
+ * as faces (facet -1, marker 0); tets and faces in canonical order and
+ * rotation (dt_canon.c), so the mesh does not depend on T's layout. Frees T's
+ * arrays on the way so the peak stays near the tetrahedralization's own. */
 cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const int32_t *markers,
                       cdt3_mesh **out);
 

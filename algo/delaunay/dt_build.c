@@ -5,11 +5,15 @@
  * order[slot] keeps the input id and gid[slot] its tie-break rank (dt_rank:
  * gid is order itself when no ranks are set), which is what the symbolic
  * perturbation uses, so the result is the same set of tets as with any other
- * insertion order. At the end
- * the vertex ids in the tets are renamed back to input ids and the points
- * permuted back in place. */
+ * insertion order, and with any number of threads (dt_par.c inserts the large
+ * rounds in parallel). Duplicate points are decided before and outside the
+ * threads' reach (see dt_buildstate). At the end the tets are put in
+ * canonical order (dt_canon.c), their vertex ids renamed back to input ids,
+ * and the points permuted back in place: the arrays are then a function of
+ * the points, ranks and seed only. */
 #include "dt_internal.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 static int same_point(const double *p, const double *q) {
@@ -43,6 +47,7 @@ static void link_small(dt_tess *T, const uint32_t *ids, int n) {
  * do not span 3D. */
 static cdt3_status first_simplex(dt_tess *T, const double *xyz, uint32_t *order, uint32_t n) {
   const double *p0 = xyz + 3 * (size_t)order[0];
+  pred_stats *pst = &T->w->pst;
   uint32_t i;
 #define PT(k) (xyz + 3 * (size_t)order[k])
 #define SWAP(x, y)            \
@@ -61,12 +66,12 @@ static cdt3_status first_simplex(dt_tess *T, const double *xyz, uint32_t *order,
   if (i == n)
     return core_error(T->ctx, CDT3_EFAIL, "all %u %s are collinear: no tetrahedralization", n, what);
   SWAP(2, i);
-  for (i = 3; i < n && pred_orient3d_st(&T->pst, p0, PT(1), PT(2), PT(i)) == 0; i++) {
+  for (i = 3; i < n && pred_orient3d_st(pst, p0, PT(1), PT(2), PT(i)) == 0; i++) {
   }
   if (i == n)
     return core_error(T->ctx, CDT3_EFAIL, "all %u %s are coplanar: no tetrahedralization", n, what);
   SWAP(3, i);
-  if (pred_orient3d_st(&T->pst, p0, PT(1), PT(2), PT(3)) < 0) SWAP(1, 2);
+  if (pred_orient3d_st(pst, p0, PT(1), PT(2), PT(3)) < 0) SWAP(1, 2);
 #undef PT
 #undef SWAP
   return CDT3_OK;
@@ -93,8 +98,7 @@ static cdt3_status make_first(dt_tess *T) {
   return CDT3_OK;
 }
 
-/* Puts the points back in input order in place: xyz[order[r]] = old xyz[r]. */
-static cdt3_status unpermute(dt_tess *T, const uint32_t *order) {
+cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order) {
   uint32_t n = T->npoints;
   uint8_t *done = core_calloc(T->ctx, (size_t)n / 8 + 1, 1);
   if (!done) return CDT3_ELIMIT;
@@ -118,17 +122,155 @@ static cdt3_status unpermute(dt_tess *T, const uint32_t *order) {
   return CDT3_OK;
 }
 
-static cdt3_status add_dup(dt_tess *T, uint32_t p, uint32_t v, size_t *cap) {
-  if (dt_grow(T, (void **)&T->dups, cap, 2 * ((size_t)T->ndups + 1), sizeof(uint32_t)))
+cdt3_status dt_pairs_add(dt_tess *T, dt_worker *W, dt_pairs *P, uint32_t a, uint32_t b) {
+  if (2 * (P->n + 1) > P->cap &&
+      dt_wgrow(T, W, (void **)&P->a, &P->cap, 2 * (P->n + 1), sizeof(uint32_t)))
     return CDT3_ELIMIT;
-  T->dups[2 * T->ndups] = p;
-  T->dups[2 * T->ndups + 1] = v;
-  T->ndups++;
+  P->a[2 * P->n] = a;
+  P->a[2 * P->n + 1] = b;
+  P->n++;
+  return CDT3_OK;
+}
+
+/* Same-round duplicates (see dt_buildstate): for each round, an open hash of
+ * its slots by coordinates (-0 and +0 hash alike, as they compare equal);
+ * a slot whose point equals one already in the table is listed with it. */
+static uint32_t hash_point(const double *p) {
+  uint64_t h = 0x9E3779B97F4A7C15ULL;
+  for (int k = 0; k < 3; k++) {
+    double v = p[k] + 0.0; /* -0 -> +0 */
+    uint64_t b;
+    memcpy(&b, &v, sizeof b);
+    h = (h ^ b) * 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 31;
+  }
+  return (uint32_t)(h >> 32);
+}
+
+static cdt3_status round_dups(dt_tess *T, const uint32_t *levs, int nlev, dt_pairs *out) {
+  uint32_t maxn = 0;
+  for (int L = 0; L < nlev; L++)
+    if (levs[L + 1] - levs[L] > maxn) maxn = levs[L + 1] - levs[L];
+  size_t cap = 16;
+  while (cap < 2 * (size_t)maxn) cap *= 2;
+  uint32_t *tab = core_malloc(T->ctx, cap * sizeof(uint32_t));
+  if (!tab) return CDT3_ELIMIT;
+  cdt3_status st = CDT3_OK;
+  for (int L = 0; L < nlev && !st; L++) {
+    uint32_t lo = levs[L] < 4 ? 4 : levs[L], hi = levs[L + 1]; /* slots 0..3: the first tet */
+    if (hi <= lo + 1) continue;
+    size_t m = 16;
+    while (m < 2 * (size_t)(hi - lo)) m *= 2;
+    memset(tab, 0xFF, m * sizeof(uint32_t));
+    for (uint32_t r = lo; r < hi && !st; r++) {
+      const double *p = T->xyz + 3 * (size_t)r;
+      size_t h = hash_point(p) & (m - 1);
+      while (tab[h] != DT_NONE && !same_point(T->xyz + 3 * (size_t)tab[h], p)) h = (h + 1) & (m - 1);
+      if (tab[h] == DT_NONE)
+        tab[h] = r;
+      else
+        st = dt_pairs_add(T, T->w, out, r, tab[h]);
+    }
+  }
+  core_free(T->ctx, tab);
+  return st;
+}
+
+cdt3_status dt_build_reserve(dt_buildstate *B, size_t more) {
+  dt_tess *T = B->T;
+  double rate = B->inserted > 64 ? (double)T->ntets / (double)B->inserted : 7.0;
+  size_t want = (size_t)T->ntets + (size_t)((double)more * rate * 1.01) +
+                (size_t)B->nw * dt_chunk(T) + 256;
+  return want > T->cap_tets ? dt_reserve_total(T, want) : CDT3_OK;
+}
+
+cdt3_status dt_build_seq(dt_buildstate *B, const uint32_t *list, size_t nlist, uint32_t lo,
+                         uint32_t hi) {
+  dt_tess *T = B->T;
+  dt_worker *W = &B->w[0];
+  size_t kd = 0, n = list ? nlist : hi - lo;
+  if (!list)
+    while (kd < B->nsdup && B->sdup[2 * kd] < lo) kd++;
+  /* capacity: re-estimated at 1/8, 1/4, 1/2 of the way (the rate of tets per
+   * point settles as the mesh grows) */
+  size_t next = n / 8;
+  if (dt_build_reserve(B, n)) return CDT3_ELIMIT;
+  for (size_t k = 0; k < n; k++) {
+    if (k == next) {
+      if (dt_build_reserve(B, n - k)) return CDT3_ELIMIT;
+      next = next * 2;
+    }
+    uint32_t r = list ? list[k] : lo + (uint32_t)k;
+    if (!list && kd < B->nsdup && B->sdup[2 * kd] == r) {
+      kd++;
+      continue;
+    }
+    if (core_tick(T->ctx, B->inserted, B->total)) return CDT3_ECANCEL;
+    uint32_t v;
+    int rc = dt_build_insert(T, W, r, &v);
+    if (rc == DT_INS_DUP) {
+      if (dt_pairs_add(T, W, &B->dup[0], r, v)) return CDT3_ELIMIT;
+    } else if (rc != DT_INS_DONE) {
+      return CDT3_ELIMIT; /* no deferral without a round: out of memory */
+    }
+    B->inserted++;
+  }
+  return CDT3_OK;
+}
+
+static int cmp_pair(const void *a, const void *b) {
+  uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+  return x < y ? -1 : x > y;
+}
+
+/* The coinciding vertex of slot r among the walk duplicates D (sorted), or r. */
+static uint32_t rep_of(const dt_pairs *D, uint32_t r) {
+  size_t lo = 0, hi = D->n;
+  while (lo < hi) {
+    size_t mid = (lo + hi) / 2;
+    if (D->a[2 * mid] < r)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo < D->n && D->a[2 * lo] == r ? D->a[2 * lo + 1] : r;
+}
+
+/* T->dups from the walk duplicates of every worker and the same-round ones,
+ * in slot order, as input ids. */
+static cdt3_status collect_dups(dt_buildstate *B, const uint32_t *order) {
+  dt_tess *T = B->T;
+  dt_pairs *D = &B->dup[0];
+  for (int k = 1; k < B->nw; k++)
+    for (size_t i = 0; i < B->dup[k].n; i++)
+      if (dt_pairs_add(T, T->w, D, B->dup[k].a[2 * i], B->dup[k].a[2 * i + 1])) return CDT3_ELIMIT;
+  if (D->n > 1) qsort(D->a, D->n, 2 * sizeof(uint32_t), cmp_pair);
+  size_t nd = D->n + B->nsdup;
+  if (!nd) return CDT3_OK;
+  T->dups = core_malloc(T->ctx, 2 * nd * sizeof(uint32_t));
+  if (!T->dups) return CDT3_ELIMIT;
+  /* merge by slot; a same-round duplicate coincides with what its round's
+   * first point coincides with (itself when inserted) */
+  size_t i = 0, j = 0;
+  while (i < D->n || j < B->nsdup) {
+    uint32_t r, v;
+    if (j == B->nsdup || (i < D->n && D->a[2 * i] < B->sdup[2 * j])) {
+      r = D->a[2 * i];
+      v = D->a[2 * i + 1];
+      i++;
+    } else {
+      r = B->sdup[2 * j];
+      v = rep_of(D, B->sdup[2 * j + 1]);
+      j++;
+    }
+    T->dups[2 * T->ndups] = order[r];
+    T->dups[2 * T->ndups + 1] = order[v];
+    T->ndups++;
+  }
   return CDT3_OK;
 }
 
 cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
-  (void)opt;
   cdt3_ctx *ctx = T->ctx;
   uint32_t n = T->npoints, nact = n; /* points to insert: order[0..nact) */
   if (T->ntets) return core_error(ctx, CDT3_EFAIL, "dt_build: already built");
@@ -142,9 +284,17 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
                       nact, T->skip ? "distinct " : "");
   cdt3_status st = dt_scratch_init(T);
   if (st) return st;
+  int layout = opt ? opt->layout : DT_LAYOUT_INSERTION;
+  /* DT_LAYOUT_INSERTION: one thread, exactly as earlier releases inserted
+   * (order, walks, slots), so the later phases see the same T */
+  int compat = layout == DT_LAYOUT_INSERTION;
+  int threads = !compat && opt && opt->threads > 1 ? opt->threads : 1;
+  if (threads > DT_MAXTHREADS) threads = DT_MAXTHREADS;
   uint32_t *order = core_malloc(ctx, (size_t)n * sizeof(uint32_t));
   if (!order) return CDT3_ELIMIT;
-  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, order))) {
+  uint32_t levs[DT_MAXLEV + 2];
+  int nlev;
+  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, compat, order, levs, &nlev))) {
     core_free(ctx, order);
     return st;
   }
@@ -155,12 +305,17 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
       return CDT3_ELIMIT;
     }
     uint32_t a = 0, b = 0;
-    for (uint32_t r = 0; r < n; r++) {
-      if (T->skip[order[r]])
-        tail[b++] = order[r];
-      else
-        order[a++] = order[r];
+    for (int L = 0; L < nlev; L++) { /* each round keeps its points, less the left out */
+      uint32_t lo = levs[L], hi = levs[L + 1];
+      levs[L] = a;
+      for (uint32_t r = lo; r < hi; r++) {
+        if (T->skip[order[r]])
+          tail[b++] = order[r];
+        else
+          order[a++] = order[r];
+      }
     }
+    levs[nlev] = a;
     memcpy(order + nact, tail, (size_t)b * sizeof(uint32_t));
     core_free(ctx, tail);
   }
@@ -187,67 +342,91 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   } else {
     T->gid = order;
   }
-  /* Capacity: the slack of a growing array costs up to its growth factor in
-   * bytes per tet at the peak, so the final size is estimated instead. Points
-   * arrive in random rounds, so tets per inserted point so far predict the
-   * total: at ranks n/16, n/8, n/4, n/2, 3n/4 reserve 1% above the
-   * extrapolation. (Uniform points give about 6.75 tets per point, points on
-   * a sphere about 3.) In between, the arrays grow by 1/8 if needed. */
-  size_t cap_dups = 0;
-  uint32_t next_check = nact / 16 > 4 ? nact / 16 : 4;
-  if ((st = dt_reserve_total(T, (size_t)next_check * 7 + 1024)) || (st = make_first(T))) goto done;
-  for (uint32_t r = 4; r < nact; r++) {
-    if (r == next_check) {
-      size_t used = (size_t)T->ntets - T->nfree;
-      size_t est = (size_t)((double)used * ((double)nact / (double)r) * 1.01) + 1024;
-      if ((st = dt_reserve_total(T, est))) goto done;
-      uint32_t m = nact;
-      next_check = r < m / 8 ? m / 8 : r < m / 4 ? m / 4 : r < m / 2 ? m / 2 : r < m / 4 * 3 ? m / 4 * 3 : m;
-      if (next_check <= r) next_check = m;
-    }
-    if ((st = core_tick(ctx, r, n))) goto done;
-    const double *p = xs + 3 * (size_t)r;
-    uint32_t t = dt_walk(T, p, T->last, T->seps3);
-    if (!dt_is_ghost(T, t)) {
-      const uint32_t *tv = T->vert + 4 * t;
-      int dup = -1;
-      for (int k = 0; k < 4; k++)
-        if (same_point(xs + 3 * (size_t)tv[k], p)) dup = k;
-      if (dup >= 0) {
-        if (T->skip) { /* the caller merged every duplicate */
-          st = core_error(ctx, CDT3_EFAIL, "internal error: point %u coincides with point %u, which were not merged",
-                          order[r], order[tv[dup]]);
-          goto done;
-        }
-        if ((st = add_dup(T, order[r], order[tv[dup]], &cap_dups))) goto done;
-        continue;
-      }
-    }
-    if ((st = dt_insert_at(T, r, t, NULL, NULL))) goto done;
-  }
-  /* Constraint bits start now (zero): phase 1 never needs flags[], so the
-   * array is only allocated here and the insertions never write it. */
-  if (!(T->flags = core_calloc(ctx, T->cap_tets + 1, 1))) {
+  dt_buildstate B;
+  memset(&B, 0, sizeof B);
+  B.T = T;
+  B.nw = threads;
+  B.total = nact;
+  dt_pairs sd = {NULL, 0, 0};
+  B.w = core_calloc(ctx, (size_t)threads, sizeof *B.w);
+  B.dup = core_calloc(ctx, (size_t)threads, sizeof *B.dup);
+  if (!B.w || !B.dup) {
     st = CDT3_ELIMIT;
     goto done;
   }
-  /* back to input ids */
-  for (size_t k = 0; k < 4 * (size_t)T->ntets; k++) {
-    uint32_t v = T->vert[k];
-    if (v != DT_INF) T->vert[k] = order[v];
+  for (int k = 0; k < threads; k++) dt_worker_init(&B.w[k], core_rng_next(&T->rng), 1);
+  if (compat) B.w[0].rng = T->w->rng; /* the walks continue one sequence */
+  /* one thread finds every duplicate by its walk, in slot order */
+  if (threads > 1 && !T->skip && (st = round_dups(T, levs, nlev, &sd))) goto done;
+  B.sdup = sd.a;
+  B.nsdup = sd.n;
+  if ((st = dt_reserve_total(T, 1024)) || (st = make_first(T))) goto done;
+  B.w[0].last = T->last;
+  B.inserted = 4;
+  for (int L = 0; L < nlev && !st; L++) {
+    uint32_t lo = levs[L] < 4 ? 4 : levs[L], hi = levs[L + 1];
+    if (lo >= hi) continue;
+    st = threads > 1 ? dt_par_level(&B, lo, hi) : dt_build_seq(&B, NULL, 0, lo, hi);
   }
-  st = unpermute(T, order);
+  for (int k = 0; k < threads; k++) {
+    dt_pool_return(T, &B.w[k]);
+    dt_worker_merge_counts(T, &B.w[k]);
+  }
+  if (compat) T->w->rng = B.w[0].rng;
+  if (st) goto done;
+  if ((st = collect_dups(&B, order))) goto done;
+  if (T->skip && T->ndups) { /* the caller merged every duplicate */
+    st = core_error(ctx, CDT3_EFAIL, "internal error: point %u coincides with point %u, which were not merged",
+                    T->dups[0], T->dups[1]);
+    goto done;
+  }
+  /* back to input ids, in canonical order (or in place) */
+  if (layout == DT_LAYOUT_CANONICAL) {
+    if ((st = dt_canonical_layout(T, order))) goto done;
+    T->last = DT_NONE;
+    for (uint32_t t = 0; t < T->ntets && T->last == DT_NONE; t++)
+      if (!dt_is_ghost(T, t)) T->last = t;
+  } else if (layout == DT_LAYOUT_ANY) { /* dt_export renames, sorts and unpermutes */
+    T->relabel = order;
+    if (T->gid == order) T->gid = NULL;
+    order = NULL;
+    T->last = B.w[0].last;
+    goto done;
+  } else {
+    for (size_t k = 0; k < 4 * (size_t)T->ntets; k++) {
+      uint32_t v = T->vert[k];
+      if (v != DT_INF) T->vert[k] = order[v];
+    }
+    T->last = B.w[0].last; /* the last insertion's */
+  }
+  if ((st = dt_unpermute(T, order))) goto done;
+  /* Constraint bits start now (zero): phase 1 never needs flags[], so the
+   * array is only allocated here and the insertions never write it. */
+  if (!(T->flags = core_calloc(ctx, T->cap_tets + 1, 1))) st = CDT3_ELIMIT;
 done:
   if (st) {
     /* leave T consistent for dt_free; the mesh is unusable */
     T->ntets = 0;
   }
+  if (B.w)
+    for (int k = 0; k < threads; k++) dt_worker_free(ctx, &B.w[k]);
+  if (B.dup)
+    for (int k = 0; k < threads; k++) core_free(ctx, B.dup[k].a);
+  core_free(ctx, B.w);
+  core_free(ctx, B.dup);
+  core_free(ctx, sd.a);
   if (T->gid != order) core_free(ctx, T->gid);
   core_free(ctx, order);
   T->gid = NULL;
   if (T->ndups) {
     core_log(ctx, 0, "%u duplicate points merged (0-based: point %u coincides with point %u%s)", T->ndups,
              T->dups[0], T->dups[1], T->ndups > 1 ? ", ..." : "");
+  }
+  if (threads > 1) {
+    core_event_add(ctx, "dt.par_rounds", B.n_par_rounds);
+    core_event_add(ctx, "dt.par_points", B.n_par_points);
+    core_event_add(ctx, "dt.par_deferred", B.n_deferred);
+    core_event_add(ctx, "dt.par_sequential_tail", B.n_seq_tail);
   }
   core_event_add(ctx, "dt.duplicate_points", T->ndups);
   core_event_add(ctx, "dt.points", n);

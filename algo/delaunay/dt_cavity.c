@@ -1,6 +1,7 @@
 /* dt_cavity.c -- the Bowyer-Watson cavity: conflict tests (perturbed
- * insphere, ghost rule), growth (a fast path for phase 1, a general one with
- * blocking), and the shrinking that keeps a blocked cavity star-shaped. */
+ * insphere, ghost rule), the growth of the later phases' insertions (with
+ * blocking; phase 1 has its own fast search in dt_insert.c), and the
+ * shrinking that keeps a blocked cavity star-shaped. */
 #include "dt_internal.h"
 
 #include <math.h>
@@ -8,23 +9,37 @@
 
 /* ---------------------------------------------------------------- conflict */
 
-static int ghost_conflict(dt_tess *T, const uint32_t *tv, const double *p, uint32_t pid) {
+static int ghost_conflict(const dt_tess *T, pred_stats *pst, const uint32_t *tv, const double *p,
+                          uint32_t pid) {
   const double *a = dt_point(T, tv[0]), *b = dt_point(T, tv[1]), *c = dt_point(T, tv[2]);
   int s = pred_orient3d_filter_s(a, b, c, p, T->seps3);
   if (s == 1 || s == -1) return s > 0;
-  return pred_ghost_conflict_sos(&T->pst, a, b, c, p, dt_gid(T, tv[0]), dt_gid(T, tv[1]),
+  return pred_ghost_conflict_sos(pst, a, b, c, p, dt_gid(T, tv[0]), dt_gid(T, tv[1]),
                                  dt_gid(T, tv[2]), dt_gid(T, pid)) > 0;
 }
 
 /* zero: the filter already knows the exact value is 0 (PRED_ZERO) */
-static int insphere_slow(dt_tess *T, const uint32_t *tv, const double *p, uint32_t pid, int zero) {
+static int insphere_slow(const dt_tess *T, pred_stats *pst, const uint32_t *tv, const double *p,
+                         uint32_t pid, int zero) {
   const double *q[5] = {dt_point(T, tv[0]), dt_point(T, tv[1]), dt_point(T, tv[2]),
                         dt_point(T, tv[3]), p};
-  int s = zero ? 0 : pred_insphere_exact(&T->pst, q[0], q[1], q[2], q[3], q[4]);
+  int s = zero ? 0 : pred_insphere_exact(pst, q[0], q[1], q[2], q[3], q[4]);
   if (s) return s > 0;
   uint32_t id[5] = {dt_gid(T, tv[0]), dt_gid(T, tv[1]), dt_gid(T, tv[2]), dt_gid(T, tv[3]),
                     dt_gid(T, pid)};
-  return pred_insphere_tiebreak(&T->pst, q, id) > 0;
+  return pred_insphere_tiebreak(pst, q, id) > 0;
+}
+
+int dt_conflict(const dt_tess *T, pred_stats *pst, const uint32_t *tv, const double *p, uint32_t pid) {
+  if (tv[3] == DT_INF) return ghost_conflict(T, pst, tv, p, pid);
+  const double *xyz = T->xyz;
+  int sg = pred_insphere_filter_s(xyz + 3 * (size_t)tv[0], xyz + 3 * (size_t)tv[1],
+                                  xyz + 3 * (size_t)tv[2], xyz + 3 * (size_t)tv[3], p, T->seps5);
+  if (sg == 1 || sg == -1) {
+    pst->n[PRED_K_INSPHERE][PRED_S_FILTER]++;
+    return sg > 0;
+  }
+  return insphere_slow(T, pst, tv, p, pid, sg == PRED_ZERO);
 }
 
 /* ---------------------------------------------------------------- cavity */
@@ -43,7 +58,7 @@ static inline int blocked(const block_t *b, const dt_tess *T, uint32_t t, int i)
 
 /* Records the boundary face (t, i). */
 static inline cdt3_status add_bface(dt_tess *T, uint32_t t, int i) {
-  dt_scratch *s = T->scr;
+  dt_scratch *s = &T->w->s;
   if (s->nbf == s->cap_bf && dt_grow(T, (void **)&s->bf, &s->cap_bf, s->nbf + 1, sizeof(dt_bface)))
     return CDT3_ELIMIT;
   dt_bface *f = &s->bf[s->nbf++];
@@ -61,13 +76,11 @@ static inline cdt3_status add_bface(dt_tess *T, uint32_t t, int i) {
 /* Depth-first growth of the cavity from start. */
 static cdt3_status grow_cavity(dt_tess *T, uint32_t start, const double *p, uint32_t pid,
                                const block_t *b) {
-  dt_scratch *s = T->scr;
+  dt_scratch *s = &T->w->s;
+  pred_stats *pst = &T->w->pst;
   uint32_t *vert = T->vert, *adj = T->adj;
   uint8_t *flags = T->flags;
-  const double *xyz = T->xyz;
-  const double seps5 = T->seps5; /* p is a point of T: inside the box */
   size_t top = 0;
-  uint64_t decided = 0;
   s->ncav = s->nout = s->nbf = 0;
   s->stack[top++] = start;
   s->cav[s->ncav++] = start;
@@ -89,22 +102,8 @@ static cdt3_status grow_cavity(dt_tess *T, uint32_t start, const double *p, uint
         continue;
       }
       if (!(fn & DT_F_OUTSIDE) && !(b->blocking && blocked(b, T, t, i))) {
-        const uint32_t *nv = vert + 4 * n;
-        int in;
-        if (nv[3] == DT_INF) {
-          in = ghost_conflict(T, nv, p, pid);
-        } else {
-          int sg = pred_insphere_filter_s(xyz + 3 * (size_t)nv[0], xyz + 3 * (size_t)nv[1],
-                                          xyz + 3 * (size_t)nv[2], xyz + 3 * (size_t)nv[3], p,
-                                          seps5);
-          if (sg == 1 || sg == -1) {
-            decided++;
-            in = sg > 0;
-          } else {
-            in = insphere_slow(T, nv, p, pid, sg == PRED_ZERO);
-          }
-        }
-        if (in) { /* grow the lists first: a mark is never left unlisted */
+        if (dt_conflict(T, pst, vert + 4 * n, p, pid)) {
+          /* grow the lists first: a mark is never left unlisted */
           if (s->ncav == s->cap_cav &&
               dt_grow(T, (void **)&s->cav, &s->cap_cav, s->ncav + 1, sizeof(uint32_t)))
             return CDT3_ELIMIT;
@@ -120,112 +119,19 @@ static cdt3_status grow_cavity(dt_tess *T, uint32_t start, const double *p, uint
             dt_grow(T, (void **)&s->outl, &s->cap_outl, s->nout + 1, sizeof(uint32_t)))
           return CDT3_ELIMIT;
         flags[n] = fn | DT_F_OUTSIDE;
-        DT_PREFETCH(adj + 4 * (size_t)n); /* fill_cavity will write there */
         s->outl[s->nout++] = n;
       }
       if (add_bface(T, t, i)) return CDT3_ELIMIT;
     }
   }
-  T->pst.n[PRED_K_INSPHERE][PRED_S_FILTER] += decided;
   return CDT3_OK;
-}
-
-/* The phase-1 cavity search: no blocking, breadth first over the cavity list
- * itself (no separate stack), the four neighbours' vertices prefetched
- * together. Same cavity as grow_cavity without blocking (a set; only the
- * order of its list differs). The marks live in the two top bits of vert[4t]
- * (DT_M_CAVITY, DT_M_OUTSIDE; vertex ids are below 2^30 and position 0 is
- * never INF), which the search reads anyway, instead of flags[]: one cache
- * line less per neighbour. The cavity's marks disappear when fill_cavity
- * overwrites its slots; dt_cavity_clear_fast removes the others. */
-static cdt3_status grow_cavity_fast(dt_tess *T, uint32_t start, const double *p, uint32_t pid) {
-  dt_scratch *s = T->scr;
-  uint32_t *vert = T->vert, *adj = T->adj;
-  const double *xyz = T->xyz;
-  const double seps5 = T->seps5;
-  uint64_t decided = 0;
-  size_t ncav = 0, nout = 0, nbf = 0;
-  cdt3_status st = CDT3_OK;
-  s->cav[ncav++] = start;
-  vert[4 * (size_t)start] |= DT_M_CAVITY;
-  for (size_t k = 0; k < ncav && !st; k++) {
-    uint32_t t = s->cav[k];
-    const uint32_t *ta = adj + 4 * (size_t)t;
-    uint32_t a[4] = {ta[0], ta[1], ta[2], ta[3]};
-    DT_PREFETCH(vert + 4 * (size_t)(a[0] >> 2));
-    DT_PREFETCH(vert + 4 * (size_t)(a[1] >> 2));
-    DT_PREFETCH(vert + 4 * (size_t)(a[2] >> 2));
-    DT_PREFETCH(vert + 4 * (size_t)(a[3] >> 2));
-    for (int i = 0; i < 4; i++) {
-      uint32_t n = a[i] >> 2;
-      uint32_t *nv = vert + 4 * (size_t)n;
-      uint32_t v0 = nv[0];
-      if (v0 & DT_M_CAVITY) continue;
-      if (!(v0 & DT_M_OUTSIDE)) {
-        int in;
-        if (nv[3] == DT_INF) {
-          in = ghost_conflict(T, nv, p, pid);
-        } else {
-          int sg = pred_insphere_filter_s(xyz + 3 * (size_t)v0, xyz + 3 * (size_t)nv[1],
-                                          xyz + 3 * (size_t)nv[2], xyz + 3 * (size_t)nv[3], p,
-                                          seps5);
-          if (sg == 1 || sg == -1) {
-            decided++;
-            in = sg > 0;
-          } else {
-            in = insphere_slow(T, nv, p, pid, sg == PRED_ZERO);
-          }
-        }
-        if (in) {
-          if (ncav == s->cap_cav &&
-              (st = dt_grow(T, (void **)&s->cav, &s->cap_cav, ncav + 1, sizeof(uint32_t))))
-            break;
-          nv[0] = v0 | DT_M_CAVITY;
-          s->cav[ncav++] = n;
-          continue;
-        }
-        if (nout == s->cap_outl &&
-            (st = dt_grow(T, (void **)&s->outl, &s->cap_outl, nout + 1, sizeof(uint32_t))))
-          break;
-        nv[0] = v0 | DT_M_OUTSIDE;
-        DT_PREFETCH(adj + 4 * (size_t)n); /* fill_cavity will write there */
-        s->outl[nout++] = n;
-      }
-      if (nbf == s->cap_bf &&
-          (st = dt_grow(T, (void **)&s->bf, &s->cap_bf, nbf + 1, sizeof(dt_bface))))
-        break;
-      dt_bface *f = &s->bf[nbf++];
-      const uint32_t *tv = vert + 4 * (size_t)t;
-      uint32_t w[4] = {tv[0] & DT_M_ID, tv[1], tv[2], tv[3]};
-      const uint8_t *fv = dt_face_vert[i];
-      f->v[0] = w[fv[0]];
-      f->v[1] = w[fv[1]];
-      f->v[2] = w[fv[2]];
-      f->outer = a[i];
-      f->inner = 4 * t + (uint32_t)i;
-      f->flag = 0; /* phase 1 has no constraints */
-    }
-  }
-  s->ncav = ncav;
-  s->nout = nout;
-  s->nbf = nbf;
-  T->pst.n[PRED_K_INSPHERE][PRED_S_FILTER] += decided;
-  return st;
-}
-
-void dt_cavity_clear_fast(dt_tess *T, int cavity) {
-  dt_scratch *s = T->scr;
-  for (size_t k = 0; k < s->nout; k++) T->vert[4 * (size_t)s->outl[k]] &= DT_M_ID;
-  s->nout = 0;
-  if (cavity)
-    for (size_t k = 0; k < s->ncav; k++) T->vert[4 * (size_t)s->cav[k]] &= DT_M_ID;
 }
 
 /* Recomputes the boundary of the marked cavity (after shrinking): faces to a
  * tet outside the cavity, and blocked faces even between two cavity tets
  * (shrink_cavity then separates them). */
 static cdt3_status rebuild_boundary(dt_tess *T, const block_t *b) {
-  dt_scratch *s = T->scr;
+  dt_scratch *s = &T->w->s;
   s->nbf = 0;
   for (size_t k = 0; k < s->ncav; k++) {
     uint32_t t = s->cav[k];
@@ -245,7 +151,7 @@ static cdt3_status rebuild_boundary(dt_tess *T, const block_t *b) {
  * must fail. The stack must have room for the whole cavity. */
 static int shrink_cavity(dt_tess *T, uint32_t start, const double *p, const block_t *b,
                          int *shrunk, cdt3_status *st) {
-  dt_scratch *s = T->scr;
+  dt_scratch *s = &T->w->s;
   *st = CDT3_OK;
   for (;;) {
     int changed = 0;
@@ -261,7 +167,7 @@ static int shrink_cavity(dt_tess *T, uint32_t start, const double *p, const bloc
         continue;
       }
       if (f->v[0] == DT_INF || f->v[1] == DT_INF || f->v[2] == DT_INF) continue;
-      if (dt_orient_pt(T, dt_point(T, f->v[0]), dt_point(T, f->v[1]), dt_point(T, f->v[2]), p,
+      if (dt_orient_pt(&T->w->pst, dt_point(T, f->v[0]), dt_point(T, f->v[1]), dt_point(T, f->v[2]), p,
                     T->seps3) > 0)
         continue;
       if (t == start) return 1;
@@ -306,7 +212,6 @@ static int shrink_cavity(dt_tess *T, uint32_t start, const double *p, const bloc
 
 cdt3_status dt_cavity_grow(dt_tess *T, uint32_t start, uint32_t pid, const dt_insert_opt *opt) {
   const double *p = dt_point(T, pid);
-  if (!opt) return grow_cavity_fast(T, start, p, pid);
   block_t b = {0, opt->respect_flags, opt->block, opt->block_ud};
   b.blocking = b.respect_flags || b.block;
   return grow_cavity(T, start, p, pid, &b);
@@ -320,7 +225,7 @@ int dt_cavity_shrink(dt_tess *T, uint32_t start, uint32_t pid, const dt_insert_o
 }
 
 void dt_cavity_clear(dt_tess *T, int cavity) {
-  dt_scratch *s = T->scr;
+  dt_scratch *s = &T->w->s;
   for (size_t k = 0; k < s->nout; k++) T->flags[s->outl[k]] &= (uint8_t)~DT_F_OUTSIDE;
   s->nout = 0;
   if (cavity)

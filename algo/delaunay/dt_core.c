@@ -12,7 +12,7 @@ cdt3_status dt_init(dt_tess *T, cdt3_ctx *ctx, const double *xyz, uint32_t n, ui
   T->free_head = DT_NONE;
   T->last = DT_NONE;
   core_rng_seed(&T->rng, seed);
-  T->walk_rng = core_rng_next(&T->rng) | 1;
+  uint64_t wseed = core_rng_next(&T->rng);
   if (n >= DT_NONE / 4)
     return core_error(ctx, CDT3_ELIMIT, "%u points: too many for 32-bit tet ids", n);
   T->xyz = core_malloc(ctx, 3 * (size_t)n * sizeof(double) + 1);
@@ -31,7 +31,9 @@ cdt3_status dt_init(dt_tess *T, cdt3_ctx *ctx, const double *xyz, uint32_t n, ui
       if (v > T->box_hi[k]) T->box_hi[k] = v;
     }
   dt_box_update(T);
-  return dt_scratch_init(T);
+  cdt3_status st = dt_scratch_init(T);
+  if (!st) T->w->rng = wseed | 1;
+  return st;
 }
 
 cdt3_status dt_set_rank(dt_tess *T, const uint32_t *rank) {
@@ -77,24 +79,48 @@ void dt_box_update(dt_tess *T) {
   T->seps5 = pred_static_eps(ext, 5);
 }
 
+void dt_worker_init(dt_worker *W, uint64_t seed, int pool) {
+  memset(W, 0, sizeof *W);
+  W->rng = seed | 1;
+  W->last = DT_NONE;
+  W->pool = pool;
+  W->free_head = DT_NONE;
+}
+
+void dt_worker_free(cdt3_ctx *ctx, dt_worker *W) {
+  dt_scratch *s = &W->s;
+  core_free(ctx, s->stack);
+  core_free(ctx, s->cav);
+  core_free(ctx, s->outl);
+  core_free(ctx, s->bf);
+  core_free(ctx, s->newt);
+  core_free(ctx, s->hash);
+  memset(s, 0, sizeof *s);
+}
+
+void dt_worker_merge_counts(dt_tess *T, const dt_worker *W) {
+  dt_worker *D = T->w;
+  pred_stats_merge(&D->pst, &W->pst);
+  D->n_walk_steps += W->n_walk_steps;
+  D->n_cavity_tets += W->n_cavity_tets;
+  D->n_new_tets += W->n_new_tets;
+  D->n_inserted += W->n_inserted;
+}
+
 cdt3_status dt_scratch_init(dt_tess *T) {
-  if (T->scr) return CDT3_OK;
-  T->scr = core_calloc(T->ctx, 1, sizeof *T->scr);
-  return T->scr ? CDT3_OK : CDT3_ELIMIT;
+  if (T->w) return CDT3_OK;
+  T->w = core_malloc(T->ctx, sizeof *T->w);
+  if (!T->w) return CDT3_ELIMIT;
+  dt_worker_init(T->w, 1, 0);
+  return CDT3_OK;
 }
 
 void dt_free(dt_tess *T) {
   cdt3_ctx *ctx = T->ctx;
   if (!ctx) return;
-  if (T->scr) {
-    dt_scratch *s = T->scr;
-    core_free(ctx, s->stack);
-    core_free(ctx, s->cav);
-    core_free(ctx, s->outl);
-    core_free(ctx, s->bf);
-    core_free(ctx, s->newt);
-    core_free(ctx, s->hash);
-    core_free(ctx, s);
+  if (T->w) {
+    dt_worker_free(ctx, T->w);
+    core_free(ctx, T->w);
   }
   core_free(ctx, T->xyz);
   core_free(ctx, T->vert);
@@ -104,6 +130,7 @@ void dt_free(dt_tess *T) {
   core_free(ctx, T->dups);
   core_free(ctx, T->skip);
   core_free(ctx, T->gid);
+  core_free(ctx, T->relabel);
   core_free(ctx, T->rank);
   memset(T, 0, sizeof *T);
 }
@@ -121,7 +148,9 @@ cdt3_status dt_copy(const dt_tess *src, dt_tess *dst) {
   *dst = *src;
   dst->xyz = NULL, dst->vert = dst->adj = dst->vtet = dst->dups = dst->rank = dst->gid = NULL;
   dst->flags = NULL;
-  dst->scr = NULL;
+  dst->skip = NULL;
+  dst->relabel = NULL;
+  dst->w = NULL;
   cdt3_status st = CDT3_OK;
   size_t nt = src->cap_tets;
   dst->xyz = dup_array(ctx, src->xyz, 3 * src->cap_points * sizeof(double), &st);
@@ -131,13 +160,33 @@ cdt3_status dt_copy(const dt_tess *src, dt_tess *dst) {
   dst->vtet = dup_array(ctx, src->vtet, src->cap_points * sizeof(uint32_t), &st);
   dst->dups = dup_array(ctx, src->dups, 2 * (size_t)src->ndups * sizeof(uint32_t), &st);
   dst->rank = dup_array(ctx, src->rank, (size_t)src->ninput * sizeof(uint32_t), &st);
+  dst->skip = dup_array(ctx, src->skip, (size_t)src->ninput, &st);
+  dst->relabel = dup_array(ctx, src->relabel, (size_t)src->npoints * sizeof(uint32_t), &st);
   if (!st) st = dt_scratch_init(dst);
+  if (!st && src->w) { /* the editing worker's state (not its scratch): the copy walks alike */
+    dt_worker *w = dst->w;
+    w->rng = src->w->rng;
+    w->pst = src->w->pst;
+    w->n_walk_steps = src->w->n_walk_steps;
+    w->n_cavity_tets = src->w->n_cavity_tets;
+    w->n_new_tets = src->w->n_new_tets;
+    w->n_inserted = src->w->n_inserted;
+    w->last = src->w->last;
+  }
   if (st) dt_free(dst);
   return st;
 }
 
 cdt3_status dt_grow(dt_tess *T, void **p, size_t *cap, size_t need, size_t elt) {
   return core_grow(T->ctx, p, cap, need, elt);
+}
+
+cdt3_status dt_wgrow(dt_tess *T, dt_worker *W, void **p, size_t *cap, size_t need, size_t elt) {
+  if (!W->round) return core_grow(T->ctx, p, cap, need, elt);
+  dt_round_lock(W->round);
+  cdt3_status st = core_grow(T->ctx, p, cap, need, elt);
+  dt_round_unlock(W->round);
+  return st;
 }
 
 /* Tet arrays grow by 1/8 (not doubling): at a million points the slack of a
@@ -263,7 +312,7 @@ typedef int (*star_fn)(void *ud, const dt_tess *T, uint32_t t);
 static uint32_t star_walk(dt_tess *T, uint32_t v, star_fn visit, void *ud, int *stopped) {
   *stopped = 0;
   if (!T->vtet || v >= T->npoints || T->vtet[v] == DT_NONE) return 0;
-  dt_scratch *s = T->scr;
+  dt_scratch *s = &T->w->s;
   size_t top = 0, nseen = 0;
   /* stack holds pending tets; outl (reused) holds every seen tet for unmarking */
   uint32_t t0 = T->vtet[v];
@@ -383,11 +432,13 @@ uint32_t dt_edge_ring(const dt_tess *T, uint32_t t, int ia, int ib, uint32_t *ou
 
 void dt_report(dt_tess *T) {
   cdt3_ctx *ctx = T->ctx;
-  core_event_add(ctx, "dt.inserted", T->n_inserted);
-  core_event_add(ctx, "dt.walk_steps", T->n_walk_steps);
-  core_event_add(ctx, "dt.cavity_tets", T->n_cavity_tets);
-  core_event_add(ctx, "dt.created_tets", T->n_new_tets);
-  pred_stats_report(ctx, &T->pst);
-  T->n_inserted = T->n_walk_steps = T->n_cavity_tets = T->n_new_tets = 0;
-  memset(&T->pst, 0, sizeof T->pst);
+  dt_worker *W = T->w;
+  if (!W) return;
+  core_event_add(ctx, "dt.inserted", W->n_inserted);
+  core_event_add(ctx, "dt.walk_steps", W->n_walk_steps);
+  core_event_add(ctx, "dt.cavity_tets", W->n_cavity_tets);
+  core_event_add(ctx, "dt.created_tets", W->n_new_tets);
+  pred_stats_report(ctx, &W->pst);
+  W->n_inserted = W->n_walk_steps = W->n_cavity_tets = W->n_new_tets = 0;
+  memset(&W->pst, 0, sizeof W->pst);
 }

@@ -1,14 +1,27 @@
 /* dt_export.c -- hands the tetrahedralization over to an output mesh.
  *
- * Memory: the adjacency, flags, maps and scratch are freed first, then the
- * finite tets are compacted in place at the front of vert[], which becomes
- * the mesh's tet array, and xyz becomes its point array: no second copy of
- * the big arrays ever exists, so the peak stays that of the build. */
+ * The tets and hull faces go out in canonical order (dt_canon.c; faces: each
+ * rotated to start with its smallest id, then sorted), so the mesh does not
+ * depend on T's slots: a T built with any number of threads exports the same
+ * arrays. Memory: the adjacency, flags, maps and scratch are freed first, the
+ * finite tets are compacted in place at the front of vert[] and sorted into a
+ * new array of their size, and xyz becomes the mesh's point array: the peak
+ * stays that of the build (vert and adj). After a DT_LAYOUT_ANY build the
+ * tets are sorted by insertion slots (the order they were made in, so the
+ * sort moves memory nearly in order) and renamed to point ids on the way. */
 #include "dt_internal.h"
 
 #include "mesh.h"
 
+#include <stdlib.h>
 #include <string.h>
+
+static int cmp_face(const void *pa, const void *pb) {
+  const uint32_t *a = pa, *b = pb;
+  for (int k = 0; k < 3; k++)
+    if (a[k] != b[k]) return a[k] < b[k] ? -1 : 1;
+  return 0;
+}
 
 cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const int32_t *markers,
                       cdt3_mesh **out) {
@@ -20,17 +33,7 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
   T->flags = NULL;
   core_free(ctx, T->vtet);
   T->vtet = NULL;
-  if (T->scr) {
-    dt_scratch *s = T->scr;
-    core_free(ctx, s->stack);
-    core_free(ctx, s->cav);
-    core_free(ctx, s->outl);
-    core_free(ctx, s->bf);
-    core_free(ctx, s->newt);
-    core_free(ctx, s->hash);
-    core_free(ctx, s);
-    T->scr = NULL;
-  }
+  if (T->w) dt_worker_free(ctx, T->w);
   uint32_t nf = 0, ng = 0;
   for (uint32_t t = 0; t < T->ntets; t++) {
     if (dt_is_dead(T, t)) continue;
@@ -46,7 +49,12 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
   uint32_t kf = 0;
   for (uint32_t t = 0; t < T->ntets && hull_faces; t++) {
     if (dt_is_dead(T, t) || !dt_is_ghost(T, t)) continue;
-    memcpy(m->face + 3 * (size_t)kf, T->vert + 4 * (size_t)t, 3 * sizeof(uint32_t));
+    const uint32_t *tv = T->vert + 4 * (size_t)t;
+    uint32_t q[3] = {tv[0], tv[1], tv[2]};
+    if (T->relabel)
+      for (int j = 0; j < 3; j++) q[j] = T->relabel[q[j]];
+    int r = q[1] < q[0] ? (q[2] < q[1] ? 2 : 1) : (q[2] < q[0] ? 2 : 0); /* smallest first */
+    for (int k = 0; k < 3; k++) m->face[3 * (size_t)kf + (size_t)k] = q[(r + k) % 3];
     m->face_facet[kf] = -1;
     m->face_marker[kf] = 0;
     kf++;
@@ -57,12 +65,31 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
     if (k != t) memmove(T->vert + 4 * (size_t)k, T->vert + 4 * (size_t)t, 4 * sizeof(uint32_t));
     k++;
   }
-  uint32_t *tets = core_realloc(ctx, T->vert, 4 * (size_t)nf * sizeof(uint32_t) + 1);
-  if (!tets) {
+  if (kf > 1) qsort(m->face, kf, 3 * sizeof(uint32_t), cmp_face);
+  uint32_t *comp = core_realloc(ctx, T->vert, 4 * (size_t)nf * sizeof(uint32_t) + 1);
+  if (!comp) {
     cdt3_mesh_free(m);
     return CDT3_ELIMIT;
   }
+  T->vert = comp;
+  T->cap_tets = nf;
+  uint32_t *tets;
+  if (dt_canonical_tets(ctx, comp, nf, T->npoints, T->relabel, &tets)) {
+    cdt3_mesh_free(m);
+    return CDT3_ELIMIT;
+  }
+  core_free(ctx, comp);
   T->vert = NULL;
+  if (T->relabel) { /* points from build slots back to input order */
+    cdt3_status st = dt_unpermute(T, T->relabel);
+    core_free(ctx, T->relabel);
+    T->relabel = NULL;
+    if (st) {
+      core_free(ctx, tets);
+      cdt3_mesh_free(m);
+      return st;
+    }
+  }
   T->ntets = T->cap_tets = 0;
   core_free(ctx, m->tet);
   m->tet = tets;

@@ -52,7 +52,7 @@ cdt3_status dt_replace(dt_tess *T, const uint32_t *old, uint32_t nold, const uin
   cdt3_ctx *ctx = T->ctx;
   cdt3_status st = dt_scratch_init(T);
   if (st) return st;
-  dt_scratch *s = T->scr;
+  dt_scratch *s = &T->w->s;
   /* 1. the old tets */
   for (uint32_t k = 0; k < nold; k++) {
     uint32_t t = old[k];
@@ -86,7 +86,7 @@ cdt3_status dt_replace(dt_tess *T, const uint32_t *old, uint32_t nold, const uin
         if (q[i] == q[j]) return fail(T, old, nold, "repeated vertex in new tet", k);
     }
     if (q[3] != DT_INF &&
-        pred_orient3d_st(&T->pst, dt_point(T, q[0]), dt_point(T, q[1]), dt_point(T, q[2]),
+        pred_orient3d_st(&T->w->pst, dt_point(T, q[0]), dt_point(T, q[1]), dt_point(T, q[2]),
                          dt_point(T, q[3])) <= 0)
       return fail(T, old, nold, "new tet not positively oriented", k);
   }

@@ -3,8 +3,8 @@
  *
  * Each point draws a round (seeded): the last round gets about 3/4 of the
  * points, the one before 3/16, and so on; each round is sorted along a 3D
- * Hilbert curve (63-bit keys: 21 bits per axis of a cube around the bounding
- * box). Rounds give the randomization that bounds the expected work; the
+ * Hilbert curve over a cube around the bounding box, with a grid of about 64
+ * cells per point of the round (at most 21 bits per axis). Rounds give the randomization that bounds the expected work; the
  * curve gives short walks and cache locality. */
 #include "dt_internal.h"
 
@@ -21,12 +21,13 @@ static uint64_t spread3(uint64_t x) {
   return x;
 }
 
-/* Hilbert index of the cell (x, y, z), 21 bits each: Skilling's transform of
- * the axes to the "transposed" Hilbert index ("Programming the Hilbert curve",
- * AIP Conf. Proc. 707, 2004), then bit interleaving. */
-static uint64_t hilbert21(uint32_t x, uint32_t y, uint32_t z) {
+/* Hilbert index of the cell (x, y, z), b bits each (1 <= b <= 21):
+ * Skilling's transform of the axes to the "transposed" Hilbert index
+ * ("Programming the Hilbert curve", AIP Conf. Proc. 707, 2004), then bit
+ * interleaving. */
+static uint64_t hilbert(uint32_t x, uint32_t y, uint32_t z, int b) {
   uint32_t X[3] = {x, y, z};
-  const uint32_t M = 1u << 20;
+  const uint32_t M = 1u << (b - 1);
   /* Branch-free (the branches are coin flips): if bit Q of axis i is set,
    * invert the low bits of axis 0, else exchange the low bits of axes 0, i. */
   for (uint32_t Q = M; Q > 1; Q >>= 1) {
@@ -49,11 +50,12 @@ static uint64_t hilbert21(uint32_t x, uint32_t y, uint32_t z) {
   return spread3(X[0]) << 2 | spread3(X[1]) << 1 | spread3(X[2]);
 }
 
-/* LSD radix sort of (key, id) over n items, 11-bit digits; skips digits on
- * which all keys agree. Result in key/id (tk/ti are scratch of n items). */
-static void radix_sort(uint64_t *key, uint32_t *id, uint64_t *tk, uint32_t *ti, size_t n) {
+/* LSD radix sort of (key, id) over n items with keys below 2^bits, 11-bit
+ * digits; skips digits on which all keys agree. Result in key/id (tk/ti are
+ * scratch of n items). */
+static void radix_sort(uint64_t *key, uint32_t *id, uint64_t *tk, uint32_t *ti, size_t n, int bits) {
   size_t count[2048];
-  for (int shift = 0; shift < 64; shift += 11) {
+  for (int shift = 0; shift < bits; shift += 11) {
     memset(count, 0, sizeof count);
     for (size_t i = 0; i < n; i++) count[(key[i] >> shift) & 2047]++;
     if (count[(key[0] >> shift) & 2047] == n) continue; /* one bucket: no move */
@@ -73,9 +75,20 @@ static void radix_sort(uint64_t *key, uint32_t *id, uint64_t *tk, uint32_t *ti, 
   }
 }
 
-cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng *rng,
-                          uint32_t *order) {
+/* Bits per axis of the Hilbert keys of a round of c points: about 64 cells
+ * per point, so that a cell rarely holds two (finer keys only cost time). */
+static int level_bits(size_t c) {
+  int b = 2;
+  while (b < 21 && ((size_t)1 << (3 * (b - 2))) < c) b++;
+  return b;
+}
+
+cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng *rng, int fine,
+                          uint32_t *order, uint32_t *levs, int *nlev) {
   for (uint32_t i = 0; i < n; i++) order[i] = i;
+  *nlev = 1;
+  levs[0] = 0;
+  levs[1] = n;
   if (n < 2) return CDT3_OK;
   double lo[3], hi[3];
   for (int k = 0; k < 3; k++) lo[k] = hi[k] = xyz[k];
@@ -109,16 +122,9 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
    * bits per level), round L inserted before round L-1; the last round holds
    * about 3/4 of the points. Sequential passes only: random access into the
    * points would cost more than the sort. */
-  enum { MAXLEV = 15 };
+  enum { MAXLEV = DT_MAXLEV };
   size_t count[MAXLEV + 1] = {0};
   for (uint32_t i = 0; i < n; i++) {
-    const double *p = xyz + 3 * (size_t)i;
-    uint32_t c[3];
-    for (int k = 0; k < 3; k++) {
-      double q = (p[k] * 0.5 - lo[k] * 0.5) * scale;
-      c[k] = q <= 0 ? 0 : (q >= (double)((1u << 21) - 1) ? (1u << 21) - 1 : (uint32_t)q);
-    }
-    key[i] = hilbert21(c[0], c[1], c[2]);
     uint64_t r = core_rng_next(rng);
     int L = 0;
     while (L < MAXLEV && (r & 3) == 0) {
@@ -127,6 +133,19 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
     }
     lev[i] = (uint8_t)L;
     count[L]++;
+  }
+  int bits[MAXLEV + 1];
+  for (int L = 0; L <= MAXLEV; L++) bits[L] = fine ? 21 : level_bits(count[L]);
+  for (uint32_t i = 0; i < n; i++) {
+    const double *p = xyz + 3 * (size_t)i;
+    int b = bits[lev[i]];
+    uint32_t c[3];
+    for (int k = 0; k < 3; k++) {
+      double q = (p[k] * 0.5 - lo[k] * 0.5) * scale;
+      c[k] = q <= 0 ? 0 : (q >= (double)((1u << 21) - 1) ? (1u << 21) - 1 : (uint32_t)q);
+      c[k] >>= 21 - b;
+    }
+    key[i] = hilbert(c[0], c[1], c[2], b);
   }
   /* counting sort by decreasing level (stable) into order/tkey */
   size_t start[MAXLEV + 2], pos = 0;
@@ -143,8 +162,14 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
   }
   memcpy(key, tkey, (size_t)n * sizeof *key);
   core_free(ctx, lev);
-  for (int L = MAXLEV; L >= 0; L--)
-    if (count[L] > 1) radix_sort(key + start[L], order + start[L], tkey, tid, count[L]);
+  *nlev = 0;
+  for (int L = MAXLEV; L >= 0; L--) {
+    if (count[L] > 1) radix_sort(key + start[L], order + start[L], tkey, tid, count[L], 3 * bits[L]);
+    if (count[L]) {
+      levs[*nlev] = (uint32_t)start[L];
+      levs[++*nlev] = (uint32_t)(start[L] + count[L]);
+    }
+  }
   core_free(ctx, key);
   core_free(ctx, tid);
   return CDT3_OK;

@@ -5,46 +5,12 @@
 
 /* ---------------------------------------------------------------- walk */
 
-static inline uint32_t walk_rand(dt_tess *T) {
-  uint64_t x = T->walk_rng;
-  x ^= x << 13;
-  x ^= x >> 7;
-  x ^= x << 17;
-  T->walk_rng = x;
-  return (uint32_t)(x >> 32);
+uint32_t dt_walk_w(dt_tess *T, dt_worker *W, const double *p, uint32_t t, double seps) {
+  return dt_walk_in(T, W, p, t, seps, 0);
 }
 
-/* Visibility walk: cross a face that has p strictly on its other side, never
- * the one just entered through, faces tried from a random start (the
- * stochastic walk of Devillers, Pion & Teillaud: terminates with probability
- * 1 in any triangulation, always in a Delaunay one). */
 uint32_t dt_walk(dt_tess *T, const double *p, uint32_t t, double seps) {
-  const uint32_t *vert = T->vert, *adj = T->adj;
-  const double *xyz = T->xyz;
-  int from = -1;
-  uint64_t steps = 0;
-  for (;;) {
-    const uint32_t *tv = vert + 4 * t;
-    if (tv[3] == DT_INF) break;
-    uint32_t r = walk_rand(T);
-    int k;
-    for (k = 0; k < 4; k++) {
-      int i = (int)((r + (uint32_t)k) & 3);
-      if (i == from) continue;
-      const uint8_t *f = dt_face_vert[i];
-      if (dt_orient_pt(T, xyz + 3 * (size_t)tv[f[0]], xyz + 3 * (size_t)tv[f[1]],
-                    xyz + 3 * (size_t)tv[f[2]], p, seps) < 0) {
-        uint32_t nb = adj[4 * t + i];
-        t = nb >> 2;
-        from = (int)(nb & 3);
-        break;
-      }
-    }
-    if (k == 4) break;
-    steps++;
-  }
-  T->n_walk_steps += steps;
-  return t;
+  return dt_walk_w(T, T->w, p, t, seps);
 }
 
 dt_loc dt_locate(dt_tess *T, const double p[3], uint32_t hint, uint32_t *tet, int *index,
@@ -70,7 +36,7 @@ dt_loc dt_locate(dt_tess *T, const double p[3], uint32_t hint, uint32_t *tet, in
   int zero[4], nz = 0;
   for (int i = 0; i < 4; i++) {
     const uint8_t *f = dt_face_vert[i];
-    if (dt_orient_pt(T, dt_point(T, tv[f[0]]), dt_point(T, tv[f[1]]), dt_point(T, tv[f[2]]), p, seps) == 0)
+    if (dt_orient_pt(&T->w->pst, dt_point(T, tv[f[0]]), dt_point(T, tv[f[1]]), dt_point(T, tv[f[2]]), p, seps) == 0)
       zero[nz++] = i;
   }
   if (nz == 0) return DT_LOC_INSIDE;

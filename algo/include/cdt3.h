@@ -42,7 +42,8 @@ int cdt3_exit_code(cdt3_status s);
 
 /* Pluggable allocator, Lua style: alloc(ud, NULL, 0, n) allocates, alloc(ud, p,
  * old, n) resizes, alloc(ud, p, old, 0) frees and returns NULL. Must return NULL
- * on failure and leave p untouched. */
+ * on failure and leave p untouched. With cdt3_options.threads > 1 it may be
+ * called from threads the library starts, but never from two at once. */
 typedef void *(*cdt3_alloc_fn)(void *ud, void *ptr, size_t old_size, size_t new_size);
 
 typedef struct cdt3_ctx cdt3_ctx;
@@ -100,7 +101,9 @@ typedef struct cdt3_options {
   uint64_t seed;         /* seed of every random choice; default 1 */
   uint64_t max_steiner;  /* stop with CDT3_ELIMIT beyond this many Steiner points; 0 = no limit */
   int keep_hull;         /* keep the CDT of the convex hull (no carving); default 0 */
-  int threads;           /* threads the library may use; results do not depend on it; default 1 */
+  int threads;           /* threads the library may use (POSIX threads, in the Delaunay phase
+                            of points-only inputs and of inputs of 65536 points or more);
+                            results do not depend on it; default 1 */
   cdt3_progress_fn progress; /* progress and cancellation (above); default NULL: none */
   void *progress_ud;         /* passed to progress */
   double merge_angle;    /* degrees: also merge two triangular facets whose dihedral angle at their

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# cdt3-bench dt on a few thousand uniform points with both peers (MODE=peers)
-# or on its own (MODE=alone, also under the sanitizers): the JSON is well formed
-# and complete; CGAL and TetGen give the same tetrahedra; when cdt3 succeeds its
+# cdt3-bench dt on 20000 uniform points with both peers and cdt3 on two
+# threads (MODE=peers; enough points for its parallel rounds) or on its own
+# (MODE=alone, also under the sanitizers): the JSON is well formed and
+# complete; CGAL and TetGen give the same tetrahedra; when cdt3 succeeds its
 # tetrahedra are CGAL's (--check); when it fails the row says so. No timing
 # thresholds: times are only checked to be positive numbers.
 set -euo pipefail
@@ -12,7 +13,7 @@ trap 'rm -rf "$tmp"' EXIT
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
 if [ "$mode" = peers ]; then
   rc=0
-  "$bin/cdt3-bench" dt --points 3000 --vs cgal,tetgen --repeat 2 --seed 5 --check \
+  "$bin/cdt3-bench" dt --points 20000 --vs cgal,tetgen --repeat 2 --seed 5 --check --threads 2 \
     --json "$tmp/dt.json" > "$tmp/out.txt" 2> "$tmp/err.txt" || rc=$?
 else
   rc=0
@@ -21,7 +22,8 @@ else
 fi
 cat "$tmp/out.txt"
 # usage errors are exit 2 and write nothing
-for bad in "--points 0" "--points 10 --dist cube" "--points 10 --vs cgal,qhull" "--repeat 3"; do
+for bad in "--points 0" "--points 10 --dist cube" "--points 10 --vs cgal,qhull" "--repeat 3" \
+           "--points 10 --threads 0"; do
   r=0; "$bin/cdt3-bench" dt $bad --json "$tmp/bad.json" >/dev/null 2>&1 || r=$?
   [ $r -eq 2 ] || { echo "FAIL: 'dt $bad' exited $r, expected 2"; exit 1; }
   [ ! -e "$tmp/bad.json" ] || { echo "FAIL: 'dt $bad' wrote JSON"; exit 1; }
@@ -33,7 +35,8 @@ d = json.load(open(path))
 fails = []
 def check(cond, what):
     if not cond: fails.append(what)
-n = 3000 if mode == "peers" else 2000
+n = 20000 if mode == "peers" else 2000
+check(d["cdt3_threads"] == (2 if mode == "peers" else 1), "cdt3_threads")
 check(d["points"] == n, "points")
 check(d["dist"] == ("uniform" if mode == "peers" else "clustered"), "dist")
 check(d["repeat"] == 2, "repeat")

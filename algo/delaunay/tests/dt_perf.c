@@ -4,7 +4,8 @@
  * generator, runs dt_init + dt_build REPEAT times and prints the fastest time
  * and the events of the last run.
  *
- * Usage: dt_perf N [uniform|sphere|grid|clustered] [THREADS] [REPEAT] [SEED] */
+ * Usage: dt_perf N [uniform|sphere|grid|clustered] [THREADS] [REPEAT] [SEED] [LAYOUT]
+ * (LAYOUT: DT_LAYOUT_*, default 2 = DT_LAYOUT_ANY as for a points-only PLC) */
 #include "delaunay/delaunay.h"
 
 #include <math.h>
@@ -26,6 +27,7 @@ int main(int argc, char **argv) {
   int threads = argc > 3 ? atoi(argv[3]) : 1;
   int repeat = argc > 4 ? atoi(argv[4]) : 1;
   uint64_t seed = argc > 5 ? strtoull(argv[5], NULL, 10) : 1;
+  int layout = argc > 6 ? atoi(argv[6]) : DT_LAYOUT_ANY;
   double *p = malloc(3 * (size_t)n * sizeof *p);
   if (!p) return 1;
   if (!strcmp(dist, "sphere")) {
@@ -68,7 +70,7 @@ int main(int argc, char **argv) {
     dt_tess T;
     double t0 = cdt3_seconds();
     cdt3_status st = dt_init(&T, ctx, p, n, seed);
-    dt_build_opt bo = {threads};
+    dt_build_opt bo = {threads, layout};
     if (!st) st = dt_build(&T, &bo);
     double t = cdt3_seconds() - t0;
     if (st) {

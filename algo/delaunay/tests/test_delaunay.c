@@ -1,7 +1,10 @@
 /* test_delaunay.c -- phase 1 on uniform, spherical, lattice, clustered and
  * duplicated points, exact checks of every result (dt_check), determinism,
- * independence of seed and scale, degenerate inputs, and the editing
- * interface of the later phases (insert, blocked insert, look-ups, replace). */
+ * independence of seed and scale, degenerate inputs, the editing interface of
+ * the later phases (insert, blocked insert, look-ups, replace), and out of
+ * memory everywhere (one thread, two threads); --threads: the same
+ * tetrahedralization with 1 to 4 threads; --big: large inputs. */
+#include "core/mesh.h"
 #include "delaunay/delaunay.h"
 #include "dt_check.h"
 #include "test.h"
@@ -440,6 +443,120 @@ static void test_replace(void) {
   free(p);
 }
 
+/* The points of a --threads case: uniform, clustered, sphere, grid (a lattice
+ * of about n points; n is updated) or duplicates (a third of the points
+ * copied over others). */
+static double *gen_dist(const char *dist, uint32_t *n) {
+  if (!strcmp(dist, "sphere")) return gen_sphere(*n);
+  if (!strcmp(dist, "clustered")) return gen_clusters(*n);
+  if (!strcmp(dist, "grid")) {
+    int k = 1;
+    while ((uint32_t)(k * k * k) < *n) k++;
+    return gen_lattice(k, 0, n);
+  }
+  double *p = gen_uniform(*n);
+  if (!strcmp(dist, "duplicates"))
+    for (uint32_t i = 0; i < *n / 3; i++) {
+      uint32_t a = (uint32_t)(rnd() % *n), b = (uint32_t)(rnd() % *n);
+      memcpy(p + 3 * (size_t)a, p + 3 * (size_t)b, 3 * sizeof *p);
+    }
+  return p;
+}
+
+/* ---- --threads: 1 to 4 threads give the same tetrahedralization bit for bit
+ * (canonical layout: vert, adj, dups; DT_LAYOUT_ANY: the exported mesh); the
+ * insertion layout ignores the threads; the results pass the checker. */
+
+static uint64_t event(const char *name) { return core_event_get(ctx, name); }
+
+/* Builds with `threads` threads and layout (DT_LAYOUT_*); T is the caller's.
+ * rank: tie-break ranks or NULL. */
+static void build(dt_tess *T, const double *p, uint32_t n, const uint32_t *rank, int threads,
+                  int layout) {
+  REQUIRE(dt_init(T, ctx, p, n, 7) == CDT3_OK);
+  if (rank) REQUIRE(dt_set_rank(T, rank) == CDT3_OK);
+  core_events_clear(ctx);
+  dt_build_opt o = {threads, layout};
+  cdt3_status st = dt_build(T, &o);
+  CHECKF(st == CDT3_OK, "dt_build (%d threads) failed: %s", threads, cdt3_ctx_error(ctx));
+}
+
+static int same_tess(const dt_tess *A, const dt_tess *B) {
+  return A->ntets == B->ntets && A->nghost == B->nghost && A->nfree == B->nfree &&
+         memcmp(A->vert, B->vert, 16 * (size_t)A->ntets) == 0 &&
+         memcmp(A->adj, B->adj, 16 * (size_t)A->ntets) == 0 && A->ndups == B->ndups &&
+         (A->ndups == 0 || memcmp(A->dups, B->dups, 8 * (size_t)A->ndups) == 0) &&
+         memcmp(A->xyz, B->xyz, 24 * (size_t)A->npoints) == 0;
+}
+
+static int same_mesh(const cdt3_mesh *a, const cdt3_mesh *b) {
+  return a->ntets == b->ntets && a->nfaces == b->nfaces && a->npoints == b->npoints &&
+         memcmp(a->tet, b->tet, 16 * (size_t)a->ntets) == 0 &&
+         memcmp(a->face, b->face, 12 * (size_t)a->nfaces) == 0 &&
+         memcmp(a->xyz, b->xyz, 24 * (size_t)a->npoints) == 0;
+}
+
+static void identity(const char *dist, uint32_t n, int ranked) {
+  double *p = gen_dist(dist, &n);
+  uint32_t *rank = NULL;
+  if (ranked) { /* a random permutation as tie-break ranks */
+    rank = malloc((size_t)n * sizeof *rank);
+    for (uint32_t i = 0; i < n; i++) rank[i] = i;
+    for (uint32_t i = n - 1; i > 0; i--) {
+      uint32_t j = (uint32_t)(rnd() % (i + 1)), t = rank[i];
+      rank[i] = rank[j];
+      rank[j] = t;
+    }
+  }
+  dt_tess A;
+  build(&A, p, n, rank, 1, DT_LAYOUT_CANONICAL);
+  dtc_opt co = {1, 0};
+  uint32_t nd = 0;
+  long e = dtc_check(&A, &co, &nd);
+  CHECKF(e == 0, "%s: %ld violations", dist, e);
+  CHECKF(nd == A.ndups, "%s: checker sees %u duplicates, the build %u", dist, nd, A.ndups);
+  cdt3_mesh *m1 = NULL;
+  {
+    dt_tess E;
+    build(&E, p, n, rank, 1, DT_LAYOUT_ANY);
+    REQUIRE(dt_export(&E, NULL, 1, NULL, &m1) == CDT3_OK);
+    dt_free(&E);
+  }
+  for (int threads = 2; threads <= 4; threads++) {
+    dt_tess B;
+    build(&B, p, n, rank, threads, DT_LAYOUT_CANONICAL);
+    uint64_t par = event("dt.par_points");
+    CHECKF(same_tess(&A, &B), "%s%s: %d threads give other arrays than one", dist,
+           ranked ? " (ranks)" : "", threads);
+    /* the rounds ran (points on a sphere make long tets that slabs rarely own) */
+    CHECKF(par > (strcmp(dist, "sphere") ? n / 2 : 0), "%s: %d threads inserted %llu of %u points in parallel",
+           dist, threads, (unsigned long long)par, n);
+    if (threads == 2) printf("%-11s 2 threads: %llu of %u points in parallel rounds\n", dist, (unsigned long long)par, n);
+    dt_free(&B);
+    dt_tess E;
+    cdt3_mesh *m = NULL;
+    build(&E, p, n, rank, threads, DT_LAYOUT_ANY);
+    REQUIRE(dt_export(&E, NULL, 1, NULL, &m) == CDT3_OK);
+    CHECKF(same_mesh(m1, m), "%s: exported mesh with %d threads differs", dist, threads);
+    cdt3_mesh_free(m);
+    dt_free(&E);
+  }
+  /* the insertion layout ignores the threads: one thread's arrays */
+  dt_tess I1, I2;
+  build(&I1, p, n, rank, 1, DT_LAYOUT_INSERTION);
+  build(&I2, p, n, rank, 2, DT_LAYOUT_INSERTION);
+  CHECKF(same_tess(&I1, &I2) && event("dt.par_points") == 0, "%s: insertion layout with 2 threads",
+         dist);
+  dt_free(&I1);
+  dt_free(&I2);
+  printf("%-11s n=%u tets=%u dups=%u: identical with 1-4 threads\n", dist, n, dt_nfinite(&A),
+         A.ndups);
+  cdt3_mesh_free(m1);
+  dt_free(&A);
+  free(rank);
+  free(p);
+}
+
 /* --big: 400k uniform and 400k clustered points, checked, seed-independent. */
 static void test_big(void) {
   uint32_t n = 400000;
@@ -467,17 +584,21 @@ static void test_big(void) {
 
 /* Out of memory anywhere in dt_build and dt_insert: a clean CDT3_ELIMIT, no
  * leak, no crash (every allocation budget until one run succeeds). */
-static void test_oom(void) {
-  uint32_t n = 3000;
+/* n points, then 50 insertions; threads > 1: the parallel rounds (whose
+ * threads allocate under the round's lock) must have run in the last build. */
+static void test_oom(uint32_t n, int threads) {
   double *p = gen_uniform(n);
   int ok_runs = 0, fail_runs = 0, clean = 1;
-  for (long budget = 0; budget < 400 && !ok_runs; budget++) {
+  uint64_t par = 0;
+  for (long budget = 0; budget < 2000 && !ok_runs; budget++) {
     test_budget fa = {budget};
     cdt3_ctx *c = cdt3_ctx_new(test_budgeted, &fa);
     if (!c) continue;
     dt_tess T;
     cdt3_status st = dt_init(&T, c, p, n, 1);
-    if (!st) st = dt_build(&T, NULL);
+    dt_build_opt o = {threads, threads > 1 ? DT_LAYOUT_CANONICAL : DT_LAYOUT_INSERTION};
+    if (!st) st = dt_build(&T, &o);
+    par = core_event_get(c, "dt.par_points");
     if (!st) {
       for (int k = 0; k < 50 && !st; k++) {
         double q[3] = {runit(), runit(), runit()};
@@ -494,8 +615,9 @@ static void test_oom(void) {
     clean &= cdt3_ctx_bytes(c) == 0;
     cdt3_ctx_free(c);
   }
-  printf("oom: %d failing budgets, then success: %d\n", fail_runs, ok_runs);
+  printf("oom (%d threads): %d failing budgets, then success: %d\n", threads, fail_runs, ok_runs);
   CHECK(ok_runs == 1 && fail_runs > 10);
+  CHECK(threads == 1 || par > 0);
   CHECK(clean);
   free(p);
 }
@@ -558,6 +680,17 @@ static void test_rank(void) {
 int main(int argc, char **argv) {
   ctx = cdt3_ctx_new(NULL, NULL);
   REQUIRE(ctx);
+  if (argc > 1 && !strcmp(argv[1], "--threads")) {
+    identity("uniform", 30000, 0);
+    identity("clustered", 30000, 0);
+    identity("sphere", 20000, 0);
+    identity("grid", 32768, 0);
+    identity("duplicates", 30000, 0);
+    identity("grid", 27000, 1);
+    CHECK(cdt3_ctx_bytes(ctx) == 0);
+    cdt3_ctx_free(ctx);
+    return test_done("test_delaunay --threads");
+  }
   if (argc > 1 && !strcmp(argv[1], "--big")) {
     test_big();
     CHECK(cdt3_ctx_bytes(ctx) == 0);
@@ -572,7 +705,8 @@ int main(int argc, char **argv) {
   test_blocked();
   test_replace();
   test_rank();
-  test_oom();
+  test_oom(3000, 1);
+  test_oom(12000, 2);
   CHECK(cdt3_ctx_bytes(ctx) == 0);
   cdt3_ctx_free(ctx);
   return test_done("test_delaunay");

@@ -1,0 +1,242 @@
+/* dt_canon.c -- canonical order and rotation of tets.
+ *
+ * The insertion leaves the tets in slots and rotations that depend on the
+ * order in which cavities were filled (threads, walks). The canonical form
+ * depends on the set of tets only:
+ *   rotation  an even permutation of each tet's vertices (orientation kept):
+ *             a finite tet starts with its smallest vertex id, then the
+ *             smallest of the other three; a ghost keeps INF last and starts
+ *             with the smallest of its three finite vertices;
+ *   order     tets sorted by their rotated vertex ids (v0, v1, v2, v3), INF
+ *             largest.
+ * Two tets never have the same rotated ids (distinct vertex sets), so the
+ * order is total. The sort is a counting sort on v0 (ids below npoints), then
+ * each bucket (the tets whose smallest vertex is v0) by (v1, v2, v3). */
+#include "dt_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Positions of the smallest vertex moved to the front by an even permutation,
+ * and the three rotations of positions 1..3. */
+static const uint8_t to_front[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+static const uint8_t rot3[3][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}};
+
+/* The canonical rotation of the tet q: new vertex k is q[P[k]]. */
+static inline void canon_perm(const uint32_t *q, uint8_t P[4]) {
+  if (q[3] == DT_INF) {
+    int m = q[1] < q[0] ? (q[2] < q[1] ? 2 : 1) : (q[2] < q[0] ? 2 : 0);
+    P[0] = (uint8_t)m;
+    P[1] = (uint8_t)((m + 1) % 3);
+    P[2] = (uint8_t)((m + 2) % 3);
+    P[3] = 3;
+    return;
+  }
+  int m = 0;
+  for (int k = 1; k < 4; k++)
+    if (q[k] < q[m]) m = k;
+  const uint8_t *M = to_front[m];
+  uint32_t b1 = q[M[1]], b2 = q[M[2]], b3 = q[M[3]];
+  int c = b2 < b1 ? (b3 < b2 ? 2 : 1) : (b3 < b1 ? 2 : 0);
+  for (int k = 0; k < 4; k++) P[k] = M[rot3[c][k]];
+}
+
+static inline uint8_t perm_code(const uint8_t P[4]) {
+  return (uint8_t)(P[0] | P[1] << 2 | P[2] << 4 | P[3] << 6);
+}
+
+/* Lexicographic order of (v1, v2, v3). */
+static inline int tail_less(const uint32_t *a, const uint32_t *b) {
+  if (a[1] != b[1]) return a[1] < b[1];
+  if (a[2] != b[2]) return a[2] < b[2];
+  return a[3] < b[3];
+}
+
+typedef struct {
+  uint32_t v[4]; /* v[0] unused in the comparison (equal within a bucket) */
+  uint32_t id;
+} sort_rec;
+
+static int cmp_rec(const void *pa, const void *pb) {
+  const sort_rec *a = pa, *b = pb;
+  for (int k = 1; k < 4; k++)
+    if (a->v[k] != b->v[k]) return a->v[k] < b->v[k] ? -1 : 1;
+  return 0;
+}
+
+/* Bucket counts of the smallest vertex, as starts: start[v] .. start[v + 1]
+ * (npoints + 2 entries; the caller advances start[v + 1] while scattering). */
+static uint32_t *count_buckets(cdt3_ctx *ctx, uint32_t npoints) {
+  return core_calloc(ctx, (size_t)npoints + 2, sizeof(uint32_t));
+}
+
+static void prefix(uint32_t *start, uint32_t npoints) {
+  uint32_t sum = 0;
+  for (uint32_t v = 0; v <= npoints + 1; v++) {
+    uint32_t c = start[v];
+    start[v] = sum;
+    sum += c;
+  }
+}
+
+/* Insertion sort of the bucket [b0, b1) of o (4 ids per tet) by (v1, v2,
+ * v3); a bucket holds the tets whose smallest vertex is the same, a few
+ * dozen at most but for a vertex that sees the whole mesh, for which a
+ * record sort is used. */
+static cdt3_status sort_bucket(cdt3_ctx *ctx, uint32_t *o, uint32_t b0, uint32_t b1, sort_rec **rec,
+                               size_t *cap_rec) {
+  if (b1 - b0 <= 64) {
+    for (uint32_t i = b0 + 1; i < b1; i++) {
+      uint32_t x[4];
+      memcpy(x, o + 4 * (size_t)i, sizeof x);
+      uint32_t j = i;
+      while (j > b0 && tail_less(x, o + 4 * (size_t)(j - 1))) {
+        memcpy(o + 4 * (size_t)j, o + 4 * (size_t)(j - 1), sizeof x);
+        j--;
+      }
+      memcpy(o + 4 * (size_t)j, x, sizeof x);
+    }
+    return CDT3_OK;
+  }
+  if (core_grow(ctx, (void **)rec, cap_rec, b1 - b0, sizeof **rec)) return CDT3_ELIMIT;
+  for (uint32_t i = b0; i < b1; i++) memcpy((*rec)[i - b0].v, o + 4 * (size_t)i, 16);
+  qsort(*rec, b1 - b0, sizeof **rec, cmp_rec);
+  for (uint32_t i = b0; i < b1; i++) memcpy(o + 4 * (size_t)i, (*rec)[i - b0].v, 16);
+  return CDT3_OK;
+}
+
+cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_t npoints,
+                              const uint32_t *relabel, uint32_t **out) {
+  *out = NULL;
+  uint32_t *o = core_malloc(ctx, 4 * (size_t)nt * sizeof(uint32_t) + 1);
+  uint32_t *start = count_buckets(ctx, npoints);
+  if (!o || !start) {
+    core_free(ctx, o);
+    core_free(ctx, start);
+    return CDT3_ELIMIT;
+  }
+  uint8_t P[4];
+  for (uint32_t t = 0; t < nt; t++) { /* rotate in place, count */
+    uint32_t *q = tet + 4 * (size_t)t, r[4];
+    canon_perm(q, P);
+    for (int k = 0; k < 4; k++) r[k] = q[P[k]];
+    memcpy(q, r, sizeof r);
+    start[r[0] + 1]++;
+  }
+  prefix(start, npoints);
+  for (uint32_t t = 0; t < nt; t++)
+    memcpy(o + 4 * (size_t)start[tet[4 * (size_t)t] + 1]++, tet + 4 * (size_t)t, 16);
+  cdt3_status st = CDT3_OK;
+  sort_rec *rec = NULL;
+  size_t cap_rec = 0;
+  for (uint32_t v = 0; v < npoints && !st; v++)
+    if (start[v + 1] - start[v] > 1) st = sort_bucket(ctx, o, start[v], start[v + 1], &rec, &cap_rec);
+  core_free(ctx, rec);
+  core_free(ctx, start);
+  if (st) {
+    core_free(ctx, o);
+    return st;
+  }
+  if (relabel)
+    for (size_t k = 0; k < 4 * (size_t)nt; k++) o[k] = relabel[o[k]];
+  *out = o;
+  return CDT3_OK;
+}
+
+cdt3_status dt_canonical_layout(dt_tess *T, const uint32_t *relabel) {
+  cdt3_ctx *ctx = T->ctx;
+  uint32_t n = T->npoints, nt = T->ntets;
+  uint32_t m = nt - T->nfree;
+  uint8_t *rot = core_malloc(ctx, (size_t)nt + 1);
+  uint32_t *start = count_buckets(ctx, n);
+  uint32_t *perm = core_malloc(ctx, (size_t)m * sizeof(uint32_t) + 1);
+  uint32_t *newid = NULL, *nvert = NULL, *nadj = NULL;
+  sort_rec *rec = NULL;
+  size_t cap_rec = 0;
+  cdt3_status st = rot && start && perm ? CDT3_OK : CDT3_ELIMIT;
+  const uint32_t *vert = T->vert, *adj = T->adj;
+  uint8_t P[4];
+  if (st) goto out;
+  for (uint32_t t = 0; t < nt; t++) {
+    if (dt_is_dead(T, t)) continue;
+    canon_perm(vert + 4 * (size_t)t, P);
+    rot[t] = perm_code(P);
+    start[vert[4 * (size_t)t + P[0]] + 1]++;
+  }
+  prefix(start, n);
+  for (uint32_t t = 0; t < nt; t++) {
+    if (dt_is_dead(T, t)) continue;
+    uint8_t c = rot[t];
+    perm[start[vert[4 * (size_t)t + (c & 3)] + 1]++] = t;
+  }
+  for (uint32_t v = 0; v < n && !st; v++) {
+    uint32_t b0 = start[v], b1 = start[v + 1];
+    if (b1 - b0 < 2) continue;
+    if ((st = core_grow(ctx, (void **)&rec, &cap_rec, b1 - b0, sizeof *rec))) break;
+    for (uint32_t i = b0; i < b1; i++) {
+      uint32_t t = perm[i];
+      uint8_t c = rot[t];
+      for (int k = 0; k < 4; k++) rec[i - b0].v[k] = vert[4 * (size_t)t + ((c >> (2 * k)) & 3)];
+      rec[i - b0].id = t;
+    }
+    if (b1 - b0 > 16) {
+      qsort(rec, b1 - b0, sizeof *rec, cmp_rec);
+    } else {
+      for (uint32_t i = 1; i < b1 - b0; i++) {
+        sort_rec x = rec[i];
+        uint32_t j = i;
+        while (j > 0 && tail_less(x.v, rec[j - 1].v)) {
+          rec[j] = rec[j - 1];
+          j--;
+        }
+        rec[j] = x;
+      }
+    }
+    for (uint32_t i = b0; i < b1; i++) perm[i] = rec[i - b0].id;
+  }
+  core_free(ctx, rec);
+  rec = NULL;
+  core_free(ctx, start);
+  start = NULL;
+  if (st) goto out;
+  newid = core_malloc(ctx, (size_t)nt * sizeof(uint32_t) + 1);
+  nvert = core_malloc(ctx, 4 * (size_t)m * sizeof(uint32_t) + 1);
+  nadj = core_malloc(ctx, 4 * (size_t)m * sizeof(uint32_t) + 1);
+  if (!newid || !nvert || !nadj) {
+    st = CDT3_ELIMIT;
+    goto out;
+  }
+  for (uint32_t i = 0; i < m; i++) newid[perm[i]] = i;
+  for (uint32_t i = 0; i < m; i++) {
+    uint32_t t = perm[i];
+    uint8_t c = rot[t];
+    for (int k = 0; k < 4; k++) {
+      uint32_t ok = (c >> (2 * k)) & 3;
+      uint32_t v = vert[4 * (size_t)t + ok];
+      nvert[4 * (size_t)i + k] = v == DT_INF ? DT_INF : relabel[v];
+      uint32_t a = adj[4 * (size_t)t + ok], u = a >> 2, j = a & 3;
+      uint8_t cu = rot[u];
+      uint32_t ku = 0;
+      while (((cu >> (2 * ku)) & 3) != j) ku++; /* u's old face j is its new face ku */
+      nadj[4 * (size_t)i + k] = 4 * newid[u] + ku;
+    }
+  }
+  core_free(ctx, T->vert);
+  core_free(ctx, T->adj);
+  T->vert = nvert;
+  T->adj = nadj;
+  nvert = nadj = NULL;
+  T->ntets = m;
+  T->cap_tets = m;
+  T->free_head = DT_NONE;
+  T->nfree = 0;
+out:
+  core_free(ctx, rot);
+  core_free(ctx, start);
+  core_free(ctx, perm);
+  core_free(ctx, newid);
+  core_free(ctx, nvert);
+  core_free(ctx, nadj);
+  core_free(ctx, rec);
+  return st;
+}
