@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
+#include <unistd.h>
 
 int bn_fail(int code, const char *fmt, ...) {
   va_list ap;
@@ -54,4 +55,9 @@ double bn_loadavg(void) {
     fclose(f);
   }
   return l;
+}
+
+int bn_ncpu(void) {
+  long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n < 1 ? 1 : n > 64 ? 64 : (int)n;
 }

@@ -23,5 +23,7 @@ double bn_now(void);
 /* The 1-minute load average from /proc/loadavg (Linux), NAN when unknown:
  * recorded beside the times, which a loaded machine stretches. */
 double bn_loadavg(void);
+/* Online processors (>= 1). */
+int bn_ncpu(void);
 
 #endif

@@ -38,6 +38,10 @@ static const char usage[] =
     "                      both), new-nomerge, classic-nomerge (with --no-merge)\n"
     "  --vs LIST           peers: tetgen (default) or none\n"
     "  --timeout S         wall-clock limit per run in seconds (default 60)\n"
+    "  --threads N         cdt3 mesh --threads N (default 1; TetGen has one thread)\n"
+    "  --verify-jobs N     verifications run at once, after an input's timed runs, each\n"
+    "                      cdt3-verify with --threads (processors / N) (default: the\n"
+    "                      number of processors)\n"
     "  --json FILE         write the results as JSON\n"
     "  --work DIR          keep every output under DIR (default: a temporary folder,\n"
     "                      removed at the end)\n"
@@ -128,11 +132,12 @@ static void run_cdt3(const mesh_run *m, const bn_input *in, const sysdef *sys, c
     snprintf(r->msg, sizeof r->msg, "bench: out of memory");
     goto done;
   }
-  char algo_arg[16], extra[16];
+  char algo_arg[16], extra[16], threads_arg[16];
   snprintf(algo_arg, sizeof algo_arg, "%s", sys->algo);
   snprintf(extra, sizeof extra, "%s", sys->extra ? sys->extra : "");
-  char *argv[] = {m->cdt3, "mesh", in->path, "-o", prefix, "--algo", algo_arg,
-                  "--stats", stats, "-q", sys->extra ? extra : NULL, NULL};
+  snprintf(threads_arg, sizeof threads_arg, "%d", m->threads);
+  char *argv[] = {m->cdt3, "mesh", in->path, "-o", prefix, "--algo", algo_arg, "--stats", stats,
+                  "-q", "--threads", threads_arg, sys->extra ? extra : NULL, NULL};
   bn_proc_result p;
   bn_proc_run(argv, NULL, out, err, m->timeout, &p);
   r->status = proc_status(&p);
@@ -299,58 +304,85 @@ static void failed_checks(const char *path, char *msg, size_t n) {
   bn_json_free(c);
 }
 
-/* cdt3-verify's exit code: 0 a certified CDT of the PLC, 1 rejected, other:
- * it could not decide (usage, unreadable files). */
-static void run_verify(const mesh_run *m, const bn_input *in, char *prefix, const char *dir,
-                       int is_cdt3, run_rec *r) {
-  if (!m->verify) {
-    r->verified = "unverified";
-    return;
-  }
-  char *js = fmt_path(dir, "verify.json"), *out = fmt_path(dir, "verify.txt"),
-       *err = fmt_path(dir, "verify.err");
-  if (!js || !out || !err) {
+/* One verification: cdt3-verify's arguments and files, filled by
+ * verify_prepare, read back by verify_result. */
+typedef struct vjob {
+  run_rec *r;
+  char *js, *out, *err, *stats;
+  char threads[16];
+  char *argv[16];
+} vjob;
+
+static void vjob_free(vjob *v) {
+  free(v->js);
+  free(v->out);
+  free(v->err);
+  free(v->stats);
+}
+
+/* Arguments of the verification of r's output prefix (in dir); 0, or -1 when
+ * out of memory (r says so). */
+static int verify_prepare(const mesh_run *m, const bn_input *in, char *prefix, const char *dir,
+                          int is_cdt3, int threads, run_rec *r, vjob *v) {
+  memset(v, 0, sizeof *v);
+  v->r = r;
+  v->js = fmt_path(dir, "verify.json");
+  v->out = fmt_path(dir, "verify.txt");
+  v->err = fmt_path(dir, "verify.err");
+  /* cdt3's stats carry its Steiner counts, which the verifier cross-checks (N). */
+  v->stats = is_cdt3 ? fmt_path(dir, "stats.json") : NULL;
+  if (!v->js || !v->out || !v->err || (is_cdt3 && !v->stats)) {
     r->verified = "error";
     snprintf(r->verify_msg, sizeof r->verify_msg, "bench: out of memory");
-  } else {
-    /* cdt3's stats carry its Steiner counts, which the verifier cross-checks (N). */
-    char *stats = is_cdt3 ? fmt_path(dir, "stats.json") : NULL;
-    char *argv[] = {m->verify, "--plc", in->path, prefix, "--json", js, "-q", NULL, NULL, NULL, NULL, NULL};
-    int k = 7;
-    if (r->kept_hull) argv[k++] = "--hull";
-    /* tetgen -p merges two facets at a segment when they meet within 0.1 degree of flat
-     * (and removes the segment): its output is checked against that rule. */
-    if (!is_cdt3) {
-      argv[k++] = "--merge-angle";
-      argv[k++] = "0.1";
-    }
-    if (stats) {
-      argv[k++] = "--stats";
-      argv[k++] = stats;
-    }
-    bn_proc_result p;
-    bn_proc_run(argv, NULL, out, err, m->timeout, &p);
-    free(stats);
-    r->verify_s = p.wall_s;
-    if (p.state == BN_PROC_EXITED && p.code == 0) {
-      r->verified = "yes";
-    } else if (p.state == BN_PROC_EXITED && p.code == 1) {
-      r->verified = "no";
-      r->status = "verify-failed";
-      first_line(out, r->verify_msg, sizeof r->verify_msg);
-      if (!r->verify_msg[0]) first_line(err, r->verify_msg, sizeof r->verify_msg);
-      failed_checks(js, r->verify_msg, sizeof r->verify_msg);
-    } else {
-      r->verified = "error";
-      snprintf(r->verify_msg, sizeof r->verify_msg, "%s", p.msg);
-      if (!r->verify_msg[0]) first_line(err, r->verify_msg, sizeof r->verify_msg);
-      if (!r->verify_msg[0])
-        snprintf(r->verify_msg, sizeof r->verify_msg, "cdt3-verify exit %d", p.code);
-    }
+    return -1;
   }
-  free(js);
-  free(out);
-  free(err);
+  snprintf(v->threads, sizeof v->threads, "%d", threads);
+  char **a = v->argv;
+  int k = 0;
+  a[k++] = m->verify;
+  a[k++] = "--plc";
+  a[k++] = in->path;
+  a[k++] = prefix;
+  a[k++] = "--json";
+  a[k++] = v->js;
+  a[k++] = "-q";
+  a[k++] = "--threads";
+  a[k++] = v->threads;
+  if (r->kept_hull) a[k++] = "--hull";
+  /* tetgen -p merges two facets at a segment when they meet within 0.1 degree of flat
+   * (and removes the segment): its output is checked against that rule. */
+  if (!is_cdt3) {
+    a[k++] = "--merge-angle";
+    a[k++] = "0.1";
+  }
+  if (v->stats) {
+    a[k++] = "--stats";
+    a[k++] = v->stats;
+  }
+  a[k] = NULL;
+  return 0;
+}
+
+/* cdt3-verify's exit code: 0 a certified CDT of the PLC, 1 rejected, other:
+ * it could not decide (usage, unreadable files). */
+static void verify_result(vjob *v, const bn_proc_result *p) {
+  run_rec *r = v->r;
+  r->verify_s = p->wall_s;
+  if (p->state == BN_PROC_EXITED && p->code == 0) {
+    r->verified = "yes";
+  } else if (p->state == BN_PROC_EXITED && p->code == 1) {
+    r->verified = "no";
+    r->status = "verify-failed";
+    first_line(v->out, r->verify_msg, sizeof r->verify_msg);
+    if (!r->verify_msg[0]) first_line(v->err, r->verify_msg, sizeof r->verify_msg);
+    failed_checks(v->js, r->verify_msg, sizeof r->verify_msg);
+  } else {
+    r->verified = "error";
+    snprintf(r->verify_msg, sizeof r->verify_msg, "%s", p->msg);
+    if (!r->verify_msg[0]) first_line(v->err, r->verify_msg, sizeof r->verify_msg);
+    if (!r->verify_msg[0])
+      snprintf(r->verify_msg, sizeof r->verify_msg, "cdt3-verify exit %d", p->code);
+  }
 }
 
 /* ------------------------------------------------------------- summaries */
@@ -538,6 +570,8 @@ static void write_json_body(const mesh_run *m, FILE *f) {
   bn_jw_num(&w, "loadavg_end", m->load_end);
   bn_jw_str(&w, "cdt3", m->cdt3);
   bn_jw_str(&w, "verifier", m->verify);
+  bn_jw_u64(&w, "cdt3_threads", (uint64_t)m->threads);
+  bn_jw_u64(&w, "verify_jobs", (uint64_t)m->verify_jobs);
   bn_jw_str(&w, "tetgen", m->tetgen);
   bn_jw_str(&w, "tetgen_switches", "-pO0");
   bn_jw_arr(&w, "systems");
@@ -673,6 +707,8 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
                       const char **cdt3, const char **verify, const char **tetgen) {
   m->timeout = 60;
   m->progress_fd = 2;
+  m->threads = 1;
+  m->verify_jobs = bn_ncpu();
   m->sys[0] = cdt3_systems[0];
   m->sys[1] = cdt3_systems[1];
   m->nsys = 2;
@@ -716,6 +752,10 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
     } else if (!strcmp(a, "--work")) {
       if (!v) return bn_fail(2, "--work needs a folder");
       *work = v, i++;
+    } else if (!strcmp(a, "--threads") || !strcmp(a, "--verify-jobs")) {
+      uint64_t t;
+      if (bn_parse_u64(v, &t) || t < 1 || t > 64) return bn_fail(2, "%s takes an integer from 1 to 64", a);
+      *(a[2] == 't' ? &m->threads : &m->verify_jobs) = (int)t, i++;
     } else if (!strcmp(a, "--progress-fd")) {
       uint64_t fd;
       if (bn_parse_u64(v, &fd) || fd > 1024) return bn_fail(2, "--progress-fd takes a file descriptor");
@@ -789,6 +829,8 @@ static void jsonl_header(const mesh_run *m, FILE *f) {
   bn_jw_num(&w, "timeout_s", m->timeout);
   bn_jw_str(&w, "cdt3", m->cdt3);
   bn_jw_str(&w, "verifier", m->verify);
+  bn_jw_u64(&w, "cdt3_threads", (uint64_t)m->threads);
+  bn_jw_u64(&w, "verify_jobs", (uint64_t)m->verify_jobs);
   bn_jw_str(&w, "tetgen", m->tetgen);
   bn_jw_str(&w, "tetgen_switches", "-pO0");
   bn_jw_num(&w, "loadavg_start", m->load_start);
@@ -821,6 +863,9 @@ static int jsonl_finish(const mesh_run *m, FILE *f, const char *tmp) {
 
 /* ------------------------------------------------------------- main */
 
+/* Every input through every system, each timed run alone; then the outputs
+ * of that input verified, up to verify_jobs at once (no verification ever
+ * runs beside a timed run). */
 static void run_all(mesh_run *m, FILE *jf) {
   bn_bar bar;
   bn_bar_init(&bar, m->progress_fd, m->inputs.n * (size_t)m->nsys);
@@ -830,6 +875,7 @@ static void run_all(mesh_run *m, FILE *jf) {
     snprintf(sub, sizeof sub, "%04zu", i);
     char *idir = bn_join(m->work, sub);
     if (idir) bn_mkdir(idir);
+    char *dirs[BN_MESH_MAXSYS] = {NULL}, *prefixes[BN_MESH_MAXSYS] = {NULL};
     for (int s = 0; s < m->nsys; s++) {
       run_rec *r = &m->rec[i * (size_t)m->nsys + (size_t)s];
       memset(r, 0, sizeof *r);
@@ -838,7 +884,6 @@ static void run_all(mesh_run *m, FILE *jf) {
       r->exit_code = -1;
       r->internal_s = -1;
       char *dir = idir ? bn_join(idir, m->sys[s].name) : NULL;
-      char *prefix = NULL;
       char what[160];
       snprintf(what, sizeof what, "%s %s", bn_basename(in->path), m->sys[s].name);
       bn_bar_show(&bar, i * (size_t)m->nsys + (size_t)s, what);
@@ -847,18 +892,51 @@ static void run_all(mesh_run *m, FILE *jf) {
       } else if (!bn_is_file(in->path)) {
         snprintf(r->msg, sizeof r->msg, "%s: no such input file", in->path);
       } else if (m->sys[s].algo) {
-        run_cdt3(m, in, &m->sys[s], dir, r, &prefix);
+        run_cdt3(m, in, &m->sys[s], dir, r, &prefixes[s]);
       } else if (!m->tetgen) {
         snprintf(r->msg, sizeof r->msg, "tetgen not found");
       } else {
-        run_tetgen(m, in, dir, r, &prefix);
+        run_tetgen(m, in, dir, r, &prefixes[s]);
       }
-      if (prefix) run_verify(m, in, prefix, dir, m->sys[s].algo != NULL, r);
-      bn_bar_clear(&bar);
+      dirs[s] = dir;
+    }
+    int nout = 0;
+    for (int s = 0; s < m->nsys; s++) nout += prefixes[s] != NULL;
+    int jobs = nout < m->verify_jobs ? nout : m->verify_jobs;
+    int vthreads = bn_ncpu() / (jobs > 0 ? jobs : 1); /* the processors, shared */
+    vjob vj[BN_MESH_MAXSYS];
+    bn_proc_job pj[BN_MESH_MAXSYS];
+    int nv = 0;
+    for (int s = 0; s < m->nsys; s++) {
+      run_rec *r = &m->rec[i * (size_t)m->nsys + (size_t)s];
+      if (!prefixes[s]) continue;
+      if (!m->verify) {
+        r->verified = "unverified";
+        continue;
+      }
+      if (verify_prepare(m, in, prefixes[s], dirs[s], m->sys[s].algo != NULL,
+                         vthreads < 1 ? 1 : vthreads, r, &vj[nv])) {
+        vjob_free(&vj[nv]);
+        continue;
+      }
+      pj[nv] = (bn_proc_job){vj[nv].argv, NULL, vj[nv].out, vj[nv].err, {0}};
+      nv++;
+    }
+    if (nv) {
+      bn_bar_show(&bar, (i + 1) * (size_t)m->nsys - 1, "verifying");
+      bn_proc_run_many(pj, (size_t)nv, m->verify_jobs, m->timeout);
+    }
+    for (int k = 0; k < nv; k++) {
+      verify_result(&vj[k], &pj[k].r);
+      vjob_free(&vj[k]);
+    }
+    bn_bar_clear(&bar);
+    for (int s = 0; s < m->nsys; s++) {
+      const run_rec *r = &m->rec[i * (size_t)m->nsys + (size_t)s];
       fprintf(stderr, "  %s %s: %s %.3f s%s%s\n", bn_basename(in->path), m->sys[s].name,
               r->status, r->wall_s, r->msg[0] ? ": " : "", r->msg);
-      free(prefix);
-      free(dir);
+      free(prefixes[s]);
+      free(dirs[s]);
     }
     if (idir && !m->keep) bn_rmtree(idir);
     free(idir);

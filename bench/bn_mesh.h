@@ -59,6 +59,8 @@ typedef struct mesh_run {
   double load_start, load_end; /* 1-minute load averages around the runs */
   run_rec *rec; /* inputs.n * nsys */
   int progress_fd; /* the progress bar's terminal (bn_bar) */
+  int threads;     /* cdt3 mesh --threads */
+  int verify_jobs; /* verifications run at once (after an input's timed runs) */
   /* shards */
   unsigned shard_k, shard_n; /* 0 0: not sharded */
   size_t total;              /* inputs in the full list */

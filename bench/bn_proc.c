@@ -1,5 +1,6 @@
 /* bn_proc.c -- fork/exec with SIGCHLD blocked and waited for with
- * sigtimedwait, so the timeout costs no polling and the wall time is exact. */
+ * sigtimedwait, so the timeout costs no polling and the wall time is exact;
+ * several children at once, each with its own deadline. */
 #define _POSIX_C_SOURCE 200809L
 #include "bn_proc.h"
 
@@ -54,81 +55,71 @@ static void child(char *const argv[], const char *cwd, const char *out_path,
   _exit(127);
 }
 
-int bn_proc_run(char *const argv[], const char *cwd, const char *out_path, const char *err_path,
-                double timeout_s, bn_proc_result *r) {
-  memset(r, 0, sizeof *r);
-  r->state = BN_PROC_NOSTART;
-  /* A SIGCHLD set to SIG_IGN would reap the child behind our back. */
-  struct sigaction sa, old_sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = SIG_DFL;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGCHLD, &sa, &old_sa);
-  sigset_t chld, oldmask;
-  sigemptyset(&chld);
-  sigaddset(&chld, SIGCHLD);
-  sigprocmask(SIG_BLOCK, &chld, &oldmask);
+/* A started job: its pid and start time, or its result when it could not
+ * start (then done). */
+typedef struct running {
+  pid_t pid;
+  double t0, deadline;
+  int done;
+} running;
 
+/* Forks and execs job j (SIGCHLD blocked by the caller); waits only for the
+ * exec (the pipe closes on success, carries errno on failure). */
+static void start(bn_proc_job *j, double timeout_s, const sigset_t *oldmask, running *rn) {
+  bn_proc_result *r = &j->r;
+  memset(r, 0, sizeof *r);
+  memset(rn, 0, sizeof *rn);
+  r->state = BN_PROC_NOSTART;
+  rn->done = 1;
   int ep[2] = {-1, -1};
-  int rc = -1;
   if (pipe(ep) || fcntl(ep[1], F_SETFD, FD_CLOEXEC)) {
     snprintf(r->msg, sizeof r->msg, "pipe: %s", strerror(errno));
-    goto out;
+    if (ep[0] >= 0) close(ep[0]);
+    if (ep[1] >= 0) close(ep[1]);
+    return;
   }
   fflush(NULL);
   double t0 = bn_now();
   pid_t pid = fork();
   if (pid < 0) {
     snprintf(r->msg, sizeof r->msg, "fork: %s", strerror(errno));
-    goto out;
+    close(ep[0]);
+    close(ep[1]);
+    return;
   }
   if (pid == 0) {
     close(ep[0]);
-    child(argv, cwd, out_path, err_path, &oldmask, ep[1]);
+    child(j->argv, j->cwd, j->out_path, j->err_path, oldmask, ep[1]);
   }
   setpgid(pid, pid); /* also here: no race with the kill below */
   close(ep[1]);
-  ep[1] = -1;
   int cerr = 0;
   ssize_t got;
   while ((got = read(ep[0], &cerr, sizeof cerr)) < 0 && errno == EINTR) {
   }
-  int status = 0;
-  struct rusage ru;
-  memset(&ru, 0, sizeof ru);
-  int timed_out = 0, wait_failed = 0;
-  double deadline = timeout_s > 0 ? t0 + timeout_s : INFINITY;
-  for (;;) {
-    pid_t w = wait4(pid, &status, WNOHANG, &ru);
-    if (w == pid) break;
-    if (w < 0 && errno != EINTR) {
-      snprintf(r->msg, sizeof r->msg, "wait4: %s", strerror(errno));
-      wait_failed = 1;
-      break;
-    }
-    double left = deadline - bn_now();
-    if (left <= 0) {
-      timed_out = 1;
-      kill(-pid, SIGKILL);
-      kill(pid, SIGKILL);
-      while (wait4(pid, &status, 0, &ru) < 0 && errno == EINTR) {
-      }
-      break;
-    }
-    if (left > 3600) left = 3600;
-    struct timespec ts;
-    ts.tv_sec = (time_t)left;
-    ts.tv_nsec = (long)((left - (double)ts.tv_sec) * 1e9);
-    sigtimedwait(&chld, NULL, &ts); /* SIGCHLD, a timeout or EINTR: look again */
+  close(ep[0]);
+  rn->pid = pid;
+  rn->t0 = t0;
+  rn->deadline = timeout_s > 0 ? t0 + timeout_s : INFINITY;
+  rn->done = 0;
+  if (got == (ssize_t)sizeof cerr) { /* reaped below like any other; the message stays */
+    snprintf(r->msg, sizeof r->msg, "cannot run %s: %s", j->argv[0], strerror(cerr));
+    r->code = -cerr - 1; /* marks "could not start" until reaped */
   }
-  r->wall_s = bn_now() - t0;
-  r->maxrss_bytes = (uint64_t)ru.ru_maxrss * 1024u;
-  if (got == (ssize_t)sizeof cerr) {
-    snprintf(r->msg, sizeof r->msg, "cannot run %s: %s", argv[0], strerror(cerr));
-    goto out;
+}
+
+/* Records the exit of job j (status, rusage, timed out or not). */
+static void finish(bn_proc_job *j, running *rn, int status, const struct rusage *ru, int timed_out,
+                   double timeout_s) {
+  bn_proc_result *r = &j->r;
+  rn->done = 1;
+  r->wall_s = bn_now() - rn->t0;
+  r->maxrss_bytes = (uint64_t)ru->ru_maxrss * 1024u;
+  if (r->code < 0) { /* exec failed */
+    r->code = 0;
+    r->state = BN_PROC_NOSTART;
+    return;
   }
-  if (wait_failed) goto out;
-  rc = 0;
   if (timed_out) {
     r->state = BN_PROC_TIMEOUT;
     snprintf(r->msg, sizeof r->msg, "timeout after %.0f s", timeout_s);
@@ -140,14 +131,82 @@ int bn_proc_run(char *const argv[], const char *cwd, const char *out_path, const
     r->state = BN_PROC_EXITED;
     r->code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-out:
-  if (ep[0] >= 0) close(ep[0]);
-  if (ep[1] >= 0) close(ep[1]);
-  /* Drop a SIGCHLD left pending by this child before unblocking. */
+}
+
+void bn_proc_run_many(bn_proc_job *jobs, size_t n, int k, double timeout_s) {
+  if (k < 1) k = 1;
+  /* A SIGCHLD set to SIG_IGN would reap the children behind our back. */
+  struct sigaction sa, old_sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = SIG_DFL;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGCHLD, &sa, &old_sa);
+  sigset_t chld, oldmask;
+  sigemptyset(&chld);
+  sigaddset(&chld, SIGCHLD);
+  sigprocmask(SIG_BLOCK, &chld, &oldmask);
+  running rn[BN_PROC_MAXJOBS];
+  size_t slot_job[BN_PROC_MAXJOBS];
+  int nrun = 0;
+  if (k > BN_PROC_MAXJOBS) k = BN_PROC_MAXJOBS;
+  size_t next = 0;
+  for (;;) {
+    while (nrun < k && next < n) { /* start more */
+      start(&jobs[next], timeout_s, &oldmask, &rn[nrun]);
+      slot_job[nrun] = next++;
+      if (!rn[nrun].done) nrun++;
+    }
+    if (!nrun) break;
+    double now = bn_now(), first = INFINITY;
+    for (int i = 0; i < nrun; i++) { /* reap what ended, kill what is late */
+      int status = 0;
+      struct rusage ru;
+      memset(&ru, 0, sizeof ru);
+      pid_t w;
+      while ((w = wait4(rn[i].pid, &status, WNOHANG, &ru)) < 0 && errno == EINTR) {
+      }
+      if (w == rn[i].pid || w < 0) {
+        if (w < 0) snprintf(jobs[slot_job[i]].r.msg, sizeof jobs[slot_job[i]].r.msg, "wait4: %s", strerror(errno));
+        finish(&jobs[slot_job[i]], &rn[i], status, &ru, 0, timeout_s);
+      } else if (now >= rn[i].deadline) {
+        kill(-rn[i].pid, SIGKILL);
+        kill(rn[i].pid, SIGKILL);
+        while (wait4(rn[i].pid, &status, 0, &ru) < 0 && errno == EINTR) {
+        }
+        finish(&jobs[slot_job[i]], &rn[i], status, &ru, 1, timeout_s);
+      } else if (rn[i].deadline < first) {
+        first = rn[i].deadline;
+      }
+    }
+    int m = 0; /* compact the running set */
+    for (int i = 0; i < nrun; i++)
+      if (!rn[i].done) {
+        rn[m] = rn[i];
+        slot_job[m++] = slot_job[i];
+      }
+    int ended = m < nrun;
+    nrun = m;
+    if (ended || !nrun) continue;
+    double left = first - bn_now();
+    if (left < 0) left = 0;
+    if (left > 3600) left = 3600;
+    struct timespec ts;
+    ts.tv_sec = (time_t)left;
+    ts.tv_nsec = (long)((left - (double)ts.tv_sec) * 1e9);
+    sigtimedwait(&chld, NULL, &ts); /* SIGCHLD, a timeout or EINTR: look again */
+  }
+  /* Drop SIGCHLDs left pending by these children before unblocking. */
   struct timespec zero = {0, 0};
   while (sigtimedwait(&chld, NULL, &zero) > 0) {
   }
   sigprocmask(SIG_SETMASK, &oldmask, NULL);
   sigaction(SIGCHLD, &old_sa, NULL);
-  return rc;
+}
+
+int bn_proc_run(char *const argv[], const char *cwd, const char *out_path, const char *err_path,
+                double timeout_s, bn_proc_result *r) {
+  bn_proc_job j = {argv, cwd, out_path, err_path, {0}};
+  bn_proc_run_many(&j, 1, 1, timeout_s);
+  *r = j.r;
+  return r->state == BN_PROC_NOSTART ? -1 : 0;
 }

@@ -3,6 +3,7 @@
 #ifndef BN_PROC_H
 #define BN_PROC_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 typedef enum bn_proc_state {
@@ -27,5 +28,16 @@ typedef struct bn_proc_result {
  * it could not be started. */
 int bn_proc_run(char *const argv[], const char *cwd, const char *out_path, const char *err_path,
                 double timeout_s, bn_proc_result *r);
+
+/* One program of bn_proc_run_many: what bn_proc_run takes, and its result. */
+typedef struct bn_proc_job {
+  char *const *argv;
+  const char *cwd, *out_path, *err_path;
+  bn_proc_result r;
+} bn_proc_job;
+#define BN_PROC_MAXJOBS 64
+/* Runs the n jobs as bn_proc_run would, at most k (<= BN_PROC_MAXJOBS) at a
+ * time, in order of the array, each with its own timeout from its start. */
+void bn_proc_run_many(bn_proc_job *jobs, size_t n, int k, double timeout_s);
 
 #endif

@@ -98,6 +98,22 @@ static inline cdt3_status core_tick(cdt3_ctx *ctx, uint64_t done, uint64_t total
   return core_progress(ctx, done, total);
 }
 
+/* ---- a hash of a point's three coordinates that agrees with == on each:
+ * -0 and +0 hash alike (NaN, never equal, may hash anywhere). */
+static inline uint32_t core_point_hash(const double *p) {
+  uint64_t h = 0x9E3779B97F4A7C15ULL;
+  for (int k = 0; k < 3; k++) {
+    union {
+      double d;
+      uint64_t u;
+    } b;
+    b.d = p[k] + 0.0; /* -0 -> +0 */
+    h = (h ^ b.u) * 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 31;
+  }
+  return (uint32_t)(h >> 32);
+}
+
 /* ---- time: monotonic seconds. */
 double core_now(void);
 

@@ -419,8 +419,9 @@ cdt3_status ct_copy(const ct *src, ct *dst) {
 cdt3_status ct_delaunay(ct *c, const uint32_t *rank, int threads) {
   cdt3_status st = rank ? dt_set_rank(&c->T, rank) : CDT3_OK;
   if (!st && c->pp->ndup) st = dt_set_skip(&c->T, c->pp->rep); /* merged points are no vertex */
-  /* threads and the canonical layout from DT_CANONICAL_MIN points on */
-  dt_build_opt bo = {threads > 0 ? threads : 1, dt_layout_for(c->T.npoints)};
+  /* threads and the canonical layout from DT_CANONICAL_MIN points on; the
+   * points are distinct (plc_point_reps merged the duplicates) */
+  dt_build_opt bo = {threads > 0 ? threads : 1, dt_layout_for(c->T.npoints), 1};
   if (!st) st = dt_build(&c->T, &bo);
   if (!st) st = dt_vmap_build(&c->T);
   const plc_prep *pp = c->pp;

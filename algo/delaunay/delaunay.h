@@ -162,8 +162,10 @@ static inline int dt_layout_for(uint32_t n) {
 }
 
 typedef struct dt_build_opt {
-  int threads; /* >= 1 (at most DT_MAXTHREADS are used); the result does not depend on it */
-  int layout;  /* DT_LAYOUT_* */
+  int threads;  /* >= 1 (at most DT_MAXTHREADS are used); the result does not depend on it */
+  int layout;   /* DT_LAYOUT_* */
+  int distinct; /* 1: the caller merged every duplicate (plc_point_reps): no two points
+                   left in coincide, and meeting a coincident point is an internal error */
 } dt_build_opt;
 
 /* Delaunay tetrahedralization of all points of T (which has no tets yet)

@@ -133,20 +133,8 @@ cdt3_status dt_pairs_add(dt_tess *T, dt_worker *W, dt_pairs *P, uint32_t a, uint
 }
 
 /* Same-round duplicates (see dt_buildstate): for each round, an open hash of
- * its slots by coordinates (-0 and +0 hash alike, as they compare equal);
- * a slot whose point equals one already in the table is listed with it. */
-static uint32_t hash_point(const double *p) {
-  uint64_t h = 0x9E3779B97F4A7C15ULL;
-  for (int k = 0; k < 3; k++) {
-    double v = p[k] + 0.0; /* -0 -> +0 */
-    uint64_t b;
-    memcpy(&b, &v, sizeof b);
-    h = (h ^ b) * 0xBF58476D1CE4E5B9ULL;
-    h ^= h >> 31;
-  }
-  return (uint32_t)(h >> 32);
-}
-
+ * its slots by coordinates (core_point_hash); a slot whose point equals one
+ * already in the table is listed with it. */
 static cdt3_status round_dups(dt_tess *T, const uint32_t *levs, int nlev, dt_pairs *out) {
   uint32_t maxn = 0;
   for (int L = 0; L < nlev; L++)
@@ -164,7 +152,7 @@ static cdt3_status round_dups(dt_tess *T, const uint32_t *levs, int nlev, dt_pai
     memset(tab, 0xFF, m * sizeof(uint32_t));
     for (uint32_t r = lo; r < hi && !st; r++) {
       const double *p = T->xyz + 3 * (size_t)r;
-      size_t h = hash_point(p) & (m - 1);
+      size_t h = core_point_hash(p) & (m - 1);
       while (tab[h] != DT_NONE && !same_point(T->xyz + 3 * (size_t)tab[h], p)) h = (h + 1) & (m - 1);
       if (tab[h] == DT_NONE)
         tab[h] = r;
@@ -357,7 +345,8 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   for (int k = 0; k < threads; k++) dt_worker_init(&B.w[k], core_rng_next(&T->rng), 1);
   if (compat) B.w[0].rng = T->w->rng; /* the walks continue one sequence */
   /* one thread finds every duplicate by its walk, in slot order */
-  if (threads > 1 && !T->skip && (st = round_dups(T, levs, nlev, &sd))) goto done;
+  int distinct = (opt && opt->distinct) || T->skip; /* no duplicates to find */
+  if (threads > 1 && !distinct && (st = round_dups(T, levs, nlev, &sd))) goto done;
   B.sdup = sd.a;
   B.nsdup = sd.n;
   if ((st = dt_reserve_total(T, 1024)) || (st = make_first(T))) goto done;
@@ -375,7 +364,7 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   if (compat) T->w->rng = B.w[0].rng;
   if (st) goto done;
   if ((st = collect_dups(&B, order))) goto done;
-  if (T->skip && T->ndups) { /* the caller merged every duplicate */
+  if (distinct && T->ndups) { /* the caller merged every duplicate */
     st = core_error(ctx, CDT3_EFAIL, "internal error: point %u coincides with point %u, which were not merged",
                     T->dups[0], T->dups[1]);
     goto done;

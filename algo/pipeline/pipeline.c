@@ -44,7 +44,7 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
   if (!status && ndup) status = dt_set_skip(&T, rep);
   core_free(ctx, rep);
   /* the mesh is all that is kept: dt_export orders the tets itself */
-  dt_build_opt bo = {opt->threads > 0 ? opt->threads : 1, DT_LAYOUT_ANY};
+  dt_build_opt bo = {opt->threads > 0 ? opt->threads : 1, DT_LAYOUT_ANY, 1};
   if (!status) status = dt_build(&T, &bo);
   if (!status) {
     uint64_t ntets = dt_nfinite(&T);

@@ -7,18 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct pt_rec {
-  double x[3];
-  uint32_t i;
-} pt_rec;
-
-static int pt_cmp(const void *pa, const void *pb) {
-  const pt_rec *a = pa, *b = pb;
-  for (int d = 0; d < 3; d++) {
-    if (a->x[d] < b->x[d]) return -1;
-    if (a->x[d] > b->x[d]) return 1;
-  }
-  return a->i < b->i ? -1 : a->i > b->i;
+static int same_xyz(const double *a, const double *b) {
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; /* -0 == +0: those coincide too */
 }
 
 cdt3_status plc_point_reps(const cdt3_plc *plc, uint32_t **rep_out, uint32_t *ndup_out) {
@@ -26,29 +16,32 @@ cdt3_status plc_point_reps(const cdt3_plc *plc, uint32_t **rep_out, uint32_t *nd
   uint32_t n = plc->npoints, ndup = 0;
   *rep_out = NULL;
   *ndup_out = 0;
+  /* an open hash of the points by coordinates, filled in id order: a point
+   * finds the lowest id with its coordinates, or enters the table */
+  size_t m = 16;
+  while (m < 2 * (size_t)n) m *= 2;
   uint32_t *rep = core_malloc(ctx, (n ? n : 1) * sizeof(uint32_t));
-  pt_rec *r = core_malloc(ctx, (n ? n : 1) * sizeof(pt_rec));
-  if (!rep || !r) {
+  uint32_t *tab = core_malloc(ctx, m * sizeof(uint32_t));
+  if (!rep || !tab) {
     core_free(ctx, rep);
-    core_free(ctx, r);
+    core_free(ctx, tab);
     return CDT3_ELIMIT;
   }
-  for (uint32_t i = 0; i < n; i++) {
-    memcpy(r[i].x, plc->xyz + 3 * (size_t)i, sizeof r[i].x);
-    r[i].i = i;
-  }
-  qsort(r, n, sizeof *r, pt_cmp); /* -0 == +0: those coincide too */
+  memset(tab, 0xFF, m * sizeof(uint32_t));
   uint32_t first_dup = PLC_NONE, first_rep = 0;
-  for (uint32_t k = 0; k < n;) {
-    uint32_t e = k + 1;
-    while (e < n && r[e].x[0] == r[k].x[0] && r[e].x[1] == r[k].x[1] && r[e].x[2] == r[k].x[2]) e++;
-    for (uint32_t j = k; j < e; j++) rep[r[j].i] = r[k].i; /* r[k].i is the lowest id */
-    for (uint32_t j = k + 1; j < e; j++)
-      if (first_dup == PLC_NONE || r[j].i < first_dup) first_dup = r[j].i, first_rep = r[k].i;
-    ndup += e - k - 1;
-    k = e;
+  for (uint32_t i = 0; i < n; i++) {
+    const double *x = plc->xyz + 3 * (size_t)i;
+    size_t h = core_point_hash(x) & (m - 1);
+    while (tab[h] != PLC_NONE && !same_xyz(plc->xyz + 3 * (size_t)tab[h], x)) h = (h + 1) & (m - 1);
+    if (tab[h] == PLC_NONE) {
+      tab[h] = rep[i] = i;
+      continue;
+    }
+    rep[i] = tab[h];
+    if (first_dup == PLC_NONE) first_dup = i, first_rep = tab[h]; /* ids increase */
+    ndup++;
   }
-  core_free(ctx, r);
+  core_free(ctx, tab);
   if (ndup) {
     char w[300];
     int base = plc->firstnumber;

@@ -70,7 +70,7 @@ int main(int argc, char **argv) {
     dt_tess T;
     double t0 = cdt3_seconds();
     cdt3_status st = dt_init(&T, ctx, p, n, seed);
-    dt_build_opt bo = {threads, layout};
+    dt_build_opt bo = {threads, layout, 0};
     if (!st) st = dt_build(&T, &bo);
     double t = cdt3_seconds() - t0;
     if (st) {

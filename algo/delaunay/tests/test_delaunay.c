@@ -476,7 +476,7 @@ static void build(dt_tess *T, const double *p, uint32_t n, const uint32_t *rank,
   REQUIRE(dt_init(T, ctx, p, n, 7) == CDT3_OK);
   if (rank) REQUIRE(dt_set_rank(T, rank) == CDT3_OK);
   core_events_clear(ctx);
-  dt_build_opt o = {threads, layout};
+  dt_build_opt o = {threads, layout, 0};
   cdt3_status st = dt_build(T, &o);
   CHECKF(st == CDT3_OK, "dt_build (%d threads) failed: %s", threads, cdt3_ctx_error(ctx));
 }
@@ -596,7 +596,7 @@ static void test_oom(uint32_t n, int threads) {
     if (!c) continue;
     dt_tess T;
     cdt3_status st = dt_init(&T, c, p, n, 1);
-    dt_build_opt o = {threads, threads > 1 ? DT_LAYOUT_CANONICAL : DT_LAYOUT_INSERTION};
+    dt_build_opt o = {threads, threads > 1 ? DT_LAYOUT_CANONICAL : DT_LAYOUT_INSERTION, 0};
     if (!st) st = dt_build(&T, &o);
     par = core_event_get(c, "dt.par_points");
     if (!st) {
