@@ -4,6 +4,7 @@ structural fuzzer's runs (scripts/fuzz --structural), one table row per run
 mutations' coverage and every disagreement or bad case with its reproducer."""
 import json
 import os
+import re
 import sys
 
 COLS = ("agree-valid", "agree-invalid", "accepted-invalid", "rejected-valid", "not-rejected",
@@ -80,6 +81,22 @@ def main(paths):
         print("|---|" + "---|" * len(keys))
         for m in sorted(cov):
             print("| %s | " % m + " | ".join(str(cov[m].get(k, 0)) for k in keys) + " |")
+        print()
+    pats = {}
+    for p, d in runs:
+        for c in d.get("disagreements", []):
+            if c["class"] in ("failed-valid", "not-rejected", "rejected-valid"):
+                msg = (c.get("cdt3") or "").split(" | ")[-1]
+                msg = re.sub(r"^\S+?(:\d+)?: ", "", msg)
+                msg = re.sub(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", "#", msg)[:110]
+                pats[(c["class"], msg)] = pats.get((c["class"], msg), 0) + 1
+    if pats:
+        print("cdt3's messages on the cases it did not mesh as the oracle says (numbers as #):")
+        print()
+        print("| class | cases | cdt3's message |")
+        print("|---|---|---|")
+        for (cls, msg), n in sorted(pats.items(), key=lambda kv: -kv[1]):
+            print("| %s | %d | %s |" % (cls, n, msg.replace("|", "/")))
         print()
     listed = 0
     for p, d in runs:
