@@ -27,11 +27,11 @@ clang -fsanitize=fuzzer "${TMPDIR:-/tmp}/cdt3_fuzz_probe.c" -o "${TMPDIR:-/tmp}/
   { echo "SKIP: clang has no libFuzzer runtime (libclang-rt-dev)"; exit 77; }
 rm -f "${TMPDIR:-/tmp}/cdt3_fuzz_probe" "${TMPDIR:-/tmp}/cdt3_fuzz_probe.c"
 
-if [ ! -f "$bdir/CMakeCache.txt" ]; then
-  cmake -S "$src" -B "$bdir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDT3_FUZZ=ON -DCDT3_SANITIZE=ON -DCDT3_PEERS=OFF \
-    >"$bdir.configure.log" 2>&1 || { cat "$bdir.configure.log"; exit 1; }
-fi
+# configured on every run, not only the first: a build directory made before a
+# target was added knows no rule for it (make fails before it would regenerate)
+cmake -S "$src" -B "$bdir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDT3_FUZZ=ON -DCDT3_SANITIZE=ON -DCDT3_PEERS=OFF \
+  >"$bdir.configure.log" 2>&1 || { cat "$bdir.configure.log"; exit 1; }
 targets=()
 for f in "${formats[@]}"; do targets+=(--target "fuzz_$f" --target "fuzz_plcdiff_$f"); done
 cmake --build "$bdir" -j2 "${targets[@]}" >"$bdir/fuzz-build.log" 2>&1 ||
