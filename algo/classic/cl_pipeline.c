@@ -1,5 +1,6 @@
 /* cl_pipeline.c -- sequencing of the classic mode (see classic.h): the same
- * preparation as the new pipeline but without facet merging, phase 1, then
+ * preparation as the new pipeline but merging by TetGen 1.4.2's pair rule
+ * (--no-merge: none), phase 1, then
  * co-circular breaking and segment recovery alternately until neither adds a
  * point (segment splits change the facets; facet points can break segments),
  * the final in-plane triangulation of every facet, facet recovery, and the
@@ -26,6 +27,7 @@ static void report(cl_state *st) {
   core_event_set(ctx, "classic.cavity_enlarged", st->n_enlarged);
   core_event_set(ctx, "classic.cavity_max_tets", st->max_cavity);
   core_event_set(ctx, "classic.half_dts", st->n_half_dts);
+  core_event_set(ctx, "classic.regions_rearranged", st->n_rearranged);
 }
 
 static void cl_free(cl_state *st) {
@@ -104,7 +106,9 @@ static cdt3_status facets_and_carve(cl_state *cs, const cdt3_options *o, cdt3_me
 cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, cdt3_mesh **out,
                               cdt3_stats *st) {
   cdt3_options o = *opt;
-  o.merge = 0; /* the classic algorithm has no facet merging */
+  /* TetGen 1.4.2 merges two triangles at a segment by its own coplanarity
+   * test (-T, default 1e-8) unless told -M: see PLC_MERGE_TG142 */
+  if (o.merge) o.merge = PLC_MERGE_TG142;
   plc_prep *pp = NULL;
   fct_set *fs = NULL;
   ct c;

@@ -10,9 +10,12 @@
  * inside the edge: inside a region subface or on an edge shared by two region
  * subfaces (exact segment-triangle tests). They are found among the stars of
  * the region's vertices and then across faces of crossing tets. A region
- * without crossing tets (the tetrahedralization covers it with other faces:
- * a facet that is not planar, or triangulated otherwise) cannot be recovered
- * by the classic algorithm, which has no REMESHREGION: CDT3_EFAIL. */
+ * without crossing tets is covered by other faces of T among its own
+ * vertices (co-circular or nearly coplanar vertices triangulated otherwise
+ * in the facet than in T): as TetGen 1.4.2 does, its subfaces are rearranged
+ * into those faces (rearrange below). Where no such faces tile it (a facet
+ * that is not planar), the classic algorithm, which has no REMESHREGION,
+ * fails: CDT3_EFAIL. */
 #include "classic.h"
 
 #include <stdio.h>
@@ -269,6 +272,112 @@ static void dump_region(cl_state *st) {
   }
 }
 
+/* States of directed edges in rearrange (st->hedge, third key word 1). */
+enum { RA_OPEN = 1, RA_CLOSED = 2, RA_OUTSIDE = 3 };
+
+static uint32_t ra_get(cl_state *st, uint32_t a, uint32_t b) {
+  uint32_t x = cl_hash_get(&st->hedge, a, b, 1);
+  return x == CL_NONE ? 0 : x;
+}
+
+/* Replaces the current region's subfaces (none of them a face of T, no tet
+ * crossing the region) by faces of T with all three vertices region vertices
+ * that tile the same polygon, grown from the region's boundary: a directed
+ * edge ab is open while no new triangle lies on its left (in the facet's
+ * projection, where subfaces are counterclockwise); the left face abc of T
+ * around ab with c a region vertex closes it, and opens bc and ca unless
+ * their twins are already closed. An edge is closed at most once and the
+ * twin of a boundary edge never, so when no edge is left open the new
+ * triangles are counterclockwise with the region's boundary as theirs: they
+ * cover the region exactly once. With as many triangles as the region had,
+ * every region vertex is used. *done = 1 then (the subfaces are replaced and
+ * marked present); 0 and nothing changed when the growth gets stuck. */
+static cdt3_status rearrange(cl_state *st, int *done) {
+  cdt3_ctx *ctx = st->ctx;
+  dt_tess *T = st->T;
+  const fct_cdt *cd = st->fs->cdt[st->facet];
+  const int ku = cd->ku, kv = cd->kv;
+  uint32_t f = st->facet;
+  cl_vec front = {0}, tri = {0}, ring = {0};
+  cdt3_status r = CDT3_OK;
+  *done = 0;
+  cl_hash_clear(&st->hedge);
+  for (size_t k = 0; !r && k < st->reg.n; k++) {
+    const uint32_t *v = st->sv + 3 * (size_t)st->reg.a[k];
+    for (int e = 0; !r && e < 3; e++) {
+      uint32_t a = v[e], b = v[(e + 1) % 3], nb = cl_hash_get(&st->dedge, b, a, f);
+      if (nb != CL_NONE && cl_is(&st->smark, nb)) continue;
+      if ((r = cl_hash_put(ctx, &st->hedge, a, b, 1, RA_OPEN)) ||
+          (r = cl_hash_put(ctx, &st->hedge, b, a, 1, RA_OUTSIDE)) || (r = cl_push(ctx, &front, a)))
+        break;
+      r = cl_push(ctx, &front, b);
+    }
+  }
+  int stuck = 0;
+  while (!r && !stuck && front.n) {
+    uint32_t b = front.a[--front.n], a = front.a[--front.n];
+    if (ra_get(st, a, b) != RA_OPEN) continue;
+    const double *pa = dt_point(T, a), *pb = dt_point(T, b);
+    double A[2] = {pa[ku], pa[kv]}, B[2] = {pb[ku], pb[kv]};
+    uint32_t t, best = CL_NONE;
+    int ia, ib;
+    stuck = 1;
+    if (!dt_find_edge(T, a, b, &t, &ia, &ib)) break;
+    uint32_t n = dt_edge_ring(T, t, ia, ib, ring.a, (uint32_t)ring.cap);
+    if (n > ring.cap) {
+      if ((r = core_grow(ctx, (void **)&ring.a, &ring.cap, n, sizeof(uint32_t)))) break;
+      n = dt_edge_ring(T, t, ia, ib, ring.a, (uint32_t)ring.cap);
+    }
+    /* the candidates c: left of ab, bc and ca free; of several, the one
+     * that no other candidate lies inside */
+    for (uint32_t j = 0; j < n; j++)
+      for (int i = 0; i < 4; i++) {
+        uint32_t c = T->vert[4 * (size_t)ring.a[j] + i];
+        if (c == a || c == b || c == best || !in_region_v(st, c)) continue;
+        const double *pc = dt_point(T, c);
+        double C[2] = {pc[ku], pc[kv]};
+        if (pred_orient2d(A, B, C) <= 0) continue;
+        uint32_t sbc = ra_get(st, b, c), sca = ra_get(st, c, a);
+        if (sbc == RA_CLOSED || sbc == RA_OUTSIDE || sca == RA_CLOSED || sca == RA_OUTSIDE) continue;
+        if (best != CL_NONE) {
+          const double *pd = dt_point(T, best);
+          double D[2] = {pd[ku], pd[kv]};
+          if (!(pred_orient2d(B, D, C) >= 0 && pred_orient2d(D, A, C) >= 0)) continue;
+        }
+        best = c;
+      }
+    if (best == CL_NONE || tri.n / 3 >= st->reg.n) break;
+    stuck = 0;
+    uint32_t c = best, e2[2][2] = {{b, c}, {c, a}};
+    if ((r = cl_hash_put(ctx, &st->hedge, a, b, 1, RA_CLOSED))) break;
+    for (int k = 0; !r && k < 2; k++) {
+      uint32_t x = e2[k][0], y = e2[k][1];
+      if ((r = cl_hash_put(ctx, &st->hedge, x, y, 1, RA_CLOSED))) break;
+      if (!ra_get(st, y, x) &&
+          ((r = cl_hash_put(ctx, &st->hedge, y, x, 1, RA_OPEN)) || (r = cl_push(ctx, &front, y)) ||
+           (r = cl_push(ctx, &front, x))))
+        break;
+    }
+    if (!r && !(r = cl_push(ctx, &tri, a)) && !(r = cl_push(ctx, &tri, b))) r = cl_push(ctx, &tri, c);
+  }
+  if (!r && !stuck && tri.n / 3 == st->reg.n) {
+    for (size_t k = 0; !r && k < st->reg.n; k++) {
+      uint32_t s = st->reg.a[k];
+      memcpy(st->sv + 3 * (size_t)s, tri.a + 3 * k, 3 * sizeof(uint32_t));
+      for (int e = 0; !r && e < 3; e++)
+        r = cl_hash_put(ctx, &st->dedge, tri.a[3 * k + e], tri.a[3 * k + (e + 1) % 3], f, s);
+      if (!r && !mark_present(st, s))
+        r = core_error(ctx, CDT3_EFAIL, "classic: a rearranged subface is no face (internal error)");
+    }
+    if (!r) *done = 1, st->n_rearranged++;
+  }
+  cl_hash_clear(&st->hedge);
+  cl_vec_free(ctx, &front);
+  cl_vec_free(ctx, &tri);
+  cl_vec_free(ctx, &ring);
+  return r;
+}
+
 cdt3_status cl_recover_facets(cl_state *st) {
   cdt3_status r = cl_subfaces_init(st);
   for (uint32_t s = 0; !r && s < st->nsub; s++) st->n_present += (uint64_t)mark_present(st, s);
@@ -278,6 +387,9 @@ cdt3_status cl_recover_facets(cl_state *st) {
     st->n_regions++;
     if ((r = cl_form_region(st, s)) || (r = cl_find_crossing(st))) break;
     if (!st->cav.n) {
+      int done;
+      if ((r = rearrange(st, &done))) break;
+      if (done) continue;
       dump_region(st);
       const uint32_t *v0 = st->sv + 3 * (size_t)s;
       size_t off = 0;
@@ -287,8 +399,8 @@ cdt3_status cl_recover_facets(cl_state *st) {
       char what[300];
       snprintf(what, sizeof what,
                "a missing region of %zu subfaces has no crossing tetrahedra: the tetrahedralization covers it "
-               "with other faces (%zu of its %zu vertices are off the plane of its first subface), and classic "
-               "mode has no REMESHREGION",
+               "with other faces that do not tile it (%zu of its %zu vertices are off the plane of its first "
+               "subface), and classic mode has no REMESHREGION",
                st->reg.n, off, st->rverts.n);
       r = cross_fail(st, what);
       break;

@@ -4,7 +4,8 @@
  * the new algorithm is compared against (internal).
  *
  * What differs from the new pipeline (algo/core/pipeline.c):
- *   - no facet merging: every input facet is its own facet;
+ *   - facet merging by TetGen 1.4.2's pair rule (PLC_MERGE_TG142 in prep.h),
+ *     none with --no-merge (1.4.2's -M);
  *   - each facet is triangulated by its 2D Delaunay triangulation in its own
  *     plane (Lawson flips of the projected CDT with an in-plane incircle test,
  *     exact for exactly coplanar points);
@@ -21,7 +22,10 @@
  *     across missing boundary faces), then glued. No REMESHREGION, no
  *     REFINEREGION, no facet Steiner points in this phase: where the one-plane
  *     classification is inconsistent (warped facets) or no crossing tetrahedra
- *     exist, the run fails with CDT3_EFAIL and a message naming the facet.
+ *     exist, the run fails with CDT3_EFAIL and a message naming the facet;
+ *     but a region without crossing tetrahedra whose vertices span faces of T
+ *     that tile it gets those faces as its subfaces (TetGen 1.4.2's
+ *     rearrangement of a missing region);
  * Carving and output are those of algo/carve, on the same ct (ct.h).
  */
 #ifndef CDT3_CLASSIC_H
@@ -69,7 +73,7 @@ typedef struct cl_state {
   /* counters, reported as events classic.* */
   uint64_t n_seg_steiner, rule[CL_NRULES], n_seg_missing, n_fct_steiner, n_cocirc_rounds,
       n_flips, n_flip_capped, n_subfaces, n_present, n_regions, n_cavities, n_enlarged,
-      n_half_dts, max_cavity;
+      n_half_dts, max_cavity, n_rearranged;
   /* phase 3: the subfaces (the region triangles of every facet) */
   uint32_t nsub;
   size_t cap_sub;

@@ -14,7 +14,7 @@ static const char usage[] =
     "  -o PREFIX           output prefix; one ending in / is a folder: DIR/NAME.1 for\n"
     "                      IN = .../NAME.ext. No output may be an input file (exit 2)\n"
     "  --algo new|classic  facet recovery of Si 2008 (new, default) or the TetGen 1.4.2\n"
-    "                      baseline (classic)\n"
+    "                      baseline (classic: merges triangles by 1.4.2's own test)\n"
     "  --merge-tol T       merge adjacent facets coplanar within relative tolerance T\n"
     "                      (default 1e-8)\n"
     "  --merge-angle A     also merge two adjacent triangles whose dihedral angle is\n"

@@ -207,6 +207,35 @@ static double flat_dev(const double *sf, const double *sg) {
   return atan2(y, x);
 }
 
+/* TetGen 1.4.2's coplanarity measure of triangles abc and abd (facets f, g at
+ * segment {a, b}, representatives): |det(b - a, c - a, d - a)| / l^3, l the
+ * mean of the six edge lengths; INFINITY when undefined. */
+static double tg142_coplanarity(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, uint32_t g, uint32_t a,
+                                uint32_t b) {
+  const uint32_t *vf = plc_poly_verts(plc, plc->facet_poly[f]), *vg = plc_poly_verts(plc, plc->facet_poly[g]);
+  uint32_t c = PLC_NONE, d = PLC_NONE;
+  for (int i = 0; i < 3; i++) {
+    if (rep[vf[i]] != a && rep[vf[i]] != b) c = rep[vf[i]];
+    if (rep[vg[i]] != a && rep[vg[i]] != b) d = rep[vg[i]];
+  }
+  if (c == PLC_NONE || d == PLC_NONE) return INFINITY;
+  const double *P[4] = {plc->xyz + 3 * (size_t)a, plc->xyz + 3 * (size_t)b, plc->xyz + 3 * (size_t)c,
+                        plc->xyz + 3 * (size_t)d};
+  double e[3][3], l = 0;
+  for (int i = 0; i < 3; i++)
+    for (int k = 0; k < 3; k++) e[i][k] = P[i + 1][k] - P[0][k];
+  for (int i = 0; i < 4; i++)
+    for (int j = i + 1; j < 4; j++) {
+      double x[3] = {P[j][0] - P[i][0], P[j][1] - P[i][1], P[j][2] - P[i][2]};
+      l += sqrt(dot3(x, x));
+    }
+  l /= 6;
+  double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+               e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  double q = fabs(det) / (l * l * l);
+  return l > 0 && isfinite(q) ? q : INFINITY;
+}
+
 /* ------------------------------------------------------------ groups */
 
 /* A merged group while the decision runs (stored at its root): the sum N of
@@ -386,12 +415,19 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     for (int k = 0; k < 2; k++)
       if (thin >> k & 1) have_normal[fg[k]] |= 4;
     double ang = INFINITY;
+    const int tg142 = opt->merge == PLC_MERGE_TG142;
     if (theta > 0 && opposite && !thin && triangle_facet(plc, f) && triangle_facet(plc, g)) {
       /* Within MERGE_MARGIN of the bound (and 1e-9 radians: the rounding
        * of the sides) the exact criterion of cdt3-verify could disagree:
        * not merged by this rule. */
       ang = flat_dev(sf, sg);
       if (!(ang + 1e-9 <= theta * (1 - MERGE_MARGIN))) ang = INFINITY;
+      /* 1.4.2's test, within the angle bound; then no angle-only merges */
+      if (tg142 && !by_tol && ang < INFINITY) {
+        double q = tg142_coplanarity(plc, pp->rep, f, g, sab[0], sab[1]);
+        if (q <= opt->merge_tol * (1 - MERGE_MARGIN)) by_tol = 1, rel = q;
+      }
+      if (tg142) ang = INFINITY;
     }
     if (by_tol || ang < INFINITY) {
       mp[np].f = f, mp[np].g = g, mp[np].s0 = (uint32_t)i, mp[np].s1 = (uint32_t)e;

@@ -49,6 +49,14 @@
  *     into F and into G at s (uF = nF x (b - a) for the edge a -> b as F's
  *     polygon runs, likewise uG) is within A of 180 degrees (triangles only:
  *     the exact audit checks every triangle member of a group for folds).
+ *   or (TetGen 1.4.2's coplanarity test, only when opt->merge is
+ *     PLC_MERGE_TG142: `--algo classic`) F and G are triangles abc and abd,
+ *     neither is thin, |det(b - a, c - a, d - a)| / l^3 <= T with l the mean
+ *     length of the six edges of abcd, and (the bound cdt3-verify accepts)
+ *     their dihedral angle is within A > 0 of flat as in the angle rule; a
+ *     thin pair of triangles passes this test at a much larger deviation from
+ *     a plane than the coplanarity rule allows (the volume scales with both
+ *     heights), as it does in 1.4.2.
  * Newell normal of polygon v0..vk-1, on coordinates relative to v0:
  *     n = sum_i (v_i - v0) x (v_{i+1} - v0), indices mod k (double arithmetic
  *     in this order). Both tests run in floating point and refuse pairs within
@@ -73,6 +81,11 @@
 #include "plc.h"
 
 #define PLC_NONE UINT32_MAX
+
+/* opt->merge value that adds TetGen 1.4.2's pair rule (header comment) to the
+ * coplanarity rule and drops the angle rule, which then only bounds it; set
+ * by algo/classic, not an option of the library's API. */
+#define PLC_MERGE_TG142 2
 /* Internal status (never returned by the library's API): a merged facet proved
  * unsafe; pp->unsafe names its input facets, and the preparation is to be
  * made again with them kept out of merging (plc_prep_build_keep). */

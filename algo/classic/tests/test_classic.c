@@ -128,17 +128,26 @@ static void test_tilted(cdt3_ctx *ctx) {
   cdt3_plc_free(plc);
 }
 
+/* A cube with one vertex 1e-9 below its three faces: each warped square is
+ * triangulated in its projection by one diagonal while the tetrahedralization
+ * has the other; no tetrahedron crosses it, and (as TetGen 1.4.2, which
+ * meshes this cube) classic mode rearranges the square's subfaces into the
+ * faces of the tetrahedralization. */
 static void test_warped(cdt3_ctx *ctx) {
   cdt3_plc *plc = make_cube(ctx, -1e-9);
   cdt3_options o;
   options(&o, 1);
-  cdt3_mesh *m = (cdt3_mesh *)&o; /* must be reset to NULL */
+  cdt3_mesh *m = NULL;
   cdt3_stats st;
   cdt3_status s = cdt3_tetrahedralize(ctx, plc, &o, &m, &st);
-  printf("warped cube (classic): status %d: %s\n", (int)s, cdt3_ctx_error(ctx));
-  CHECK(s == CDT3_EFAIL);
-  CHECK(m == NULL);
-  CHECK(strstr(cdt3_ctx_error(ctx), "classic: facet ") != NULL);
+  printf("warped cube (classic): status %d, %llu regions rearranged\n", (int)s,
+         (unsigned long long)(s ? 0 : event(&st, "classic.regions_rearranged")));
+  CHECKF(s == CDT3_OK, "%s", cdt3_ctx_error(ctx));
+  if (m) {
+    uint64_t ra = event(&st, "classic.regions_rearranged");
+    CHECK(ra >= 1 && ra != UINT64_MAX);
+    CHECK(cdt3_mesh_ntets(m) > 0);
+  }
   cdt3_mesh_free(m);
   /* the new algorithm meshes it */
   o.algo = CDT3_ALGO_NEW;
@@ -167,15 +176,17 @@ static void test_no_merge(cdt3_ctx *ctx) {
   REQUIRE(cdt3_plc_new(ctx, &plc) == CDT3_OK);
   for (int i = 0; i < 12; i++) REQUIRE(cdt3_plc_add_point(plc, p[i], 0, NULL) == CDT3_OK);
   for (int f = 0; f < 7; f++) REQUIRE(cdt3_plc_add_facet(plc, 1, &n[f], q[f], 0, NULL, 1, NULL) == CDT3_OK);
-  uint32_t ne[2] = {0, 0};
-  for (int a = 0; a < 2; a++) {
+  /* classic (merging like TetGen 1.4.2), classic --no-merge (1.4.2 -M), new */
+  uint32_t ne[3] = {0, 0, 0};
+  for (int a = 0; a < 3; a++) {
     cdt3_options o;
     options(&o, 1);
-    o.algo = a ? CDT3_ALGO_NEW : CDT3_ALGO_CLASSIC;
+    o.algo = a == 2 ? CDT3_ALGO_NEW : CDT3_ALGO_CLASSIC;
+    o.merge = a != 1;
     cdt3_mesh *m = NULL;
     cdt3_stats st;
     cdt3_status s = cdt3_tetrahedralize(ctx, plc, &o, &m, &st);
-    CHECKF(s == CDT3_OK, "%s: %s", a ? "new" : "classic", cdt3_ctx_error(ctx));
+    CHECKF(s == CDT3_OK, "%d: %s", a, cdt3_ctx_error(ctx));
     if (!m) continue;
     /* subsegments on the line x = 1, z = 1 (the segment between the two top facets) */
     const uint32_t *e = cdt3_mesh_edges(m);
@@ -184,12 +195,14 @@ static void test_no_merge(cdt3_ctx *ctx) {
       const double *u = x + 3 * (size_t)e[2 * i], *v = x + 3 * (size_t)e[2 * i + 1];
       ne[a] += u[0] == 1 && v[0] == 1 && u[2] == 1 && v[2] == 1;
     }
-    if (a == 0) CHECK(st.facets_merged == 7);
+    if (a < 2) CHECK(st.facets_merged == (a == 0 ? 6 : 7));
     cdt3_mesh_free(m);
   }
-  printf("no merge: subsegments between the coplanar top facets: classic %u, new %u\n", ne[0], ne[1]);
-  CHECK(ne[0] >= 1); /* classic keeps the segment */
-  CHECK(ne[1] == 0); /* the new algorithm merges the two facets */
+  printf("merging: subsegments between the coplanar top facets: classic %u, classic --no-merge %u, new %u\n",
+         ne[0], ne[1], ne[2]);
+  CHECK(ne[0] == 0); /* classic merges the two coplanar facets, as 1.4.2 does */
+  CHECK(ne[1] >= 1); /* without merging it keeps the segment */
+  CHECK(ne[2] == 0); /* the new algorithm merges them */
   cdt3_plc_free(plc);
 }
 

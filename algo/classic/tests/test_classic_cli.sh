@@ -6,7 +6,9 @@
 #     its square faces) beside TetGen 1.4.2's published 8 and 26;
 #   - warped cubes (one vertex moved 1e-9 off its faces; every coordinate
 #     jittered by 1e-9 relative) either fail cleanly -- exit 1, a message
-#     "classic: facet N (FILE:LINE): ...", no output file -- or certify;
+#     "classic: facet N (FILE:LINE): ...", no output file -- or certify, and
+#     so do generated PLCs rotated by 1e-6, of which at least one must fail
+#     cleanly (the one-plane classification's failure path);
 #   - the stats JSON says "algo": "classic"; two runs give identical files.
 # Exit 77 when cdt3-verify is not built, or when the only thing that keeps a
 # mesh from certification is the verifier's ambiguous facet attribution (see
@@ -90,9 +92,8 @@ for s in 1 2 3 4; do
   "$bin/cdt3" perturb "$src/examples/cube.poly" "$tmp/cube_jitter$s.poly" --mode jitter --eps 1e-9 --seed "$s" -q
   warped "cube_jitter$s" "$tmp/cube_jitter$s.poly"
 done
-# a vertex moved below its face makes that face non-convex: classic mode has
-# no REMESHREGION and must refuse it (this is what it fails on)
-[ $nclean -gt 0 ] || { echo "FAIL: no warped cube failed: the warped-facet failure path was not exercised"; fail=$((fail + 1)); }
+# (warped squares no tetrahedron crosses are rearranged into faces of the
+# tetrahedralization, as TetGen 1.4.2 does: these cubes certify)
 # generated PLCs turned by 1e-6 radians: every facet a few ulps from planar;
 # cavities next to them exercise the one-plane classification
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 "$src/corpora/generate" "$tmp/gen" --only star_40 > /dev/null 2>&1 &&
@@ -106,6 +107,9 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 "$src/corpora/generate" "$tmp/gen
 else
   echo "note: corpora/generate did not run: rotated generated PLCs skipped"
 fi
+# a cavity next to a rotated facet whose vertices are not on one side of one
+# subface's plane: classic mode has no REMESHREGION and must refuse it
+[ $nclean -gt 0 ] || [ ! -f "$tmp/gen/star_40.poly" ] || { echo "FAIL: no warped or rotated input failed: the failure path was not exercised"; fail=$((fail + 1)); }
 
 echo "test_classic_cli: $fail failed, $blocked blocked by the verifier's facet attribution"
 [ $fail = 0 ] || exit 1
