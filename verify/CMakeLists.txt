@@ -61,6 +61,8 @@ cdt3_script_test(verify_plc_check verify/tests/plc_check.sh)
 cdt3_script_test(verify_plc_corpus verify/tests/plc_corpus.sh)
 cdt3_script_test(verify_issue7 verify/tests/issue7.sh)
 cdt3_script_test(verify_enclosed_ring verify/tests/enclosed_ring.sh)
+# Segments absent from a carved mesh: only those wholly outside its closure.
+cdt3_script_test(verify_outside_segments verify/tests/outside_segments.sh)
 cdt3_script_test(verify_open_faces verify/tests/open_faces.sh)
 # Hand-made wrong meshes of every class once certified (cdt3 and TetGen meshes
 # of cubes): each rejected by its check.

@@ -666,7 +666,9 @@ static int tile_group(ftile *w, const uint32_t *fl, uint32_t nfl, int commit, vf
                     ccov[cell] ? "that part of the facet is tiled elsewhere" : "hull mode");
             continue;
           }
-          int ok = absent_side_ok(c, g, ax, ay, side ? y : x, side ? x : y);
+          /* a segment outside the closure of the domain (S's state 4) meets
+           * no tet, so none reaches into the facet beside it */
+          int ok = st->seg_state[s] == 4 ? 1 : absent_side_ok(c, g, ax, ay, side ? y : x, side ? x : y);
           if (ok < 0) goto out;
           if (ok && commit &&
               (vf_u32v_push(&w->cedge, cell) || vf_u32v_push(&w->cedge, side ? y : x) ||

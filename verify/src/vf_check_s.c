@@ -7,11 +7,17 @@
  * such facets that is a chain is kept (its Steiner points are segment
  * points) but marked as no constraint of the facets (state 3). Chains are
  * found by walk_segment; a Steiner point two walks take is given, in a second
- * pass, to the segment whose line is nearer (vf_check_s). */
+ * pass, to the segment whose line is nearer (vf_check_s). In carved mode a
+ * segment with no chain that meets no closed tet of the mesh lies wholly
+ * outside the closure of the meshed domain (state 4, seg_outside): it is no
+ * constraint of the mesh; its chain is recorded as the bare pair a, b (no
+ * mesh edge, no subsegment) so that F finds the facet cells beside it, which
+ * must then be absent with the regions on both sides outside the mesh. */
 #include "vf_verify.h"
 
 #include "vf_angle.h"
 #include "vf_geom.h"
+#include "vf_locate.h"
 #include "vf_util.h"
 
 #include <math.h>
@@ -483,6 +489,109 @@ static int claim_segment(vf_state *st, sclaims *sc, uint32_t s, uint32_t a, uint
   return 1;
 }
 
+/* ------------------------------------------------------------ outside */
+
+/* 1 when x lies in the closed box of pq in coordinates i, j. */
+static int in_box2(const double *p, const double *q, const double *x, int i, int j) {
+  return (p[i] < q[i] ? p[i] <= x[i] && x[i] <= q[i] : q[i] <= x[i] && x[i] <= p[i]) &&
+         (p[j] < q[j] ? p[j] <= x[j] && x[j] <= q[j] : q[j] <= x[j] && x[j] <= p[j]);
+}
+
+/* 1 when the closed segments pq and uv meet, in the projection on (i, j),
+ * exactly (collinear overlaps and touching ends included). */
+static int segs_meet2(vf_num *nm, const double *p, const double *q, const double *u,
+                      const double *v, int i, int j) {
+  int d1 = vf_orient2d(nm, p, q, u, i, j), d2 = vf_orient2d(nm, p, q, v, i, j);
+  int d3 = vf_orient2d(nm, u, v, p, i, j), d4 = vf_orient2d(nm, u, v, q, i, j);
+  if (d1 * d2 < 0 && d3 * d4 < 0) return 1;
+  return (d1 == 0 && in_box2(p, q, u, i, j)) || (d2 == 0 && in_box2(p, q, v, i, j)) ||
+         (d3 == 0 && in_box2(u, v, p, i, j)) || (d4 == 0 && in_box2(u, v, q, i, j));
+}
+
+/* 1 when the closed segment pq meets the closed triangle abc (not
+ * degenerate: a face of a positive tet), exactly. When pq reaches the plane
+ * of abc at one point, that point is in the closed triangle exactly when the
+ * three orientations of line pq against the triangle's edges do not differ
+ * strictly in sign; when pq lies in the plane, the question is asked in a
+ * projection in which abc keeps nonzero area (one-to-one on the plane). */
+static int seg_meets_tri(vf_num *nm, const double *p, const double *q, const double *a,
+                         const double *b, const double *c) {
+  int o1 = vf_orient3d(nm, a, b, c, p), o2 = vf_orient3d(nm, a, b, c, q);
+  if (o1 * o2 > 0) return 0;
+  if (o1 || o2) {
+    int s1 = vf_orient3d(nm, p, q, a, b), s2 = vf_orient3d(nm, p, q, b, c);
+    int s3 = vf_orient3d(nm, p, q, c, a);
+    return !((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0));
+  }
+  for (int k = 0; k < 3; k++) {
+    int i = k, j = (k + 1) % 3;
+    int sg = vf_orient2d(nm, a, b, c, i, j);
+    if (!sg) continue;
+    const double *x[2] = {p, q};
+    for (int e = 0; e < 2; e++)
+      if (vf_orient2d(nm, a, b, x[e], i, j) * sg >= 0 && vf_orient2d(nm, b, c, x[e], i, j) * sg >= 0 &&
+          vf_orient2d(nm, c, a, x[e], i, j) * sg >= 0)
+        return 1;
+    return segs_meet2(nm, p, q, a, b, i, j) || segs_meet2(nm, p, q, b, c, i, j) ||
+           segs_meet2(nm, p, q, c, a, i, j);
+  }
+  return 1; /* unreachable for a face of a positive tet; "meets" is the safe answer */
+}
+
+/* 1 when the closed segment pq meets the closed tet t (positively oriented):
+ * an end inside it, or else the segment crosses its boundary. */
+static int seg_meets_tet(vf_num *nm, const vf_mesh *m, uint32_t t, const double *p,
+                         const double *q) {
+  if (vf_tet_contains(nm, m, t, p) || vf_tet_contains(nm, m, t, q)) return 1;
+  const uint32_t *tv = m->tet + 4 * (size_t)t;
+  for (int i = 0; i < 4; i++) {
+    const int *o = VF_FACE_OUT[i];
+    if (seg_meets_tri(nm, p, q, P(tv[o[0]]), P(tv[o[1]]), P(tv[o[2]]))) return 1;
+  }
+  return 0;
+}
+
+/* For each of the n segments seg[]: out[i] = 1 when it meets no closed tet
+ * of the mesh, i.e. no point of it lies in the closure of the meshed domain
+ * (carved mode: that closure is the union of the closed tets). Every tet
+ * that meets the segment has a closed bounding box meeting the segment's
+ * (vf_locate.h), so the candidates miss none; each is decided exactly.
+ * 0 ok, -1 out of memory. */
+static int seg_outside(vf_state *st, const uint32_t *seg, uint32_t n, uint8_t *out) {
+  const vf_mesh *m = st->mesh;
+  const vf_plc *p = st->plc;
+  double *qbox = vf_alloc(6 * (size_t)n + 1, sizeof(double));
+  vf_cand cd;
+  memset(&cd, 0, sizeof cd);
+  if (!qbox) return -1;
+  for (uint32_t i = 0; i < n; i++) {
+    const double *A = P(st->plc2mesh[p->seg[2 * seg[i]]]), *B = P(st->plc2mesh[p->seg[2 * seg[i] + 1]]);
+    for (int k = 0; k < 3; k++) {
+      qbox[6 * (size_t)i + (size_t)k] = A[k] < B[k] ? A[k] : B[k];
+      qbox[6 * (size_t)i + 3 + (size_t)k] = A[k] < B[k] ? B[k] : A[k];
+    }
+  }
+  int rc = vf_locate_candidates(m, n, qbox, st->opt->threads, &cd);
+  free(qbox);
+  if (rc) return -1;
+  for (uint32_t i = 0; i < n; i++) {
+    const double *A = P(st->plc2mesh[p->seg[2 * seg[i]]]), *B = P(st->plc2mesh[p->seg[2 * seg[i] + 1]]);
+    out[i] = 1;
+    for (uint32_t j = cd.off[i]; j < cd.off[i + 1] && out[i]; j++)
+      if (seg_meets_tet(&st->num, m, cd.tet[j], A, B)) out[i] = 0;
+  }
+  vf_cand_free(&cd);
+  return 0;
+}
+
+/* A segment with no chain, before it is known whether it lies outside the
+ * meshed domain: what its failure message needs. */
+typedef struct smiss {
+  uint32_t s, cur;
+  int kind; /* 0 claims do not merge its facets, 1 two facets not mergeable, 2 other */
+  double dev;
+} smiss;
+
 /* One pass of S. forbid (or NULL): per mesh point the only segment whose
  * walk may take it (VF_NONE: any). Each Steiner point met on two chains is appended to
  * conf as (point, first segment, second segment). 0 ok, -1 oom. */
@@ -532,7 +641,11 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   }
   mpq_t tw;
   mpq_init(tw);
-  uint64_t missing = 0, conflicts = 0, nsteiner = 0;
+  smiss *miss = NULL; /* segments with no chain, decided after the loop */
+  size_t nmiss = 0, capmiss = 0;
+  uint32_t *mseg = NULL;
+  uint8_t *mout = NULL;
+  uint64_t missing = 0, conflicts = 0, nsteiner = 0, outside = 0;
   double merge_dev = 0, dev_frac = 0;
   int rc = -1;
   for (uint32_t s = 0; s < p->nsegs; s++) {
@@ -597,16 +710,21 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
       }
       continue;
     }
-    /* no chain: merged away, or missing */
+    /* no chain: merged away, outside the meshed domain, or missing */
     ch.n = start;
     uint32_t nf = p->sfoff[s + 1] - p->sfoff[s];
     double dev = INFINITY;
+    if (nmiss == capmiss) {
+      size_t nc = capmiss ? 2 * capmiss : 16;
+      smiss *nm = realloc(miss, nc * sizeof *miss);
+      if (!nm) goto out;
+      miss = nm;
+      capmiss = nc;
+    }
     if (sc && !claimed_merged(p, sc, s)) { /* with claims: missing unless claimed merged away */
       st->seg_state[s] = 2;
       missing++;
-      vf_fail(r, "segment %s - %s is not a chain of mesh edges and the claims do not merge its "
-                 "facets",
-              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2));
+      miss[nmiss++] = (smiss){s, cur, 0, dev};
       continue;
     }
     if (seg_mergeable(p, mp, npairs, s, &dev)) {
@@ -629,18 +747,58 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
     }
     st->seg_state[s] = 2;
     missing++;
-    if (!p->seg_explicit[s] && nf == 2)
-      vf_fail(r, "segment %s - %s is not a chain of mesh edges (walk stopped at %s) and its facets "
-                 "%u, %u are not coplanar within --merge-tol (deviation %.3g)%s",
-              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), vf_pt(st, cur, b3, sizeof b3),
-              p->sf[p->sfoff[s]], p->sf[p->sfoff[s] + 1], dev,
-              angle_on ? " nor within --merge-angle" : "");
-    else
-      vf_fail(r, "segment %s - %s is not a chain of mesh edges (walk stopped at %s; %u facets%s)",
-              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2), vf_pt(st, cur, b3, sizeof b3),
-              nf, p->seg_explicit[s] ? ", explicit" : "");
+    miss[nmiss++] = (smiss){s, cur, !p->seg_explicit[s] && nf == 2 ? 1 : 2, dev};
   }
   st->chain_off[p->nsegs] = (uint32_t)ch.n;
+  /* carved mode: a segment with no chain that no closed tet meets lies
+   * outside the closure of the meshed domain: no constraint of the mesh
+   * (state 4; F then requires the facet cells beside it to be absent, with
+   * the regions on both sides outside the mesh). Every other one fails. */
+  mseg = vf_alloc(nmiss + 1, sizeof *mseg);
+  mout = vf_zalloc(nmiss + 1, 1);
+  if (!mseg || !mout) goto out;
+  for (size_t i = 0; i < nmiss; i++) mseg[i] = miss[i].s;
+  if (!st->opt->hull && nmiss && seg_outside(st, mseg, (uint32_t)nmiss, mout)) goto out;
+  for (size_t i = 0; i < nmiss; i++) {
+    uint32_t s = miss[i].s, a = st->plc2mesh[p->seg[2 * s]], b = st->plc2mesh[p->seg[2 * s + 1]];
+    if (mout[i]) {
+      st->seg_state[s] = 4;
+      missing--;
+      outside++;
+    } else if (miss[i].kind == 0) {
+      vf_fail(r, "segment %s - %s is not a chain of mesh edges and the claims do not merge its "
+                 "facets (it meets the closed mesh)",
+              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2));
+    } else if (miss[i].kind == 1) {
+      vf_fail(r, "segment %s - %s is not a chain of mesh edges (walk stopped at %s) and its facets "
+                 "%u, %u are not coplanar within --merge-tol (deviation %.3g)%s",
+              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2),
+              vf_pt(st, miss[i].cur, b3, sizeof b3), p->sf[p->sfoff[s]], p->sf[p->sfoff[s] + 1],
+              miss[i].dev, angle_on ? " nor within --merge-angle" : "");
+    } else {
+      vf_fail(r, "segment %s - %s is not a chain of mesh edges (walk stopped at %s; %u facets%s)",
+              vf_pt(st, a, b1, sizeof b1), vf_pt(st, b, b2, sizeof b2),
+              vf_pt(st, miss[i].cur, b3, sizeof b3), p->sfoff[s + 1] - p->sfoff[s],
+              p->seg_explicit[s] ? ", explicit" : "");
+    }
+  }
+  if (outside) { /* the bare pair a, b as the chain of each outside segment */
+    uint32_t *nchain = vf_alloc(ch.n + 2 * outside + 1, sizeof(uint32_t));
+    if (!nchain) goto out;
+    size_t w = 0;
+    for (uint32_t s = 0; s < p->nsegs; s++) {
+      uint32_t lo = st->chain_off[s], hi = st->chain_off[s + 1];
+      st->chain_off[s] = (uint32_t)w;
+      if (st->seg_state[s] == 4) {
+        nchain[w++] = st->plc2mesh[p->seg[2 * s]];
+        nchain[w++] = st->plc2mesh[p->seg[2 * s + 1]];
+      }
+      for (uint32_t q = lo; q < hi; q++) nchain[w++] = ch.v[q];
+    }
+    st->chain_off[p->nsegs] = (uint32_t)w;
+    free(ch.v);
+    ch.v = nchain;
+  }
   st->chain = ch.v;
   ch.v = NULL;
   st->merge_dev_rel = merge_dev;
@@ -675,9 +833,10 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
     }
     free(tmp);
     vf_info(r, "segments=%u present=%u merged_away=%u mergeable_present=%u missing=%llu "
-               "steiner_on_segments=%llu",
-            p->nsegs, p->nsegs - st->nmerged - (uint32_t)missing, st->nmerged,
-            st->nmerged_present, (unsigned long long)missing, (unsigned long long)nsteiner);
+               "outside=%llu steiner_on_segments=%llu",
+            p->nsegs, p->nsegs - st->nmerged - (uint32_t)missing - (uint32_t)outside, st->nmerged,
+            st->nmerged_present, (unsigned long long)missing, (unsigned long long)outside,
+            (unsigned long long)nsteiner);
     vf_info(r, "max_dev_abs=%.3g max_dev_of_tol=%.3g merge_max_dev_rel=%.3g", st->seg_dev_abs,
             dev_frac, merge_dev);
     if (st->nwalk_choices)
@@ -692,6 +851,9 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   }
   rc = 0;
 out:
+  free(miss);
+  free(mseg);
+  free(mout);
   mpq_clear(tw);
   swalk_free(&wk);
   vf_angle_free(&ang);

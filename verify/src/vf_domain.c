@@ -482,6 +482,106 @@ static int beyond_in_tet(vf_state *st, uint32_t tt, uint32_t v, const vdir *dr) 
 
 #define VF_CONFLICT (UINT32_MAX - 1)
 
+/* The six extreme vertices e[d] (the last in the order of direction d, VF_NONE
+ * for none yet) updated with the three vertices of triangle v. */
+static void ext_update(vf_state *st, uint32_t *e, const uint32_t *v) {
+  for (int d = 0; d < 6; d++) {
+    vdir dr = dir_of(d);
+    for (int q = 0; q < 3; q++)
+      if (e[d] == VF_NONE || after(&dr, P(v[q]), P(e[d]))) e[d] = v[q];
+  }
+}
+
+/* The rays of the sheet classes no patch joins (see vf_domain_check): each
+ * found region joined to its class in cl. 0 ok, -1 out of memory. */
+static int sheet_rays(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_uf *cl, rayctx *ray,
+                      const int *ax, uint32_t INF) {
+  const vf_mesh *m = st->mesh;
+  const uint32_t nb = sf->nb, *bt = sf->tri;
+  int rc = -1;
+  uint32_t *vkey = vf_alloc(m->npoints ? m->npoints : 1, sizeof(uint32_t));
+  uint32_t *idx = vf_alloc(sf->nnode + 1, sizeof(uint32_t));
+  uint8_t *patched = vf_zalloc(sf->nnode + 1, 1);
+  vf_u32v cls = {0};
+  uint32_t *ext = NULL;
+  int *dir = NULL;
+  double *qbox = NULL;
+  vf_cand cd = {0};
+  if (!vkey || !idx || !patched) goto out;
+  for (uint32_t v = 0; v < m->npoints; v++) vkey[v] = VF_NONE;
+  for (uint32_t i = 0; i < sf->nnode; i++) idx[i] = VF_NONE;
+  for (uint32_t t = 0; t < nb; t++) patched[vf_uf_find(uf, t)] = 1;
+  for (uint32_t t = 0; t < sf->ntri; t++) {
+    uint32_t key = VF_CONFLICT;
+    if (t >= nb && sf->pos[t] != VF_NONE && sf->neg[t] != VF_NONE) {
+      uint32_t cp = vf_uf_find(uf, sf->pos[t]), cn = vf_uf_find(uf, sf->neg[t]);
+      if (cp == cn) key = cp;
+      for (int side = 0; side < 2; side++) {
+        uint32_t c = side ? cn : cp;
+        if (patched[c] || idx[c] != VF_NONE) continue;
+        idx[c] = (uint32_t)cls.n;
+        if (vf_u32v_push(&cls, c)) goto out;
+      }
+    }
+    for (int q = 0; q < 3; q++) {
+      uint32_t v = bt[3 * (size_t)t + q];
+      vkey[v] = vkey[v] == VF_NONE || vkey[v] == key ? key : VF_CONFLICT;
+    }
+  }
+  if (!cls.n) {
+    rc = 0;
+    goto out;
+  }
+  ext = vf_alloc(6 * cls.n, sizeof(uint32_t));
+  dir = vf_alloc(cls.n, sizeof(int));
+  qbox = vf_alloc(6 * cls.n, sizeof(double));
+  if (!ext || !dir || !qbox) goto out;
+  for (size_t i = 0; i < 6 * cls.n; i++) ext[i] = VF_NONE;
+  for (uint32_t t = nb; t < sf->ntri; t++)
+    for (int side = 0; side < 2; side++) {
+      uint32_t node = side ? sf->neg[t] : sf->pos[t];
+      if (node == VF_NONE) continue;
+      uint32_t k = idx[vf_uf_find(uf, node)];
+      if (k == VF_NONE) continue;
+      ext_update(st, ext + 6 * (size_t)k, bt + 3 * (size_t)t);
+    }
+  for (size_t k = 0; k < cls.n; k++) {
+    dir[k] = -1;
+    for (int i = 0; i < 6 && dir[k] < 0; i++) {
+      int d = 2 * ax[i / 2] + i % 2;
+      if (vkey[ext[6 * k + (size_t)d]] == cls.v[k]) dir[k] = d;
+    }
+    uint32_t v = ext[6 * k + (size_t)(dir[k] >= 0 ? dir[k] : 0)];
+    for (int q = 0; q < 3; q++) qbox[6 * k + (size_t)q] = qbox[6 * k + 3 + (size_t)q] = P(v)[q];
+  }
+  if (vf_locate_candidates(m, (uint32_t)cls.n, qbox, st->opt->threads, &cd)) goto out;
+  for (size_t k = 0; k < cls.n; k++) {
+    if (dir[k] < 0) continue;
+    vdir dr = dir_of(dir[k]);
+    uint32_t v = ext[6 * k + (size_t)dir[k]], ht, node = INF;
+    int covered = 0, from_pos;
+    for (uint32_t j = cd.off[k]; j < cd.off[k + 1] && !covered; j++)
+      covered = beyond_in_tet(st, cd.tet[j], v, &dr);
+    if (covered) continue;
+    int tr = ray_first(ray, P(v), dir[k], v, &ht, &from_pos);
+    if (tr < 0) goto out;
+    if (ht != VF_NONE) node = from_pos ? sf->pos[ht] : sf->neg[ht];
+    if (tr > 0 || node == VF_NONE) continue;
+    vf_uf_union(cl, cls.v[k], node);
+  }
+  rc = 0;
+out:
+  free(vkey);
+  free(idx);
+  free(patched);
+  vf_u32v_free(&cls);
+  free(ext);
+  free(dir);
+  free(qbox);
+  vf_cand_free(&cd);
+  return rc;
+}
+
 int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
                     vf_domain_counts *dc) {
   const vf_mesh *m = st->mesh;
@@ -523,14 +623,7 @@ int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
   for (uint32_t i = 0; i < nb; i++) {
     uint32_t p = vf_uf_find(uf, i);
     if (p == i) roots[np++] = i;
-    for (int d = 0; d < 6; d++) {
-      vdir dr = dir_of(d);
-      uint32_t *e = &ext[6 * (size_t)p + d];
-      for (int q = 0; q < 3; q++) {
-        uint32_t v = bt[3 * (size_t)i + q];
-        if (*e == VF_NONE || after(&dr, P(v), P(*e))) *e = v;
-      }
-    }
+    ext_update(st, ext + 6 * (size_t)p, bt + 3 * (size_t)i);
   }
   dc->patches = np;
   /* per patch: the first order whose extreme vertex is on this patch only,
@@ -591,6 +684,16 @@ int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
     }
     vf_uf_union(&cl, p, node);
   }
+  /* sheets glued to no boundary face (an absent facet cell apart from the
+   * mesh, e.g. beside segments outside the closed domain): a class of sheet
+   * sides that no patch joins is decided by its own ray, as a patch is. From
+   * a vertex v extreme in one order among the class's triangles and on no
+   * other triangle, every triangle at v having both sides in the class: the
+   * point v + t D is then beside a side of the class, and the ray from v
+   * meets no triangle at v; when that point is in no tet, the ray's first hit
+   * (or none: unbounded) is the class's region. Otherwise the class stays
+   * undecided (a failure below). */
+  if (sf->ntri > nb && sheet_rays(st, sf, uf, &cl, &ray, ax, INF) < 0) goto out;
   /* hole points: the region each lies in */
   for (uint32_t h = 0; h < nh; h++) {
     uint32_t ht, node = INF;

@@ -70,7 +70,9 @@ typedef struct vf_state {
   uint32_t *chain_off;   /* nsegs+1 */
   uint32_t *chain;       /* mesh ids */
   uint8_t *seg_state;    /* 0 present, 1 merged away, 2 missing (failure), 3 present
-                            between facets that may be merged: not a constraint */
+                            between facets that may be merged: not a constraint,
+                            4 absent and outside the closed domain (carved mode; its
+                            chain is the bare pair a, b, no mesh edge) */
   uint32_t *vseg;        /* per mesh point: segment it is a Steiner point of, or VF_NONE */
   uint32_t nmerged, nmerged_present;
   uint32_t nmerged_angle; /* of nmerged: by --merge-angle only */

@@ -1,0 +1,224 @@
+#!/usr/bin/env bash
+# outside_segments.sh -- check S on segments absent from a carved mesh. A PLC
+# segment may be missing only where no point of it lies in the closure of the
+# meshed domain (it meets no closed tet, exactly), and F must then find the
+# facet cells beside it absent with the regions on both sides outside.
+#  1. A cube (one corner repeated) and a triangle floating outside it: cdt3's
+#     carved mesh is CERTIFIED with outside=3, with claims and without.
+#  2. The same PLC meshed with --keep-hull: CERTIFIED in hull mode, outside=0.
+#  3. The floating triangle inside a cube-shaped volume hole of a larger cube:
+#     CERTIFIED (the triangle's ray meets the hole's patch from inside);
+#     against the PLC without the hole point: REJECTED.
+#  4. A free segment (a 2-corner polygon facet) outside the cube: CERTIFIED,
+#     outside=1. The same segment inside the cube, absent from the mesh (the
+#     mesh of the cube with its two endpoints only): REJECTED by S.
+#  5. A fin standing outside on a line across the cube's top face (an in-facet
+#     segment of the top facet): the mesh of the cube without the fin, whose
+#     top face is not split along the line, is REJECTED by S naming that
+#     segment, with claims and without.
+. "${CDT3_SRC:-.}/verify/tests/lib.sh"
+M="${CDT3_BIN:?}/cdt3"
+[ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
+
+# want_cert LABEL PATTERN PLC PREFIX [ARGS...]: CERTIFIED, exit 0, PATTERN in the output
+want_cert() {
+  local label=$1 pat=$2
+  shift 2
+  "$V" --plc "$@" > "$W/out" 2>&1
+  local rc=$?
+  if [ $rc -eq 0 ] && grep -q '^CERTIFIED' "$W/out" && grep -q "$pat" "$W/out"; then
+    pass=$((pass + 1))
+  else
+    echo "FAIL: $label: exit $rc (want 0, CERTIFIED, $pat)"; sed 's/^/    /' "$W/out" | head -10
+    fails=$((fails + 1))
+  fi
+}
+mesh() { # mesh PLC PREFIX [ARGS...]
+  local plc=$1 out=$2
+  shift 2
+  if ! "$M" mesh "$plc" -o "$out" -q "$@" > "$W/mesh.out" 2>&1; then
+    echo "FAIL: cdt3 mesh $plc $*"; sed 's/^/    /' "$W/mesh.out" | head -5
+    fails=$((fails + 1))
+    return 1
+  fi
+}
+# has_edge PREFIX X Y (.node ids, 1-based as cdt3 writes them): whether XY is a tet edge
+has_edge() {
+  awk -v x="$2" -v y="$3" '!/^#/ && NF && n++ { c = 0
+      for (i = 2; i <= 5; i++) c += ($i == x) + ($i == y)
+      if (c == 2) f = 1 } END { exit !f }' "$1.ele"
+}
+
+# 1. the fuzzer's case: a cube with a doubled vertex and a detached triangle
+cat > "$W/float.off" <<'EOFF'
+OFF
+11 11 0
+1.0 0.0 0.0
+0.0 1.0 0.0
+1.0 1.0 1.0
+1.0 1.0 0.0
+1.0 1.0 0.0
+2.0 1.0 1.0
+2.0 2.0 1.0
+1.0 2.0 1.0
+1.0 2.0 0.0
+2.0 2.0 0.0
+1.0 0.623107247999737 -0.00020160320249337308
+3 6 8 7
+3 9 5 4
+3 6 2 5
+3 7 3 2
+3 8 6 9
+3 2 4 5
+3 5 9 6
+3 2 6 7
+3 3 7 8
+3 4 8 9
+3 10 0 1
+EOFF
+if mesh "$W/float.off" "$W/float"; then
+  want_cert "floating triangle" 'outside=3 ' "$W/float.off" "$W/float"
+  want_cert "floating triangle, no claims" 'outside=3 ' "$W/float.off" "$W/float" --ignore-claims
+fi
+# 2. hull mode: the triangle is inside the hull, its segments are chains
+if mesh "$W/float.off" "$W/floath" --keep-hull; then
+  want_cert "floating triangle, hull" 'outside=0 ' "$W/float.off" "$W/floath" --hull
+  want_reject "floating triangle's hull mesh, carved" '^F FAIL' "$W/float.off" "$W/floath"
+fi
+
+# cube [0,2]^3 as .poly facets over points 1..8 (then the extra points)
+cube_pts='0 0 0
+2 0 0
+2 2 0
+0 2 0
+0 0 2
+2 0 2
+2 2 2
+0 2 2'
+cube_facets='1 0
+4 1 4 3 2
+1 0
+4 5 6 7 8
+1 0
+4 1 2 6 5
+1 0
+4 2 3 7 6
+1 0
+4 3 4 8 7
+1 0
+4 4 1 5 8'
+# poly FILE NEXTRA_FACETS EXTRA_POINTS EXTRA_FACETS [HOLES]
+poly() {
+  local n=$(( 8 + $(printf '%s\n' "$3" | grep -c .) ))
+  { echo "$n 3 0 0"
+    printf '%s\n%s\n' "$cube_pts" "$3" | grep . | awk '{print NR, $0}'
+    echo "$((6 + $2)) 0"; echo "$cube_facets"; [ -n "$4" ] && echo "$4"
+    if [ -n "${5:-}" ]; then echo 1; echo "1 $5"; else echo 0; fi; } > "$1"
+}
+
+# 3. the triangle in a volume hole: an outer cube [-2,4]^3 around the cube
+big='-2 -2 -2
+4 -2 -2
+4 4 -2
+-2 4 -2
+-2 -2 4
+4 -2 4
+4 4 4
+-2 4 4
+0.2 0.2 0.5
+1.6 0.4 0.6
+0.7 1.5 1.4'
+bigf='1 0
+4 9 12 11 10
+1 0
+4 13 14 15 16
+1 0
+4 9 10 14 13
+1 0
+4 10 11 15 14
+1 0
+4 11 12 16 15
+1 0
+4 12 9 13 16
+1 0
+3 17 18 19'
+poly "$W/hole.poly" 7 "$big" "$bigf" "1.9 1.9 1.9"
+if mesh "$W/hole.poly" "$W/hole"; then
+  want_cert "floating triangle in a volume hole" 'outside=3 ' "$W/hole.poly" "$W/hole"
+  want_cert "floating triangle in a volume hole, no claims" 'outside=3 ' "$W/hole.poly" "$W/hole" --ignore-claims
+  # without the hole point the region around the triangle is enclosed: not certified
+  poly "$W/nohole.poly" 7 "$big" "$bigf"
+  want_reject "floating triangle in an unmeshed enclosed region" 'holds no hole point' \
+    "$W/nohole.poly" "$W/hole"
+fi
+
+# 4. free segments: outside (points 9, 10) certified; inside (11, 12) absent rejected
+poly "$W/fso.poly" 1 '3 0.5 0.5
+3.5 1.5 1.5' '1 0
+2 9 10'
+if mesh "$W/fso.poly" "$W/fso"; then
+  want_cert "free segment outside" 'outside=1 ' "$W/fso.poly" "$W/fso"
+  want_cert "free segment outside, no claims" 'outside=1 ' "$W/fso.poly" "$W/fso" --ignore-claims
+fi
+inpts='0.5 0.5 0.5
+1.5 1.5 1.5
+1 1 1.05'
+poly "$W/pts.poly" 0 "$inpts" ''
+poly "$W/fsi.poly" 1 "$inpts" '1 0
+2 9 10'
+if mesh "$W/pts.poly" "$W/pts"; then
+  if has_edge "$W/pts" 9 10; then
+    echo "FAIL: the mesh of the cube with two points has their edge: no test of an absent inside segment"
+    fails=$((fails + 1))
+  else
+    want_cert "cube with two inner points" 'outside=0 ' "$W/pts.poly" "$W/pts"
+    want_reject "free segment inside, absent" '^S FAIL.*meets the closed mesh' "$W/fsi.poly" "$W/pts"
+    want_reject "free segment inside, absent, no claims" '^S FAIL.*not a chain of mesh edges' \
+      "$W/fsi.poly" "$W/pts" --ignore-claims
+  fi
+fi
+
+# 5. a fin on the line (0.6, 0, 2) - (1.2, 2, 2) across the top face, standing
+#    outside (up to z = 3); the top facet holds the line as a 2-corner polygon
+#    and its end points, which split the sides y = 0 and y = 2, and a point
+#    near the line's middle (so that the top face's Delaunay triangulation
+#    does not hold the line). Without the
+#    fin the top facet is the same hexagon without the line (facets numbered
+#    alike, so cdt3's claims on it name the same facets).
+# finpoly FILE NFACETS [FIN_FACET]
+finpoly() {
+  { echo "13 3 0 0"
+    printf '%s\n%s\n' "$cube_pts" '0.6 0 2
+1.2 2 2
+1.2 2 3
+0.6 0 3
+0.95 1 2' | awk '{print NR, $0}'
+    echo "$2 0"
+    printf '%s\n' '1 0' '4 1 4 3 2' '1 0' '5 1 2 6 9 5' '1 0' '4 2 3 7 6' '1 0' '5 3 4 8 10 7' \
+      '1 0' '4 4 1 5 8'
+    if [ -n "${3:-}" ]; then printf '%s\n' '3 0' '6 5 9 6 7 10 8' '1 13' '2 9 10' '1 0' "$3"
+    else printf '%s\n' '2 0' '6 5 9 6 7 10 8' '1 13'; fi
+    echo 0; } > "$1"
+}
+finpoly "$W/fin.poly" 7 '4 9 10 11 12'
+finpoly "$W/nofin.poly" 6
+if "$V" --plc "$W/fin.poly" --plc-only -q > "$W/out" 2>&1 &&
+   "$V" --plc "$W/nofin.poly" --plc-only -q > "$W/out2" 2>&1; then
+  if mesh "$W/nofin.poly" "$W/nofin"; then
+    if has_edge "$W/nofin" 9 10; then
+      echo "FAIL: the mesh of the cube without the fin splits the top face along the line anyway"
+      fails=$((fails + 1))
+    else
+      want_reject "fin's line not in the mesh" \
+        '^S FAIL.*segment 9 (0.59999999999999998, 0, 2) - 10 (1.2, 2, 2) is not a chain of mesh edges and the claims do not merge its facets (it meets the closed mesh)' \
+        "$W/fin.poly" "$W/nofin"
+      want_reject "fin's line not in the mesh, no claims" \
+        '^S FAIL.*segment 9 (0.59999999999999998, 0, 2) - 10 (1.2, 2, 2) is not a chain' \
+        "$W/fin.poly" "$W/nofin" --ignore-claims
+    fi
+  fi
+else
+  echo "FAIL: the fin PLCs are not valid"; cat "$W/out" "$W/out2" | head -5; fails=$((fails + 1))
+fi
+echo "outside_segments: $pass passed, $fails failed"
+[ "$fails" -eq 0 ]
