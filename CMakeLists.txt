@@ -8,6 +8,7 @@ option(CDT3_PEERS "Build the CGAL and TetGen peers of cdt3-bench" ON)
 option(CDT3_TESTS "Build the tests (OFF: the library and the programs only)" ON)
 option(BUILD_SHARED_LIBS "Also build and install libcdt3 as a shared library (libcdt3.so)" OFF)
 option(CDT3_MANPAGES "Generate man pages of the programs from their --help (needs help2man)" ON)
+option(CDT3_CHECKS "Self-checks of invariants (phase 3 after every step) in any build type; on in Debug and sanitizer builds" OFF)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)

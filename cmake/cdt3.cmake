@@ -13,9 +13,10 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 # Self-checks of invariants that input must never break (e.g. a merged
-# duplicate point referenced again): on in Debug and sanitizer builds, where
-# they end the run with an internal error instead of passing silently.
-if(CDT3_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+# duplicate point referenced again, phase 3's constrained Delaunay property
+# after every step): on in Debug and sanitizer builds and with -DCDT3_CHECKS=ON,
+# where they end the run with an internal error instead of passing silently.
+if(CDT3_SANITIZE OR CDT3_CHECKS OR CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_compile_definitions(CDT3_CHECKS=1)
 else()
   add_compile_definitions(CDT3_CHECKS=0)

@@ -17,23 +17,27 @@
  *    vertices). Their faces on the facet, M_H, must be a triangulation of
  *    Omega: counterclockwise in projection, bounded by L, using Omega's
  *    vertices. The halves must agree (M_top == M_bot), else FR_DISAGREE.
- * 4. dt_replace swaps C for both halves' tets with M's faces as constraints,
+ * 4. Every face of dC that is no constraint must be locally Delaunay between
+ *    its new tet and the tet of T outside it; where one is not, that outer
+ *    tet joins C and everything starts again.
+ * 5. dt_replace swaps C for both halves' tets with M's faces as constraints,
  *    and M replaces Omega's subfaces when T chose another triangulation.
- * Why the result stays constrained Delaunay: the tets of each half are
- * Delaunay among the half's vertices; a face of dC was locally Delaunay with
- * its outer tet before, and the new apex behind it is a vertex that was
- * visible from the outer tet, hence not inside its circumsphere. */
+ * Why the result is constrained Delaunay: the tets of each half are Delaunay
+ * among the half's vertices (faces on the facet are constraints), and step 4
+ * makes every face of dC locally Delaunay, so every non-constraint face of T
+ * is locally Delaunay again. */
 #include "fr_internal.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_ROUNDS 64
+#define MAX_ROUNDS 1024
 #define MAX_CAVITY 20000
 
 typedef struct bface {
   uint32_t v[3];  /* as seen from inside C (inner apex on the positive side) */
   uint32_t outer; /* 4u + j */
+  uint32_t apex;  /* the apex of the new tet on it (its half's tetrahedralization) */
   int comp;       /* 0 or 1 after the flood, -1 before */
 } bface;
 
@@ -45,12 +49,13 @@ typedef struct work {
   ct_vec mface[2];  /* 3 per face on the facet, counterclockwise, per half */
   ct_vec vh;        /* vertices of one half */
   ct_vec interior;  /* interior vertices of C, with their side (2 per) */
+  ct_vec giveup;    /* subfaces of other facets inside C: unrecovered once C is replaced */
   int top;          /* the component that is the top half */
 } work;
 
 /* Records why the attempt stopped (debug log), returns r. */
 static fr_res why(fr_state *st, fr_res r, const char *what) {
-  st->why = what;
+  st->cv.why = what;
   return r;
 }
 
@@ -62,6 +67,7 @@ static void work_free(cdt3_ctx *ctx, work *w) {
   ct_vec_free(ctx, &w->mface[1]);
   ct_vec_free(ctx, &w->vh);
   ct_vec_free(ctx, &w->interior);
+  ct_vec_free(ctx, &w->giveup);
 }
 
 static int cmp_u64(const void *a, const void *b) {
@@ -78,8 +84,8 @@ static void sort3(const uint32_t v[3], uint32_t o[3]) {
 }
 
 static int flat3(const fr_state *st, const uint32_t v[3]) {
-  return ct_cofacet(&st->c->surf, st->facet, v[0]) && ct_cofacet(&st->c->surf, st->facet, v[1]) &&
-         ct_cofacet(&st->c->surf, st->facet, v[2]);
+  return ct_cofacet(&st->c->surf, st->rg.facet, v[0]) && ct_cofacet(&st->c->surf, st->rg.facet, v[1]) &&
+         ct_cofacet(&st->c->surf, st->rg.facet, v[2]);
 }
 
 /* ---- step 1: the boundary of C and its two halves */
@@ -92,8 +98,8 @@ static fr_res manifold(fr_state *st, work *w, uint32_t x, uint32_t y) {
   if (g < 0) return FR_ERROR;
   if (!g) return why(st, FR_FAIL, "cavity boundary not a manifold");
   for (uint32_t k = 0; k < n; k++)
-    if (!fr_tis(st, st->tmp.a[k]) && ct_push2(st->ctx, &w->grow, st->tmp.a[k], 2)) return FR_ERROR;
-  st->n_manifold++;
+    if (!fr_tis(st, st->sc.tmp.a[k]) && ct_push2(st->ctx, &w->grow, st->sc.tmp.a[k], 2)) return FR_ERROR;
+  st->n.manifold++;
   return why(st, FR_FAIL, "cavity boundary not a manifold");
 }
 
@@ -101,8 +107,8 @@ static fr_res manifold(fr_state *st, work *w, uint32_t x, uint32_t y) {
  * the cavity wrap around that edge (then no longer on its boundary). */
 static int on_region_boundary(const fr_state *st, uint32_t s) {
   const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
-  for (size_t k = 0; k < st->bnd.n; k += 2) {
-    uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
+  for (size_t k = 0; k < st->rg.bnd.n; k += 2) {
+    uint32_t a = st->rg.bnd.a[k], b = st->rg.bnd.a[k + 1];
     for (int i = 0; i < 3; i++) {
       uint32_t x = v[i], y = v[(i + 1) % 3];
       if ((x == a && y == b) || (x == b && y == a)) return 1;
@@ -111,85 +117,30 @@ static int on_region_boundary(const fr_state *st, uint32_t s) {
   return 0;
 }
 
-/* Region boundary subsegment ab touches no tet of C: no edge crosses the
- * region near ab, yet the region's subface there is missing (thin layers
- * along a warped side: the tets around ab are flat and straddle the facet
- * with their faces through ab). The tets around ab from the one that holds
- * the subface's direction out to the constraint faces on either side join C
- * (half 2: either), so that ab lies on C's boundary. Returns FR_FAIL with the
- * growth queued, or FR_OK when there is none to queue. */
-static fr_res grow_sector(fr_state *st, work *w, uint32_t a, uint32_t b) {
-  dt_tess *T = st->T;
-  uint32_t s = ct_surf_dedge(&st->c->surf, st->facet, a, b), n;
-  if (s == CT_NONE) return FR_OK;
-  int g = fr_ring(st, a, b, &n);
-  if (g < 0) return FR_ERROR;
-  if (!g) return FR_OK;
-  const uint32_t *ring = st->tmp.a;
-  for (uint32_t k = 0; k < n; k++)
-    if (fr_tis(st, ring[k])) return FR_OK; /* C wraps around ab: not this case */
-  const uint32_t *sv = st->c->surf.v + 3 * (size_t)s;
-  uint32_t c = sv[0] != a && sv[0] != b ? sv[0] : sv[1] != a && sv[1] != b ? sv[1] : sv[2];
-  const double *A = dt_point(T, a), *B = dt_point(T, b), *C = dt_point(T, c);
-  uint32_t k0 = n;
-  for (uint32_t k = 0; k < n && k0 == n; k++) {
-    if (dt_is_ghost(T, ring[k])) continue;
-    const uint32_t *v = T->vert + 4 * (size_t)ring[k];
-    uint32_t o[2], m = 0;
-    for (int j = 0; j < 4; j++)
-      if (v[j] != a && v[j] != b) o[m++] = v[j];
-    const double *X = dt_point(T, o[0]), *Y = dt_point(T, o[1]);
-    if (pred_orient3d(A, B, X, C) * pred_orient3d(A, B, X, Y) >= 0 &&
-        pred_orient3d(A, B, Y, C) * pred_orient3d(A, B, Y, X) >= 0)
-      k0 = k;
-  }
-  if (k0 == n) return FR_OK;
-  /* from ring[k0] both ways, each tet up to the constraint face that ends
-   * the sector (the other facets of ab); ring[k0] itself once */
-  size_t before = w->grow.n;
-  for (int dir = 0; dir < 2; dir++)
-    for (uint32_t j = 0; j < n; j++) {
-      uint32_t k = dir ? (k0 + n - j) % n : (k0 + j) % n, u = ring[k];
-      if (dt_is_ghost(T, u)) {
-        w->grow.n = before; /* the sector reaches the hull: leave it */
-        return FR_OK;
-      }
-      if ((dir == 0 || j > 0) && !fr_tis(st, u) && ct_push2(st->ctx, &w->grow, u, 2)) return FR_ERROR;
-      uint32_t u2 = ring[dir ? (k + n - 1) % n : (k + 1) % n];
-      int i = 0;
-      while (i < 4 && dt_nbr(T, u, i) != u2) i++;
-      if (i == 4 || dt_constraint(T, u, i)) break;
-    }
-  if (w->grow.n == before) return FR_OK;
-  st->n_sector++;
-  return why(st, FR_FAIL, "region boundary segment beside the cavity");
-}
-
 static fr_res boundary(fr_state *st, work *w) {
   dt_tess *T = st->T;
   cdt3_ctx *ctx = st->ctx;
   fr_tnew(st);
-  for (size_t k = 0; k < st->cav.n; k++) fr_tset(st, st->cav.a[k]);
+  for (size_t k = 0; k < st->cv.cav.n; k++) fr_tset(st, st->cv.cav.a[k]);
   w->nbf = 0;
-  for (size_t k = 0; k < st->cav.n; k++) {
-    uint32_t t = st->cav.a[k];
+  for (size_t k = 0; k < st->cv.cav.n; k++) {
+    uint32_t t = st->cv.cav.a[k];
     for (int i = 0; i < 4; i++) {
       uint32_t u = dt_nbr(T, t, i);
       if (fr_tis(st, u)) {
         if (dt_constraint(T, t, i)) {
           /* A subface of another facet that the growth took inside (a half's
-           * Delaunay tetrahedralization lacked it: warped neighbouring facets
-           * a thin layer apart). Refusing left only REFINEREGION, whose
-           * points do not remove the cause and cascade (stacked jittered
-           * slabs); instead the subface is given up and queued again, to be
-           * recovered after this region. Not one with an edge on the region's
-           * boundary: C would wrap around that edge. */
+           * Delaunay tetrahedralization lacked it, or a face of dC was not
+           * locally Delaunay). A Steiner point in the region would not
+           * remove it; instead the subface is given up once C is replaced
+           * and queued again, to be recovered after this region. Not one
+           * with an edge on the region's boundary: C would wrap around that
+           * edge. */
           const uint32_t *tv = T->vert + 4 * (size_t)t;
           uint32_t s = ct_surf_find(&st->c->surf, tv[dt_face_vert[i][0]], tv[dt_face_vert[i][1]], tv[dt_face_vert[i][2]]);
-          if (s == CT_NONE || st->c->surf.fct[s] == st->facet || on_region_boundary(st, s))
+          if (s == CT_NONE || st->c->surf.fct[s] == st->rg.facet || on_region_boundary(st, s))
             return why(st, FR_FAIL, "a subface inside the cavity");
-          if (fr_surf_unrecover(st, s)) return FR_ERROR;
-          st->n_cavity_unrecover++;
+          if (ct_push(st->ctx, &w->giveup, s)) return FR_ERROR;
         }
         continue;
       }
@@ -202,34 +153,28 @@ static fr_res boundary(fr_state *st, work *w) {
     }
   }
   /* directed edges of dC (h2) and the undirected loop L (h3) */
-  ct_hash_clear(ctx, &st->h2);
-  ct_hash_clear(ctx, &st->h3);
+  ct_hash_clear(ctx, &st->sc.h2);
+  ct_hash_clear(ctx, &st->sc.h3);
   for (size_t k = 0; k < w->nbf; k++)
     for (int c = 0; c < 3; c++) {
       uint32_t x = w->bf[k].v[c], y = w->bf[k].v[(c + 1) % 3];
-      if (ct_hash_get(&st->h2, x, y, 0) != CT_NONE) return manifold(st, w, x, y);
-      if (ct_hash_put(ctx, &st->h2, x, y, 0, (uint32_t)k)) return FR_ERROR;
+      if (ct_hash_get(&st->sc.h2, x, y, 0) != CT_NONE) return manifold(st, w, x, y);
+      if (ct_hash_put(ctx, &st->sc.h2, x, y, 0, (uint32_t)k)) return FR_ERROR;
     }
-  for (size_t k = 0; k < st->bnd.n; k += 2) {
-    uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
-    if (ct_hash_get(&st->h2, a, b, 0) == CT_NONE && ct_hash_get(&st->h2, b, a, 0) == CT_NONE) {
+  for (size_t k = 0; k < st->rg.bnd.n; k += 2) {
+    uint32_t a = st->rg.bnd.a[k], b = st->rg.bnd.a[k + 1];
+    if (ct_hash_get(&st->sc.h2, a, b, 0) == CT_NONE && ct_hash_get(&st->sc.h2, b, a, 0) == CT_NONE) {
       /* typically every tet around ab is in C: the facet goes on across
        * ab with missing subfaces that C crosses too; the caller may retry
-       * with those subfaces in the region (st->wrapped) */
-      uint32_t g = ct_seg_find(&st->c->segs, a, b);
-      if (g == CT_NONE) st->wrapped = 1;
-      else st->wrap_seg = g; /* kept when the cavity grows on */
-      if (g != CT_NONE && st->seg_rules) {
-        fr_res gr = grow_sector(st, w, a, b);
-        if (gr != FR_OK) return gr;
-      }
+       * with those subfaces in the region (st->cv.wrapped) */
+      if (ct_seg_find(&st->c->segs, a, b) == CT_NONE) st->cv.wrapped = 1;
       return why(st, FR_FAIL, "region boundary not on the cavity boundary");
     }
-    if (ct_hash_put(ctx, &st->h3, a < b ? a : b, a < b ? b : a, 0, 1)) return FR_ERROR;
+    if (ct_hash_put(ctx, &st->sc.h3, a < b ? a : b, a < b ? b : a, 0, 1)) return FR_ERROR;
   }
   /* flood dC across edges not on L */
   int ncomp = 0;
-  ct_vec *stack = &st->tmp2;
+  ct_vec *stack = &st->sc.tmp2;
   for (size_t k0 = 0; k0 < w->nbf; k0++) {
     if (w->bf[k0].comp >= 0) continue;
     if (ncomp == 2) return why(st, FR_FAIL, "cavity boundary in more than two parts");
@@ -240,8 +185,8 @@ static fr_res boundary(fr_state *st, work *w) {
       bface *b = &w->bf[stack->a[--stack->n]];
       for (int c = 0; c < 3; c++) {
         uint32_t x = b->v[c], y = b->v[(c + 1) % 3];
-        if (ct_hash_get(&st->h3, x < y ? x : y, x < y ? y : x, 0) != CT_NONE) continue;
-        uint32_t m = ct_hash_get(&st->h2, y, x, 0);
+        if (ct_hash_get(&st->sc.h3, x < y ? x : y, x < y ? y : x, 0) != CT_NONE) continue;
+        uint32_t m = ct_hash_get(&st->sc.h2, y, x, 0);
         if (m == CT_NONE) return why(st, FR_FAIL, "cavity boundary open");
         if (w->bf[m].comp >= 0) {
           if (w->bf[m].comp != ncomp) return why(st, FR_FAIL, "cavity boundary parts touch");
@@ -259,20 +204,20 @@ static fr_res boundary(fr_state *st, work *w) {
   for (size_t k = 0; k < w->nbf; k++)
     for (int c = 0; c < 3; c++) {
       uint32_t v = w->bf[k].v[c];
-      if (!fr_vis(st, v)) fr_vset(st, v), st->vloc[v] = 0;
-      st->vloc[v] |= 1u << w->bf[k].comp;
+      if (!fr_vis(st, v)) fr_vset(st, v), st->sc.vloc[v] = 0;
+      st->sc.vloc[v] |= 1u << w->bf[k].comp;
     }
   for (size_t k = 0; k < w->nbf; k++)
     for (int c = 0; c < 3; c++) {
       uint32_t v = w->bf[k].v[c];
-      if (st->vloc[v] == 3 && !ct_cofacet(&st->c->surf, st->facet, v)) return why(st, FR_WRONG_SIDE, "a vertex in both halves");
+      if (st->sc.vloc[v] == 3 && !ct_cofacet(&st->c->surf, st->rg.facet, v)) return why(st, FR_WRONG_SIDE, "a vertex in both halves");
     }
   int vote[2] = {0, 0}; /* votes for component 0 / 1 being the top */
-  for (size_t k = 0; k < st->xedge.n; k += 2)
+  for (size_t k = 0; k < st->cv.xedge.n; k += 2)
     for (int e = 0; e < 2; e++) {
-      uint32_t v = st->xedge.a[k + (size_t)e];
+      uint32_t v = st->cv.xedge.a[k + (size_t)e];
       if (!fr_vis(st, v)) continue;
-      int comp = st->vloc[v] == 1 ? 0 : 1;
+      int comp = st->sc.vloc[v] == 1 ? 0 : 1;
       vote[e == 0 ? comp : 1 - comp]++;
     }
   if (vote[0] && vote[1]) return why(st, FR_WRONG_SIDE, "crossing edges disagree on the top half");
@@ -280,12 +225,12 @@ static fr_res boundary(fr_state *st, work *w) {
   w->top = vote[0] ? 0 : 1;
   /* interior vertices of C, by their side of the region */
   w->interior.n = 0;
-  for (size_t k = 0; k < st->cav.n; k++)
+  for (size_t k = 0; k < st->cv.cav.n; k++)
     for (int c = 0; c < 4; c++) {
-      uint32_t v = T->vert[4 * (size_t)st->cav.a[k] + c];
+      uint32_t v = T->vert[4 * (size_t)st->cv.cav.a[k] + c];
       if (fr_vis(st, v)) continue;
       fr_vset(st, v);
-      st->vloc[v] = 0;
+      st->sc.vloc[v] = 0;
       int side = fr_in_region_v(st, v) ? 0 : fr_region_side(st, v);
       if (side == 2 || (side == 0 && !fr_in_region_v(st, v))) return why(st, FR_WRONG_SIDE, "an interior vertex on no side");
       if (ct_push2(ctx, &w->interior, v, (uint32_t)(side + 1))) return FR_ERROR;
@@ -305,8 +250,8 @@ static fr_res half(fr_state *st, work *w, int h) {
     if (w->bf[k].comp == comp)
       for (int c = 0; c < 3; c++)
         if (ct_push(ctx, vh, w->bf[k].v[c])) return FR_ERROR;
-  for (size_t k = 0; k < st->rverts.n; k++)
-    if (ct_push(ctx, vh, st->rverts.a[k])) return FR_ERROR;
+  for (size_t k = 0; k < st->rg.rverts.n; k++)
+    if (ct_push(ctx, vh, st->rg.rverts.a[k])) return FR_ERROR;
   for (size_t k = 0; k < w->interior.n; k += 2)
     if ((w->interior.a[k + 1] == (uint32_t)want || w->interior.a[k + 1] == 1) &&
         ct_push(ctx, vh, w->interior.a[k]))
@@ -325,10 +270,10 @@ static fr_res half(fr_state *st, work *w, int h) {
   if (n < 4 || n >= DT_NONE / 8) return why(st, FR_FAIL, "a half with fewer than 4 vertices");
   double *xyz = core_malloc(ctx, 3 * n * sizeof(double));
   if (!xyz) return FR_ERROR;
-  ct_hash_clear(ctx, &st->h1); /* global -> local */
+  ct_hash_clear(ctx, &st->sc.h1); /* global -> local */
   for (size_t k = 0; k < n; k++) {
     memcpy(xyz + 3 * k, dt_point(st->T, vh->a[k]), 3 * sizeof(double));
-    if (ct_hash_put(ctx, &st->h1, vh->a[k], 0, 0, (uint32_t)k)) {
+    if (ct_hash_put(ctx, &st->sc.h1, vh->a[k], 0, 0, (uint32_t)k)) {
       core_free(ctx, xyz);
       return FR_ERROR;
     }
@@ -348,7 +293,7 @@ static fr_res half(fr_state *st, work *w, int h) {
   fr_res res = FR_OK;
   /* boundary faces of the half in D: the inner tets, or the growth */
   uint8_t *mark = core_calloc(ctx, (size_t)D.ntets + 1, 1); /* 1 in H, 2 boundary-face hash */
-  ct_vec *stack = &st->tmp2;
+  ct_vec *stack = &st->sc.tmp2;
   stack->n = 0;
   ct_hash bh = {0};
   if (!mark) res = FR_ERROR;
@@ -357,7 +302,7 @@ static fr_res half(fr_state *st, work *w, int h) {
     if (b->comp != comp) continue;
     uint32_t l[3], key[3], t;
     int i;
-    for (int c = 0; c < 3; c++) l[c] = ct_hash_get(&st->h1, b->v[c], 0, 0);
+    for (int c = 0; c < 3; c++) l[c] = ct_hash_get(&st->sc.h1, b->v[c], 0, 0);
     if (!dt_find_face(&D, l[0], l[1], l[2], &t, &i)) {
       if (ct_push2(ctx, &w->grow, b->outer >> 2, (uint32_t)h)) res = FR_ERROR;
       continue;
@@ -370,7 +315,9 @@ static fr_res half(fr_state *st, work *w, int h) {
     for (int r = 0; r < 3; r++)
       if (fv[r] == l[0] && fv[(r + 1) % 3] == l[1] && fv[(r + 2) % 3] == l[2]) same = 1;
     uint32_t in = same ? t : dt_nbr(&D, t, i);
+    int ia = same ? i : dt_nbr_face(&D, t, i);
     if (dt_is_ghost(&D, in)) res = why(st, FR_FAIL, "a boundary face of a half on its hull");
+    else b->apex = vh->a[D.vert[4 * (size_t)in + ia]];
     if (res == FR_OK && !mark[in]) {
       mark[in] = 1;
       if (ct_push(ctx, stack, in)) res = FR_ERROR;
@@ -427,7 +374,7 @@ static fr_res half(fr_state *st, work *w, int h) {
       }
       /* listed from inside the half: counterclockwise in projection for the
        * top half (its normal points up), clockwise for the bottom half */
-      int o = ct_orient2d(st->c, st->facet, g[0], g[1], g[2]);
+      int o = ct_orient2d(st->c, st->rg.facet, g[0], g[1], g[2]);
       if (o == 0 || (o > 0) != (h == 0)) {
         res = why(st, FR_FAIL, "a half's face on the facet turns over");
         break;
@@ -459,43 +406,74 @@ static fr_res agree(fr_state *st, work *w) {
   cdt3_ctx *ctx = st->ctx;
   ct_vec *a = &w->mface[0], *b = &w->mface[1];
   if (a->n != b->n) return why(st, FR_DISAGREE, "the halves disagree");
-  ct_hash_clear(ctx, &st->h1);
+  ct_hash_clear(ctx, &st->sc.h1);
   for (size_t k = 0; k < a->n; k += 3) {
     uint32_t key[3];
     sort3(a->a + k, key);
-    if (ct_hash_put(ctx, &st->h1, key[0], key[1], key[2], 1)) return FR_ERROR;
+    if (ct_hash_put(ctx, &st->sc.h1, key[0], key[1], key[2], 1)) return FR_ERROR;
   }
   for (size_t k = 0; k < b->n; k += 3) {
     uint32_t key[3];
     sort3(b->a + k, key);
-    if (ct_hash_get(&st->h1, key[0], key[1], key[2]) == CT_NONE) return why(st, FR_DISAGREE, "the halves disagree");
+    if (ct_hash_get(&st->sc.h1, key[0], key[1], key[2]) == CT_NONE) return why(st, FR_DISAGREE, "the halves disagree");
   }
   /* M's directed edges: those without their reverse must be exactly L */
-  ct_hash_clear(ctx, &st->h2);
+  ct_hash_clear(ctx, &st->sc.h2);
   fr_vnew(st);
   for (size_t k = 0; k < a->n; k += 3)
     for (int c = 0; c < 3; c++) {
-      if (ct_hash_put(ctx, &st->h2, a->a[k + (size_t)c], a->a[k + (size_t)(c + 1) % 3], 0, 1)) return FR_ERROR;
+      if (ct_hash_put(ctx, &st->sc.h2, a->a[k + (size_t)c], a->a[k + (size_t)(c + 1) % 3], 0, 1)) return FR_ERROR;
       fr_vset(st, a->a[k + (size_t)c]);
     }
   size_t nbnd = 0;
   for (size_t k = 0; k < a->n; k += 3)
     for (int c = 0; c < 3; c++) {
       uint32_t x = a->a[k + (size_t)c], y = a->a[k + (size_t)(c + 1) % 3];
-      if (ct_hash_get(&st->h2, y, x, 0) == CT_NONE) nbnd++;
+      if (ct_hash_get(&st->sc.h2, y, x, 0) == CT_NONE) nbnd++;
     }
-  if (nbnd != st->bnd.n / 2) return why(st, FR_FAIL, "the halves' faces do not tile the region");
-  for (size_t k = 0; k < st->bnd.n; k += 2) {
-    uint32_t x = st->bnd.a[k], y = st->bnd.a[k + 1];
-    if (ct_hash_get(&st->h2, x, y, 0) == CT_NONE || ct_hash_get(&st->h2, y, x, 0) != CT_NONE)
+  if (nbnd != st->rg.bnd.n / 2) return why(st, FR_FAIL, "the halves' faces do not tile the region");
+  for (size_t k = 0; k < st->rg.bnd.n; k += 2) {
+    uint32_t x = st->rg.bnd.a[k], y = st->rg.bnd.a[k + 1];
+    if (ct_hash_get(&st->sc.h2, x, y, 0) == CT_NONE || ct_hash_get(&st->sc.h2, y, x, 0) != CT_NONE)
       return why(st, FR_FAIL, "the halves' faces do not tile the region");
   }
-  for (size_t k = 0; k < st->rverts.n; k++)
-    if (!fr_vis(st, st->rverts.a[k])) return why(st, FR_FAIL, "a region vertex on no face of the halves");
+  for (size_t k = 0; k < st->rg.rverts.n; k++)
+    if (!fr_vis(st, st->rg.rverts.a[k])) return why(st, FR_FAIL, "a region vertex on no face of the halves");
   return FR_OK;
 }
 
-/* ---- step 4: glue */
+/* ---- step 4: the new tets meet the outer ones in locally Delaunay faces */
+
+/* Every face of dC that is no constraint must be locally Delaunay between its
+ * new tet (a tet of its half's tetrahedralization) and the tet of T outside
+ * it, under T's symbolic perturbation (dt_rank), so that T stays constrained
+ * Delaunay and later Bowyer-Watson cavities stay star-shaped. The visibility
+ * argument (a face of dC was Delaunay with its outer tet, and the new apex
+ * behind it was visible from there) holds only where C is convex; where it
+ * fails, the outer tet joins C, as for a missing boundary face. FR_FAIL with
+ * the growth queued, or FR_OK. */
+static fr_res outer_delaunay(fr_state *st, work *w) {
+  dt_tess *T = st->T;
+  size_t before = w->grow.n;
+  for (size_t k = 0; k < w->nbf; k++) {
+    const bface *b = &w->bf[k];
+    uint32_t u = b->outer >> 2;
+    int j = (int)(b->outer & 3);
+    if (dt_is_ghost(T, u) || dt_constraint(T, u, j)) continue;
+    uint32_t o = T->vert[4 * (size_t)u + j];
+    const uint32_t q[5] = {b->v[0], b->v[1], b->v[2], b->apex, o};
+    if (pred_insphere_sos(dt_point(T, q[0]), dt_point(T, q[1]), dt_point(T, q[2]), dt_point(T, q[3]),
+                          dt_point(T, q[4]), dt_rank(T, q[0]), dt_rank(T, q[1]), dt_rank(T, q[2]),
+                          dt_rank(T, q[3]), dt_rank(T, q[4])) <= 0)
+      continue;
+    if (ct_push2(st->ctx, &w->grow, u, b->comp == w->top ? 0 : 1)) return FR_ERROR;
+  }
+  if (w->grow.n == before) return FR_OK;
+  st->n.grown_delaunay++;
+  return why(st, FR_FAIL, "a face of the cavity boundary would not be locally Delaunay");
+}
+
+/* ---- step 5: glue */
 
 static fr_res glue(fr_state *st, work *w) {
   cdt3_ctx *ctx = st->ctx;
@@ -508,36 +486,57 @@ static fr_res glue(fr_state *st, work *w) {
       uint32_t g[3], key[3];
       for (int c = 0; c < 3; c++) g[c] = w->newv.a[4 * k + dt_face_vert[i][c]];
       sort3(g, key);
-      if (ct_hash_get(&st->h1, key[0], key[1], key[2]) != CT_NONE) flags[k] |= (uint8_t)(1u << i);
+      if (ct_hash_get(&st->sc.h1, key[0], key[1], key[2]) != CT_NONE) flags[k] |= (uint8_t)(1u << i);
     }
   char saved[CORE_ERRLEN];
   memcpy(saved, ctx->err, sizeof saved);
-  cdt3_status s = dt_replace(st->T, st->cav.a, (uint32_t)st->cav.n, w->newv.a, (uint32_t)nnew, flags, NULL);
+  cdt3_status s = dt_replace(st->T, st->cv.cav.a, (uint32_t)st->cv.cav.n, w->newv.a, (uint32_t)nnew, flags, NULL);
   core_free(ctx, flags);
   if (s) {
     memcpy(ctx->err, saved, sizeof saved);
     return s == CDT3_ELIMIT ? FR_ERROR : why(st, FR_FAIL, "dt_replace refused the new tets");
   }
   if (fr_fit(st)) return FR_ERROR;
+  /* subsegments between two vertices of C that the halves do not keep: to be
+   * split again by phase 2's rules (st->missing) */
+  fr_vnew(st);
+  for (size_t k = 0; k < w->newv.n; k++)
+    if (w->newv.a[k] != DT_INF) fr_vset(st, w->newv.a[k]);
+  const ct_segs *G = &st->c->segs;
+  for (size_t k = 0; k < w->newv.n; k++) {
+    uint32_t x = w->newv.a[k];
+    if (x == DT_INF) continue;
+    for (uint32_t e = ct_seg_first(G, x); e != CT_NONE; e = G->next[e]) {
+      uint32_t j = e / 2, y = G->ab[2 * (size_t)j + 1 - e % 2];
+      if (y < x || !fr_vis(st, y) || ct_has_edge(st->c, x, y)) continue;
+      if (ct_push(ctx, &st->missing, j)) return FR_ERROR;
+      st->n.glue_lost++;
+    }
+  }
+  /* the subfaces of other facets C held are no faces any more: back to the queue */
+  for (size_t k = 0; k < w->giveup.n; k++) {
+    if (fr_surf_unrecover(st, w->giveup.a[k])) return FR_ERROR;
+    st->n.cavity_unrecover++;
+  }
   /* the region's subfaces: kept when M is the same triangulation */
   ct_surf *S = &st->c->surf;
-  int same = w->mface[0].n == 3 * st->reg.n;
-  for (size_t k = 0; same && k < st->reg.n; k++) {
+  int same = w->mface[0].n == 3 * st->rg.reg.n;
+  for (size_t k = 0; same && k < st->rg.reg.n; k++) {
     uint32_t key[3];
-    sort3(S->v + 3 * (size_t)st->reg.a[k], key);
-    if (ct_hash_get(&st->h1, key[0], key[1], key[2]) == CT_NONE) same = 0;
+    sort3(S->v + 3 * (size_t)st->rg.reg.a[k], key);
+    if (ct_hash_get(&st->sc.h1, key[0], key[1], key[2]) == CT_NONE) same = 0;
   }
   if (same) {
-    for (size_t k = 0; k < st->reg.n; k++)
-      if (!fr_surf_mark(st, st->reg.a[k])) return FR_FAIL;
+    for (size_t k = 0; k < st->rg.reg.n; k++)
+      if (!fr_surf_mark(st, st->rg.reg.a[k])) return FR_FAIL;
     return FR_OK;
   }
-  st->n_replaced_tri += st->reg.n;
-  for (size_t k = 0; k < st->reg.n; k++) ct_surf_kill(st->c, st->reg.a[k]);
+  st->n.replaced_tri += st->rg.reg.n;
+  for (size_t k = 0; k < st->rg.reg.n; k++) ct_surf_kill(st->c, st->rg.reg.a[k]);
   const ct_vec *m = &w->mface[0];
   for (size_t k = 0; k < m->n; k += 3) {
     uint32_t id;
-    if (fr_surf_add(st, st->facet, m->a[k], m->a[k + 1], m->a[k + 2], &id)) return FR_ERROR;
+    if (fr_surf_add(st, st->rg.facet, m->a[k], m->a[k + 1], m->a[k + 2], &id)) return FR_ERROR;
     if (!fr_surf_mark(st, id)) return FR_FAIL;
   }
   return FR_OK;
@@ -548,25 +547,26 @@ fr_res fr_remesh_cavity(fr_state *st) {
   work w;
   memset(&w, 0, sizeof w);
   fr_res res = FR_FAIL;
-  st->n_cavity++;
-  st->why = "too many enlargements";
+  st->n.cavity++;
+  st->cv.why = "too many enlargements";
   int glued = 0;
   for (int round = 0; round < MAX_ROUNDS; round++) {
-    if (st->cav.n > MAX_CAVITY) {
+    if (st->cv.cav.n > MAX_CAVITY) {
       res = why(st, FR_FAIL, "the cavity grew too large");
       break;
     }
-    w.grow.n = w.newv.n = 0;
+    w.grow.n = w.newv.n = w.giveup.n = 0;
     res = boundary(st, &w);
     if (res == FR_OK) res = half(st, &w, 0);
     if (res == FR_OK) res = half(st, &w, 1);
+    if (res == FR_OK) res = outer_delaunay(st, &w);
     if (res == FR_FAIL && w.grow.n) {
       /* grow C by the tets behind the missing faces */
       fr_tnew(st);
       fr_vnew(st);
-      for (size_t k = 0; k < st->cav.n; k++) {
-        fr_tset(st, st->cav.a[k]);
-        for (int c = 0; c < 4; c++) fr_vset(st, st->T->vert[4 * (size_t)st->cav.a[k] + c]);
+      for (size_t k = 0; k < st->cv.cav.n; k++) {
+        fr_tset(st, st->cv.cav.a[k]);
+        for (int c = 0; c < 4; c++) fr_vset(st, st->T->vert[4 * (size_t)st->cv.cav.a[k] + c]);
       }
       res = FR_OK;
       for (size_t k = 0; res == FR_OK && k < w.grow.n; k += 2) {
@@ -578,7 +578,7 @@ fr_res fr_remesh_cavity(fr_state *st) {
           break;
         }
         fr_tset(st, u);
-        if (ct_push(ctx, &st->cav, u)) res = FR_ERROR;
+        if (ct_push(ctx, &st->cv.cav, u)) res = FR_ERROR;
         /* the gap: the tet behind a face of one half brings a vertex that
          * lies on the other side of the region (or on both) */
         for (int c = 0; c < 4 && res == FR_OK; c++) {
@@ -591,7 +591,7 @@ fr_res fr_remesh_cavity(fr_state *st) {
         }
       }
       if (res != FR_OK) break;
-      if (w.grow.n && w.grow.a[1] != 2) st->n_enlarged++;
+      if (w.grow.n && w.grow.a[1] != 2) st->n.enlarged++;
       continue;
     }
     if (res == FR_OK) res = agree(st, &w);
@@ -600,17 +600,17 @@ fr_res fr_remesh_cavity(fr_state *st) {
     break;
   }
   /* A growth step leaves res == FR_OK for the next round: when the rounds run
-   * out right after one, nothing was glued and the region is still missing.
-   * Reporting FR_OK then made the caller believe it recovered, and the queue
-   * formed the same region again forever (fuzz case slab_stack_10_thin). */
+   * out right after one, nothing was glued and the region is still missing,
+   * which must not read as a recovery (the queue would form the same region
+   * again without end). */
   if (res == FR_OK && !glued) {
-    st->n_rounds_out++;
+    st->n.rounds_out++;
     res = why(st, FR_FAIL, "too many enlargements");
   }
-  if (res == FR_OK) st->n_cavity_ok++;
-  if (res == FR_WRONG_SIDE) st->n_wrong_side++;
-  if (res == FR_DISAGREE) st->n_disagree++;
-  if (res == FR_FAIL) st->n_cavity_fail++;
+  if (res == FR_OK) st->n.cavity_ok++;
+  if (res == FR_WRONG_SIDE) st->n.wrong_side++;
+  if (res == FR_DISAGREE) st->n.disagree++;
+  if (res == FR_FAIL) st->n.cavity_fail++;
   work_free(ctx, &w);
   return res;
 }

@@ -9,7 +9,7 @@
  * and e above), then, when none crosses, the edges opposite each region
  * vertex in its star. An edge whose endpoints lie exactly in the plane of a
  * region subface (off the facet) and that crosses the region in that plane
- * is recorded apart (st->xflat): no cavity can remove it. */
+ * is recorded apart (st->cv.xflat): no cavity can remove it. */
 #include "fr_internal.h"
 
 static int box_meets(const double *bx, const double *p, const double *q) {
@@ -25,7 +25,7 @@ static int box_meets(const double *bx, const double *p, const double *q) {
  * so they are not inside the subface: crossing an edge means entering it)? */
 static int coplanar_cross(const fr_state *st, const double *P, const double *Q, const double *A,
                           const double *B, const double *C) {
-  int ku = st->c->surf.ku[st->facet], kv = st->c->surf.kv[st->facet];
+  int ku = st->c->surf.ku[st->rg.facet], kv = st->c->surf.kv[st->rg.facet];
   double p[2] = {P[ku], P[kv]}, q[2] = {Q[ku], Q[kv]};
   double t[3][2] = {{A[ku], A[kv]}, {B[ku], B[kv]}, {C[ku], C[kv]}};
   for (int e = 0; e < 3; e++) {
@@ -40,10 +40,10 @@ static int coplanar_cross(const fr_state *st, const double *P, const double *Q, 
 int fr_edge_crosses(fr_state *st, uint32_t p, uint32_t q, int *ptop) {
   const dt_tess *T = st->T;
   const double *P = dt_point(T, p), *Q = dt_point(T, q);
-  if (!box_meets(st->rbox, P, Q)) return 0;
+  if (!box_meets(st->rg.box, P, Q)) return 0;
   const ct_surf *S = &st->c->surf;
-  for (size_t k = 0; k < st->reg.n; k++) {
-    uint32_t s = st->reg.a[k];
+  for (size_t k = 0; k < st->rg.reg.n; k++) {
+    uint32_t s = st->rg.reg.a[k];
     const uint32_t *v = S->v + 3 * (size_t)s;
     const double *A = dt_point(T, v[0]), *B = dt_point(T, v[1]), *C = dt_point(T, v[2]);
     double bx[6];
@@ -80,7 +80,7 @@ static const int tet_edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 
 
 /* Tests edge pq once (h1 remembers tested edges); pushes it when it crosses. */
 static fr_res try_edge(fr_state *st, uint32_t p, uint32_t q) {
-  uint32_t f = st->facet;
+  uint32_t f = st->rg.facet;
   if (p == DT_INF || q == DT_INF) return FR_OK;
   /* the region's own vertices are on it, and no edge between two vertices of
    * the facet crosses it (a facet does not cross itself); a facet vertex
@@ -88,12 +88,12 @@ static fr_res try_edge(fr_state *st, uint32_t p, uint32_t q) {
   if (fr_in_region_v(st, p) || fr_in_region_v(st, q)) return FR_OK;
   if (ct_cofacet(&st->c->surf, f, p) && ct_cofacet(&st->c->surf, f, q)) return FR_OK;
   uint32_t a = p < q ? p : q, b = p < q ? q : p;
-  if (ct_hash_get(&st->h1, a, b, 0) != CT_NONE) return FR_OK;
-  if (ct_hash_put(st->ctx, &st->h1, a, b, 0, 1)) return FR_ERROR;
+  if (ct_hash_get(&st->sc.h1, a, b, 0) != CT_NONE) return FR_OK;
+  if (ct_hash_put(st->ctx, &st->sc.h1, a, b, 0, 1)) return FR_ERROR;
   int top = 0, c = fr_edge_crosses(st, p, q, &top);
   if (!c) return FR_OK;
-  if (c == 2) return ct_push2(st->ctx, &st->xflat, p, q) ? FR_ERROR : FR_OK;
-  if (ct_push2(st->ctx, &st->xedge, top ? p : q, top ? q : p)) return FR_ERROR;
+  if (c == 2) return ct_push2(st->ctx, &st->cv.xflat, p, q) ? FR_ERROR : FR_OK;
+  if (ct_push2(st->ctx, &st->cv.xedge, top ? p : q, top ? q : p)) return FR_ERROR;
   return FR_OK;
 }
 
@@ -101,10 +101,10 @@ int fr_ring(fr_state *st, uint32_t a, uint32_t b, uint32_t *n) {
   uint32_t t;
   int ia, ib;
   if (!dt_find_edge(st->T, a, b, &t, &ia, &ib)) return 0;
-  *n = dt_edge_ring(st->T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
-  if (*n > st->tmp.cap) {
-    if (core_grow(st->ctx, (void **)&st->tmp.a, &st->tmp.cap, *n, sizeof(uint32_t))) return -1;
-    *n = dt_edge_ring(st->T, t, ia, ib, st->tmp.a, (uint32_t)st->tmp.cap);
+  *n = dt_edge_ring(st->T, t, ia, ib, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
+  if (*n > st->sc.tmp.cap) {
+    if (core_grow(st->ctx, (void **)&st->sc.tmp.a, &st->sc.tmp.cap, *n, sizeof(uint32_t))) return -1;
+    *n = dt_edge_ring(st->T, t, ia, ib, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
   }
   return 1;
 }
@@ -112,36 +112,36 @@ int fr_ring(fr_state *st, uint32_t a, uint32_t b, uint32_t *n) {
 fr_res fr_find_crossing(fr_state *st) {
   dt_tess *T = st->T;
   cdt3_ctx *ctx = st->ctx;
-  st->cav.n = st->xedge.n = st->xflat.n = 0;
+  st->cv.cav.n = st->cv.xedge.n = st->cv.xflat.n = 0;
   if (fr_fit(st)) return FR_ERROR;
-  if (!st->tmp.cap && core_grow(ctx, (void **)&st->tmp.a, &st->tmp.cap, 64, sizeof(uint32_t)))
+  if (!st->sc.tmp.cap && core_grow(ctx, (void **)&st->sc.tmp.a, &st->sc.tmp.cap, 64, sizeof(uint32_t)))
     return FR_ERROR;
-  ct_hash_clear(ctx, &st->h1);
+  ct_hash_clear(ctx, &st->sc.h1);
   fr_tnew(st);
   fr_res r = FR_OK;
   /* seeds around the boundary edges */
-  for (size_t k = 0; r == FR_OK && k < st->bnd.n; k += 2) {
+  for (size_t k = 0; r == FR_OK && k < st->rg.bnd.n; k += 2) {
     uint32_t n;
-    int g = fr_ring(st, st->bnd.a[k], st->bnd.a[k + 1], &n);
+    int g = fr_ring(st, st->rg.bnd.a[k], st->rg.bnd.a[k + 1], &n);
     if (g < 0) return FR_ERROR;
     for (uint32_t j = 0; g && r == FR_OK && j < n; j++) {
-      const uint32_t *tv = T->vert + 4 * (size_t)st->tmp.a[j];
+      const uint32_t *tv = T->vert + 4 * (size_t)st->sc.tmp.a[j];
       uint32_t o[2], m = 0;
       for (int c = 0; c < 4; c++)
-        if (tv[c] != st->bnd.a[k] && tv[c] != st->bnd.a[k + 1]) o[m++] = tv[c];
+        if (tv[c] != st->rg.bnd.a[k] && tv[c] != st->rg.bnd.a[k + 1]) o[m++] = tv[c];
       r = try_edge(st, o[0], o[1]);
     }
   }
   /* seeds around the region's vertices */
-  for (size_t k = 0; r == FR_OK && !st->xedge.n && k < st->rverts.n; k++) {
-    uint32_t v = st->rverts.a[k];
-    uint32_t n = dt_vertex_star(T, v, st->tmp.a, (uint32_t)st->tmp.cap);
-    if (n > st->tmp.cap) {
-      if (core_grow(ctx, (void **)&st->tmp.a, &st->tmp.cap, n, sizeof(uint32_t))) return FR_ERROR;
-      n = dt_vertex_star(T, v, st->tmp.a, (uint32_t)st->tmp.cap);
+  for (size_t k = 0; r == FR_OK && !st->cv.xedge.n && k < st->rg.rverts.n; k++) {
+    uint32_t v = st->rg.rverts.a[k];
+    uint32_t n = dt_vertex_star(T, v, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
+    if (n > st->sc.tmp.cap) {
+      if (core_grow(ctx, (void **)&st->sc.tmp.a, &st->sc.tmp.cap, n, sizeof(uint32_t))) return FR_ERROR;
+      n = dt_vertex_star(T, v, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
     }
     for (uint32_t j = 0; r == FR_OK && j < n; j++) {
-      const uint32_t *tv = T->vert + 4 * (size_t)st->tmp.a[j];
+      const uint32_t *tv = T->vert + 4 * (size_t)st->sc.tmp.a[j];
       for (int e = 0; r == FR_OK && e < 6; e++) {
         uint32_t x = tv[tet_edges[e][0]], y = tv[tet_edges[e][1]];
         if (x != v && y != v) r = try_edge(st, x, y);
@@ -150,26 +150,26 @@ fr_res fr_find_crossing(fr_state *st) {
   }
   /* breadth-first search: the ring of every crossing edge, new crossing edges
    * among the edges of the tets added */
-  for (size_t k = 0; r == FR_OK && k < st->xedge.n; k += 2) {
+  for (size_t k = 0; r == FR_OK && k < st->cv.xedge.n; k += 2) {
     uint32_t n;
-    int g = fr_ring(st, st->xedge.a[k], st->xedge.a[k + 1], &n);
+    int g = fr_ring(st, st->cv.xedge.a[k], st->cv.xedge.a[k + 1], &n);
     if (g < 0) return FR_ERROR;
     if (!g) return FR_FAIL;
-    size_t first = st->cav.n;
+    size_t first = st->cv.cav.n;
     for (uint32_t j = 0; j < n; j++) {
-      uint32_t t = st->tmp.a[j];
+      uint32_t t = st->sc.tmp.a[j];
       if (fr_tis(st, t)) continue;
       if (dt_is_ghost(T, t)) return FR_FAIL; /* a crossing edge on the hull */
       fr_tset(st, t);
-      if (ct_push(ctx, &st->cav, t)) return FR_ERROR;
+      if (ct_push(ctx, &st->cv.cav, t)) return FR_ERROR;
     }
-    for (size_t j = first; r == FR_OK && j < st->cav.n; j++) {
-      const uint32_t *tv = T->vert + 4 * (size_t)st->cav.a[j];
+    for (size_t j = first; r == FR_OK && j < st->cv.cav.n; j++) {
+      const uint32_t *tv = T->vert + 4 * (size_t)st->cv.cav.a[j];
       for (int e = 0; r == FR_OK && e < 6; e++) r = try_edge(st, tv[tet_edges[e][0]], tv[tet_edges[e][1]]);
     }
   }
   /* an edge in the facet's plane across the region: only a Steiner point on
    * it removes it (REFINEREGION at the crossing) */
-  if (r == FR_OK && st->xflat.n) r = FR_FLAT_CROSSING;
+  if (r == FR_OK && st->cv.xflat.n) r = FR_FLAT_CROSSING;
   return r;
 }

@@ -8,11 +8,58 @@
 
 /* Phase 3's subface flags (above ct's CT_S_DEAD and CT_S_DONE). */
 enum {
-  FR_S_QUEUED = CT_S_WORK,         /* in the queue */
-  FR_S_POSTPONED = CT_S_WORK << 1, /* requeued once because none of its edges existed */
-  FR_S_DEFERRED = CT_S_WORK << 2   /* requeued once behind another facet's missing subfaces (fr_queue.c) */
+  FR_S_QUEUED = CT_S_WORK,        /* in the queue */
+  FR_S_POSTPONED = CT_S_WORK << 1 /* requeued once because none of its edges existed */
 };
 
+/* What the run counts, reported as events facets.* (fr_queue.c). */
+typedef struct fr_counts {
+  uint64_t subfaces, present, regions, postponed, cavity, cavity_ok, enlarged, grown_delaunay,
+      wrong_side, disagree, cavity_fail, rounds_out, manifold, region_remesh, region_remesh_ok,
+      flat_upper, flat_cross, replaced_tri, refine, encroach, steiner_facet, steiner_segment,
+      seg_rerecovered, split_proj, split_sphere, split_mid, split_unfold, merge_dropped, false_ok,
+      cavity_unrecover, glue_lost, absorb, absorb_ok, swallowed, fill_grown, inv_checks;
+} fr_counts;
+
+/* The missing region being recovered (fr_region.c). */
+typedef struct fr_region {
+  uint32_t facet;
+  ct_vec reg;      /* subfaces of the region */
+  ct_vec bnd;      /* 2 per directed boundary edge (region on its left) */
+  ct_vec inner;    /* 2 per missing interior edge */
+  ct_vec rverts;   /* the region's vertices */
+  uint32_t vepoch; /* rvstamp == vepoch: vertex of the region */
+  uint32_t sepoch; /* sstamp == sepoch: subface of the region */
+  double box[6];
+  int absorb;      /* fr_form_region also crosses existing edges (no
+                      subsegment) to missing subfaces */
+} fr_region;
+
+/* The crossing tets of the region and the outcome of the last attempt on
+ * them (fr_cross.c, fr_cavity.c, fr_remesh.c). */
+typedef struct fr_cavity {
+  ct_vec cav;      /* tets */
+  ct_vec xedge;    /* 2 per crossing edge: top end, bottom end */
+  ct_vec xflat;    /* 2 per edge crossing the region in its plane */
+  const char *why; /* why the last REMESHCAVITY / REMESHREGION attempt stopped */
+  int wrapped;     /* the last REMESHCAVITY found a region boundary edge (no
+                      subsegment) inside the cavity */
+} fr_cavity;
+
+/* Scratch of single calls, never kept across them: stamps (marked = equal to
+ * the epoch) of tets, vertices, region vertices and region subfaces; vloc[v]
+ * a local id, valid while v is marked in vstamp; vectors and hashes. */
+typedef struct fr_scratch {
+  uint32_t *tstamp, *vstamp, *rvstamp, *sstamp, *vloc;
+  size_t cap_tstamp, cap_vstamp, cap_sstamp;
+  uint32_t tepoch, vepoch;
+  ct_vec tmp, tmp2;
+  ct_hash h1, h2, h3; /* of the region and cavity steps */
+  ct_hash hk;         /* of the facet cavities of Steiner points */
+} fr_scratch;
+
+/* Phase 3 at work on a ct (private to fr_*.c): the queue, the policy's
+ * bounds, the current region and cavity, counters and scratch. */
 typedef struct fr_state {
   cdt3_ctx *ctx;
   ct *c;           /* not owned */
@@ -22,74 +69,21 @@ typedef struct fr_state {
   ct_vec queue;    /* FIFO of subfaces from queue_head */
   size_t queue_head;
   ct_vec missing;  /* subsegments to re-recover */
-  ct_vec unsafe;   /* subsegments beside a non-Delaunay face no flip repairs: to split */
-  uint64_t max_steiner;   /* on the total (phases 2 and 3); 0: internal bound only */
+  ct_vec unmarked; /* subfaces fr_surf_cavity unmarked for the next insertion */
+  uint64_t max_steiner;    /* on the total (phases 2 and 3); 0: the bound only */
   uint64_t steiner_before; /* Steiner points made before phase 3 */
-  uint64_t bound;          /* internal bound on phase-3 Steiner points */
+  uint64_t bound;          /* on phase-3 Steiner points */
   uint64_t seed;
-  int refine_proj; /* REFINEREGION splits a missing edge at the projection of a
-                      crossing vertex instead of its midpoint (routes with
-                      ROUTE_REFINE_PROJ, see pipeline.c) */
-  int split_near_mid; /* a subsegment split point closer than FR_SEG_TOO_CLOSE
-                         of the subsegment to its near end falls back to the
-                         midpoint too (as at the far end); routes with
-                         ROUTE_SEG_RULES (pipeline.c), see fr_segs.c */
-  int seg_rules;   /* REMESHCAVITY at the region's boundary segments: a
-                      region whose cavity wraps around one waits (once per
-                      subface) for the other facets' missing subfaces there
-                      instead of refining (fr_queue.c), and a cavity that no
-                      tet around one touches grows by the tets on the
-                      region's side of it (fr_cavity.c); routes with
-                      ROUTE_SEG_RULES (pipeline.c) */
-  double split_t;  /* where an edge is split when no rule steers the point
-                      (a subsegment's midpoint rule, REFINEREGION's midpoint):
-                      at split_t of the way from its first end. 0.5, or
-                      FR_SPLIT_OFF_CENTRE on routes with ROUTE_OFF_CENTRE
-                      (pipeline.c) */
-  /* counters reported as events facets.* */
-  uint64_t n_subfaces, n_present, n_regions, n_postponed, n_cavity, n_cavity_ok, n_enlarged,
-      n_wrong_side, n_disagree, n_cavity_fail, n_region_remesh, n_region_remesh_ok, n_refine,
-      n_encroach, n_steiner_facet, n_steiner_segment, n_seg_rerecovered, n_replaced_tri,
-      n_merge_dropped, n_flat_upper, n_flat_cross, n_shrunk, n_flip23, n_flip32, n_unflippable,
-      n_unblocked, n_flat_switch, n_manifold, n_false_ok, n_rounds_out, n_seg_unsafe, n_split_proj,
-      n_split_sphere, n_split_mid, n_flip_er, n_cavity_unrecover,
-      n_absorb, n_absorb_ok, n_refine_proj, n_split_near_mid, n_deferred, n_split_unfold, n_sector;
-  /* scratch: stamps (marked = equal to the epoch) of tets, vertices, region
-   * vertices and region subfaces; vloc[v]: a local id, valid while v is
-   * marked in vstamp */
-  uint32_t *tstamp, *vstamp, *rvstamp, *sstamp, *vloc;
-  size_t cap_tstamp, cap_vstamp, cap_sstamp;
-  uint32_t tepoch, vepoch;
-  /* the current region */
-  uint32_t facet;
-  ct_vec reg;      /* subfaces of the region */
-  ct_vec bnd;      /* 2 per directed boundary edge (region on its left) */
-  ct_vec inner;    /* 2 per missing interior edge */
-  ct_vec rverts;   /* the region's vertices */
-  uint32_t vreg_epoch; /* rvstamp == vreg_epoch: vertex of the region */
-  uint32_t sreg_epoch; /* sstamp == sreg_epoch: subface of the region */
-  double rbox[6];
-  /* the current cavity */
-  ct_vec cav;      /* tets */
-  ct_vec xedge;    /* 2 per crossing edge: top end, bottom end */
-  ct_vec xflat;    /* 2 per edge crossing the region in its plane */
-  const char *why;  /* why the last REMESHCAVITY / REMESHREGION attempt stopped */
-  int wrapped;      /* the last REMESHCAVITY found a region boundary edge (no
-                       subsegment) inside the cavity */
-  uint32_t wrap_seg; /* ... or this boundary subsegment, in any round of the
-                        last REMESHCAVITY (CT_NONE: none) */
-  int absorb;       /* fr_form_region also crosses existing edges (no
-                       subsegment) to missing subfaces */
-  ct_vec tmp, tmp2; /* scratch of single calls: never kept across calls */
-  ct_hash h1, h2, h3; /* scratch hashes of the region and cavity steps */
-  ct_hash hk;         /* scratch of the facet cavities of Steiner points */
+  fr_region rg;
+  fr_cavity cv;
+  fr_counts n;
+  fr_scratch sc;
 } fr_state;
-
 
 /* Region and cavity step outcomes. */
 typedef enum fr_res {
   FR_OK = 0,       /* done */
-  FR_FAIL,         /* this route failed; nothing changed: try another */
+  FR_FAIL,         /* this step failed; nothing changed: escalate */
   FR_DISAGREE,     /* the two halves triangulate the region differently */
   FR_WRONG_SIDE,   /* cavity growth pulled in a vertex on the wrong side */
   FR_LOST_SEGMENT, /* a subsegment is missing: recover it first (queued) */
@@ -97,21 +91,35 @@ typedef enum fr_res {
   FR_ERROR         /* a hard error (out of memory ...): status in the context */
 } fr_res;
 
+/* Where an edge {a, b} that no rule steers is split: at fr_split_param of the
+ * way from its lower-id end, a parameter in [0.4, 0.6] hashed from the two
+ * ids -- deterministic, the same from either side, and off the midpoint,
+ * since the midpoints of a square's edges and its centre are cocircular
+ * (refining squares at midpoints makes cocircular quadrilaterals, whose
+ * diagonal the perturbation then chooses against the neighbouring level). */
+static inline double fr_split_param(uint32_t a, uint32_t b) {
+  uint64_t x = (uint64_t)(a < b ? a : b) << 32 | (a < b ? b : a);
+  x ^= x >> 33, x *= 0xff51afd7ed558ccdull, x ^= x >> 33, x *= 0xc4ceb9fe1a85ec53ull, x ^= x >> 33;
+  return 0.4 + 0.2 * (double)(x >> 11) * 0x1.0p-53;
+}
+/* The point at fr_split_param along the edge {a, b} of T, into p. */
+void fr_split_point_of(const fr_state *st, uint32_t a, uint32_t b, double p[3]);
+
 /* ---- stamps (fr_queue.c). fr_fit makes every stamp array cover T's tets and
  * points; the *_new calls start a new epoch (all marks cleared). */
 cdt3_status fr_fit(fr_state *st);
 void fr_tnew(fr_state *st);
 void fr_vnew(fr_state *st);
-static inline int fr_tis(const fr_state *st, uint32_t t) { return st->tstamp[t] == st->tepoch; }
-static inline void fr_tset(fr_state *st, uint32_t t) { st->tstamp[t] = st->tepoch; }
-static inline int fr_vis(const fr_state *st, uint32_t v) { return st->vstamp[v] == st->vepoch; }
-static inline void fr_vset(fr_state *st, uint32_t v) { st->vstamp[v] = st->vepoch; }
+static inline int fr_tis(const fr_state *st, uint32_t t) { return st->sc.tstamp[t] == st->sc.tepoch; }
+static inline void fr_tset(fr_state *st, uint32_t t) { st->sc.tstamp[t] = st->sc.tepoch; }
+static inline int fr_vis(const fr_state *st, uint32_t v) { return st->sc.vstamp[v] == st->sc.vepoch; }
+static inline void fr_vset(fr_state *st, uint32_t v) { st->sc.vstamp[v] = st->sc.vepoch; }
 /* region membership (set by fr_form_region) */
 static inline int fr_in_region_v(const fr_state *st, uint32_t v) {
-  return v < st->cap_vstamp && st->rvstamp[v] == st->vreg_epoch;
+  return v < st->sc.cap_vstamp && st->sc.rvstamp[v] == st->rg.vepoch;
 }
 static inline int fr_in_region_s(const fr_state *st, uint32_t s) {
-  return s < st->cap_sstamp && st->sstamp[s] == st->sreg_epoch;
+  return s < st->sc.cap_sstamp && st->sc.sstamp[s] == st->rg.sepoch;
 }
 
 /* ---- fr_surf.c: subfaces */
@@ -155,9 +163,10 @@ int fr_surf_mark(fr_state *st, uint32_t s);
 /* ---- fr_segs.c: subsegments */
 /* Splits live subsegment i at the point phase 2's rules take from reference
  * point ref (its projection, or the sphere rule at an acute end; ref NULL or
- * a point too near an end: the midpoint): the point goes into T (Bowyer-
- * Watson blocked at subfaces, after unmarking the subfaces it splits) and into
- * every facet of its segment; the halves replace i. *q the new vertex. */
+ * a point too near an end: fr_split_param): the point goes into T
+ * (fr_insert_point, after unmarking the subfaces it splits) and into every
+ * facet of its segment; the halves replace i (queued in st->missing when
+ * they are no edges). *q the new vertex. */
 cdt3_status fr_split_subseg(fr_state *st, uint32_t i, const double *ref, uint32_t *q);
 /* After the insertion of q: queues (st->missing) every subsegment between two
  * neighbours of q that is no edge of T any more. */
@@ -168,21 +177,18 @@ cdt3_status fr_segs_recover(fr_state *st);
 /* ---- fr_insert.c: Steiner points */
 /* Checks the Steiner bounds before adding one; CDT3_ELIMIT naming facet f. */
 cdt3_status fr_steiner_check(fr_state *st, uint32_t f);
-/* Inserts p into T by Bowyer-Watson blocked at constraint faces; kind and
- * carrier are the new point's provenance (ct_set_prov). *q the new vertex. */
+/* Inserts p into T, keeping T constrained Delaunay: the Bowyer-Watson
+ * cavity of p (conflicts under T's perturbation) bounded by the recovered
+ * subfaces p sees from inside; one it sees from behind or holds on both
+ * sides is swallowed (unmarked, queued again), and so are the subfaces the
+ * facet cavities of p unmarked (st->unmarked); the cavity is then filled by
+ * the Delaunay tetrahedralization of its vertices and p, grown until every
+ * face of its boundary is in that tetrahedralization and locally Delaunay
+ * with the tet outside. Subsegments the fill drops go to st->missing. kind
+ * and carrier are the new point's provenance (ct_set_prov). *q the new
+ * vertex. CDT3_EFAIL when p coincides with a vertex. */
 cdt3_status fr_insert_point(fr_state *st, const double p[3], uint32_t hint, uint8_t kind, uint32_t carrier,
                             uint32_t *q);
-
-/* ---- fr_flip.c */
-/* Lawson flips (2-3, 3-2) of non-constraint faces that are not locally
- * Delaunay, from the faces of the tets around q, never removing a subsegment
- * or a constraint face. Faces that no such flip can repair stay (counted);
- * when the one flip would remove a subsegment, it goes to st->unsafe (split
- * by the queue after the current step). */
-cdt3_status fr_lawson(fr_state *st, uint32_t q);
-/* 1 when a face of T through the edge ab (between two finite tets, not a
- * constraint) is not locally Delaunay. */
-int fr_edge_nondelaunay(fr_state *st, uint32_t a, uint32_t b);
 
 /* ---- fr_region.c */
 /* Forms the missing region of subface s (st->reg, bnd, inner, rverts, the
@@ -218,12 +224,10 @@ fr_res fr_remesh_region(fr_state *st);
  * encroaches), subfaces requeued, lost subsegments recovered. */
 cdt3_status fr_refine_region(fr_state *st, uint32_t s);
 
-/* ---- fr_queue.c: the final Lawson repair (fr_delaunay_repair) before carving */
-/* The number of non-constraint faces between two finite tets whose far apex
- * is strictly inside the circumsphere (exact, ties allowed). */
-uint64_t fr_delaunay_count(fr_state *st, const uint8_t *keep, uint32_t first[3]);
-/* Lawson flips (never across constraints) from a vertex of every face that
- * fr_delaunay_count counts; faces no 2-3/3-2 flip repairs stay. */
-cdt3_status fr_delaunay_repair(fr_state *st, const uint8_t *keep);
+/* ---- fr_queue.c: the invariant after every step */
+/* With CDT3_CHECKS (Debug and sanitizer builds, -DCDT3_CHECKS=ON): ct_check up to the
+ * constrained-Delaunay layer; CDT3_EFAIL naming the step and the witness when
+ * it fails. Elsewhere CDT3_OK at no cost. */
+cdt3_status fr_step_check(fr_state *st, const char *step);
 
 #endif

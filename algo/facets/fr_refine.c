@@ -1,12 +1,10 @@
 /* fr_refine.c -- REFINEREGION: when the region cannot be recovered as it is
  * (the halves disagree, the cavity pulled in a vertex on the wrong side, or a
- * step failed), a Steiner point: the midpoint of the longest missing edge of
- * the region (on the later routes, st->split_t of the way along it; for a
- * region of one subface whose edges all exist, its centroid). With
- * st->refine_proj (a pipeline route's rule) the point on that edge is the
- * projection of the crossing vertex that sees it under the
- * largest angle, as phase 2 splits segments. If that point encroaches a
- * subsegment of the facet (lies strictly
+ * step failed), a Steiner point on the longest missing edge of the region, at
+ * fr_split_param of the way along it (off the midpoint, deterministic; for a
+ * region of one subface whose edges all exist, its centroid; at an edge in
+ * the facet's plane that crosses the region, the crossing). If that point
+ * encroaches a subsegment of the facet (lies strictly
  * inside its diametral sphere), the subsegment is split instead, at the
  * projection of that point (fr_split_subseg: then the point encroaches
  * neither half, and splits of stacked segments line up), so that facet
@@ -16,10 +14,6 @@
 #include "fr_internal.h"
 
 #include <math.h>
-#ifdef FR_DEBUG_CHECKS
-void fr_debug_hook(fr_state *st, const char *when);
-#define FR_DEBUG_HOOK(st, w) fr_debug_hook(st, w)
-#endif
 
 /* A projection point closer than this fraction of the edge to an end falls
  * back to the midpoint (short new edges cascade). */
@@ -32,12 +26,12 @@ static double dist2(const double *a, const double *b) {
 
 /* p's conflict region in T: the tets whose circumsphere holds p strictly,
  * connected to the tet containing p (ghosts: p beyond their hull face),
- * into st->tmp. Constraint faces are ignored: the
+ * into st->sc.tmp. Constraint faces are ignored: the
  * insertion unmarks the subfaces p's facet cavity holds, so this is the
  * larger set, and encroachment is judged on it. */
 static cdt3_status conflicts(fr_state *st, const double *p, uint32_t hint) {
   dt_tess *T = st->T;
-  ct_vec *c = &st->tmp;
+  ct_vec *c = &st->sc.tmp;
   c->n = 0;
   uint32_t t;
   int i1, i2;
@@ -69,8 +63,8 @@ static uint32_t encroached(fr_state *st, const double *p, uint32_t hint, cdt3_st
   uint32_t best = CT_NONE;
   double bestlen = -1;
   if ((*err = conflicts(st, p, hint))) return CT_NONE;
-  for (size_t k = 0; k < st->tmp.n; k++) {
-    const uint32_t *v = st->T->vert + 4 * (size_t)st->tmp.a[k];
+  for (size_t k = 0; k < st->sc.tmp.n; k++) {
+    const uint32_t *v = st->T->vert + 4 * (size_t)st->sc.tmp.a[k];
     for (int e = 0; e < 6; e++) {
       if (v[E[e][0]] == DT_INF || v[E[e][1]] == DT_INF) continue;
       uint32_t g = ct_seg_find(G, v[E[e][0]], v[E[e][1]]);
@@ -87,33 +81,33 @@ static uint32_t encroached(fr_state *st, const double *p, uint32_t hint, cdt3_st
 /* Requeues the region's live subfaces. */
 static cdt3_status requeue(fr_state *st) {
   cdt3_status r = CDT3_OK;
-  for (size_t k = 0; !r && k < st->reg.n; k++) r = fr_queue_push(st, st->reg.a[k]);
+  for (size_t k = 0; !r && k < st->rg.reg.n; k++) r = fr_queue_push(st, st->rg.reg.a[k]);
   return r;
 }
 
 cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
   ct_surf *S = &st->c->surf;
   dt_tess *T = st->T;
-  uint32_t f = st->facet;
-  st->n_refine++;
+  uint32_t f = st->rg.facet;
+  st->n.refine++;
   /* the point: midpoint of the longest missing edge */
   uint32_t a = CT_NONE, b = CT_NONE;
   double best = -1;
-  for (size_t k = 0; k < st->inner.n; k += 2) {
-    uint32_t x = st->inner.a[k], y = st->inner.a[k + 1];
+  for (size_t k = 0; k < st->rg.inner.n; k += 2) {
+    uint32_t x = st->rg.inner.a[k], y = st->rg.inner.a[k + 1];
     double l = dist2(dt_point(T, x), dt_point(T, y));
     if (l > best) best = l, a = x, b = y;
   }
   double p[3];
   int centroid = 0, at_cross = 0;
-  if (st->xflat.n) {
+  if (st->cv.xflat.n) {
     /* an edge pq in the plane crosses the region: split the missing edge it
      * crosses most centrally, at the crossing */
-    const double *P = dt_point(T, st->xflat.a[0]), *Q = dt_point(T, st->xflat.a[1]);
+    const double *P = dt_point(T, st->cv.xflat.a[0]), *Q = dt_point(T, st->cv.xflat.a[1]);
     int ku = S->ku[f], kv = S->kv[f];
     double p2[2] = {P[ku], P[kv]}, q2[2] = {Q[ku], Q[kv]}, bestd = 2;
-    for (size_t k = 0; k < st->inner.n; k += 2) {
-      const double *X = dt_point(T, st->inner.a[k]), *Y = dt_point(T, st->inner.a[k + 1]);
+    for (size_t k = 0; k < st->rg.inner.n; k += 2) {
+      const double *X = dt_point(T, st->rg.inner.a[k]), *Y = dt_point(T, st->rg.inner.a[k + 1]);
       double x2[2] = {X[ku], X[kv]}, y2[2] = {Y[ku], Y[kv]};
       if (pred_orient2d(p2, q2, x2) * pred_orient2d(p2, q2, y2) >= 0 ||
           pred_orient2d(x2, y2, p2) * pred_orient2d(x2, y2, q2) >= 0)
@@ -123,7 +117,7 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
       double t = d1 / (d1 - d2);
       if (!(t > 0 && t < 1) || fabs(t - 0.5) >= bestd) continue;
       bestd = fabs(t - 0.5);
-      a = st->inner.a[k], b = st->inner.a[k + 1];
+      a = st->rg.inner.a[k], b = st->rg.inner.a[k + 1];
       for (int d = 0; d < 3; d++) p[d] = X[d] + t * (Y[d] - X[d]);
       at_cross = 1;
     }
@@ -147,31 +141,10 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
         if (l > best) best = l, a = v[i], b = v[(i + 1) % 3];
       }
   }
-  int at_proj = 0;
   if (!centroid) {
     const double *A = dt_point(T, a), *B = dt_point(T, b);
     int at_end = (p[0] == A[0] && p[1] == A[1] && p[2] == A[2]) || (p[0] == B[0] && p[1] == B[1] && p[2] == B[2]);
-    if (!at_cross || at_end) {
-      for (int d = 0; d < 3; d++) p[d] = A[d] + st->split_t * (B[d] - A[d]);
-      /* st->refine_proj: like the segment rule, at the projection of the
-       * crossing vertex that sees ab under the largest angle. On stacked
-       * thin layers that vertex is on the neighbouring level; a midpoint
-       * lands beside it, off its vertical, and its new conflicts there
-       * start the next refinement */
-      double bestc = 0, L = dist2(A, B);
-      for (size_t k = 0; st->refine_proj && k < st->xedge.n; k++) {
-        uint32_t v = st->xedge.a[k];
-        if (v == a || v == b || v == DT_INF) continue;
-        const double *V = dt_point(T, v);
-        double enc = 0, dot = 0;
-        for (int d = 0; d < 3; d++) enc += (V[d] - A[d]) * (V[d] - B[d]), dot += (V[d] - A[d]) * (B[d] - A[d]);
-        double t = dot / L, c = enc / sqrt(dist2(V, A) * dist2(V, B));
-        if (!(enc < 0) || !(c < bestc) || !(t >= FR_REFINE_END_T && t <= 1 - FR_REFINE_END_T)) continue;
-        bestc = c;
-        for (int d = 0; d < 3; d++) p[d] = A[d] + t * (B[d] - A[d]);
-      }
-      at_proj = bestc < 0;
-    }
+    if (!at_cross || at_end) fr_split_point_of(st, a, b, p);
     uint32_t g = ct_seg_find(&st->c->segs, a, b);
     if (g != CT_NONE) {
       cdt3_status r = fr_split_subseg(st, g, NULL, NULL);
@@ -179,15 +152,14 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
       return r ? r : requeue(st);
     }
   }
-  st->n_refine_proj += (uint64_t)at_proj;
   core_log(st->ctx, 2, "facets: refineregion on facet %u: %s %u-%u", f,
-           centroid ? "centroid of subface with" : at_cross ? "crossing on" : at_proj ? "vertex projection on" : "midpoint of",
+           centroid ? "centroid of subface with" : at_cross ? "crossing on" : "split point of",
            centroid ? S->v[3 * (size_t)s0] : a, centroid ? S->v[3 * (size_t)s0 + 1] : b);
   cdt3_status er;
   uint32_t g = encroached(st, p, T->vtet[centroid ? S->v[3 * (size_t)s0] : a], &er);
   if (er) return er;
   if (g != CT_NONE) {
-    st->n_encroach++;
+    st->n.encroach++;
     /* at p's projection: p then encroaches neither half */
     cdt3_status r = fr_split_subseg(st, g, p, NULL);
     if (!r) r = fr_segs_recover(st);
@@ -209,11 +181,8 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
   int ks = 0;
   r = fr_surf_cavity(st, f, seeds, 2, p, &K, &ks);
   uint32_t hint = T->vtet[centroid ? S->v[3 * (size_t)s0] : a], q = CT_NONE;
-#ifdef FR_DEBUG_CHECKS
-  FR_DEBUG_HOOK(st, "before facet point");
-#endif
   if (!r) r = fr_insert_point(st, p, hint, CDT3_POINT_FACET, f, &q);
-  if (!r) st->n_steiner_facet++;
+  if (!r) st->n.steiner_facet++;
   if (!r) r = fr_surf_fill(st, f, &K, ks, q, CT_NONE, CT_NONE);
   ct_vec_free(st->ctx, &K);
   if (!r) r = fr_check_lost(st, q);

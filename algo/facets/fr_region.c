@@ -4,18 +4,15 @@
 #include "fr_internal.h"
 
 #include <string.h>
-#ifdef FR_DEBUG_CHECKS
-#include <stdio.h>
-#endif
 
 static void new_epochs(fr_state *st) {
-  if (++st->vreg_epoch == 0) {
-    memset(st->rvstamp, 0, st->cap_vstamp * sizeof(uint32_t));
-    st->vreg_epoch = 1;
+  if (++st->rg.vepoch == 0) {
+    memset(st->sc.rvstamp, 0, st->sc.cap_vstamp * sizeof(uint32_t));
+    st->rg.vepoch = 1;
   }
-  if (++st->sreg_epoch == 0) {
-    memset(st->sstamp, 0, st->cap_sstamp * sizeof(uint32_t));
-    st->sreg_epoch = 1;
+  if (++st->rg.sepoch == 0) {
+    memset(st->sc.sstamp, 0, st->sc.cap_sstamp * sizeof(uint32_t));
+    st->rg.sepoch = 1;
   }
 }
 
@@ -24,27 +21,27 @@ fr_res fr_form_region(fr_state *st, uint32_t s0) {
   cdt3_ctx *ctx = st->ctx;
   if (fr_fit(st)) return FR_ERROR;
   new_epochs(st);
-  st->reg.n = st->bnd.n = st->inner.n = st->rverts.n = 0;
+  st->rg.reg.n = st->rg.bnd.n = st->rg.inner.n = st->rg.rverts.n = 0;
   uint32_t f = S->fct[s0];
-  st->facet = f;
-  st->sstamp[s0] = st->sreg_epoch;
-  if (ct_push(ctx, &st->reg, s0)) return FR_ERROR;
-  for (size_t k = 0; k < st->reg.n; k++) {
-    uint32_t s = st->reg.a[k];
+  st->rg.facet = f;
+  st->sc.sstamp[s0] = st->rg.sepoch;
+  if (ct_push(ctx, &st->rg.reg, s0)) return FR_ERROR;
+  for (size_t k = 0; k < st->rg.reg.n; k++) {
+    uint32_t s = st->rg.reg.a[k];
     for (int i = 0; i < 3; i++) {
       uint32_t a = S->v[3 * (size_t)s + (i + 1) % 3], b = S->v[3 * (size_t)s + (i + 2) % 3];
       if (ct_has_edge(st->c, a, b)) {
-        uint32_t t = st->absorb && ct_seg_find(&st->c->segs, a, b) == CT_NONE ? ct_surf_dedge(S, f, b, a) : CT_NONE;
+        uint32_t t = st->rg.absorb && ct_seg_find(&st->c->segs, a, b) == CT_NONE ? ct_surf_dedge(S, f, b, a) : CT_NONE;
         if (t == CT_NONE || (S->fl[t] & CT_S_DONE)) {
-          if (ct_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
+          if (ct_push2(ctx, &st->rg.bnd, a, b)) return FR_ERROR;
           continue;
         }
-        /* st->absorb: the missing subface across joins; ab is an inner edge
+        /* st->rg.absorb: the missing subface across joins; ab is an inner edge
          * that happens to exist */
-        if (a < b && ct_push2(ctx, &st->inner, a, b)) return FR_ERROR;
-        if (st->sstamp[t] != st->sreg_epoch) {
-          st->sstamp[t] = st->sreg_epoch;
-          if (ct_push(ctx, &st->reg, t)) return FR_ERROR;
+        if (a < b && ct_push2(ctx, &st->rg.inner, a, b)) return FR_ERROR;
+        if (st->sc.sstamp[t] != st->rg.sepoch) {
+          st->sc.sstamp[t] = st->rg.sepoch;
+          if (ct_push(ctx, &st->rg.reg, t)) return FR_ERROR;
         }
         continue;
       }
@@ -57,24 +54,20 @@ fr_res fr_form_region(fr_state *st, uint32_t s0) {
       if (t == CT_NONE || (S->fl[t] & CT_S_DONE)) {
         /* cannot happen in a consistent state: a missing edge that is no
          * subsegment has a subface on either side, neither recovered */
-#ifdef FR_DEBUG_CHECKS
-        fprintf(stderr, "DEBUG region: missing edge %u-%u of subface %u has %s across\n", a, b, s,
-                t == CT_NONE ? "no subface" : "a recovered subface");
-#endif
-        if (ct_push2(ctx, &st->bnd, a, b)) return FR_ERROR;
+        if (ct_push2(ctx, &st->rg.bnd, a, b)) return FR_ERROR;
         continue;
       }
-      if (a < b && ct_push2(ctx, &st->inner, a, b)) return FR_ERROR;
-      if (st->sstamp[t] != st->sreg_epoch) {
-        st->sstamp[t] = st->sreg_epoch;
-        if (ct_push(ctx, &st->reg, t)) return FR_ERROR;
+      if (a < b && ct_push2(ctx, &st->rg.inner, a, b)) return FR_ERROR;
+      if (st->sc.sstamp[t] != st->rg.sepoch) {
+        st->sc.sstamp[t] = st->rg.sepoch;
+        if (ct_push(ctx, &st->rg.reg, t)) return FR_ERROR;
       }
     }
   }
-  double *bx = st->rbox;
-  for (size_t k = 0; k < st->reg.n; k++)
+  double *bx = st->rg.box;
+  for (size_t k = 0; k < st->rg.reg.n; k++)
     for (int i = 0; i < 3; i++) {
-      uint32_t v = S->v[3 * (size_t)st->reg.a[k] + i];
+      uint32_t v = S->v[3 * (size_t)st->rg.reg.a[k] + i];
       const double *p = dt_point(st->T, v);
       if (k == 0 && i == 0)
         for (int d = 0; d < 3; d++) bx[d] = bx[3 + d] = p[d];
@@ -82,9 +75,9 @@ fr_res fr_form_region(fr_state *st, uint32_t s0) {
         if (p[d] < bx[d]) bx[d] = p[d];
         if (p[d] > bx[3 + d]) bx[3 + d] = p[d];
       }
-      if (st->rvstamp[v] == st->vreg_epoch) continue;
-      st->rvstamp[v] = st->vreg_epoch;
-      if (ct_push(ctx, &st->rverts, v)) return FR_ERROR;
+      if (st->sc.rvstamp[v] == st->rg.vepoch) continue;
+      st->sc.rvstamp[v] = st->rg.vepoch;
+      if (ct_push(ctx, &st->rg.rverts, v)) return FR_ERROR;
     }
   return FR_OK;
 }
@@ -93,8 +86,8 @@ int fr_region_side(fr_state *st, uint32_t v) {
   if (v == DT_INF || fr_in_region_v(st, v)) return 0;
   const double *p = dt_point(st->T, v);
   int pos = 0, neg = 0;
-  for (size_t k = 0; k < st->reg.n && !(pos && neg); k++) {
-    const uint32_t *t = st->c->surf.v + 3 * (size_t)st->reg.a[k];
+  for (size_t k = 0; k < st->rg.reg.n && !(pos && neg); k++) {
+    const uint32_t *t = st->c->surf.v + 3 * (size_t)st->rg.reg.a[k];
     int o = pred_orient3d(dt_point(st->T, t[0]), dt_point(st->T, t[1]), dt_point(st->T, t[2]), p);
     if (o > 0) pos = 1;
     if (o < 0) neg = 1;

@@ -10,48 +10,45 @@
 #include "fr_internal.h"
 
 #include <string.h>
-#ifdef FR_DEBUG_CHECKS
-#include <stdio.h>
-#endif
 
 /* One attempt; lower: among faces of flat tets keep to the lower surface. */
 static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
   cdt3_ctx *ctx = st->ctx;
   dt_tess *T = st->T;
-  uint32_t f = st->facet;
-  ct_hash_clear(ctx, &st->h2); /* directed edges of the faces found */
-  ct_hash_clear(ctx, &st->h3); /* directed boundary edges */
-  ct_vec *front = &st->tmp2, m = {0};
+  uint32_t f = st->rg.facet;
+  ct_hash_clear(ctx, &st->sc.h2); /* directed edges of the faces found */
+  ct_hash_clear(ctx, &st->sc.h3); /* directed boundary edges */
+  ct_vec *front = &st->sc.tmp2, m = {0};
   front->n = 0;
   fr_res res = FR_OK;
-  for (size_t k = 0; k < st->bnd.n && res == FR_OK; k += 2) {
-    uint32_t a = st->bnd.a[k], b = st->bnd.a[k + 1];
-    if (ct_hash_put(ctx, &st->h3, a, b, 0, 1) || ct_push2(ctx, front, a, b)) res = FR_ERROR;
+  for (size_t k = 0; k < st->rg.bnd.n && res == FR_OK; k += 2) {
+    uint32_t a = st->rg.bnd.a[k], b = st->rg.bnd.a[k + 1];
+    if (ct_hash_put(ctx, &st->sc.h3, a, b, 0, 1) || ct_push2(ctx, front, a, b)) res = FR_ERROR;
   }
-  size_t limit = 4 * st->reg.n + 16;
+  size_t limit = 4 * st->rg.reg.n + 16;
   while (res == FR_OK && front->n) {
     uint32_t v = front->a[--front->n], u = front->a[--front->n];
-    if (ct_hash_get(&st->h2, u, v, 0) != CT_NONE) continue;
+    if (ct_hash_get(&st->sc.h2, u, v, 0) != CT_NONE) continue;
     uint32_t t;
     int iu, iv;
     if (!dt_find_edge(T, u, v, &t, &iu, &iv)) {
       res = FR_FAIL;
       break;
     }
-    uint32_t n = dt_edge_ring(T, t, iu, iv, st->tmp.a, (uint32_t)st->tmp.cap);
-    if (n > st->tmp.cap) {
-      if (core_grow(ctx, (void **)&st->tmp.a, &st->tmp.cap, n, sizeof(uint32_t))) {
+    uint32_t n = dt_edge_ring(T, t, iu, iv, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
+    if (n > st->sc.tmp.cap) {
+      if (core_grow(ctx, (void **)&st->sc.tmp.a, &st->sc.tmp.cap, n, sizeof(uint32_t))) {
         res = FR_ERROR;
         break;
       }
-      n = dt_edge_ring(T, t, iu, iv, st->tmp.a, (uint32_t)st->tmp.cap);
+      n = dt_edge_ring(T, t, iu, iv, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
     }
     /* the apexes of the faces of T on uv: the other vertices of the ring
      * (each in two consecutive ring tets) */
     uint32_t x = CT_NONE, cand[64];
     int count = 0;
     for (uint32_t j = 0; j < n && count < 64; j++) {
-      const uint32_t *tv = T->vert + 4 * (size_t)st->tmp.a[j];
+      const uint32_t *tv = T->vert + 4 * (size_t)st->sc.tmp.a[j];
       for (int c = 0; c < 4 && count < 64; c++) {
         uint32_t y = tv[c];
         if (y == u || y == v || y == DT_INF || !fr_in_region_v(st, y)) continue;
@@ -84,39 +81,21 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
         uint32_t above = pos ? wf : wo, below = pos ? wo : wf;
         uint32_t look = lower ? below : above;
         if (look == DT_INF || !ct_cofacet(&st->c->surf, f, look)) up++, x = cand[k];
-#ifdef FR_DEBUG_CHECKS
-        fprintf(stderr, "DEBUG   face %u %u %u: apexes %u %u, above %u below %u\n", u, v, cand[k], w, w2, above, below);
-#endif
       }
-      if (up == 1) count = 1, st->n_flat_upper++;
+      if (up == 1) count = 1, st->n.flat_upper++;
     }
     if (count != 1) {
-#ifdef FR_DEBUG_CHECKS
-      fprintf(stderr, "DEBUG remeshregion: edge %u-%u has %d candidates:", u, v, count);
-      for (int k = 0; k < count; k++) fprintf(stderr, " %u", cand[k]);
-      fprintf(stderr, " (ring %u tets)\n", n);
-      for (uint32_t j = 0; j < n; j++) {
-        const uint32_t *tv = T->vert + 4 * (size_t)st->tmp.a[j];
-        for (int c = 0; c < 4; c++) {
-          uint32_t y = tv[c];
-          if (y == u || y == v) continue;
-          fprintf(stderr, "DEBUG    ring tet %u vertex %u: region %d cofacet %d orient2d %d\n", st->tmp.a[j], y,
-                  y != DT_INF && fr_in_region_v(st, y), ct_cofacet(&st->c->surf, f, y),
-                  y == DT_INF ? 9 : ct_orient2d(st->c, f, u, v, y));
-        }
-      }
-#endif
       res = FR_FAIL;
       break;
     }
     const uint32_t e[3][2] = {{u, v}, {v, x}, {x, u}};
     for (int k = 0; k < 3 && res == FR_OK; k++) {
-      if (ct_hash_get(&st->h2, e[k][0], e[k][1], 0) != CT_NONE) res = FR_FAIL; /* overlap */
-      else if (ct_hash_put(ctx, &st->h2, e[k][0], e[k][1], 0, 1)) res = FR_ERROR;
+      if (ct_hash_get(&st->sc.h2, e[k][0], e[k][1], 0) != CT_NONE) res = FR_FAIL; /* overlap */
+      else if (ct_hash_put(ctx, &st->sc.h2, e[k][0], e[k][1], 0, 1)) res = FR_ERROR;
     }
     if (res == FR_OK && (ct_push(ctx, &m, u) || ct_push(ctx, &m, v) || ct_push(ctx, &m, x))) res = FR_ERROR;
     for (int k = 1; k < 3 && res == FR_OK; k++)
-      if (ct_hash_get(&st->h3, e[k][0], e[k][1], 0) == CT_NONE && ct_push2(ctx, front, e[k][1], e[k][0]))
+      if (ct_hash_get(&st->sc.h3, e[k][0], e[k][1], 0) == CT_NONE && ct_push2(ctx, front, e[k][1], e[k][0]))
         res = FR_ERROR;
     if (m.n / 3 > limit) res = FR_FAIL;
   }
@@ -128,18 +107,18 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
       for (int c = 0; c < 3; c++) {
         uint32_t a = m.a[k + (size_t)c], b = m.a[k + (size_t)(c + 1) % 3];
         fr_vset(st, a);
-        if (ct_hash_get(&st->h2, b, a, 0) == CT_NONE) {
+        if (ct_hash_get(&st->sc.h2, b, a, 0) == CT_NONE) {
           nb++;
-          if (ct_hash_get(&st->h3, a, b, 0) == CT_NONE) res = FR_FAIL;
+          if (ct_hash_get(&st->sc.h3, a, b, 0) == CT_NONE) res = FR_FAIL;
         }
       }
-    if (nb != st->bnd.n / 2) res = FR_FAIL;
-    for (size_t k = 0; res == FR_OK && k < st->rverts.n; k++)
-      if (!fr_vis(st, st->rverts.a[k])) res = FR_FAIL;
+    if (nb != st->rg.bnd.n / 2) res = FR_FAIL;
+    for (size_t k = 0; res == FR_OK && k < st->rg.rverts.n; k++)
+      if (!fr_vis(st, st->rg.rverts.a[k])) res = FR_FAIL;
   }
   if (res == FR_OK) {
-    st->n_replaced_tri += st->reg.n;
-    for (size_t k = 0; k < st->reg.n; k++) ct_surf_kill(st->c, st->reg.a[k]);
+    st->n.replaced_tri += st->rg.reg.n;
+    for (size_t k = 0; k < st->rg.reg.n; k++) ct_surf_kill(st->c, st->rg.reg.a[k]);
     for (size_t k = 0; res == FR_OK && k < m.n; k += 3) {
       uint32_t id;
       if (fr_surf_add(st, f, m.a[k], m.a[k + 1], m.a[k + 2], &id)) res = FR_ERROR;
@@ -151,10 +130,10 @@ static fr_res attempt(fr_state *st, int lower, int *ambiguous) {
 }
 
 fr_res fr_remesh_region(fr_state *st) {
-  st->n_region_remesh++;
+  st->n.region_remesh++;
   int amb = 0;
   fr_res res = attempt(st, 0, &amb);
   if (res == FR_FAIL && amb) res = attempt(st, 1, &amb);
-  if (res == FR_OK) st->n_region_remesh_ok++;
+  if (res == FR_OK) st->n.region_remesh_ok++;
   return res;
 }

@@ -1,16 +1,17 @@
-/* fr_segs.c -- subsegments during facet recovery (the ct's store): their splits (the encroachment rule of REFINEREGION and the
- * re-recovery of subsegments a Steiner point destroyed), and the check for
- * subsegments lost by an insertion.
+/* fr_segs.c -- subsegments during facet recovery (the ct's store): their
+ * splits (the encroachment rule of REFINEREGION and the re-recovery of
+ * subsegments a Steiner point destroyed), and the check for subsegments lost
+ * by an insertion.
  *
  * Split points follow phase 2's rules (segrec.c): from a reference point V
  * (the point that encroaches the subsegment, or the vertex that sees a
  * missing one under the largest angle), the orthogonal projection of V, or
  * the point at V's distance from an acute nearer end (sphere rule); the
- * midpoint when that lands too close to the far end. Midpoints alone
- * cascade on stacked near-parallel segments (thin slabs, jittered): a
- * midpoint on one segment encroaches the neighbouring one, whose midpoint is
- * off by the jitter and encroaches the first one's halves, and so on down to
- * subsegments of length about spacing^2 / jitter. A projection leaves V
+ * split parameter of fr_split_param when that lands too close to the far
+ * end. Midpoints alone cascade on stacked near-parallel segments: a midpoint
+ * on one segment encroaches the neighbouring one, whose midpoint is off by
+ * their offset and encroaches the first one's halves, and so on down to
+ * subsegments of length about spacing^2 / offset. A projection leaves V
  * outside the diametral balls of both halves (right angle at the split
  * point) and lines the Steiner points of neighbouring segments up. */
 #include "fr_internal.h"
@@ -23,6 +24,13 @@
 #define FR_SEG_TOO_CLOSE 0.2
 /* ... nor closer than this fraction to its near end (rounding). */
 #define FR_SEG_MIN_T 1e-9
+
+void fr_split_point_of(const fr_state *st, uint32_t a, uint32_t b, double p[3]) {
+  uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
+  const double *A = dt_point(st->T, lo), *B = dt_point(st->T, hi);
+  double t = fr_split_param(a, b);
+  for (int k = 0; k < 3; k++) p[k] = A[k] + t * (B[k] - A[k]);
+}
 
 static int same3(const double *p, const double *q) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; }
 
@@ -60,29 +68,19 @@ static void split_point(fr_state *st, uint32_t a, uint32_t b, const double *V, d
     /* FR_SEG_MIN_T: below it the point's rounding (relative 1e-16 of the
      * coordinates) is no longer small against its distance to the end */
     if (!(t >= FR_SEG_MIN_T) || t > 1 - FR_SEG_TOO_CLOSE) t = 0.5, rule = 2;
-    /* st->split_near_mid: near the near end too. A V on a neighbouring
-     * level of stacked thin layers, beside the end by the jitter, sits
-     * inside the ball and projects a jitter's length from that end: the
-     * piece is far shorter than the level spacing and the facets on both
-     * sides of the segment refine around it without end (jittered
-     * slab_stack_10_thin); the midpoint halves towards V instead, until V
-     * no longer encroaches. */
-    else if (st->split_near_mid && t < FR_SEG_TOO_CLOSE) t = 0.5, rule = 2, st->n_split_near_mid++;
     for (int k = 0; k < 3; k++) p[k] = E0[k] + t * (F0[k] - E0[k]);
     if (rule != 2 && (same3(p, A) || same3(p, B))) rule = 2;
   }
-  if (rule == 2)
-    for (int k = 0; k < 3; k++) p[k] = A[k] + st->split_t * (B[k] - A[k]);
-  if (rule == 0) st->n_split_proj++;
-  else if (rule == 1) st->n_split_sphere++;
-  else st->n_split_mid++;
+  if (rule == 2) fr_split_point_of(st, a, b, p);
+  if (rule == 0) st->n.split_proj++;
+  else if (rule == 1) st->n.split_sphere++;
+  else st->n.split_mid++;
 }
 
 /* Would p, splitting subsegment a-b, turn over a subface at a-b in one of
  * segment sg's facets? Its rounding can: three consecutive points of a
  * segment, bent by their own rounding, make a subface whose height is a few
- * ulps (jittered stacked slabs), and p, off the line by its rounding too,
- * falls outside it. */
+ * ulps, and p, off the line by its rounding too, falls outside it. */
 static int split_folds(const fr_state *st, uint32_t sg, uint32_t a, uint32_t b, const double p[3]) {
   const plc_prep *pp = st->pp;
   for (uint32_t k = pp->seg_fct_start[sg]; k < pp->seg_fct_start[sg + 1]; k++) {
@@ -108,7 +106,7 @@ cdt3_status fr_split_subseg(fr_state *st, uint32_t i, const double *ref, uint32_
   static const double alt[] = {0.5, 0.45, 0.55, 0.4, 0.6, 0.35, 0.65, 0.3, 0.7};
   for (size_t k = 0; k < sizeof alt / sizeof alt[0] && split_folds(st, sg, a, b, p); k++) {
     for (int d = 0; d < 3; d++) p[d] = A[d] + alt[k] * (B[d] - A[d]);
-    st->n_split_unfold++;
+    st->n.split_unfold++;
   }
   if (same3(p, A) || same3(p, B)) {
     char nm[400];
@@ -135,9 +133,13 @@ cdt3_status fr_split_subseg(fr_state *st, uint32_t i, const double *ref, uint32_
   uint32_t q = CT_NONE;
   if (!r) r = fr_insert_point(st, p, st->T->vtet[a], CDT3_POINT_SEGMENT, sg, &q);
   if (!r) {
-    st->n_steiner_segment++;
+    st->n.steiner_segment++;
     ct_seg_kill(G, i);
-    if (!(r = ct_seg_add(st->ctx, G, a, q, sg, NULL))) r = ct_seg_add(st->ctx, G, q, b, sg, NULL);
+    uint32_t h[2];
+    if (!(r = ct_seg_add(st->ctx, G, a, q, sg, &h[0]))) r = ct_seg_add(st->ctx, G, q, b, sg, &h[1]);
+    /* a half whose far end is no neighbour of q (i was missing) is missing */
+    for (int k = 0; !r && k < 2; k++)
+      if (!ct_has_edge(st->c, k ? q : a, k ? b : q)) r = ct_push(st->ctx, &st->missing, h[k]);
   }
   for (uint32_t k = 0; !r && k < nf; k++) r = fr_surf_fill(st, pp->seg_fct[k0 + k], &K[k], ks[k], q, a, b);
   for (uint32_t k = 0; K && k < nf; k++) ct_vec_free(st->ctx, &K[k]);
@@ -155,17 +157,17 @@ cdt3_status fr_check_lost(fr_state *st, uint32_t q) {
   if (r) return r;
   /* The neighbours of q: a subsegment destroyed by the insertion had both
    * ends on the cavity's boundary, so both are neighbours of q now. */
-  uint32_t n = dt_vertex_star(T, q, st->tmp.a, (uint32_t)st->tmp.cap);
-  if (n > st->tmp.cap) {
-    if (core_grow(st->ctx, (void **)&st->tmp.a, &st->tmp.cap, n, sizeof(uint32_t))) return CDT3_ELIMIT;
-    n = dt_vertex_star(T, q, st->tmp.a, (uint32_t)st->tmp.cap);
+  uint32_t n = dt_vertex_star(T, q, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
+  if (n > st->sc.tmp.cap) {
+    if (core_grow(st->ctx, (void **)&st->sc.tmp.a, &st->sc.tmp.cap, n, sizeof(uint32_t))) return CDT3_ELIMIT;
+    n = dt_vertex_star(T, q, st->sc.tmp.a, (uint32_t)st->sc.tmp.cap);
   }
   fr_vnew(st);
-  ct_vec *nb = &st->tmp2;
+  ct_vec *nb = &st->sc.tmp2;
   nb->n = 0;
   for (uint32_t k = 0; k < n; k++)
     for (int c = 0; c < 4; c++) {
-      uint32_t x = T->vert[4 * (size_t)st->tmp.a[k] + c];
+      uint32_t x = T->vert[4 * (size_t)st->sc.tmp.a[k] + c];
       if (x == DT_INF || x == q || fr_vis(st, x)) continue;
       fr_vset(st, x);
       if ((r = ct_push(st->ctx, nb, x))) return r;
@@ -213,10 +215,10 @@ static int tet_meets(const dt_tess *T, const uint32_t *t, uint32_t a, uint32_t b
 
 /* The reference point of missing subsegment a-b: among the vertices of the
  * tets that meet the open segment, the one that sees it under the largest
- * angle (ties: the lower id). CT_NONE when no tet is found. Uses st->tmp. */
+ * angle (ties: the lower id). CT_NONE when no tet is found. Uses st->sc.tmp. */
 static cdt3_status ref_vertex(fr_state *st, uint32_t a, uint32_t b, uint32_t *ref) {
   dt_tess *T = st->T;
-  ct_vec *c = &st->tmp;
+  ct_vec *c = &st->sc.tmp;
   *ref = CT_NONE;
   cdt3_status r = fr_fit(st);
   if (r) return r;
@@ -264,7 +266,7 @@ cdt3_status fr_segs_recover(fr_state *st) {
   while (!r && st->missing.n) {
     uint32_t i = st->missing.a[--st->missing.n];
     if ((G->flags[i] & CT_SEG_DEAD) || ct_has_edge(st->c, G->ab[2 * (size_t)i], G->ab[2 * (size_t)i + 1])) continue;
-    st->n_seg_rerecovered++;
+    st->n.seg_rerecovered++;
     uint32_t v;
     double V[3];
     r = ref_vertex(st, G->ab[2 * (size_t)i], G->ab[2 * (size_t)i + 1], &v);

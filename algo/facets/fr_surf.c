@@ -84,17 +84,17 @@ static int face_conflicts(fr_state *st, uint32_t s, const double *p) {
   return 0;
 }
 
-static int in_cav(const fr_state *st, uint32_t s) { return ct_hash_get(&st->hk, s, 0, 0) != CT_NONE; }
+static int in_cav(const fr_state *st, uint32_t s) { return ct_hash_get(&st->sc.hk, s, 0, 0) != CT_NONE; }
 
 cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int nseeds, const double *p,
                            ct_vec *K, int *kseeds) {
   ct_surf *S = &st->c->surf;
   cdt3_ctx *ctx = st->ctx;
   K->n = 0;
-  ct_hash_clear(ctx, &st->hk);
+  ct_hash_clear(ctx, &st->sc.hk);
   for (int k = 0; k < nseeds; k++) {
     if (seeds[k] == CT_NONE || in_cav(st, seeds[k])) continue;
-    if (ct_hash_put(ctx, &st->hk, seeds[k], 0, 0, 1) || ct_push(ctx, K, seeds[k])) return CDT3_ELIMIT;
+    if (ct_hash_put(ctx, &st->sc.hk, seeds[k], 0, 0, 1) || ct_push(ctx, K, seeds[k])) return CDT3_ELIMIT;
   }
   *kseeds = (int)K->n;
   for (size_t k = 0; k < K->n; k++) {
@@ -105,12 +105,15 @@ cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int 
       uint32_t n = ct_hash_get(&S->edge, f, v, u);
       if (n == CT_NONE || in_cav(st, n)) continue;
       if (incircle_pt(st, f, n, p) <= 0 && !((S->fl[n] & CT_S_DONE) && face_conflicts(st, n, p))) continue;
-      if (ct_hash_put(ctx, &st->hk, n, 0, 0, 1) || ct_push(ctx, K, n)) return CDT3_ELIMIT;
+      if (ct_hash_put(ctx, &st->sc.hk, n, 0, 0, 1) || ct_push(ctx, K, n)) return CDT3_ELIMIT;
     }
   }
   cdt3_status r = CDT3_OK;
   for (size_t k = 0; !r && k < K->n; k++)
-    if (S->fl[K->a[k]] & CT_S_DONE) r = fr_surf_unrecover(st, K->a[k]);
+    if (S->fl[K->a[k]] & CT_S_DONE) {
+      r = fr_surf_unrecover(st, K->a[k]);
+      if (!r) r = ct_push(ctx, &st->unmarked, K->a[k]);
+    }
   return r;
 }
 
@@ -128,9 +131,9 @@ cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32
    * triangles whose outer edge does not, until none is left */
   for (int changed = 1; changed;) {
     changed = 0;
-    ct_hash_clear(ctx, &st->hk);
+    ct_hash_clear(ctx, &st->sc.hk);
     for (size_t k = 0; k < K->n; k++)
-      if (ct_hash_put(ctx, &st->hk, K->a[k], 0, 0, 1)) return CDT3_ELIMIT;
+      if (ct_hash_put(ctx, &st->sc.hk, K->a[k], 0, 0, 1)) return CDT3_ELIMIT;
     for (size_t k = 0; k < K->n && !changed; k++) {
       uint32_t t = K->a[k];
       for (int i = 0; i < 3 && !changed; i++) {
@@ -145,7 +148,7 @@ cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32
       }
     }
   }
-  ct_vec *nt = &st->tmp2;
+  ct_vec *nt = &st->sc.tmp2;
   nt->n = 0;
   for (size_t k = 0; k < K->n; k++) {
     uint32_t t = K->a[k];
@@ -198,47 +201,127 @@ static cdt3_status plain_triangle(fr_state *st, uint32_t f) {
   return o > 0 ? fr_surf_add(st, f, v[0], v[1], v[2], NULL) : fr_surf_add(st, f, v[0], v[2], v[1], NULL);
 }
 
-/* Is point P (2D, facet f's projection) in the closed polygon p of the input
- * PLC? Exact: on an edge counts as inside, else the crossing rule. */
-static int in_polygon(const fr_state *st, uint32_t f, uint32_t p, const double P[2]) {
+/* ---- which region triangles of a merged facet are in its members
+ *
+ * The CDT region of a merged facet can include areas that are in none of its
+ * input facets (a ring of coplanar facets around an opening: the merged
+ * polygons enclose the opening and no hole point removes it). Triangles never
+ * straddle the union of the members' regions (merged facets have no hole
+ * points, so a member's region is the union of its polygons' interiors): the
+ * union's boundary edges are subsegments. So the region triangles connected
+ * across edges that are no subsegment are wholly in the union or wholly out,
+ * and one corner decides for all of them: at a corner v that is a vertex of
+ * member polygons, the union near v is the union of those polygons' interior
+ * angles at v (a vertex of a valid PLC lies on no other facet's edge or
+ * interior), so the triangle is in the union when its angle at v lies in one
+ * of them -- exact orientations on input points and the triangle's own. */
+
+/* Orientation of polygon p in facet f's projection: the sign of the corner at
+ * its lowest vertex (lexicographic), which is convex; 0 when degenerate. */
+static int poly_orient(const fr_state *st, uint32_t f, uint32_t p) {
   const cdt3_plc *plc = st->pp->plc;
-  uint32_t n = plc_poly_nverts(plc, p);
   const uint32_t *v = plc_poly_verts(plc, p);
-  int ku = st->c->surf.ku[f], kv = st->c->surf.kv[f], in = 0;
-  for (uint32_t i = 0; i < n; i++) {
-    const double *a3 = plc->xyz + 3 * (size_t)v[i], *b3 = plc->xyz + 3 * (size_t)v[(i + 1) % n];
-    double A[2] = {a3[ku], a3[kv]}, B[2] = {b3[ku], b3[kv]};
-    int o = pred_orient2d(A, B, P);
-    if (o == 0 && P[0] >= (A[0] < B[0] ? A[0] : B[0]) && P[0] <= (A[0] < B[0] ? B[0] : A[0]) &&
-        P[1] >= (A[1] < B[1] ? A[1] : B[1]) && P[1] <= (A[1] < B[1] ? B[1] : A[1]))
-      return 1;
-    if ((A[1] > P[1]) != (B[1] > P[1]) && (B[1] > A[1] ? o > 0 : o < 0)) in = !in;
+  uint32_t n = plc_poly_nverts(plc, p), lo = 0;
+  int ku = st->c->surf.ku[f], kv = st->c->surf.kv[f];
+  for (uint32_t i = 1; i < n; i++) {
+    const double *a = plc->xyz + 3 * (size_t)v[i], *b = plc->xyz + 3 * (size_t)v[lo];
+    if (a[ku] < b[ku] || (a[ku] == b[ku] && a[kv] < b[kv])) lo = i;
   }
-  return in;
+  const uint32_t *rep = st->pp->rep;
+  return ct_orient2d(st->c, f, rep[v[(lo + n - 1) % n]], rep[v[lo]], rep[v[(lo + 1) % n]]);
 }
 
-/* Work-around: the CDT region of a merged facet can include areas that are in
- * none of its input facets (a ring of coplanar facets around an opening: the
- * merged polygons enclose the opening and no hole point removes it). A region
- * triangle is kept when its centroid lies in a polygon of a member input
- * facet (merged facets have no hole points, so a member's region is the union
- * of its polygons' interiors). Triangles never straddle the union's boundary:
- * its edges are constraints. */
-static int in_members(const fr_state *st, uint32_t f, const uint32_t *t) {
+/* Direction v -> d in the closed angle from ray v -> a counterclockwise to
+ * ray v -> b (facet f's projection). */
+static int in_angle(const fr_state *st, uint32_t f, uint32_t v, uint32_t a, uint32_t b, uint32_t d) {
+  int oab = ct_orient2d(st->c, f, v, a, b), oa = ct_orient2d(st->c, f, v, a, d), ob = ct_orient2d(st->c, f, v, b, d);
+  if (oab > 0) return oa >= 0 && ob <= 0;
+  if (oab < 0) return !(ob > 0 && oa < 0);
+  return oa >= 0; /* a straight angle: the half-plane left of v -> a */
+}
+
+/* The triangle (v, x, y), counterclockwise, has its angle at v inside the
+ * interior angle of polygon p (orientation o) at its vertex v, between its
+ * neighbours pv (before v) and nx (after v). */
+static int corner_inside(const fr_state *st, uint32_t f, int o, uint32_t pv, uint32_t v, uint32_t nx, uint32_t x,
+                         uint32_t y) {
+  uint32_t a = o > 0 ? nx : pv, b = o > 0 ? pv : nx; /* the interior runs from a to b counterclockwise */
+  if (!in_angle(st, f, v, a, b, x) || !in_angle(st, f, v, a, b, y)) return 0;
+  /* the triangle's angle does not straddle the rays (they are subsegments):
+   * it is inside unless it is the complement of a reflex angle, x on b's ray
+   * and y on a's */
+  int xb = ct_orient2d(st->c, f, v, b, x) == 0 && ct_orient2d(st->c, f, v, a, x) != 0;
+  int ya = ct_orient2d(st->c, f, v, a, y) == 0 && ct_orient2d(st->c, f, v, b, y) != 0;
+  return !(xb && ya);
+}
+
+/* keep[k] = 1 for the n region triangles tri of merged facet f that lie in
+ * its members' regions (see above). Linear in the facet's size. */
+static cdt3_status member_filter(fr_state *st, uint32_t f, const uint32_t *tri, size_t n, uint8_t *keep) {
+  cdt3_ctx *ctx = st->ctx;
   const plc_prep *pp = st->pp;
   const cdt3_plc *plc = pp->plc;
-  int ku = st->c->surf.ku[f], kv = st->c->surf.kv[f];
-  double P[2] = {0, 0};
-  for (int k = 0; k < 3; k++) { /* Steiner points of phase 2 are only in T */
-    const double *x = dt_point(st->T, t[k]);
-    P[0] += x[ku] / 3, P[1] += x[kv] / 3;
-  }
-  for (uint32_t k = pp->fct_in_start[f]; k < pp->fct_in_start[f + 1]; k++) {
+  cdt3_status r = CDT3_OK;
+  /* member polygon corners at each vertex: (polygon, position) chained per vertex */
+  ct_vec ent = {0}, nxt = {0};
+  ct_hash *head = &st->sc.h1, *edge = &st->sc.h2;
+  ct_hash_clear(ctx, head);
+  ct_hash_clear(ctx, edge);
+  ct_hash_clear(ctx, &st->sc.h3); /* polygon -> orientation + 1 */
+  for (uint32_t k = pp->fct_in_start[f]; !r && k < pp->fct_in_start[f + 1]; k++) {
     uint32_t g = pp->fct_in[k];
-    for (uint32_t p = plc->facet_poly[g]; p < plc->facet_poly[g + 1]; p++)
-      if (plc_poly_nverts(plc, p) >= 3 && in_polygon(st, f, p, P)) return 1;
+    for (uint32_t p = plc->facet_poly[g]; !r && p < plc->facet_poly[g + 1]; p++) {
+      uint32_t m = plc_poly_nverts(plc, p);
+      if (m < 3) continue;
+      for (uint32_t i = 0; !r && i < m; i++) {
+        uint32_t v = pp->rep[plc_poly_verts(plc, p)[i]], h = ct_hash_get(head, v, 0, 0);
+        uint32_t e = (uint32_t)(ent.n / 2);
+        r = ct_push2(ctx, &ent, p, i);
+        if (!r) r = ct_push(ctx, &nxt, h);
+        if (!r) r = ct_hash_put(ctx, head, v, 0, 0, e);
+      }
+    }
   }
-  return 0;
+  /* triangles by directed edge, then components across non-subsegment edges */
+  for (size_t k = 0; !r && k < n; k++) {
+    keep[k] = 2; /* undecided */
+    for (int i = 0; !r && i < 3; i++) r = ct_hash_put(ctx, edge, tri[3 * k + i], tri[3 * k + (i + 1) % 3], 0, (uint32_t)k);
+  }
+  ct_vec comp = {0};
+  for (size_t k0 = 0; !r && k0 < n; k0++) {
+    if (keep[k0] != 2) continue;
+    comp.n = 0;
+    keep[k0] = 3; /* in the component being formed */
+    r = ct_push(ctx, &comp, (uint32_t)k0);
+    int in = -1;
+    for (size_t j = 0; !r && j < comp.n; j++) {
+      const uint32_t *t = tri + 3 * (size_t)comp.a[j];
+      for (int i = 0; !r && i < 3; i++) {
+        uint32_t v = t[i], x = t[(i + 1) % 3], y = t[(i + 2) % 3];
+        for (uint32_t e = in < 0 ? ct_hash_get(head, v, 0, 0) : CT_NONE; e != CT_NONE && in < 0; e = nxt.a[e]) {
+          uint32_t p = ent.a[2 * (size_t)e], pos = ent.a[2 * (size_t)e + 1], m = plc_poly_nverts(plc, p);
+          const uint32_t *pv = plc_poly_verts(plc, p);
+          uint32_t oc = ct_hash_get(&st->sc.h3, p, 0, 0);
+          if (oc == CT_NONE && (r = ct_hash_put(ctx, &st->sc.h3, p, 0, 0, oc = (uint32_t)(poly_orient(st, f, p) + 1))))
+            break;
+          int o = (int)oc - 1;
+          if (o && corner_inside(st, f, o, pp->rep[pv[(pos + m - 1) % m]], v, pp->rep[pv[(pos + 1) % m]], x, y))
+            in = 1;
+        }
+        if (ct_seg_find(&st->c->segs, v, x) != CT_NONE) continue;
+        uint32_t u = ct_hash_get(edge, x, v, 0);
+        if (u == CT_NONE || keep[u] != 2) continue;
+        keep[u] = 3;
+        r = ct_push(ctx, &comp, u);
+      }
+    }
+    if (in < 0) in = 0; /* no corner at a member vertex decided: out */
+    for (size_t j = 0; j < comp.n; j++) keep[comp.a[j]] = (uint8_t)in;
+  }
+  ct_vec_free(ctx, &comp);
+  ct_vec_free(ctx, &ent);
+  ct_vec_free(ctx, &nxt);
+  return r;
 }
 
 cdt3_status fr_surf_init(fr_state *st) {
@@ -246,7 +329,8 @@ cdt3_status fr_surf_init(fr_state *st) {
   const fct_set *fs = st->c->fs;
   uint32_t nf = fs->n;
   uint32_t *tri = NULL;
-  size_t cap = 0;
+  uint8_t *keep = NULL;
+  size_t cap = 0, capk = 0;
   cdt3_status r = CDT3_OK;
   for (uint32_t f = 0; !r && f < nf; f++) {
     const fct_cdt *c = fs->cdt[f];
@@ -260,15 +344,23 @@ cdt3_status fr_surf_init(fr_state *st) {
     size_t n = 0;
     if (!r) r = fct_cdt_region(c, &tri, &n, &cap);
     int merged = st->pp->fct_in_start[f + 1] - st->pp->fct_in_start[f] > 1;
+    if (!r && merged && n > capk) {
+      core_free(ctx, keep);
+      capk = n;
+      keep = core_malloc(ctx, capk);
+      if (!keep) r = CDT3_ENOMEM;
+    }
+    if (!r && merged) r = member_filter(st, f, tri, n, keep);
     for (size_t k = 0; !r && k < n; k++) {
-      if (merged && !in_members(st, f, tri + 3 * k)) {
-        st->n_merge_dropped++;
+      if (merged && !keep[k]) {
+        st->n.merge_dropped++;
         continue;
       }
       r = fr_surf_add(st, f, tri[3 * k], tri[3 * k + 1], tri[3 * k + 2], NULL);
     }
   }
   core_free(ctx, tri);
+  core_free(ctx, keep);
   /* the CDTs only seed the subfaces */
   fct_set_free(st->c->fs);
   st->c->fs = NULL;

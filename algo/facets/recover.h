@@ -9,9 +9,17 @@
  * every subsegment is an edge. Phase 3 edits the ct in place: after
  * fr_recover returns CDT3_OK every live subface is a face of T with its
  * constraint bit set, every live subsegment is an edge of T, and every
- * face of T that is not a subface was left locally Delaunay by the steps that
- * made it (REMESHCAVITY fills halves with Delaunay tetrahedralizations,
- * REFINEREGION inserts by Bowyer-Watson blocked at subfaces).
+ * face of T that is not a subface is locally Delaunay. That holds after every
+ * step, not only at the end, by construction: REMESHCAVITY fills each half
+ * of its cavity with the Delaunay tetrahedralization of the half's vertices
+ * and grows the cavity until every face of its boundary is locally Delaunay
+ * with the tet outside; a Steiner point goes in by a Bowyer-Watson cavity
+ * bounded by the recovered subfaces it does not wrap around (those it wraps
+ * are queued again), filled with the Delaunay tetrahedralization of its
+ * vertices and grown the same way. Nothing is repaired afterwards and nothing
+ * is retried from the input: a region that cannot be recovered as it is
+ * escalates within the run (grown region, grown cavity, then refinement)
+ * until a per-run Steiner bound ends it with an error naming the facet.
  * The subface triangulation of a facet may differ from its 2D CDT afterwards
  * (REMESHREGION and REMESHCAVITY keep what the tetrahedralization has).
  */
@@ -20,25 +28,15 @@
 
 #include "ct.h"
 
-/* The later routes' split point (pipeline.c): where an edge no rule steers is
- * split instead of its midpoint. */
-#define FR_SPLIT_OFF_CENTRE 0.4
-
 /* What phase 3 may do. */
 typedef struct fr_policy {
   uint64_t max_steiner; /* --max-steiner on the total of phases 2 and 3 (0: none) */
-  uint64_t bound;       /* internal bound on phase-3 Steiner points (0: the default) */
-  int refine_proj;      /* REFINEREGION splits a missing edge at the projection of a
-                           crossing vertex instead of its midpoint */
-  int split_near_mid;   /* a subsegment split point closer than FR_SEG_TOO_CLOSE of
-                           the subsegment to its near end falls back to the midpoint */
-  int seg_rules;        /* REMESHCAVITY's rules at the region's boundary segments
-                           (fr_queue.c, fr_cavity.c) */
-  double split_t;       /* where an edge no rule steers is split (0: 0.5) */
+  uint64_t bound;       /* bound on phase-3 Steiner points (0: the default, see fr_recover) */
 } fr_policy;
 
-/* FACETRECOVERY on c (see the file comment). CDT3_ELIMIT naming the facet
- * beyond max_steiner or the internal bound; CDT3_EFAIL naming the facet when
+/* FACETRECOVERY on c (see the file comment). The default bound is five
+ * Steiner points per point and subface, at least 2000. CDT3_ELIMIT naming the
+ * facet beyond max_steiner or the bound; CDT3_ENOMEM out of memory; CDT3_EFAIL naming the facet when
  * a facet cannot be recovered. Reports the facets.* events whatever the
  * outcome. pol may be NULL (defaults). */
 cdt3_status fr_recover(ct *c, const fr_policy *pol);

@@ -62,22 +62,6 @@ static cdt3_status points_only(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_op
   return status;
 }
 
-/* A route (cdt3_tetrahedralize): the rules one run of plc_path uses, as bits;
- * 0 is the first route. */
-enum {
-  ROUTE_REFINE_PROJ = 1, /* REFINEREGION at vertex projections (fr_state.refine_proj) */
-  ROUTE_SEG_RULES = 2,   /* subsegment splits at the midpoint near either end
-                            (fr_state.split_near_mid) with REMESHCAVITY's rules
-                            at region boundary segments (fr_state.seg_rules) */
-  ROUTE_OFF_CENTRE = 4,  /* edges split at FR_SPLIT_OFF_CENTRE instead of
-                            their midpoints (fr_state.split_t) */
-  ROUTE_PHASE2_MID = 8   /* phase 2's near-end midpoint rule (seg_state.near_mid),
-                            with ROUTE_LAST_BOUND on either phase's Steiner points */
-};
-/* The last route's internal bound on Steiner points, in phase 2 and in phase
- * 3 each. */
-#define ROUTE_LAST_BOUND 2000
-
 /* Steiner points of c by kind into st (for runs that end before the output
  * mesh counts them). */
 static void count_steiner(const ct *c, cdt3_stats *st) {
@@ -90,23 +74,13 @@ static void count_steiner(const ct *c, cdt3_stats *st) {
 }
 
 /* Phase 3 (facet recovery), carving and the output mesh, on the phase-2
- * result in c, by route's rules (ROUTE_*). Times and Steiner counts go to st;
- * *p3fail = 1 when facet recovery failed or left faces that are not locally
- * Delaunay. */
+ * result in c. Times and Steiner counts go to st. */
 static cdt3_status facets_and_carve(cdt3_ctx *ctx, ct *c, const cdt3_options *opt, cdt3_mesh **out,
-                                    cdt3_stats *st, int route, int *p3fail) {
+                                    cdt3_stats *st) {
   double t3 = core_now();
-  fr_policy pol;
-  memset(&pol, 0, sizeof pol);
-  pol.max_steiner = opt->max_steiner;
-  pol.refine_proj = (route & ROUTE_REFINE_PROJ) != 0;
-  pol.split_near_mid = (route & ROUTE_SEG_RULES) != 0;
-  pol.seg_rules = (route & ROUTE_SEG_RULES) != 0;
-  if (route & ROUTE_OFF_CENTRE) pol.split_t = FR_SPLIT_OFF_CENTRE;
-  if (route & ROUTE_PHASE2_MID) pol.bound = ROUTE_LAST_BOUND;
+  fr_policy pol = {opt->max_steiner, 0};
   cdt3_status status = core_phase(ctx, "facets");
   if (!status) status = fr_recover(c, &pol);
-  *p3fail = status != CDT3_OK && status != CDT3_ECANCEL;
   st->time_facets = core_now() - t3;
   count_steiner(c, st);
   if (!status) status = core_phase(ctx, "carve");
@@ -114,9 +88,6 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, ct *c, const cdt3_options *op
     double t4 = core_now();
     cv_result cv;
     status = cv_carve(c, opt, &cv);
-    /* carving's guard: faces facet recovery left not locally Delaunay
-     * (carve.non_delaunay_faces) are a phase-3 outcome too */
-    if (status == CDT3_EFAIL && core_event_get(ctx, "carve.non_delaunay_faces")) *p3fail = 1;
     if (!status) {
       status = cv_output(c, &cv, out, st);
       cv_result_free(ctx, &cv);
@@ -146,15 +117,12 @@ static cdt3_status check_merged_unused(cdt3_ctx *ctx, const plc_prep *pp, const 
  * merging, facet CDTs), phase 1, phase 2 (segment recovery), then phase 3,
  * carving and the output (facets_and_carve). */
 static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt,
-                            cdt3_mesh **out, cdt3_stats *st, int route, int *p3fail) {
+                            cdt3_mesh **out, cdt3_stats *st) {
   plc_prep *pp = NULL;
   fct_set *fs = NULL;
   ct c;
   memset(&c, 0, sizeof c);
   *out = NULL;
-  /* a later route repeats preparation and phases 1-2 exactly: their warnings
-   * were printed by the first route */
-  ctx->mute_warnings = route > 0;
   cdt3_status status = core_phase(ctx, "prepare");
   if (!status) status = fct_prepare(ctx, plc, opt, &pp, &fs);
   if (pp) st->facets_merged = pp->nfacets + pp->nline_facets; /* line facets stay (as segments) */
@@ -175,15 +143,13 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   if (!status) status = core_phase(ctx, "segments");
   if (!status) {
     double t2 = core_now();
-    seg_policy sp = {opt->max_steiner, 0, 0};
-    if (route & ROUTE_PHASE2_MID) sp.near_mid = 1, sp.bound = ROUTE_LAST_BOUND;
+    seg_policy sp = {opt->max_steiner};
     status = seg_recover(&c, &sp);
     st->time_segments = core_now() - t2;
     count_steiner(&c, st);
   }
   if (!status) status = fct_set_complete(c.fs); /* phase 3 reads every facet's CDT */
-  ctx->mute_warnings = 0;
-  if (!status) status = facets_and_carve(ctx, &c, opt, out, st, route, p3fail);
+  if (!status) status = facets_and_carve(ctx, &c, opt, out, st);
 #if CDT3_CHECKS
   if (!status && pp->ndup && (status = check_merged_unused(ctx, pp, *out))) {
     cdt3_mesh_free(*out);
@@ -235,78 +201,12 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
   }
   warn_region_volumes(ctx, plc);
   cdt3_status status;
-  int p3fail = 0;
   if (plc->nfacets == 0 && plc->nsegments == 0)
     status = points_only(ctx, plc, opt, out, st);
   else if (opt->algo == CDT3_ALGO_CLASSIC)
     status = cl_tetrahedralize(ctx, plc, opt, out, st); /* the TetGen 1.4.2 baseline */
-  else {
-    status = plc_path(ctx, plc, opt, out, st, 0, &p3fail);
-    /* Facet recovery failed (its internal bound, a step it cannot take, or
-     * faces left not locally Delaunay):
-     * once more from the input with REFINEREGION's other split point (the
-     * projection of the crossing vertex, fr_refine.c). Jittered stacked thin
-     * slabs show that neither point is better everywhere: the two routes
-     * fail on different inputs. The first run's state is gone, so the second
-     * starts from the input; everything is deterministic, so it repeats
-     * phases 1 and 2 exactly. The first route stays the default: inputs it
-     * meshes keep their meshes. Not under --max-steiner: a user bound would
-     * stop the second run as well.
-     * When both fail, the third and fourth routes repeat the first two with
-     * phase 3's subsegment splits falling back to the midpoint near the near
-     * end too (fr_segs.c): on the same slabs, the projection of a vertex of
-     * the neighbouring level left pieces a jitter long that the facets
-     * refine around without end. These two routes also treat a region's
-     * boundary segment that its cavity misses (fr_state.seg_rules): a
-     * region whose cavity wraps around the segment waits for the other
-     * facets' missing subfaces there (fr_queue.c), and a cavity that no tet
-     * around it touches grows by the tets on the region's side
-     * (fr_cavity.c); on the same slabs a Steiner point does not remove
-     * either cause. Inputs the first two routes mesh keep their meshes.
-     * When all four fail, the fifth to eighth repeat them with the edges
-     * that no rule steers split at FR_SPLIT_OFF_CENTRE of the way instead
-     * of their midpoints (recover.h): on the slabs the midpoints made
-     * cocircular quadrilaterals that those routes could not get past.
-     * The last route is the sixth with phase 2's split points falling back
-     * to the midpoint near the near end too (seg_state.near_mid): on the
-     * slabs its projections left pieces a jitter long at a corner. That
-     * costs many phase-2 points where it does not help, so this route has
-     * an internal bound of ROUTE_LAST_BOUND Steiner points per phase: a
-     * last try that ends in seconds. When it fails too, the eighth route's
-     * error is the one reported (its own, often that bound, says less about
-     * the input); the stats are the last route's. */
-    enum { P = ROUTE_REFINE_PROJ, S = ROUTE_SEG_RULES, O = ROUTE_OFF_CENTRE };
-    static const int routes[] = {P, S, S | P, O, O | P, O | S, O | S | P, O | P | ROUTE_PHASE2_MID};
-    char prev_err[CORE_ERRLEN];
-    for (int k = 0; k < (int)(sizeof routes / sizeof routes[0]) && status && p3fail && !*out &&
-                    opt->max_steiner == 0 && !ctx->oom && (status == CDT3_EFAIL || status == CDT3_ELIMIT);
-         k++) {
-      int route = routes[k], last = (route & ROUTE_PHASE2_MID) != 0;
-      char off[160] = "", mid2[200] = "";
-      if (route & O) snprintf(off, sizeof off, ", edges split at %g instead of their midpoints", FR_SPLIT_OFF_CENTRE);
-      if (last)
-        snprintf(mid2, sizeof mid2,
-                 ", segment recovery's splits at midpoints near either end (at most %d Steiner points in each phase)",
-                 ROUTE_LAST_BOUND);
-      core_log(ctx, 1, "facet recovery failed (%s); again with %s%s%s%s", ctx->err,
-               route & P ? "REFINEREGION at vertex projections" : "REFINEREGION at midpoints",
-               route & S ? ", subsegment splits at midpoints near either end, cavity rules at region boundary segments"
-                         : "",
-               off, mid2);
-      core_events_clear(ctx);
-      memset(st, 0, sizeof *st);
-      st->points_in = plc->npoints;
-      st->facets_in = st->facets_merged = plc->nfacets;
-      cdt3_status before = status;
-      if (last) memcpy(prev_err, ctx->err, sizeof prev_err);
-      status = plc_path(ctx, plc, opt, out, st, route, &p3fail);
-      core_event_set(ctx, "facets.route", (uint64_t)k + 2); /* 2-9; absent: the first */
-      if (status && last) {
-        status = before;
-        memcpy(ctx->err, prev_err, sizeof prev_err);
-      }
-    }
-  }
+  else
+    status = plc_path(ctx, plc, opt, out, st);
   if (!status) status = core_phase(ctx, NULL); /* the last phase's line */
   if (ctx->cancelled) { /* whatever a phase made of it: cancelled, no mesh */
     cdt3_mesh_free(*out);

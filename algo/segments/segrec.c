@@ -138,7 +138,7 @@ cdt3_status seg_state_init(seg_state *st, ct *c, const seg_policy *pol) {
   st->pp = pp;
   st->dt = &c->T;
   st->sub = &c->segs;
-  if (pol) st->max_steiner = pol->max_steiner, st->bound = pol->bound, st->near_mid = pol->near_mid;
+  if (pol) st->max_steiner = pol->max_steiner;
   core_rng_seed(&st->rng, c->seed ^ 0x5e6d5e6d5e6dull);
   cdt3_status s = find_acute(st);
   /* The initial queue: shortest segments first (they need the fewest
@@ -594,13 +594,6 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
                       "%s: segment recovery needs more than %llu Steiner points (--max-steiner)",
                       plc_where(st->pp->plc, 0, w, sizeof w), (unsigned long long)st->max_steiner);
   }
-  if (st->bound && st->nsteiner >= st->bound) {
-    char w[300];
-    return core_error(st->ctx, CDT3_ELIMIT,
-                      "%s: segment recovery stopped after %llu Steiner points (internal bound of the last "
-                      "route)",
-                      plc_where(st->pp->plc, 0, w, sizeof w), (unsigned long long)st->nsteiner);
-  }
   uint32_t q;
   cdt3_status s = segdt_insert(d, p, hint, &q);
   if (s) return s;
@@ -732,15 +725,6 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
     rule = SEG_RULE_PROJECTION;
   }
   if (!(t > 0) || t > 1 - SEG_TOO_CLOSE) t = 0.5, rule = SEG_RULE_MIDPOINT;
-  /* st->near_mid: the projection of a vertex of a neighbouring level of
-   * stacked thin layers, beside the end by the jitter, leaves a piece a
-   * jitter long at the end, and the facets at that corner can then keep a
-   * face no flip repairs (jittered slab_stack_10_thin, 1e-6 seed 45). The
-   * midpoint halves towards the vertex until it no longer encroaches: more
-   * points (about 900 there), no such piece. Phase 3 has the same rule
-   * (fr_segs.c). */
-  else if (st->near_mid && rule == SEG_RULE_PROJECTION && t < SEG_TOO_CLOSE)
-    t = 0.5, rule = SEG_RULE_MIDPOINT, st->n_near_mid++;
   /* Candidates: the rule's point first, then the midpoint and the
    * projection of ref (when it keeps SEG_TOO_CLOSE off both ends), then
    * points of the middle of the subsegment, nearest the midpoint first. */
@@ -822,7 +806,6 @@ cdt3_status seg_run(seg_state *st) {
   core_event_set(ctx, "segments.steiner_sphere", st->rule[SEG_RULE_SPHERE]);
   core_event_set(ctx, "segments.steiner_projection", st->rule[SEG_RULE_PROJECTION]);
   core_event_set(ctx, "segments.steiner_midpoint", st->rule[SEG_RULE_MIDPOINT]);
-  if (st->near_mid) core_event_set(ctx, "segments.split_near_end_midpoint", st->n_near_mid);
   core_event_set(ctx, "segments.steiner_shifted", st->rule[SEG_RULE_SHIFTED]);
   core_event_set(ctx, "segments.rechecked", st->rechecked);
   core_event_set(ctx, "segments.split_alternative", st->alternative);

@@ -32,10 +32,6 @@ enum { SEG_RULE_SPHERE, SEG_RULE_PROJECTION, SEG_RULE_MIDPOINT, SEG_RULE_SHIFTED
 /* What phase 2 may do. */
 typedef struct seg_policy {
   uint64_t max_steiner; /* --max-steiner on this phase's points (0: none) */
-  uint64_t bound;       /* internal bound on Steiner points (0: none) */
-  int near_mid;         /* a projection split point closer than SEG_TOO_CLOSE of
-                           the subsegment to its near end falls back to the
-                           midpoint too (as at the far end), see segrec.c */
 } seg_policy;
 
 /* Phase 2's working state (for callers that drive the splits themselves, as
@@ -51,9 +47,6 @@ typedef struct seg_state {
   uint32_t *stack;  /* subsegments to (re)check */
   size_t nstack, cap_stack;
   uint64_t max_steiner;
-  uint64_t bound;
-  int near_mid;
-  uint64_t n_near_mid; /* splits near_mid moved to the midpoint */
   uint64_t nsteiner;            /* Steiner points inserted on segments */
   uint64_t rule[SEG_NRULES];
   uint64_t missing_initially;   /* subsegments not edges of D0 */

@@ -6,6 +6,8 @@ src=${CDT3_SRC:-$(pwd)}
 bin=${CDT3_BIN:-build/bin}
 d=$src/algo/facets/tests/fuzz
 [ -x "$bin/cdt3" ] || { echo "FAIL: $bin/cdt3 not built"; exit 1; }
+# without the verifier nothing here can be certified: skip, never pass
+[ -x "$bin/cdt3-verify" ] || { echo "SKIP: $bin/cdt3-verify not built"; exit 77; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
@@ -24,10 +26,9 @@ run() {
   msg=$(tail -1 "$tmp/$name.err")
 }
 
-# certified NAME: 0 when cdt3-verify certifies the output (skips, 0, without a
-# verifier); VOPTS: verifier options matching the run's merge options
+# certified NAME: 0 when cdt3-verify certifies the output; VOPTS: verifier
+# options matching the run's merge options
 certified() {
-  [ -x "$bin/cdt3-verify" ] || return 0
   local hull=()
   [ "$(event "$tmp/$1.json" carve.no_volume)" = 1 ] && hull=(--hull)
   # shellcheck disable=SC2086 # VOPTS: verifier options of the run's merge rules, word-split

@@ -48,7 +48,7 @@ static cdt3_status run(const cdt3_plc *plc, const cdt3_options *opt, const char 
   if (!s) s = ct_init(&ct0, pp, fs, opt->seed); /* owns fs */
   if (!s) fs = ct0.fs;
   if (!s) s = ct_delaunay(&ct0, NULL, 1);
-  seg_policy pol = {opt->max_steiner, 0, 0};
+  seg_policy pol = {opt->max_steiner};
   if (!s) s = seg_state_init(&st, &ct0, &pol);
   uint64_t missing_d0 = 0;
   for (uint32_t k = 0; !s && k < pp->nsegs; k++) {
