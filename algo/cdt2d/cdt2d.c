@@ -153,15 +153,16 @@ uint32_t fct_cdt_local(const fct_cdt *c, uint32_t g) {
   return NONE;
 }
 
-/* Adds a vertex with 2D coordinates (u, v); global id g (NONE for the
- * enclosing triangle's corners). */
-static cdt3_status vert_add(fct_cdt *c, uint32_t g, double u, double v, uint32_t *lv) {
+/* Adds a vertex with 2D coordinates (u, v) and 3D coordinates p (NULL: 0);
+ * global id g (NONE for the enclosing triangle's corners). */
+static cdt3_status vert_add(fct_cdt *c, uint32_t g, double u, double v, const double *p, uint32_t *lv) {
   size_t need = (size_t)c->nv + 1;
   if (need > c->cap_v) {
-    size_t c1 = c->cap_v, c2 = c->cap_v, c3 = c->cap_v;
+    size_t c1 = c->cap_v, c2 = c->cap_v, c3 = c->cap_v, c4 = c->cap_v;
     if (core_grow(c->ctx, (void **)&c->glob, &c1, need, sizeof(uint32_t)) ||
         core_grow(c->ctx, (void **)&c->uv, &c2, need, 2 * sizeof(double)) ||
-        core_grow(c->ctx, (void **)&c->vcorner, &c3, need, sizeof(uint32_t)))
+        core_grow(c->ctx, (void **)&c->vcorner, &c3, need, sizeof(uint32_t)) ||
+        core_grow(c->ctx, (void **)&c->xyz, &c4, need, 3 * sizeof(double)))
       return CDT3_ELIMIT;
     c->cap_v = c1;
   }
@@ -169,6 +170,7 @@ static cdt3_status vert_add(fct_cdt *c, uint32_t g, double u, double v, uint32_t
   c->glob[id] = g;
   c->uv[2 * (size_t)id] = u;
   c->uv[2 * (size_t)id + 1] = v;
+  for (int k = 0; k < 3; k++) c->xyz[3 * (size_t)id + k] = p ? p[k] : 0.0;
   c->vcorner[id] = NONE;
   if (g != NONE && hash_put(c, g, id)) return CDT3_ELIMIT;
   *lv = id;
@@ -176,6 +178,41 @@ static cdt3_status vert_add(fct_cdt *c, uint32_t g, double u, double v, uint32_t
 }
 
 #define UV(c, v) ((c)->uv + 2 * (size_t)(v))
+#define XYZ(c, v) ((c)->xyz + 3 * (size_t)(v))
+
+/* The tie-break rank of local vertex v (see the file comment of cdt2d.h). */
+static uint32_t vrank(const fct_cdt *c, uint32_t v) {
+  uint32_t g = c->glob[v];
+  return c->pp->rank && g < c->pp->npoints ? c->pp->rank[g] : g;
+}
+
+/* Is q inside the circumcircle of the counterclockwise triangle abc (local
+ * ids)? +1 / -1, as the 3D tetrahedralization decides it (cdt2d.h): the
+ * in-plane circle of the 3D points when the four are exactly coplanar, else
+ * the projected one; on the circle, the symbolic perturbation of the ranks:
+ * the highest-ranked of the four is lifted, so q is outside when it is q,
+ * inside when it is a corner that q's side of the opposite edge favours
+ * (q on that corner's side of the line through the other two). A frame
+ * corner never ties: it decides by the projection alone (0: outside). */
+static int incircle(const fct_cdt *c, uint32_t a, uint32_t b, uint32_t cc, uint32_t q) {
+  const uint32_t v[3] = {a, b, cc};
+  int frame = c->glob[a] == NONE || c->glob[b] == NONE || c->glob[cc] == NONE || c->glob[q] == NONE;
+  int r;
+  if (!frame && pred_orient3d(XYZ(c, a), XYZ(c, b), XYZ(c, cc), XYZ(c, q)) == 0)
+    r = pred_incircle3d(NULL, XYZ(c, a), XYZ(c, b), XYZ(c, cc), XYZ(c, q));
+  else
+    r = pred_incircle(UV(c, a), UV(c, b), UV(c, cc), UV(c, q));
+  if (r || frame) return r > 0 ? 1 : -1;
+  int h = -1;
+  uint32_t best = vrank(c, q);
+  for (int i = 0; i < 3; i++)
+    if (vrank(c, v[i]) > best) best = vrank(c, v[i]), h = i;
+  if (h < 0) return -1;
+  /* q replaces corner h: positive when q is on h's side of the other edge */
+  const double *w[3] = {UV(c, a), UV(c, b), UV(c, cc)};
+  w[h] = UV(c, q);
+  return pred_orient2d(w[0], w[1], w[2]) > 0 ? 1 : -1;
+}
 
 /* ------------------------------------------------------------ triangles */
 
@@ -361,7 +398,7 @@ static cdt3_status bw_insert(fct_cdt *c, uint32_t q, const uint32_t *seeds, int 
         uint32_t n = o / 3;
         if (c->tf[n] & FCT_MARK) continue;
         const uint32_t *v = c->tv + 3 * (size_t)n;
-        if (pred_incircle(UV(c, v[0]), UV(c, v[1]), UV(c, v[2]), Q) > 0) {
+        if (incircle(c, v[0], v[1], v[2], q) > 0) {
           c->tf[n] |= FCT_MARK;
           if (vpush(ctx, &w->cav, n)) return CDT3_ELIMIT;
           continue;
@@ -460,7 +497,7 @@ static cdt3_status pseudo_polygon(fct_cdt *c, fct_ws *w, uint32_t a, uint32_t b,
     if (lo >= hi) continue;
     uint32_t m = lo;
     for (uint32_t i = lo + 1; i < hi; i++)
-      if (pred_incircle(UV(c, x), UV(c, y), UV(c, chain[m]), UV(c, chain[i])) > 0) m = i;
+      if (incircle(c, x, y, chain[m], chain[i]) > 0) m = i;
     if (pred_orient2d(UV(c, x), UV(c, y), UV(c, chain[m])) <= 0) return CDT3_EFAIL;
     uint32_t t;
     if (tri_alloc(c, &t)) return CDT3_ELIMIT;
@@ -626,7 +663,7 @@ void fct_cdt_free(fct_cdt *c) {
   if (!c) return;
   cdt3_ctx *ctx = c->ctx;
   if (c->ws_owned) fct_ws_free(c->ws);
-  void *a[] = {c->glob, c->uv, c->vcorner, c->tv, c->tn, c->tf, c->hkey, c->hval};
+  void *a[] = {c->glob, c->uv, c->xyz, c->vcorner, c->tv, c->tn, c->tf, c->hkey, c->hval};
   for (size_t i = 0; i < sizeof a / sizeof a[0]; i++) core_free(ctx, a[i]);
   core_free(ctx, c);
 }
@@ -742,13 +779,14 @@ static cdt3_status build_core(const plc_prep *pp, uint32_t f, const fsrc *src, i
   while (hcap < 2 * (nfv + 3)) hcap *= 2;
   c->glob = core_malloc(ctx, nvert * sizeof(uint32_t));
   c->uv = core_malloc(ctx, nvert * 2 * sizeof(double));
+  c->xyz = core_malloc(ctx, nvert * 3 * sizeof(double));
   c->vcorner = core_malloc(ctx, nvert * sizeof(uint32_t));
   c->tv = core_malloc(ctx, ntri * 3 * sizeof(uint32_t));
   c->tn = core_malloc(ctx, ntri * 3 * sizeof(uint32_t));
   c->tf = core_malloc(ctx, ntri);
   c->hkey = core_malloc(ctx, hcap * sizeof(uint32_t));
   c->hval = core_malloc(ctx, hcap * sizeof(uint32_t));
-  if (!c->glob || !c->uv || !c->vcorner || !c->tv || !c->tn || !c->tf || !c->hkey || !c->hval) {
+  if (!c->glob || !c->uv || !c->xyz || !c->vcorner || !c->tv || !c->tn || !c->tf || !c->hkey || !c->hval) {
     fct_cdt_free(c);
     return CDT3_ELIMIT;
   }
@@ -758,13 +796,13 @@ static cdt3_status build_core(const plc_prep *pp, uint32_t f, const fsrc *src, i
   if (!(span > 0)) span = 1;
   double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
   uint32_t id;
-  cdt3_status st = vert_add(c, NONE, cx - 30 * span, cy - 20 * span, &id);
-  if (!st) st = vert_add(c, NONE, cx + 30 * span, cy - 20 * span, &id);
-  if (!st) st = vert_add(c, NONE, cx, cy + 40 * span, &id);
+  cdt3_status st = vert_add(c, NONE, cx - 30 * span, cy - 20 * span, NULL, &id);
+  if (!st) st = vert_add(c, NONE, cx + 30 * span, cy - 20 * span, NULL, &id);
+  if (!st) st = vert_add(c, NONE, cx, cy + 40 * span, NULL, &id);
   for (uint32_t k = src->poff[0]; !st && k < src->poff[src->npolys]; k++) {
     uint32_t g = src_v(src, k);
     if (fct_cdt_local(c, g) != NONE) continue;
-    st = vert_add(c, g, xyz[3 * (size_t)g + c->ku], xyz[3 * (size_t)g + c->kv], &id);
+    st = vert_add(c, g, xyz[3 * (size_t)g + c->ku], xyz[3 * (size_t)g + c->kv], xyz + 3 * (size_t)g, &id);
   }
   uint32_t t0;
   if (!st) st = tri_alloc(c, &t0);
@@ -927,7 +965,7 @@ static cdt3_status add_steiner(fct_cdt *c, uint32_t gq, const double *q, uint32_
     return core_error(c->ctx, CDT3_EFAIL, "%s: Steiner point %u lies far outside the facet",
                       fct_name(c->pp, c->facet, nm, sizeof nm), gq + (uint32_t)c->pp->plc->firstnumber);
   }
-  return vert_add(c, gq, p[0], p[1], lv);
+  return vert_add(c, gq, p[0], p[1], q, lv);
 }
 
 cdt3_status fct_cdt_split_edge(fct_cdt *c, uint32_t ga, uint32_t gb, uint32_t gq, const double *q) {

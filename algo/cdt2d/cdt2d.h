@@ -17,10 +17,19 @@
  *             edge; tf[t]: FCT_CON0 << i when the edge opposite corner i is a
  *             constraint (a subsegment), FCT_IN when t is in the facet's region,
  *             FCT_DEAD for a free slot.
+ * Circles are those of the 3D tetrahedralization: four vertices that are
+ * exactly coplanar in 3D are tested by the in-plane circle of their 3D points
+ * (pred_incircle3d: a sphere through three of them meets their plane in that
+ * circle), others by the projected circle; a tie (cocircular) is broken as
+ * the 3D symbolic perturbation breaks it (delaunay.h): by the points' ranks
+ * (pp->rank for input points, the id for Steiner points), the quadrilateral's
+ * diagonal not incident to the highest-ranked corner winning. So an exactly
+ * planar facet's triangulation is the one its points' Delaunay
+ * tetrahedralization has.
  * Invariants after every call that returns CDT3_OK: a triangulation of the
  * enclosing triangle; every subsegment of the facet's segments is a
  * constrained edge; every other edge inside the region is locally Delaunay
- * (no vertex strictly inside the circumcircle of its neighbour; ties allowed),
+ * (no vertex inside the circumcircle of its neighbour, ties broken as above),
  * hence the region's triangles are a constrained Delaunay triangulation of the
  * region; FCT_IN marks the region: for a facet of one input facet, the
  * triangles enclosed by constraints minus those reachable from a hole point
@@ -56,6 +65,7 @@ typedef struct fct_cdt {
   size_t cap_v;
   uint32_t *glob;   /* nv */
   double *uv;       /* 2 nv */
+  double *xyz;      /* 3 nv: the 3D coordinates (0 for the frame corners) */
   uint32_t *vcorner; /* nv: a corner 3t+i with tv[3t+i] == v */
 
   uint32_t nt;      /* triangle slots in use (live and free) */
@@ -146,14 +156,15 @@ typedef struct fct_set {
  * failure *out is NULL. */
 cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out);
 /* The preparation a pipeline runs before phase 1: plc_prep_build,
- * plc_check_segments and fct_set_build, made again with the facets of every
+ * plc_check_segments, with tiebreak plc_tiebreak_rank into pp->rank (else
+ * pp->rank stays NULL: ties by point id), and fct_set_build, made again with the facets of every
  * merged facet that proves unsafe (PLC_MERGE_UNSAFE: its triangulation folds,
  * or meets what its members do not) kept out of merging, until none does;
  * one warning then names the first such facet, event
  * plc.merge_unsafe_facets. *pp is the last round's (also on failure, when
  * it was built: the caller frees it); *fs NULL on failure. */
-cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, plc_prep **pp,
-                        fct_set **fs);
+cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, int tiebreak,
+                        plc_prep **pp, fct_set **fs);
 /* The CDT of facet f, built now if it was deferred. */
 cdt3_status fct_set_get(fct_set *s, uint32_t f, fct_cdt **out);
 /* Builds every deferred CDT: afterwards s->cdt[f] is non-NULL for all f. */

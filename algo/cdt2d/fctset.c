@@ -30,6 +30,7 @@ static cdt3_status cdt_copy(const fct_cdt *c, fct_ws *ws, fct_cdt **out) {
   d->ws_owned = 0;
   d->glob = dup(ctx, c->glob, c->cap_v * sizeof(uint32_t), &st);
   d->uv = dup(ctx, c->uv, 2 * c->cap_v * sizeof(double), &st);
+  d->xyz = dup(ctx, c->xyz, 3 * c->cap_v * sizeof(double), &st);
   d->vcorner = dup(ctx, c->vcorner, c->cap_v * sizeof(uint32_t), &st);
   d->tv = dup(ctx, c->tv, 3 * c->cap_t * sizeof(uint32_t), &st);
   d->tn = dup(ctx, c->tn, 3 * c->cap_t * sizeof(uint32_t), &st);
@@ -37,7 +38,7 @@ static cdt3_status cdt_copy(const fct_cdt *c, fct_ws *ws, fct_cdt **out) {
   d->hkey = dup(ctx, c->hkey, c->hcap * sizeof(uint32_t), &st);
   d->hval = dup(ctx, c->hval, c->hcap * sizeof(uint32_t), &st);
   if (st) {
-    void *a[] = {d->glob, d->uv, d->vcorner, d->tv, d->tn, d->tf, d->hkey, d->hval};
+    void *a[] = {d->glob, d->uv, d->xyz, d->vcorner, d->tv, d->tn, d->tf, d->hkey, d->hval};
     for (size_t i = 0; i < sizeof a / sizeof a[0]; i++) core_free(ctx, a[i]);
     core_free(ctx, d);
     return st;
@@ -163,8 +164,8 @@ cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out) {
   return CDT3_OK;
 }
 
-cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, plc_prep **pp_out,
-                        fct_set **fs_out) {
+cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, int tiebreak,
+                        plc_prep **pp_out, fct_set **fs_out) {
   *pp_out = NULL;
   *fs_out = NULL;
   uint8_t *keep = NULL;
@@ -176,6 +177,7 @@ cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *
     fct_set *fs = NULL;
     st = plc_prep_build_keep(ctx, plc, opt, keep, &pp);
     if (!st) st = plc_check_segments(pp);
+    if (!st && tiebreak) st = plc_tiebreak_rank(pp, &pp->rank, NULL);
     if (!st) st = fct_set_build(pp, opt->seed, &fs);
     if (st != PLC_MERGE_UNSAFE) {
       *pp_out = pp; /* also on failure: the caller reads its counts */

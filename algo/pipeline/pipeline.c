@@ -124,19 +124,17 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   memset(&c, 0, sizeof c);
   *out = NULL;
   cdt3_status status = core_phase(ctx, "prepare");
-  if (!status) status = fct_prepare(ctx, plc, opt, &pp, &fs);
+  /* segment-aware tie-break: cocircular quads of triangular facets resolve
+   * to their segment diagonal where possible (fewer phase-2 Steiner points);
+   * the facet CDTs and phase 1 break ties by it alike */
+  if (!status) status = fct_prepare(ctx, plc, opt, 1, &pp, &fs);
   if (pp) st->facets_merged = pp->nfacets + pp->nline_facets; /* line facets stay (as segments) */
   if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {
     double t1 = core_now();
     status = ct_init(&c, pp, fs, opt->seed); /* c owns fs from here */
     fs = NULL;
-    /* segment-aware tie-break: cocircular quads of triangular facets resolve
-     * to their segment diagonal where possible (fewer phase-2 Steiner points) */
-    uint32_t *rank = NULL;
-    if (!status) status = plc_tiebreak_rank(pp, &rank, NULL);
-    if (!status) status = ct_delaunay(&c, rank, opt->threads);
-    core_free(ctx, rank);
+    if (!status) status = ct_delaunay(&c, pp->rank, opt->threads);
     st->time_delaunay = core_now() - t1;
     status = core_error_prefix(ctx, status, plc->name);
   }

@@ -26,7 +26,7 @@ void plc_prep_free(plc_prep *pp) {
   void *a[] = {pp->rep,      pp->seg,        pp->seg_marker,    pp->seg_line,   pp->seg_flags,
                pp->seg_fct_start, pp->seg_fct, pp->fct_poly,  pp->poly_vert,  pp->vert,
                pp->fct_hole, pp->hole_xyz,   pp->fct_marker,    pp->fct_line,   pp->fct_in_start,
-               pp->fct_in,   pp->in_fct,     pp->fct_seg_start, pp->fct_seg};
+               pp->fct_in,   pp->in_fct,     pp->fct_seg_start, pp->fct_seg,    pp->rank};
   for (size_t i = 0; i < sizeof a / sizeof a[0]; i++) core_free(ctx, a[i]);
   core_free(ctx, pp);
 }

@@ -105,6 +105,10 @@ typedef struct plc_prep {
   uint32_t npoints; /* == plc->npoints */
   uint32_t *rep;    /* npoints */
   uint32_t nunique; /* points that are their own representative */
+  uint32_t *rank;   /* tie-break rank of each point (npoints), owned, or NULL
+                       (rank = id): set by the caller (plc_tiebreak_rank)
+                       before the facet CDTs and phase 1, which both break
+                       cocircular ties by it */
   uint32_t ndup;    /* npoints - nunique */
 
   uint32_t nsegs;
