@@ -19,6 +19,7 @@ struct cdt3_ctx {
   char err[CORE_ERRLEN];
   cdt3_log_fn log;
   void *log_ud;
+  int mute_warnings;           /* drop level-0 lines */
   int oom;                     /* an allocation failed since the last core_oom_clear */
   cdt3_tmpfile_fn tmp_hook;    /* observer of temporary output files (fileio.c) */
   void *tmp_ud;

@@ -149,7 +149,7 @@ cdt3_status core_error_prefix(cdt3_ctx *ctx, cdt3_status status, const char *nam
 }
 
 void core_log(cdt3_ctx *ctx, int level, const char *fmt, ...) {
-  if (!ctx->log) return;
+  if (!ctx->log || (level == 0 && ctx->mute_warnings)) return;
   char line[CORE_ERRLEN];
   va_list ap;
   va_start(ap, fmt);
