@@ -259,14 +259,26 @@ cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, 
       return CDT3_ENOMEM;
     S->cap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
   }
+  uint32_t k3[3];
+  sort3(a, b, cc, k3);
+  uint32_t twin = ct_hash_get(&S->face, k3[0], k3[1], k3[2]);
+  if (twin != CT_NONE) {
+    /* the face hash holds every live subface, one per vertex triple */
+    const plc_prep *pp = c->pp;
+    uint32_t f2 = S->fct[twin], base = (uint32_t)pp->plc->firstnumber;
+    char nm[400];
+    return core_error(ctx, CDT3_EFAIL,
+                      "%s: facet recovery: subface %u-%u-%u is also one of facet %u (line %u): the two "
+                      "facets fold onto each other closer than the rounding of their Steiner points",
+                      ct_facet_name(c, f, nm, sizeof nm), a + base, b + base, cc + base,
+                      pp->fct_in[pp->fct_in_start[f2]] + base, pp->fct_line[f2]);
+  }
   uint32_t s = S->n;
   S->v[3 * (size_t)s] = a;
   S->v[3 * (size_t)s + 1] = b;
   S->v[3 * (size_t)s + 2] = cc;
   S->fct[s] = f;
   S->fl[s] = 0;
-  uint32_t k3[3];
-  sort3(a, b, cc, k3);
   cdt3_status r = CDT3_OK;
   for (int k = 0; !r && k < 3; k++) r = ct_hash_put(ctx, &S->edge, f, e[k][0], e[k][1], s);
   if (!r) r = ct_hash_put(ctx, &S->face, k3[0], k3[1], k3[2], s);

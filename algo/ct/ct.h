@@ -167,7 +167,16 @@ uint32_t ct_carrier(const ct *c, uint32_t v);
 void ct_surf_set_proj(ct *c, uint32_t f, int ku, int kv);
 /* Appends the live subface (a, b, c) of facet f, counterclockwise in f's
  * projection, not recovered; *id may be NULL. CDT3_EFAIL when one of its
- * directed edges already has a live subface of f. */
+ * directed edges already has a live subface of f, or when a live subface
+ * (of any facet) has the same three vertices: live subfaces and faces of T
+ * stay one to one, so no triangle is ever a subface of two facets. That
+ * happens on a valid but nearly folded input: two facets sharing a segment
+ * lie on the same side of it in their common projection (a dihedral angle
+ * near 0: a sliver folded onto its neighbour), and the segment's Steiner
+ * points, rounded off its line, make a flat triangle of three consecutive
+ * ones that both facets' triangulations contain; the mesh would hold it
+ * twice (once per orientation) and be no valid surface, so it is refused
+ * (the message says so) the moment the second copy would be made. */
 cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, uint32_t *id);
 /* Subface s dies; a recovered one's constraint bit in T is cleared. */
 void ct_surf_kill(ct *c, uint32_t s);

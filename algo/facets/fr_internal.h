@@ -78,6 +78,8 @@ typedef struct fr_state {
   fr_cavity cv;
   fr_counts n;
   fr_scratch sc;
+  cdt3_status err; /* the status behind an FR_ERROR that is no resource
+                      limit (a refused subface, fr_surf_add); 0: CDT3_ELIMIT */
 } fr_state;
 
 /* Region and cavity step outcomes. */
@@ -88,7 +90,8 @@ typedef enum fr_res {
   FR_WRONG_SIDE,   /* cavity growth pulled in a vertex on the wrong side */
   FR_LOST_SEGMENT, /* a subsegment is missing: recover it first (queued) */
   FR_FLAT_CROSSING, /* an edge in the facet's plane crosses the region (st->xflat) */
-  FR_ERROR         /* a hard error (out of memory ...): status in the context */
+  FR_ERROR         /* a hard error (out of memory ...): message in the
+                      context, status st->err or CDT3_ELIMIT */
 } fr_res;
 
 /* Where an edge {a, b} that no rule steers is split: at fr_split_param of the

@@ -154,7 +154,7 @@ static int any_edge(fr_state *st, uint32_t s) {
 /* One missing subface s: its region and the step that recovers it. */
 static cdt3_status recover_one(fr_state *st, uint32_t s) {
   fr_res res = fr_form_region(st, s);
-  if (res == FR_ERROR) return CDT3_ELIMIT;
+  if (res == FR_ERROR) return st->err ? st->err : CDT3_ELIMIT;
   if (res == FR_LOST_SEGMENT) {
     cdt3_status r = fr_segs_recover(st);
     return r ? r : fr_queue_push(st, s);
@@ -174,7 +174,7 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
     st->rg.absorb = 1;
     res = fr_form_region(st, s);
     st->rg.absorb = 0;
-    if (res == FR_ERROR) return CDT3_ELIMIT;
+    if (res == FR_ERROR) return st->err ? st->err : CDT3_ELIMIT;
     if (res == FR_LOST_SEGMENT) {
       cdt3_status r = fr_segs_recover(st);
       return r ? r : fr_queue_push(st, s);
@@ -184,7 +184,7 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
     if (res == FR_OK) res = st->cv.cav.n ? fr_remesh_cavity(st) : fr_remesh_region(st);
     if (res == FR_OK) st->n.absorb_ok++;
   }
-  if (res == FR_ERROR) return CDT3_ELIMIT;
+  if (res == FR_ERROR) return st->err ? st->err : CDT3_ELIMIT;
   if (res == FR_FLAT_CROSSING) st->n.flat_cross++;
   static const char *const what[] = {"ok",         "failed",          "halves disagree", "wrong side",
                                      "lost segment", "coplanar crossing", "error"};
@@ -203,32 +203,10 @@ static cdt3_status recover_one(fr_state *st, uint32_t s) {
   return r ? r : fr_queue_push(st, s);
 }
 
-/* Final state: every live subface recovered, every subsegment an edge, and no
- * triangle a subface of two facets. The last happens on a valid but nearly
- * folded input: two facets sharing a segment lie on the same side of it in
- * their common projection (a dihedral angle near 0: a sliver folded onto its
- * neighbour), and the segment's Steiner points, rounded off
- * its line, make a flat triangle of three consecutive ones that both facets'
- * CDTs contain. Both would then write it (once per orientation) and the mesh
- * would not be a valid surface; refuse instead. The face hash keeps the last
- * subface added per vertex triple, so a live subface that finds another live
- * one there has a twin. */
+/* Final state: every live subface recovered and every subsegment an edge (no
+ * triangle is a subface of two facets: ct_surf_add refuses the second). */
 static cdt3_status check_done(fr_state *st) {
   char nm[400];
-  const plc_prep *pp = st->pp;
-  uint32_t base = (uint32_t)pp->plc->firstnumber;
-  for (uint32_t s = 0; s < st->c->surf.n; s++) {
-    if (st->c->surf.fl[s] & CT_S_DEAD) continue;
-    const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
-    uint32_t g = ct_surf_find(&st->c->surf, v[0], v[1], v[2]);
-    if (g == CT_NONE || g == s || (st->c->surf.fl[g] & CT_S_DEAD)) continue;
-    uint32_t f = st->c->surf.fct[s], f2 = st->c->surf.fct[g];
-    return core_error(st->ctx, CDT3_EFAIL,
-                      "%s: facet recovery: subface %u-%u-%u is also one of facet %u (line %u): the two "
-                      "facets fold onto each other closer than the rounding of their Steiner points",
-                      ct_facet_name(st->c, f, nm, sizeof nm), v[0] + base, v[1] + base, v[2] + base,
-                      pp->fct_in[pp->fct_in_start[f2]] + base, pp->fct_line[f2]);
-  }
   for (uint32_t s = 0; s < st->c->surf.n; s++) {
     uint8_t fl = st->c->surf.fl[s];
     if (fl & CT_S_DEAD) continue;

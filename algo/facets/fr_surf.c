@@ -39,6 +39,7 @@ cdt3_status fr_queue_push(fr_state *st, uint32_t s) {
 cdt3_status fr_surf_add(fr_state *st, uint32_t f, uint32_t a, uint32_t b, uint32_t c, uint32_t *id) {
   uint32_t s;
   cdt3_status r = ct_surf_add(st->c, f, a, b, c, &s);
+  if (r == CDT3_EFAIL) st->err = r;
   if (!r && id) *id = s;
   return r ? r : fr_queue_push(st, s);
 }
