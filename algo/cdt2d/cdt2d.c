@@ -194,7 +194,7 @@ static uint32_t vrank(const fct_cdt *c, uint32_t v) {
  * inside when it is a corner that q's side of the opposite edge favours
  * (q on that corner's side of the line through the other two). A frame
  * corner never ties: it decides by the projection alone (0: outside). */
-static int incircle(const fct_cdt *c, uint32_t a, uint32_t b, uint32_t cc, uint32_t q) {
+int fct_cdt_incircle(const fct_cdt *c, uint32_t a, uint32_t b, uint32_t cc, uint32_t q) {
   const uint32_t v[3] = {a, b, cc};
   int frame = c->glob[a] == NONE || c->glob[b] == NONE || c->glob[cc] == NONE || c->glob[q] == NONE;
   int r;
@@ -398,7 +398,7 @@ static cdt3_status bw_insert(fct_cdt *c, uint32_t q, const uint32_t *seeds, int 
         uint32_t n = o / 3;
         if (c->tf[n] & FCT_MARK) continue;
         const uint32_t *v = c->tv + 3 * (size_t)n;
-        if (incircle(c, v[0], v[1], v[2], q) > 0) {
+        if (fct_cdt_incircle(c, v[0], v[1], v[2], q) > 0) {
           c->tf[n] |= FCT_MARK;
           if (vpush(ctx, &w->cav, n)) return CDT3_ELIMIT;
           continue;
@@ -497,7 +497,7 @@ static cdt3_status pseudo_polygon(fct_cdt *c, fct_ws *w, uint32_t a, uint32_t b,
     if (lo >= hi) continue;
     uint32_t m = lo;
     for (uint32_t i = lo + 1; i < hi; i++)
-      if (incircle(c, x, y, chain[m], chain[i]) > 0) m = i;
+      if (fct_cdt_incircle(c, x, y, chain[m], chain[i]) > 0) m = i;
     if (pred_orient2d(UV(c, x), UV(c, y), UV(c, chain[m])) <= 0) return CDT3_EFAIL;
     uint32_t t;
     if (tri_alloc(c, &t)) return CDT3_ELIMIT;

@@ -101,6 +101,12 @@ void fct_cdt_free(fct_cdt *c);
 
 /* Local id of global vertex g, or PLC_NONE. */
 uint32_t fct_cdt_local(const fct_cdt *c, uint32_t g);
+/* The circle test the triangulation is Delaunay under (see above): +1 when
+ * local vertex q is inside the circumcircle of the counterclockwise triangle
+ * (a, b, cc) of local ids, -1 when outside; never 0 (ties are broken). An
+ * unconstrained edge is locally Delaunay when the apex across it tests -1
+ * against the triangle on either side. */
+int fct_cdt_incircle(const fct_cdt *c, uint32_t a, uint32_t b, uint32_t cc, uint32_t q);
 /* Finds edge {ga, gb} (global ids): 1 and *corner = a corner 3t+i whose
  * opposite edge it is, or 0. */
 int fct_cdt_find_edge(const fct_cdt *c, uint32_t ga, uint32_t gb, uint32_t *corner);

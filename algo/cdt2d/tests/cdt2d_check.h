@@ -1,5 +1,7 @@
 /* cdt2d_check.h -- exact checks of a facet CDT for the tests: orientation,
- * adjacency, constrained Delaunay property, region consistency. Returns the
+ * adjacency, constrained Delaunay property (under the circle test the
+ * triangulation is built with, fct_cdt_incircle: the 3D in-plane circle
+ * for exactly coplanar points, ties broken by rank), region consistency. Returns the
  * number of violations and prints the first few. Header-only (test code). */
 #ifndef CDT3_CDT2D_CHECK_H
 #define CDT3_CDT2D_CHECK_H
@@ -46,8 +48,7 @@ static inline int cdt2d_check(const fct_cdt *c, const char *what) {
       if (con1 != con2) BAD("constraint flag of %u/%u differs on the two sides", t, i);
       if (!con1) {
         if ((c->tf[t] & FCT_IN) != (c->tf[t2] & FCT_IN)) BAD("region changes across unconstrained edge %u-%u", a, b);
-        if (pred_incircle(c->uv + 2 * (size_t)v[0], c->uv + 2 * (size_t)v[1], c->uv + 2 * (size_t)v[2],
-                          c->uv + 2 * (size_t)w[j]) > 0)
+        if (fct_cdt_incircle(c, v[0], v[1], v[2], w[j]) > 0)
           BAD("edge %u-%u (global %u-%u) is not locally Delaunay", a, b, c->glob[a], c->glob[b]);
       }
     }

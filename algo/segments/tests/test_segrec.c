@@ -263,6 +263,98 @@ static cdt3_plc *gen_grid_slab(int n, double w) {
   return plc;
 }
 
+/* A bipyramid whose waist is one facet: an n x n grid of points i a + j b on
+ * a tilted plane (integers, so exactly coplanar), a and b orthogonal in that
+ * plane, so every cell is a rectangle, cocircular in the plane; in the
+ * facet's projection (dropping z) the cells are parallelograms, not
+ * cocircular. The facet's CDT must be the triangulation the Delaunay
+ * tetrahedralization of all points has (cdt2d.h: the in-plane circle for
+ * exactly coplanar points, ties broken by the ranks as the 3D perturbation
+ * breaks them), with ties by rank (ranked) or by point id: every region
+ * triangle a face of D0, checked against D0 itself (not against the circle
+ * test the CDT was built with). And the projected circle would have chosen
+ * other diagonals, so the projection's rule would fail this. */
+static void test_tilted_grid(int ranked) {
+  static const double a[3] = {15, 16, -13}, b[3] = {-135, 116, -13}, nrm[3] = {2, 3, 6};
+  enum { n = 6 };
+  const char *name = ranked ? "tilted-grid (ranked)" : "tilted-grid (by id)";
+  cdt3_plc *plc;
+  REQUIRE(cdt3_plc_new(ctx, &plc) == CDT3_OK);
+  uint32_t id[n][n];
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++)
+      id[i][j] = P3(plc, i * a[0] + j * b[0], i * a[1] + j * b[1], i * a[2] + j * b[2]);
+  double c[3];
+  for (int k = 0; k < 3; k++) c[k] = 0.5 * (n - 1) * (a[k] + b[k]);
+  uint32_t up = P3(plc, c[0] + 100 * nrm[0], c[1] + 100 * nrm[1], c[2] + 100 * nrm[2]);
+  uint32_t down = P3(plc, c[0] - 100 * nrm[0], c[1] - 100 * nrm[1], c[2] - 100 * nrm[2]);
+  /* the waist: the grid's boundary, then every interior point alone */
+  uint32_t verts[4 * n + n * n], sizes[1 + n * n], nb = 0, np = 1;
+  for (int i = 0; i < n - 1; i++) verts[nb++] = id[i][0];
+  for (int j = 0; j < n - 1; j++) verts[nb++] = id[n - 1][j];
+  for (int i = n - 1; i > 0; i--) verts[nb++] = id[i][n - 1];
+  for (int j = n - 1; j > 0; j--) verts[nb++] = id[0][j];
+  sizes[0] = nb;
+  uint32_t nv = nb;
+  for (int i = 1; i < n - 1; i++)
+    for (int j = 1; j < n - 1; j++) verts[nv++] = id[i][j], sizes[np++] = 1;
+  REQUIRE(cdt3_plc_add_facet(plc, np, sizes, verts, 0, NULL, 1, NULL) == CDT3_OK);
+  for (uint32_t k = 0; k < nb; k++) {
+    uint32_t t1[3] = {up, verts[k], verts[(k + 1) % nb]}, t2[3] = {down, verts[(k + 1) % nb], verts[k]};
+    F(plc, 3, t1);
+    F(plc, 3, t2);
+  }
+  plc_prep *pp = NULL;
+  ct c0;
+  memset(&c0, 0, sizeof c0);
+  cdt3_status st = plc_prep_build(ctx, plc, NULL, &pp);
+  if (!st) st = plc_check_segments(pp);
+  if (!st && ranked) st = plc_tiebreak_rank(pp, &pp->rank, NULL);
+  fct_set *fs = NULL;
+  if (!st) st = fct_set_build(pp, 0, &fs);
+  if (!st) st = ct_init(&c0, pp, fs, 0); /* owns fs */
+  if (!st) st = ct_delaunay(&c0, pp->rank, 1);
+  CHECKF(st == CDT3_OK, "%s: %s", name, cdt3_ctx_error(ctx));
+  uint32_t *tri = NULL;
+  size_t cap = 0, ngrid = 0, nfaces = 0, projected_bad = 0;
+  for (uint32_t f = 0; !st && f < c0.fs->n; f++) {
+    const fct_cdt *cd = c0.fs->cdt[f];
+    if (!cd || cd->nv < (uint32_t)(n * n)) continue;
+    size_t nt = 0;
+    REQUIRE(fct_cdt_region(cd, &tri, &nt, &cap) == CDT3_OK);
+    ngrid += nt;
+    for (size_t k = 0; k < nt; k++) {
+      uint32_t t;
+      int i;
+      nfaces += dt_find_face(&c0.T, tri[3 * k], tri[3 * k + 1], tri[3 * k + 2], &t, &i) != 0;
+    }
+    CHECKF(cdt2d_check(cd, name) == 0, "%s", name);
+    /* unconstrained edges the projected circle would flip */
+    for (uint32_t t = 0; t < cd->nt; t++) {
+      if ((cd->tf[t] & (FCT_DEAD | FCT_IN)) != FCT_IN) continue;
+      const uint32_t *v = cd->tv + 3 * (size_t)t;
+      for (int i = 0; i < 3; i++) {
+        uint32_t o = cd->tn[3 * (size_t)t + i];
+        if (o == PLC_NONE || o / 3 < t || ((cd->tf[t] >> i) & 1)) continue;
+        projected_bad += pred_incircle(cd->uv + 2 * (size_t)v[0], cd->uv + 2 * (size_t)v[1],
+                                       cd->uv + 2 * (size_t)v[2], cd->uv + 2 * (size_t)cd->tv[o]) > 0;
+      }
+    }
+  }
+  core_free(ctx, tri);
+  if (!st) {
+    printf("%-28s %zu facet triangles, %zu of them faces of D0; %zu edges not Delaunay in the projection\n", name,
+           ngrid, nfaces, projected_bad);
+    CHECKF(ngrid == 2 * (n - 1) * (n - 1), "%s: %zu grid triangles", name, ngrid);
+    CHECKF(nfaces == ngrid, "%s: %zu of %zu facet triangles are no faces of D0", name, ngrid - nfaces, ngrid);
+    CHECKF(projected_bad > 0, "%s: the projection would choose the same diagonals", name);
+  }
+  if (c0.ctx) ct_free(&c0);
+  else fct_set_free(fs);
+  plc_prep_free(pp);
+  cdt3_plc_free(plc);
+}
+
 static int same_result(const result *a, const result *b) {
   return a->nverts == b->nverts && !memcmp(a->xyz, b->xyz, 3 * sizeof(double) * a->nverts);
 }
@@ -343,6 +435,8 @@ int main(int argc, char **argv) {
     corpus();
   } else {
     cdt3_plc *p;
+    test_tilted_grid(1);
+    test_tilted_grid(0);
     p = gen_cube(), run_plc(p, "cube", 1), cdt3_plc_free(p);
     p = gen_schoenhardt(), run_plc(p, "schoenhardt", 0), cdt3_plc_free(p);
     p = gen_tee(), run_plc(p, "tee", 0), cdt3_plc_free(p);
