@@ -1,7 +1,9 @@
 /* cl_cocirc.c -- the facet triangulations of the classic mode and the removal
  * of co-circular configurations on facets.
  *
- * In-plane Delaunay. A facet CDT (cdt2d.h) is Delaunay in the facet's
+ * In-plane Delaunay. A facet CDT (cdt2d.h) tests four exactly coplanar
+ * points by their in-plane circle, but four that are not (a facet a little
+ * off one plane, rounded Steiner points) by their circle in the facet's
  * projection on a coordinate plane, which for a tilted facet is not the
  * Delaunay triangulation in the facet's own plane -- the one a Delaunay
  * tetrahedralization holds. cl_flip_inplane flips every unconstrained region

@@ -94,9 +94,15 @@ static void test_cube(cdt3_ctx *ctx) {
 /* Pyramid over the quadrilateral A B C D in the plane z = 2x: in that plane
  * |AC| = sqrt(5) > |BD| = 2.1, so BD is the Delaunay diagonal; projected on
  * the y-z plane (the facet's dominant normal component is x) |A'C'| = 2 <
- * |B'D'| = 2.1 and the projected CDT takes AC. */
-static void test_tilted(cdt3_ctx *ctx) {
-  static const double p[5][3] = {{0, 0, 0}, {0.5, -1.05, 1}, {1, 0, 2}, {0.5, 1.05, 1}, {-1, 0, 2}};
+ * |B'D'| = 2.1 and the projected circle takes AC. dz lifts D off the plane
+ * by dz in z. With dz = 0 the four are exactly coplanar and the facet CDT
+ * tests them by their in-plane circle (cdt2d.h), so it holds BD from the
+ * start: no in-plane flip. With D a little off the plane the CDT decides by
+ * the projected circle (AC) and classic's in-plane test must flip it to BD,
+ * the diagonal the tetrahedralization has. */
+static void tilted(cdt3_ctx *ctx, double dz, int flips) {
+  double p[5][3] = {{0, 0, 0}, {0.5, -1.05, 1}, {1, 0, 2}, {0.5, 1.05, 1}, {-1, 0, 2}};
+  p[3][2] += dz;
   static const uint32_t base[4] = {0, 3, 2, 1}, sides[4][3] = {{4, 0, 1}, {4, 1, 2}, {4, 2, 3}, {4, 3, 0}};
   cdt3_plc *plc;
   REQUIRE(cdt3_plc_new(ctx, &plc) == CDT3_OK);
@@ -109,8 +115,9 @@ static void test_tilted(cdt3_ctx *ctx) {
   cdt3_mesh *m = NULL;
   cdt3_stats st;
   cdt3_status s = cdt3_tetrahedralize(ctx, plc, &o, &m, &st);
-  CHECKF(s == CDT3_OK, "%s", cdt3_ctx_error(ctx));
-  CHECK(event(&st, "classic.inplane_flips") >= 1);
+  CHECKF(s == CDT3_OK, "dz %g: %s", dz, cdt3_ctx_error(ctx));
+  CHECKF(flips ? event(&st, "classic.inplane_flips") >= 1 : event(&st, "classic.inplane_flips") == 0,
+         "dz %g: %llu in-plane flips", dz, (unsigned long long)event(&st, "classic.inplane_flips"));
   if (m) {
     CHECK(st.steiner_total == 0);
     CHECK(cdt3_mesh_ntets(m) == 2);
@@ -122,10 +129,16 @@ static void test_tilted(cdt3_ctx *ctx) {
       for (int c = 0; c < 3; c++) has1 |= f[3 * i + c] == 1, has3 |= f[3 * i + c] == 3, has4 |= f[3 * i + c] == 4;
       bd += has1 && has3 && !has4;
     }
-    CHECK(bd == 2);
+    CHECKF(bd == 2, "dz %g: %d base triangles on BD", dz, bd);
   }
   cdt3_mesh_free(m);
   cdt3_plc_free(plc);
+}
+
+static void test_tilted(cdt3_ctx *ctx) {
+  tilted(ctx, 0, 0);
+  tilted(ctx, 1e-12, 1); /* D off the plane on either side */
+  tilted(ctx, -1e-12, 1);
 }
 
 /* A cube with one vertex 1e-9 below its three faces: each warped square is
