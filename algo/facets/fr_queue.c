@@ -106,6 +106,11 @@ static void fr_free(fr_state *st) {
 
 static void report(fr_state *st) {
   cdt3_ctx *ctx = st->ctx;
+  core_log(ctx, 2, "facets: %llu subfaces at the start, %llu found present, %llu missing regions, %llu Steiner points "
+           "(%llu on facets, %llu on segments)", (unsigned long long)st->n.subfaces,
+           (unsigned long long)st->n.present, (unsigned long long)st->n.regions,
+           (unsigned long long)(st->n.steiner_facet + st->n.steiner_segment),
+           (unsigned long long)st->n.steiner_facet, (unsigned long long)st->n.steiner_segment);
   core_event_set(ctx, "facets.subfaces_initial", st->n.subfaces);
   core_event_set(ctx, "facets.present", st->n.present);
   core_event_set(ctx, "facets.missing_regions", st->n.regions);
