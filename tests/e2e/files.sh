@@ -94,7 +94,9 @@ interrupt() { # NAME WHEN: WHEN = sleep | tmp
     sleep 0.5
     seen=1
   else
-    for _ in $(seq 1 2400); do
+    # until the run ends (a sanitizer build that checks its invariants after
+    # every step may take a minute to reach the writing on a loaded machine)
+    while kill -0 $pid 2>/dev/null; do
       if ls "$name".*tmp-* >/dev/null 2>&1; then seen=1; break; fi
       sleep 0.025
     done
