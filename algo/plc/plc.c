@@ -128,7 +128,7 @@ cdt3_status plc_add_facet_line(cdt3_plc *p, uint32_t npolys, const uint32_t *siz
                 3 * sizeof(double)))
     return CDT3_ELIMIT;
 
-  memcpy(p->vert + p->nverts, verts, nv * sizeof(uint32_t));
+  if (nv) memcpy(p->vert + p->nverts, verts, nv * sizeof(uint32_t)); /* a facet may come empty */
   for (uint32_t i = 0; i < npolys; i++)
     p->poly_vert[p->npolys + i + 1] = p->poly_vert[p->npolys + i] + sizes[i];
   if (nholes) memcpy(p->fhole_xyz + 3 * (size_t)p->nfholes, holes, 3 * nholes * sizeof(double));

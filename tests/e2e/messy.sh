@@ -7,6 +7,7 @@
 #   a face naming one vertex twice (OFF "3 4 4 5")                       exit 3 (a malformed record)
 #   a pinched .poly polygon (it passes twice through one point)          its loops, the spike a segment
 #   a triangle with three distinct collinear corners                     exit 3, the point on the segment named
+#   a twisted prism with an edge collapsed (two triangles dropped)       exit 3, the crossing facets named
 # and the merge rule never changes the verdict on the input facets:
 #   a tetrahedron 9e-9 thin (its top pair and bottom pair are each coplanar
 #   within the merge tolerance; merged, the two facets would cross)      kept apart, certified
@@ -50,6 +51,11 @@ refused() {
 # a face naming one vertex twice is a malformed record: the reader refuses it
 printf 'OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 1 1 2\n' >"$work/rep.off"
 refused "$work/rep.off" rep_index "rep.off:11: face 4 repeats vertex 1"
+# a twisted prism whose edge 0-1 collapses: both triangles on it are dropped,
+# the facets left intersect; the dropped facets stay as empty facets in the
+# collapsed copy (the copy of no vertices must be no null-pointer copy)
+printf 'OFF\n6 8 0\n-0.5 -0.8660254037844384 0\n-0.5 -0.8660254037844384 0\n-0.5 0.8660254037844387 0\n0.9999999998476913 1.7453292519057202e-05 1\n-0.5000151149185468 0.8660166770062759 1\n-0.4999848849291451 -0.8660341302987946 1\n3 0 1 2\n3 3 4 5\n3 0 2 4\n3 0 4 3\n3 2 1 5\n3 2 5 4\n3 1 0 3\n3 1 3 5\n' >"$work/collapsed_prism.off"
+refused "$work/collapsed_prism.off" collapsed_prism "facets [0-9]* and [0-9]* intersect"
 # a pinched square face: the cube's bottom as one polygon through point 1
 # twice, with a spike to point 9 inside it: 1 3 4 2 1 9 is the loops 1 3 4 2
 # and 1 9 (a segment in the facet); nothing collapses, no warning
