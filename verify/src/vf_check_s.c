@@ -8,8 +8,9 @@
  * points) but marked as no constraint of the facets (state 3). Chains are
  * found by walk_segment; a Steiner point two walks take is given, in a second
  * pass, to the segment whose line is nearer (vf_check_s). In carved mode a
- * segment with no chain that meets no closed tet of the mesh lies wholly
- * outside the closure of the meshed domain (state 4, seg_outside): it is no
+ * segment with no chain that meets no closed tet of the mesh but at its ends,
+ * mesh vertices outside whose tets it leaves, lies outside the closure of the
+ * meshed domain but for those ends (state 4, seg_outside): it is no
  * constraint of the mesh; its chain is recorded as the bare pair a, b (no
  * mesh edge, no subsegment) so that F finds the facet cells beside it, which
  * must then be absent with the regions on both sides outside the mesh. */
@@ -538,12 +539,36 @@ static int seg_meets_tri(vf_num *nm, const double *p, const double *q, const dou
   return 1; /* unreachable for a face of a positive tet; "meets" is the safe answer */
 }
 
-/* 1 when the closed segment pq meets the closed tet t (positively oriented):
- * an end inside it, or else the segment crosses its boundary. */
-static int seg_meets_tet(vf_num *nm, const vf_mesh *m, uint32_t t, const double *p,
-                         const double *q) {
-  if (vf_tet_contains(nm, m, t, p) || vf_tet_contains(nm, m, t, q)) return 1;
+/* 1 when the closed segment pq (ends the mesh points a, b) meets the closed
+ * tet t (positively oriented) anywhere but at an end that is a vertex of t.
+ * A tet not incident to a or b: an end inside it, or else the segment
+ * crosses its boundary. A tet with vertex a (not b): t lies in its closed
+ * cone at a, the intersection of the closed half-spaces of its three faces
+ * through a; when q is strictly beyond one of those faces, every point of
+ * the segment but a is strictly beyond it too, so the segment meets t only
+ * at a (0); when q is in the closed cone (on a face's plane included), the
+ * points of the segment near a are in t (1). A tet with both a and b: the
+ * segment is its edge (1). */
+static int seg_meets_tet(vf_num *nm, const vf_mesh *m, uint32_t t, uint32_t a, uint32_t b,
+                         const double *p, const double *q) {
   const uint32_t *tv = m->tet + 4 * (size_t)t;
+  int ia = -1, ib = -1;
+  for (int i = 0; i < 4; i++) {
+    if (tv[i] == a) ia = i;
+    if (tv[i] == b) ib = i;
+  }
+  if (ia >= 0 && ib >= 0) return 1;
+  if (ia >= 0 || ib >= 0) {
+    int iv = ia >= 0 ? ia : ib;
+    const double *far = ia >= 0 ? q : p;
+    for (int i = 0; i < 4; i++) {
+      if (i == iv) continue; /* the faces opposite the other vertices hold tv[iv] */
+      const int *o = VF_FACE_OUT[i];
+      if (vf_orient3d(nm, P(tv[o[0]]), P(tv[o[1]]), P(tv[o[2]]), far) > 0) return 0;
+    }
+    return 1;
+  }
+  if (vf_tet_contains(nm, m, t, p) || vf_tet_contains(nm, m, t, q)) return 1;
   for (int i = 0; i < 4; i++) {
     const int *o = VF_FACE_OUT[i];
     if (seg_meets_tri(nm, p, q, P(tv[o[0]]), P(tv[o[1]]), P(tv[o[2]]))) return 1;
@@ -551,9 +576,10 @@ static int seg_meets_tet(vf_num *nm, const vf_mesh *m, uint32_t t, const double 
   return 0;
 }
 
-/* For each of the n segments seg[]: out[i] = 1 when it meets no closed tet
- * of the mesh, i.e. no point of it lies in the closure of the meshed domain
- * (carved mode: that closure is the union of the closed tets). Every tet
+/* For each of the n segments seg[]: out[i] = 1 when no point of it but an
+ * end that is a mesh vertex lies in the closure of the meshed domain
+ * (carved mode: that closure is the union of the closed tets; seg_meets_tet
+ * decides each tet, the tets at such an end by their cones there). Every tet
  * that meets the segment has a closed bounding box meeting the segment's
  * (vf_locate.h), so the candidates miss none; each is decided exactly.
  * 0 ok, -1 out of memory. */
@@ -575,10 +601,10 @@ static int seg_outside(vf_state *st, const uint32_t *seg, uint32_t n, uint8_t *o
   free(qbox);
   if (rc) return -1;
   for (uint32_t i = 0; i < n; i++) {
-    const double *A = P(st->plc2mesh[p->seg[2 * seg[i]]]), *B = P(st->plc2mesh[p->seg[2 * seg[i] + 1]]);
+    uint32_t a = st->plc2mesh[p->seg[2 * seg[i]]], b = st->plc2mesh[p->seg[2 * seg[i] + 1]];
     out[i] = 1;
     for (uint32_t j = cd.off[i]; j < cd.off[i + 1] && out[i]; j++)
-      if (seg_meets_tet(&st->num, m, cd.tet[j], A, B)) out[i] = 0;
+      if (seg_meets_tet(&st->num, m, cd.tet[j], a, b, P(a), P(b))) out[i] = 0;
   }
   vf_cand_free(&cd);
   return 0;

@@ -582,6 +582,22 @@ out:
   return rc;
 }
 
+/* Makes the root of every class of uf that holds a boundary face its first
+ * boundary face (node < nb), the rest unchanged: a patch is named by, and
+ * its per-patch arrays are indexed by, a boundary face even when the union
+ * by size hung it below a larger class of sheet sides. The classes stay. */
+static void root_patches_at_faces(vf_uf *uf, uint32_t nb) {
+  for (uint32_t i = 0; i < uf->n; i++) uf->parent[i] = vf_uf_find(uf, i); /* each to its root */
+  for (uint32_t i = 0; i < nb; i++) {
+    uint32_t r0 = uf->parent[i];
+    if (r0 >= nb && uf->parent[r0] == r0) { /* i: the class's first boundary face */
+      uf->parent[r0] = i;
+      uf->parent[i] = i;
+      uf->size[i] = uf->size[r0];
+    }
+  }
+}
+
 int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
                     vf_domain_counts *dc) {
   const vf_mesh *m = st->mesh;
@@ -601,6 +617,7 @@ int vf_domain_check(vf_state *st, const vf_surf *sf, vf_uf *uf, vf_result *r,
   rayctx ray;
   memset(&ray, 0, sizeof ray);
   if (vf_uf_init(&cl, nnode)) goto out;
+  root_patches_at_faces(uf, nb);
   vpatch = vf_alloc(m->npoints ? m->npoints : 1, sizeof(uint32_t));
   ext = vf_alloc(6 * (size_t)nb + 1, sizeof(uint32_t)); /* per patch root: extreme vertex per order */
   cav = vf_zalloc((size_t)nb + 1, 1);

@@ -15,7 +15,19 @@
 #  5. A fin standing outside on a line across the cube's top face (an in-facet
 #     segment of the top facet): the mesh of the cube without the fin, whose
 #     top face is not split along the line, is REJECTED by S naming that
-#     segment, with claims and without.
+#     segment, with claims and without. cdt3's own mesh of the fin PLC is
+#     CERTIFIED (outside=3: the fin's sides meet the cube only at their ends,
+#     mesh vertices, outside every tet there; its top edge meets no tet).
+#  6. A triangle hanging from the cube's corner (0,0,0), outside it: cdt3's
+#     mesh CERTIFIED, outside=3. Segments absent from the cube's mesh that end
+#     at its vertices: through the cube from a corner to an inner point, the
+#     space diagonal (both ends corners), a diagonal of the bottom face (on
+#     the plane of the faces there, in their closed cones): REJECTED by S.
+#  7. Two of the structural fuzzer's PLCs with fins and triangles hanging
+#     outside the domain from its vertices and edges (data/fins_*.off), where
+#     the absent cells' sheet sides join boundary patches (a patch whose
+#     union-find root was a sheet side, an overrun before): cdt3's meshes
+#     CERTIFIED.
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 M="${CDT3_BIN:?}/cdt3"
 [ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
@@ -217,8 +229,61 @@ if "$V" --plc "$W/fin.poly" --plc-only -q > "$W/out" 2>&1 &&
         "$W/fin.poly" "$W/nofin" --ignore-claims
     fi
   fi
+  if mesh "$W/fin.poly" "$W/finm"; then
+    want_cert "cdt3's mesh of the fin" 'outside=3 ' "$W/fin.poly" "$W/finm"
+    want_cert "cdt3's mesh of the fin, no claims" 'outside=3 ' "$W/fin.poly" "$W/finm" --ignore-claims
+  fi
 else
   echo "FAIL: the fin PLCs are not valid"; cat "$W/out" "$W/out2" | head -5; fails=$((fails + 1))
 fi
+
+# 6. a triangle hanging from the corner 1 (0,0,0) outside the cube
+poly "$W/corner.poly" 1 '-1 -2 1
+-2 -1 1' '1 0
+3 1 9 10'
+if mesh "$W/corner.poly" "$W/corner"; then
+  want_cert "triangle hanging from a corner" 'outside=3 ' "$W/corner.poly" "$W/corner"
+  want_cert "triangle hanging from a corner, no claims" 'outside=3 ' "$W/corner.poly" "$W/corner" \
+    --ignore-claims
+fi
+# segments from the cube's corners, absent from the mesh of the cube and an
+# inner points 9 and 10 (beside segment 1-9, so that it is no Delaunay edge); each end a mesh vertex, each passing through a tet at an end
+# or lying in the closed cone of one there
+inner='1.9 1.8 1.7
+0.95 0.92 0.83'
+poly "$W/cpt.poly" 2 "$inner" '1 0
+1 9
+1 0
+1 10'
+# sega FILE A B: the cube, points 9, 10 and the segment A-B (a 2-corner polygon)
+sega() { poly "$1" 2 "$inner" "1 0
+2 $2 $3
+1 0
+1 10"; }
+if mesh "$W/cpt.poly" "$W/cpt"; then
+  sega "$W/through.poly" 1 9
+  has_edge "$W/cpt" 1 9 && { echo "FAIL: the mesh has edge 1-9: no test"; fails=$((fails + 1)); }
+  want_reject "segment from a corner through the cube" '^S FAIL.*segment 1 (0, 0, 0) - 9 (1.8999999999999999, 1.8, 1.7) is not a chain.*meets the closed mesh' \
+    "$W/through.poly" "$W/cpt"
+  want_reject "segment from a corner through the cube, no claims" '^S FAIL.*segment 1 (0, 0, 0) - 9 (1.8999999999999999, 1.8, 1.7) is not a chain' \
+    "$W/through.poly" "$W/cpt" --ignore-claims
+  for d in '1 7' '2 8' '3 5' '4 6' '1 3' '2 4'; do
+    set -- $d
+    has_edge "$W/cpt" "$1" "$2" && continue
+    sega "$W/diag.poly" "$1" "$2"
+    want_reject "segment $1-$2 between corners, absent" "^S FAIL.*segment $1 .* - $2 .* is not a chain.*meets the closed mesh" \
+      "$W/diag.poly" "$W/cpt"
+    want_reject "segment $1-$2 between corners, absent, no claims" "^S FAIL.*segment $1 .* - $2 .* is not a chain" \
+      "$W/diag.poly" "$W/cpt" --ignore-claims
+  done
+fi
+
+# 7. the fuzzer's fins
+for f in fins_cubes fins_model2; do
+  if mesh "$D/$f.off" "$W/$f"; then
+    want_cert "$f" 'outside=[1-9]' "$D/$f.off" "$W/$f"
+    want_cert "$f, no claims" 'outside=[1-9]' "$D/$f.off" "$W/$f" --ignore-claims
+  fi
+done
 echo "outside_segments: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
