@@ -4,8 +4,10 @@
  * 3); such segments lie inside their group and never constrain it. */
 #include "vf_facet.h"
 
+#include "vf_geom.h"
 #include "vf_tri2d.h"
 
+#include <gmp.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,37 +42,39 @@ int vf_fg_vertex_groups(const vf_fctx *c, uint32_t v, uint32_t *out) {
   return (int)w;
 }
 
-/* Projection plane of group g from the double Newell normals of its facets
- * (only the choice of plane depends on it; every test in it is exact). */
+/* Projection plane of group g: the one orthogonal to the largest component
+ * of the sum of its facets' exact Newell normals (vf_facet_newell, as P
+ * projects a facet), each turned to agree with the sum so far. Exact: a
+ * sliver's rounded normal may be zero or largest along a component that is
+ * exactly zero, on whose plane it projects to a line. Only the choice of
+ * plane depends on it; every test in it is exact. */
 void vf_fg_axes(const vf_fctx *c, uint32_t g, int *ax, int *ay) {
-  const vf_plc *p = c->p;
-  double n[3] = {0, 0, 0};
-  for (uint32_t k = c->goff[g]; k < c->goff[g + 1]; k++) {
-    uint32_t f = c->gfac[k];
-    double nf[3] = {0, 0, 0};
-    for (uint32_t q = p->fpoly[f]; q < p->fpoly[f + 1]; q++) {
-      uint32_t kk = p->pvert[q + 1] - p->pvert[q];
-      const uint32_t *v = p->vert + p->pvert[q];
-      double nq[3] = {0, 0, 0};
-      if (kk >= 3)
-        for (uint32_t i = 0; i < kk; i++) {
-          const double *x = p->xyz + 3 * (size_t)v[i], *y = p->xyz + 3 * (size_t)v[(i + 1) % kk];
-          for (int d = 0; d < 3; d++) {
-            int d1 = (d + 1) % 3, d2 = (d + 2) % 3;
-            nq[d] += (x[d1] - y[d1]) * (x[d2] + y[d2]);
-          }
-        }
-      double dot = nq[0] * nf[0] + nq[1] * nf[1] + nq[2] * nf[2];
-      for (int d = 0; d < 3; d++) nf[d] += dot < 0 ? -nq[d] : nq[d];
-    }
-    double dot = nf[0] * n[0] + nf[1] * n[1] + nf[2] * n[2];
-    for (int d = 0; d < 3; d++) n[d] += dot < 0 ? -nf[d] : nf[d];
+  if (c->gaxis && c->gaxis[g]) { /* computed before */
+    *ax = c->gaxis[g] % 3;
+    *ay = (c->gaxis[g] + 1) % 3;
+    return;
   }
-  int k = 0;
-  for (int d = 1; d < 3; d++)
-    if (fabs(n[d]) > fabs(n[k])) k = d;
+  mpq_t n[3], nf[3], dot;
+  vf_q3_init(n);
+  vf_q3_init(nf);
+  mpq_init(dot);
+  for (uint32_t k = c->goff[g]; k < c->goff[g + 1]; k++) {
+    vf_facet_newell(c->p, c->gfac[k], nf);
+    vf_q3_dot(dot, nf, n);
+    for (int d = 0; d < 3; d++) {
+      if (mpq_sgn(dot) < 0)
+        mpq_sub(n[d], n[d], nf[d]);
+      else
+        mpq_add(n[d], n[d], nf[d]);
+    }
+  }
+  int k = vf_major_axis(n);
   *ax = (k + 1) % 3;
   *ay = (k + 2) % 3;
+  if (c->gaxis) c->gaxis[g] = (uint8_t)(k + 1);
+  vf_q3_clear(n);
+  vf_q3_clear(nf);
+  mpq_clear(dot);
 }
 
 int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out) {
@@ -462,7 +466,8 @@ int vf_fctx_build(vf_fctx *c, vf_state *st, int merge_present) {
   free(rootg);
   c->goff = vf_zalloc((size_t)c->ngroups + 1, sizeof(uint32_t));
   c->gfac = vf_alloc(nf ? nf : 1, sizeof(uint32_t));
-  if (!c->goff || !c->gfac) goto out;
+  c->gaxis = vf_zalloc((size_t)c->ngroups + 1, 1);
+  if (!c->goff || !c->gfac || !c->gaxis) goto out;
   for (uint32_t f = 0; f < nf; f++) c->goff[c->gid[f] + 1]++;
   for (uint32_t g = 0; g < c->ngroups; g++) c->goff[g + 1] += c->goff[g];
   {
@@ -518,5 +523,6 @@ void vf_fctx_free(vf_fctx *c) {
   free(c->gxoff);
   free(c->gxs);
   free(c->joined);
+  free(c->gaxis);
   memset(c, 0, sizeof *c);
 }

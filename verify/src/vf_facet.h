@@ -31,6 +31,8 @@ typedef struct vf_fctx {
   int merge_present;      /* which of S's mergeable chains (state 3) are joined:
                              0 none, 1 those the tiling ignores, 2 all */
   uint8_t *joined;        /* per segment: its facets are joined across it */
+  uint8_t *gaxis;         /* per group: 1 + the axis its projection drops, 0 not yet
+                             known (vf_fg_axes fills it; one thread) */
 } vf_fctx;
 
 /* Groups, incidences and in-facet constraints of st (S passed); facets are
@@ -43,7 +45,8 @@ void vf_fctx_free(vf_fctx *c);
 /* Groups mesh vertex v belongs to (sorted, distinct) into out (VF_MAXG
  * room); -1 = any (facet Steiner point or interior), else the count. */
 int vf_fg_vertex_groups(const vf_fctx *c, uint32_t v, uint32_t *out);
-/* Projection plane of group g (largest component of its Newell normal). */
+/* Projection plane of group g (largest component of its exact Newell normal;
+ * remembered in c->gaxis). */
 void vf_fg_axes(const vf_fctx *c, uint32_t g, int *ax, int *ay);
 /* The segments constraining group g, ascending, into out: its own (not
  * merged away, nor mergeable chains with merge_present) and its in-facet

@@ -28,6 +28,12 @@
 #     the absent cells' sheet sides join boundary patches (a patch whose
 #     union-find root was a sheet side, an overrun before): cdt3's meshes
 #     CERTIFIED.
+#  8. The fuzzer's prism with an edge collapsed (two coincident corners) and
+#     a sliver facet whose exact normal has a zero x component and whose
+#     rounded Newell normal is zero (data/sliver_prism.off): F projects the
+#     facet on the plane of the exact normal's largest component (it was
+#     projected on (y,z), where it is a line: "region is ill-defined"); two
+#     segments hang outside the domain: cdt3's mesh CERTIFIED, outside=2.
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 M="${CDT3_BIN:?}/cdt3"
 [ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
@@ -285,5 +291,10 @@ for f in fins_cubes fins_model2; do
     want_cert "$f, no claims" 'outside=[1-9]' "$D/$f.off" "$W/$f" --ignore-claims
   fi
 done
+# 8. the sliver facet's projection
+if mesh "$D/sliver_prism.off" "$W/sliver"; then
+  want_cert "sliver facet" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver"
+  want_cert "sliver facet, no claims" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver" --ignore-claims
+fi
 echo "outside_segments: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
