@@ -244,9 +244,24 @@ static int in_angle(const fr_state *st, uint32_t f, uint32_t v, uint32_t a, uint
 /* The triangle (v, x, y), counterclockwise, has its angle at v inside the
  * interior angle of polygon p (orientation o) at its vertex v, between its
  * neighbours pv (before v) and nx (after v). */
+/* The point that stands for x in the angle tests at v: a Steiner point on a
+ * segment with end v lies on the ray from v to the segment's other end, which
+ * it only approximates once rounded (in the projection it may fall just
+ * outside the angle whose side it is on); that end is exact. Else x. */
+static uint32_t on_ray_of(const fr_state *st, uint32_t v, uint32_t x) {
+  if (ct_kind(st->c, x) != CDT3_POINT_SEGMENT) return x;
+  uint32_t s = ct_carrier(st->c, x);
+  if (s == CT_NONE || s >= st->pp->nsegs) return x;
+  uint32_t e0 = st->pp->seg[2 * (size_t)s], e1 = st->pp->seg[2 * (size_t)s + 1];
+  return e0 == v ? e1 : e1 == v ? e0 : x;
+}
+
 static int corner_inside(const fr_state *st, uint32_t f, int o, uint32_t pv, uint32_t v, uint32_t nx, uint32_t x,
                          uint32_t y) {
   uint32_t a = o > 0 ? nx : pv, b = o > 0 ? pv : nx; /* the interior runs from a to b counterclockwise */
+  x = on_ray_of(st, v, x);
+  y = on_ray_of(st, v, y);
+  if (x == v || y == v || x == y) return 0; /* no angle to decide by */
   if (!in_angle(st, f, v, a, b, x) || !in_angle(st, f, v, a, b, y)) return 0;
   /* the triangle's angle does not straddle the rays (they are subsegments):
    * it is inside unless it is the complement of a reflex angle, x on b's ray

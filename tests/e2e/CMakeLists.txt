@@ -19,3 +19,5 @@ cdt3_script_test(e2e_perturbed_quick tests/e2e/perturbed.sh ARGS quick)
 cdt3_script_test(e2e_perturbed_full tests/e2e/perturbed.sh ARGS full LABELS slow)
 # a warped internal membrane crossed everywhere: every route of phase 3
 cdt3_script_test(e2e_membranes tests/e2e/membranes.sh)
+# 81,920 triangles merged into 1,387 facets with Steiner points on their segments (seconds: Release only)
+cdt3_script_test(e2e_merged_large tests/e2e/merged_large.sh LABELS "slow;nosan")
