@@ -348,6 +348,10 @@ static int verify_prepare(const mesh_run *m, const bn_input *in, char *prefix, c
   a[k++] = "-q";
   a[k++] = "--threads";
   a[k++] = v->threads;
+  /* a peer's mesh of a .node file (points, no facets) is its convex hull's: only
+   * cdt3 says so in its stats, so for the others the input decides */
+  size_t pl = strlen(in->path);
+  if (!is_cdt3 && pl >= 5 && !strcmp(in->path + pl - 5, ".node")) r->kept_hull = 1;
   if (r->kept_hull) a[k++] = "--hull";
   /* tetgen -p merges two facets at a segment when they meet within 0.1 degree of flat
    * (and removes the segment): its output is checked against that rule. */

@@ -26,6 +26,13 @@ B --inputs "$cube" --algos new --vs none --cdt3 "$fake/hang.sh" --timeout 1 --js
 B --inputs "$cube" --algos new --vs none --cdt3 "$fake/ok.sh" --verify "$fake/verify_no.sh" --json "$tmp/vno.json"
 B --inputs "$cube" "$tmp/broken.poly" --algos new --vs tetgen --cdt3 "$fake/ok.sh" \
   --verify "$fake/verify_yes.sh" --json "$tmp/vyes.json"
+# points only: every system's mesh is the convex hull's, verified in --hull mode
+/usr/bin/python3 -c "
+import random
+random.seed(5)
+print(60, 3, 0, 0)
+for i in range(60): print(i + 1, random.random(), random.random(), random.random())" > "$tmp/cloud.node"
+B --inputs "$tmp/cloud.node" --algos new --vs tetgen --timeout 60 --json "$tmp/cloud.json"
 printf 'category\tfile\nsolids\t%s\n' "$cube" > "$tmp/M.tsv"
 B --manifest "$tmp/M.tsv" --algos classic --vs none --json "$tmp/man.json"
 r=0; "$bin/cdt3-bench" mesh --algos new >/dev/null 2>&1 || r=$?
@@ -99,6 +106,11 @@ check(v["steiner_total"] == 3 and v["steiner_total_tetgen"] == 0 and v["steiner_
 check(v["timed"] == 0 and v["median_time_ratio"] is None and v["geomean_time_ratio"] is None, "time ratio %s" % v)
 check(v["tetgen_fails_cdt3_verifies"] == 1 and v["cdt3_fails_tetgen_ok"] == 0, "fail counts %s" % v)
 check(d["summary"]["tetgen"]["success_rate"] == 0.5, "tetgen success rate")
+
+d = load("cloud.json")
+for name, r in runs(d, 0).items():
+    check(r["status"] == "ok" and r["verified"] == "yes" and r["verified_hull_mode"] == 1,
+          "points only, %s: %s verified %s hull mode %s" % (name, r["status"], r["verified"], r.get("verified_hull_mode")))
 
 d = load("man.json")
 check(d["inputs"][0]["category"] == "solids" and d["systems"] == ["cdt3-classic"], "manifest")
