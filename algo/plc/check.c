@@ -13,6 +13,14 @@
 
 /* ------------------------------------------------------------ primitives */
 
+/* " (line N)" (paren) or ", line N" naming the source line of what a message
+ * names second; nothing when the line is unknown (0: binary STL, the API). */
+static const char *line_note(uint32_t line, int paren, char *buf, size_t n) {
+  if (!line) return "";
+  snprintf(buf, n, paren ? " (line %u)" : ", line %u", line);
+  return buf;
+}
+
 static int orient2_ax(const double *a, const double *b, const double *c, int ax) {
   int u = (ax + 1) % 3, v = (ax + 2) % 3;
   double pa[2] = {a[u], a[v]}, pb[2] = {b[u], b[v]}, pc[2] = {c[u], c[v]};
@@ -195,7 +203,7 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
   cdt3_status st = plc_grid_build(ctx, box, pp->nsegs, 1.0, &g);
   uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, pp->nsegs);
   if (!st && !ilo) st = CDT3_ELIMIT;
-  char w[300], sn[64], sn2[64];
+  char w[300], sn[64], sn2[64], ln[32];
   /* A vertex in the open interior of a segment. */
   for (uint32_t p = 0; !st && p < pp->npoints; p++) {
     if (pp->rep[p] != p) continue;
@@ -210,9 +218,9 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
       if (collinear(xyz + 3 * (size_t)a, xyz + 3 * (size_t)b, x) &&
           between_open(xyz + 3 * (size_t)a, xyz + 3 * (size_t)b, x)) {
         seg_name(pp, s, sn, sizeof sn);
-        st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies in the interior of segment %s (line %u)",
+        st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies in the interior of segment %s%s",
                         plc_where(plc, plc->point_line[p], w, sizeof w), p + base, sn,
-                        pp->seg_line[s]);
+                        line_note(pp->seg_line[s], 1, ln, sizeof ln));
         break;
       }
     }
@@ -238,9 +246,9 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
                         xyz + 3 * (size_t)f[1])) {
               seg_name(pp, s, sn, sizeof sn);
               seg_name(pp, t, sn2, sizeof sn2);
-              st = core_error(ctx, CDT3_EINPUT, "%s: segments %s and %s cross (line %u)",
+              st = core_error(ctx, CDT3_EINPUT, "%s: segments %s and %s cross%s",
                               plc_where(plc, pp->seg_line[s], w, sizeof w), sn, sn2,
-                              pp->seg_line[t]);
+                              line_note(pp->seg_line[t], 1, ln, sizeof ln));
               break;
             }
           }
@@ -310,7 +318,7 @@ static cdt3_status facet_pass(fc_pass *r) {
   cdt3_status st = plc_grid_build(ctx, box, ntri, 1.0, &g);
   uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, ntri);
   if (!st && !ilo) st = CDT3_ELIMIT;
-  char w[300], sn[64];
+  char w[300], sn[64], ln[32];
   /* A vertex on a facet triangle it is not a vertex of. */
   for (uint32_t p = 0; !st && p < pp->npoints; p++) {
     if (pp->rep[p] != p) continue;
@@ -334,9 +342,9 @@ static cdt3_status facet_pass(fc_pass *r) {
         continue;
       }
       uint32_t f = tri_name[t];
-      st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u (line %u) but is not one of its vertices",
+      st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u%s but is not one of its vertices",
                       plc_where(plc, plc->point_line[p], w, sizeof w), p + base, f + base,
-                      plc->facet_line[f]);
+                      line_note(plc->facet_line[f], 1, ln, sizeof ln));
       break;
     }
   }
@@ -387,11 +395,12 @@ static cdt3_status facet_pass(fc_pass *r) {
               /* A facet's boundary meets another facet: the facets intersect. */
               uint32_t f0 = facet_id(pp, pp->seg_fct[pp->seg_fct_start[s]]);
               st = core_error(ctx, CDT3_EINPUT,
-                              "%s: facets %u and %u intersect (segment %s of facet %u crosses facet %u, line %u)",
-                              w, f0 + base, f + base, sn, f0 + base, f + base, plc->facet_line[f]);
+                              "%s: facets %u and %u intersect (segment %s of facet %u crosses facet %u%s)",
+                              w, f0 + base, f + base, sn, f0 + base, f + base,
+                              line_note(plc->facet_line[f], 0, ln, sizeof ln));
             } else {
-              st = core_error(ctx, CDT3_EINPUT, "%s: segment %s crosses facet %u (line %u)", w, sn,
-                              f + base, plc->facet_line[f]);
+              st = core_error(ctx, CDT3_EINPUT, "%s: segment %s crosses facet %u%s", w, sn,
+                              f + base, line_note(plc->facet_line[f], 1, ln, sizeof ln));
             }
             break;
           }
@@ -423,9 +432,9 @@ static cdt3_status facet_pass(fc_pass *r) {
               uint32_t tmp = f1;
               f1 = f2, f2 = tmp;
             }
-            st = core_error(ctx, CDT3_EINPUT, "%s: facets %u and %u intersect (line %u)",
+            st = core_error(ctx, CDT3_EINPUT, "%s: facets %u and %u intersect%s",
                             plc_where(plc, plc->facet_line[f1], w, sizeof w), f1 + base, f2 + base,
-                            plc->facet_line[f2]);
+                            line_note(plc->facet_line[f2], 1, ln, sizeof ln));
             break;
           }
         }

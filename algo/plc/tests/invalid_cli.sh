@@ -107,5 +107,18 @@ check_merge "fold within 0.1 degree of flat: merged by default" "14 6" "$tmp/fol
 soup 1.01 > "$tmp/fold2.off"
 check_merge "fold of 1.1 degrees kept by default" "14 9" "$tmp/fold2.off"
 check_merge "fold within --merge-angle 2" "14 6" "$tmp/fold2.off" --merge-angle 2
+# binary STL has no lines: the message names the elements and no "(line 0)"
+/usr/bin/python3 - "$tmp/crossed.stl" <<'PYEOF'
+import struct, sys
+V = [(0,0,0),(1,0,0),(1,1,0),(0,1,0),(0,0,1),(1,0,1),(1,1,1),(0,1,1)]
+T = [(0,2,1),(0,3,2),(4,5,6),(4,6,7),(0,1,5),(0,5,4),(1,2,6),(1,6,5),(2,3,7),(2,7,6),(3,0,4),(3,4,7)]
+tris = [[V[i] for i in t] for t in T] + [[(0.5,0.5,-0.5),(0.6,0.5,1.5),(0.5,0.6,0.5)]]
+with open(sys.argv[1], "wb") as f:
+    f.write(b"\0" * 80 + struct.pack("<I", len(tris)))
+    for t in tris:
+        f.write(struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *p) for p in t) + b"\0\0")
+PYEOF
+expect "binary STL: no line numbers" "$tmp/crossed.stl" 'crossed\.stl: (facets [0-9]+ and [0-9]+ intersect|segment [0-9-]+ crosses facet [0-9]+)'
+if grep -q "line 0" "$tmp/log"; then echo "FAIL binary STL: 'line 0' in '$(cat "$tmp/log")'"; fail=$((fail + 1)); fi
 echo "invalid_cli: $fail failed"
 [ $fail = 0 ]
