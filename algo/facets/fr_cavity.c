@@ -70,19 +70,6 @@ static void work_free(cdt3_ctx *ctx, work *w) {
   ct_vec_free(ctx, &w->giveup);
 }
 
-static int cmp_u64(const void *a, const void *b) {
-  uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
-  return x < y ? -1 : x > y;
-}
-
-static void sort3(const uint32_t v[3], uint32_t o[3]) {
-  uint32_t a = v[0], b = v[1], c = v[2], t;
-  if (a > b) t = a, a = b, b = t;
-  if (b > c) t = b, b = c, c = t;
-  if (a > b) t = a, a = b, b = t;
-  o[0] = a, o[1] = b, o[2] = c;
-}
-
 static int flat3(const fr_state *st, const uint32_t v[3]) {
   return ct_cofacet(&st->c->surf, st->rg.facet, v[0]) && ct_cofacet(&st->c->surf, st->rg.facet, v[1]) &&
          ct_cofacet(&st->c->surf, st->rg.facet, v[2]);
@@ -261,7 +248,7 @@ static fr_res half(fr_state *st, work *w, int h) {
   uint64_t *rk = core_malloc(ctx, vh->n * sizeof(uint64_t) + 1);
   if (!rk) return FR_ERROR;
   for (size_t k = 0; k < vh->n; k++) rk[k] = (uint64_t)dt_rank(st->T, vh->a[k]) << 32 | vh->a[k];
-  qsort(rk, vh->n, sizeof(uint64_t), cmp_u64);
+  qsort(rk, vh->n, sizeof(uint64_t), fr_cmp_u64);
   size_t n = 0;
   for (size_t k = 0; k < vh->n; k++)
     if (!n || (uint32_t)rk[k] != vh->a[n - 1]) vh->a[n++] = (uint32_t)rk[k];
@@ -307,7 +294,7 @@ static fr_res half(fr_state *st, work *w, int h) {
       if (ct_push2(ctx, &w->grow, b->outer >> 2, (uint32_t)h)) res = FR_ERROR;
       continue;
     }
-    sort3(l, key);
+    fr_sort3(l, key);
     if (ct_hash_put(ctx, &bh, key[0], key[1], key[2], 1)) res = FR_ERROR;
     uint32_t fv[3];
     for (int c = 0; c < 3; c++) fv[c] = D.vert[4 * (size_t)t + dt_face_vert[i][c]];
@@ -337,7 +324,7 @@ static fr_res half(fr_state *st, work *w, int h) {
       if (mark[u]) continue;
       uint32_t l[3], g[3], key[3];
       for (int c = 0; c < 3; c++) l[c] = D.vert[4 * (size_t)t + dt_face_vert[i][c]];
-      sort3(l, key);
+      fr_sort3(l, key);
       if (ct_hash_get(&bh, key[0], key[1], key[2]) != CT_NONE) continue;
       for (int c = 0; c < 3; c++) g[c] = vh->a[l[c]];
       if (flat3(st, g)) continue;
@@ -363,7 +350,7 @@ static fr_res half(fr_state *st, work *w, int h) {
       if (mark[dt_nbr(&D, t, i)] == 1) continue;
       uint32_t l[3], g[3], key[3];
       for (int c = 0; c < 3; c++) l[c] = D.vert[4 * (size_t)t + dt_face_vert[i][c]], g[c] = vh->a[l[c]];
-      sort3(l, key);
+      fr_sort3(l, key);
       if (ct_hash_get(&bh, key[0], key[1], key[2]) != CT_NONE) {
         nb++;
         continue;
@@ -409,12 +396,12 @@ static fr_res agree(fr_state *st, work *w) {
   ct_hash_clear(ctx, &st->sc.h1);
   for (size_t k = 0; k < a->n; k += 3) {
     uint32_t key[3];
-    sort3(a->a + k, key);
+    fr_sort3(a->a + k, key);
     if (ct_hash_put(ctx, &st->sc.h1, key[0], key[1], key[2], 1)) return FR_ERROR;
   }
   for (size_t k = 0; k < b->n; k += 3) {
     uint32_t key[3];
-    sort3(b->a + k, key);
+    fr_sort3(b->a + k, key);
     if (ct_hash_get(&st->sc.h1, key[0], key[1], key[2]) == CT_NONE) return why(st, FR_DISAGREE, "the halves disagree");
   }
   /* M's directed edges: those without their reverse must be exactly L */
@@ -485,7 +472,7 @@ static fr_res glue(fr_state *st, work *w) {
     for (int i = 0; i < 4; i++) {
       uint32_t g[3], key[3];
       for (int c = 0; c < 3; c++) g[c] = w->newv.a[4 * k + dt_face_vert[i][c]];
-      sort3(g, key);
+      fr_sort3(g, key);
       if (ct_hash_get(&st->sc.h1, key[0], key[1], key[2]) != CT_NONE) flags[k] |= (uint8_t)(1u << i);
     }
   char saved[CORE_ERRLEN];
@@ -523,7 +510,7 @@ static fr_res glue(fr_state *st, work *w) {
   int same = w->mface[0].n == 3 * st->rg.reg.n;
   for (size_t k = 0; same && k < st->rg.reg.n; k++) {
     uint32_t key[3];
-    sort3(S->v + 3 * (size_t)st->rg.reg.a[k], key);
+    fr_sort3(S->v + 3 * (size_t)st->rg.reg.a[k], key);
     if (ct_hash_get(&st->sc.h1, key[0], key[1], key[2]) == CT_NONE) same = 0;
   }
   if (same) {

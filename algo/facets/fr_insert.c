@@ -94,19 +94,6 @@ static cdt3_status swallow(fr_state *st, const double *p, uint32_t hint) {
   return r;
 }
 
-static int cmp_u64(const void *a, const void *b) {
-  uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
-  return x < y ? -1 : x > y;
-}
-
-static void sort3(const uint32_t v[3], uint32_t o[3]) {
-  uint32_t a = v[0], b = v[1], c = v[2], t;
-  if (a > b) t = a, a = b, b = t;
-  if (b > c) t = b, b = c, c = t;
-  if (a > b) t = a, a = b, b = t;
-  o[0] = a, o[1] = b, o[2] = c;
-}
-
 /* One attempt at filling cavity C (tets, ghosts included, marked in the
  * current tet epoch) with p as the point of id T->npoints: the Delaunay
  * tetrahedralization D of C's finite vertices and p (local ids in T's rank
@@ -148,7 +135,7 @@ static fr_res fill_once(fr_state *st, const ct_vec *C, const double *p, ct_vec *
   ct_hash loc = {0};
   if (res == FR_OK) {
     for (size_t k = 0; k < vs.n; k++) rk[k] = (uint64_t)dt_rank(T, vs.a[k]) << 32 | vs.a[k];
-    qsort(rk, vs.n, sizeof(uint64_t), cmp_u64);
+    qsort(rk, vs.n, sizeof(uint64_t), fr_cmp_u64);
     rk[vs.n] = (uint64_t)pid << 32 | pid; /* p: the highest rank */
     glob = core_malloc(ctx, n * sizeof(uint32_t));
     if (!glob) res = FR_ERROR;
@@ -209,7 +196,7 @@ static fr_res fill_once(fr_state *st, const ct_vec *C, const double *p, ct_vec *
       if (fv[r] == l[0] && fv[(r + 1) % 3] == l[1] && fv[(r + 2) % 3] == l[2]) same = 1;
     uint32_t in = same ? dt_t : dt_nbr(&D, dt_t, df);
     int ia = same ? df : dt_nbr_face(&D, dt_t, df);
-    sort3(l, key);
+    fr_sort3(l, key);
     if (ct_hash_put(ctx, &bh, key[0], key[1], key[2], 1)) res = FR_ERROR;
     if (!mark[in]) mark[in] = 1, res = ct_push(ctx, &tets, in) ? FR_ERROR : res;
     if (dt_is_ghost(T, u) || dt_is_ghost(T, t) || dt_is_ghost(&D, in) || dt_constraint(T, t, i)) continue;
@@ -232,7 +219,7 @@ static fr_res fill_once(fr_state *st, const ct_vec *C, const double *p, ct_vec *
       uint32_t u = dt_nbr(&D, t, i), l[3], key[3];
       if (mark[u]) continue;
       for (int c = 0; c < 3; c++) l[c] = D.vert[4 * (size_t)t + dt_face_vert[i][c]];
-      sort3(l, key);
+      fr_sort3(l, key);
       if (ct_hash_get(&bh, key[0], key[1], key[2]) != CT_NONE) continue;
       mark[u] = 1;
       if (ct_push(ctx, &tets, u)) res = FR_ERROR;
@@ -245,7 +232,7 @@ static fr_res fill_once(fr_state *st, const ct_vec *C, const double *p, ct_vec *
       uint32_t l[3], key[3];
       if (mark[dt_nbr(&D, tets.a[k], i)]) continue;
       for (int c = 0; c < 3; c++) l[c] = D.vert[4 * (size_t)tets.a[k] + dt_face_vert[i][c]];
-      sort3(l, key);
+      fr_sort3(l, key);
       nb += ct_hash_get(&bh, key[0], key[1], key[2]) != CT_NONE;
     }
   if (res == FR_OK && nb != bf.n / 2) res = FR_FAIL;

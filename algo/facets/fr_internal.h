@@ -82,6 +82,21 @@ typedef struct fr_state {
                       limit (a refused subface, fr_surf_add); 0: CDT3_ELIMIT */
 } fr_state;
 
+/* qsort order of uint64_t keys (rank << 32 | id in the cavity fills). */
+static inline int fr_cmp_u64(const void *a, const void *b) {
+  uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+  return x < y ? -1 : x > y;
+}
+
+/* o = v's three ids in increasing order (the key of a face in a ct_hash). */
+static inline void fr_sort3(const uint32_t v[3], uint32_t o[3]) {
+  uint32_t a = v[0], b = v[1], c = v[2], t;
+  if (a > b) t = a, a = b, b = t;
+  if (b > c) t = b, b = c, c = t;
+  if (a > b) t = a, a = b, b = t;
+  o[0] = a, o[1] = b, o[2] = c;
+}
+
 /* Region and cavity step outcomes. */
 typedef enum fr_res {
   FR_OK = 0,       /* done */
