@@ -231,7 +231,7 @@ int main(int argc, char **argv) {
   vf_state st;
   int have_st = 0;
   vf_inputs in = {plc_path, pfx, 0, NULL, 0, 0, 0};
-  int irc = vf_input_read(&inp, plc_path, pfx, opt.threads, err, sizeof err);
+  int irc = vf_input_read(&inp, plc_path, pfx, opt.threads, json != NULL, err, sizeof err);
   if (irc) {
     fprintf(stderr, "%s\n", err);
     rc = irc == VF_IN_BAD ? EXIT_INPUT : EXIT_INTERNAL;

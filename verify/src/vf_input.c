@@ -12,6 +12,7 @@
 typedef struct task {
   vf_input *in;
   const char *plc_path, *pfx;
+  int hashes; /* compute the file hashes (they are only reported in the JSON) */
   /* PLC side */
   int plc_rc;
   char plc_err[1200];
@@ -28,7 +29,7 @@ static void read_plc(task *tk) {
   int rc = vf_plcfile_read(&pf, tk->plc_path, tk->plc_err, sizeof tk->plc_err);
   if (rc) {
     tk->plc_rc = rc == VF_RD_BAD ? VF_IN_BAD : VF_IN_NOMEM;
-  } else if (vf_fnv1a_file(tk->plc_path, &in->plc_hash)) {
+  } else if (tk->hashes && vf_fnv1a_file(tk->plc_path, &in->plc_hash)) {
     tk->plc_rc = VF_IN_BAD;
     snprintf(tk->plc_err, sizeof tk->plc_err, "%s: cannot read", tk->plc_path);
   } else {
@@ -36,7 +37,7 @@ static void read_plc(task *tk) {
       snprintf(in->node_path, sizeof in->node_path, "%s", pf.node_path);
       in->has_node = 1;
     }
-    if (in->has_node && vf_fnv1a_file(in->node_path, &in->node_hash)) {
+    if (tk->hashes && in->has_node && vf_fnv1a_file(in->node_path, &in->node_hash)) {
       tk->plc_rc = VF_IN_BAD;
       snprintf(tk->plc_err, sizeof tk->plc_err, "%s: cannot read", in->node_path);
     } else if (vf_plc_from_file(&in->plc, &pf, tk->plc_path, tk->plc_err, sizeof tk->plc_err)) {
@@ -46,7 +47,7 @@ static void read_plc(task *tk) {
     }
   }
   vf_plcfile_free(&pf);
-  tk->mh_rc = vf_mesh_hash(tk->pfx, &tk->mh);
+  if (tk->hashes) tk->mh_rc = vf_mesh_hash(tk->pfx, &tk->mh);
 }
 
 static void read_mesh(task *tk) {
@@ -72,14 +73,15 @@ static void run_tasks(void *arg, size_t lo, size_t hi, int k) {
   }
 }
 
-int vf_input_read(vf_input *in, const char *plc_path, const char *pfx, int threads, char *err,
-                  size_t errlen) {
+int vf_input_read(vf_input *in, const char *plc_path, const char *pfx, int threads, int hashes,
+                  char *err, size_t errlen) {
   memset(in, 0, sizeof *in);
   task tk;
   memset(&tk, 0, sizeof tk);
   tk.in = in;
   tk.plc_path = plc_path;
   tk.pfx = pfx;
+  tk.hashes = hashes;
   vf_par_for(threads >= 2 ? 2 : 1, 2, run_tasks, &tk);
   if (tk.plc_rc) {
     snprintf(err, errlen, "%s", tk.plc_err);
@@ -93,7 +95,7 @@ int vf_input_read(vf_input *in, const char *plc_path, const char *pfx, int threa
     snprintf(err, errlen, "%s: a mesh file cannot be read", pfx);
     return VF_IN_BAD;
   }
-  vf_mesh_set_hashes(&in->mesh, &tk.mh);
+  if (hashes) vf_mesh_set_hashes(&in->mesh, &tk.mh);
   return VF_IN_OK;
 }
 
