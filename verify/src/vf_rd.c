@@ -3,6 +3,7 @@
 #include "vf_rd.h"
 
 #include "vf_text.h"
+#include "vf_util.h"
 
 #include <errno.h>
 #include <math.h>
@@ -131,7 +132,7 @@ int vf_rd_parse_double(const char *t, size_t n, double *x) {
    * strtod reads the token in place and must stop exactly at its end. */
   if (n == 0 || n > RD_NUMLEN) return 1;
   char *stop;
-  double v = strtod(t, &stop);
+  double v = vf_strtod(t, &stop);
   if (stop != t + n) return 1;
   *x = v;
   return 0;

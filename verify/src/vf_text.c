@@ -174,7 +174,7 @@ int vf_text_double(vf_text *t, double *out, const char *what) {
   t->p = s;
   if (s >= le) return 1;
   char *e;
-  double v = strtod(s, &e);
+  double v = vf_strtod(s, &e);
   /* strtod cannot pass the line's end ('\n', '#', '\0' end no number) */
   if (e == s || e > le || (e < le && !is_sep(*e)))
     return vf_text_fail(t, "%s: expected a number", what);

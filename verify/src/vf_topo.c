@@ -215,6 +215,17 @@ static void face_group(vf_topo *tp, const vf_mesh *m, chunk *c, uint32_t u, uint
   }
 }
 
+/* The index of the one set bit of x (x a power of two). */
+static uint32_t bit_index(uint32_t x) {
+#if defined(__GNUC__)
+  return (uint32_t)__builtin_ctz(x);
+#else
+  uint32_t i = 0;
+  while (!(x & 1)) x >>= 1, i++;
+  return i;
+#endif
+}
+
 /* Edge uw (u < w) with its k tets (ascending) in c->et. */
 static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_t k) {
   vf_topo *tp = cx->tp;
@@ -228,7 +239,23 @@ static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_
     c->ex[j] = T[c->lx[j]];
     c->ey[j] = T[c->ly[j]];
   }
-  for (uint32_t j = 0; j < k; j++) {
+  if (k <= 32) {
+    /* the tets i != j holding apex xj (resp. yj) as bit masks: none, one (its
+     * index) or several (VF_MULTI) -- the same as the general loop below */
+    for (uint32_t j = 0; j < k; j++) {
+      uint32_t mx = 0, my = 0, xj = c->ex[j], yj = c->ey[j];
+      for (uint32_t i = 0; i < k; i++) {
+        uint32_t xi = c->ex[i], yi = c->ey[i];
+        mx |= (uint32_t)((xi == xj) | (yi == xj)) << i;
+        my |= (uint32_t)((xi == yj) | (yi == yj)) << i;
+      }
+      mx &= ~((uint32_t)1 << j);
+      my &= ~((uint32_t)1 << j);
+      c->ox[j] = !mx ? VF_NONE : (mx & (mx - 1)) ? VF_MULTI : bit_index(mx);
+      c->oy[j] = !my ? VF_NONE : (my & (my - 1)) ? VF_MULTI : bit_index(my);
+    }
+  }
+  for (uint32_t j = 0; j < k && k > 32; j++) {
     uint32_t nx = VF_NONE, ny = VF_NONE, xj = c->ex[j], yj = c->ey[j];
     for (uint32_t i = 0; i < k; i++) {
       uint32_t xi = c->ex[i], yi = c->ey[i];

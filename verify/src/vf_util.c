@@ -2,6 +2,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "vf_util.h"
 
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -57,7 +59,7 @@ void vf_uf_union(vf_uf *u, uint32_t a, uint32_t b) {
   u->size[a] += u->size[b];
 }
 
-int vf_u32v_push(vf_u32v *a, uint32_t x) {
+int vf_u32v_push_grow(vf_u32v *a, uint32_t x) {
   if (a->n == a->cap) {
     size_t nc = a->cap ? 2 * a->cap : 16;
     uint32_t *nv = vf_realloc(a->v, nc, sizeof *nv);
@@ -212,4 +214,96 @@ int vf_sort_points_bits(const double *xyz, uint32_t n, const uint32_t *tie, uint
   free(tk);
   free(tv);
   return 0;
+}
+
+/* Decimal m * 10^e with m < 10^19 (exact in a 64-bit integer) and |e| <= 27.
+ * m < 2^53 and |e| <= 22: both operands are exact doubles, one IEEE
+ * operation rounds correctly. Otherwise, with a 64-bit extended significand,
+ * m and 10^|e| (= 5^|e| 2^|e|, 5^27 < 2^64) are exact long doubles and one
+ * extended operation gives r within half an extended ulp of the true value
+ * x. A double midpoint in r's binade has its 11 extra significand bits equal
+ * to 0x400; when r's extra bits are at least 2 away from it no midpoint lies
+ * between x and r, so rounding r to double rounds x. The results lie within
+ * [1e-27, 1e46]: no subnormal, no overflow. Returns 0 when undecided. */
+static int fast_decimal(uint64_t m, int e, double *out) {
+  static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                 1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  if (m < ((uint64_t)1 << 53) && e >= -22 && e <= 22) {
+    double d = (double)m;
+    *out = e < 0 ? d / p10[-e] : d * p10[e];
+    return 1;
+  }
+#if LDBL_MANT_DIG == 64 && FLT_EVAL_METHOD == 0 && defined(__x86_64__)
+  if (e < -27 || e > 27) return 0;
+  /* exact literals: 10^k = 5^k 2^k with 5^k < 2^64 for k <= 27 */
+  static const long double lp10[28] = {
+      1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
+      1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
+      1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
+  long double r = e < 0 ? (long double)m / lp10[-e] : (long double)m * lp10[e];
+  /* the x87 format: the 64-bit significand (explicit leading bit) first */
+  uint64_t sig;
+  memcpy(&sig, &r, sizeof sig);
+  uint64_t low = sig & 0x7FF;
+  if (low >= 0x3FE && low <= 0x402) return 0;
+  *out = (double)r;
+  return 1;
+#else
+  return 0;
+#endif
+}
+
+double vf_strtod(const char *s, char **end) {
+  const char *p = s;
+  int neg = 0;
+  if (*p == '+' || *p == '-') neg = *p++ == '-';
+  uint64_t m = 0;
+  int nd = 0, any = 0, e = 0; /* significant digits, digits seen, exponent */
+  while (*p >= '0' && *p <= '9') {
+    any = 1;
+    if (m || *p != '0') {
+      if (++nd > 19) return strtod(s, end);
+      m = 10 * m + (uint64_t)(*p - '0');
+    }
+    p++;
+  }
+  if (*p == '.') {
+    p++;
+    while (*p >= '0' && *p <= '9') {
+      any = 1;
+      if (m || *p != '0') {
+        if (++nd > 19) return strtod(s, end);
+        m = 10 * m + (uint64_t)(*p - '0');
+      }
+      e--;
+      p++;
+    }
+  }
+  if (!any) return strtod(s, end);
+  if (*p == 'e' || *p == 'E') {
+    const char *q = p + 1;
+    int eneg = 0, x = 0, nx = 0;
+    if (*q == '+' || *q == '-') eneg = *q++ == '-';
+    while (*q >= '0' && *q <= '9') {
+      if (x < 10000) x = 10 * x + (*q - '0');
+      nx++;
+      q++;
+    }
+    if (nx) {
+      e += eneg ? -x : x;
+      p = q;
+    }
+  }
+  /* what strtod could read on (hex, inf, nan, a second point): its business */
+  if ((*p >= '0' && *p <= '9') || (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') ||
+      *p == '.')
+    return strtod(s, end);
+  double v;
+  if (m == 0)
+    v = 0.0;
+  else if (!fast_decimal(m, e, &v))
+    return strtod(s, end);
+  if (end) *end = (char *)(uintptr_t)p; /* strtod's signature drops const too */
+  return neg ? -v : v;
 }

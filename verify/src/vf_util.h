@@ -29,7 +29,16 @@ typedef struct vf_u32v {
   uint32_t *v;
   size_t n, cap;
 } vf_u32v;
-int vf_u32v_push(vf_u32v *a, uint32_t x); /* 0 ok, -1 out of memory */
+/* Appends x: 0 ok, -1 out of memory. The room check is inline (hot loops push
+ * per element); vf_u32v_push_grow makes room. */
+int vf_u32v_push_grow(vf_u32v *a, uint32_t x);
+static inline int vf_u32v_push(vf_u32v *a, uint32_t x) {
+  if (a->n < a->cap) {
+    a->v[a->n++] = x;
+    return 0;
+  }
+  return vf_u32v_push_grow(a, x);
+}
 void vf_u32v_free(vf_u32v *a);
 
 /* Sorts n uint64 keys ascending (LSD radix sort; deterministic). tmp, when
@@ -51,6 +60,14 @@ int vf_sort_points_bits(const double *xyz, uint32_t n, const uint32_t *tie, uint
 /* Compares two points (with their hashes) as vf_sort_points_bits orders them:
  * < 0, 0 (bit-identical), > 0. */
 int vf_cmp_point_bits(uint64_t ka, const double *a, uint64_t kb, const double *b);
+
+/* strtod(s, end) of the C locale, bit for bit and stopping at the same
+ * character: plain decimals of at most 19 significant digits and a decimal
+ * exponent within 27 are converted by one correctly rounded operation (exact
+ * operands; through x87 extended precision, with a fallback to strtod when
+ * the result could lie within an extended ulp of a double midpoint);
+ * everything else goes to strtod itself. */
+double vf_strtod(const char *s, char **end);
 
 /* Seconds of a monotonic clock (for the reported times only). */
 double vf_seconds(void);

@@ -3,6 +3,7 @@
  * and badly scaled inputs; and their sign conventions. */
 #include "test.h"
 #include "vf_num.h"
+#include "vf_util.h"
 
 #include <gmp.h>
 #include <math.h>
@@ -144,7 +145,59 @@ static void point(double *p, int mode, double scale) {
   }
 }
 
+/* vf_strtod against the C library's strtod on one string: the same bits, the
+ * same end. */
+static int strtod_differs(const char *str) {
+  char *e1, *e2;
+  double a = strtod(str, &e1), b = vf_strtod(str, &e2);
+  if (e1 != e2 || memcmp(&a, &b, sizeof a)) {
+    fprintf(stderr, "vf_strtod(\"%s\") = %.17g (end +%d), strtod %.17g (end +%d)\n", str, b,
+            (int)(e2 - str), a, (int)(e1 - str));
+    return 1;
+  }
+  return 0;
+}
+
+/* Random doubles printed as the meshers print them, random digit strings,
+ * decimals next to the midpoint of two doubles (the extended-precision path's
+ * hard cases) and odd syntax. */
+static void test_strtod(void) {
+  static const char *odd[] = {"0", "-0", "+0.0", "-0e99999", ".5", "5.", ".", "-", "+", "e5",
+                              "1e", "1e+", "1e-5", "1E5x", "0x1p3", "inf", "-nan", " 1.5",
+                              "1.5.3", "1e400", "1e-400", "4.9406564584124654e-324",
+                              "1.7976931348623157e308", "123456789012345678901234", "9007199254740993",
+                              "0.000000000000000000000000000001", "1,5", "1.5#c", "12 3"};
+  int bad = 0, n = 0;
+  for (size_t i = 0; i < sizeof odd / sizeof *odd; i++, n++) bad += strtod_differs(odd[i]);
+  char buf[96];
+  for (int it = 0; it < 600000; it++, n++) {
+    int mode = it % 6;
+    double x = (rnd() - 0.5) * pow(10.0, (double)(int)(rnd() * 60 - 30));
+    if (mode == 0) snprintf(buf, sizeof buf, "%.17g", x);
+    else if (mode == 1) snprintf(buf, sizeof buf, "%.16g", x);
+    else if (mode == 2) snprintf(buf, sizeof buf, "%.*e", (int)(rnd() * 20), x);
+    else if (mode == 3) { /* near the midpoint of x and its successor */
+      double y = nextafter(x, INFINITY);
+      long double mid = ((long double)x + (long double)y) / 2;
+      snprintf(buf, sizeof buf, "%.*Lg", 17 + (int)(rnd() * 4), mid);
+    } else if (mode == 4) { /* random digits, point and exponent */
+      int nd = 1 + (int)(rnd() * 21), pt = (int)(rnd() * (nd + 1)), k = 0;
+      if (rnd() < 0.5) buf[k++] = '-';
+      for (int d = 0; d < nd; d++) {
+        if (d == pt) buf[k++] = '.';
+        buf[k++] = (char)('0' + (int)(rnd() * 10));
+      }
+      if (rnd() < 0.5) k += snprintf(buf + k, sizeof buf - (size_t)k, "e%d", (int)(rnd() * 70 - 35));
+      buf[k] = '\0';
+    } else
+      snprintf(buf, sizeof buf, "%.15g", (double)(float)x);
+    bad += strtod_differs(buf);
+  }
+  CHECKF(bad == 0, "vf_strtod differs from strtod on %d of %d strings", bad, n);
+}
+
 int main(void) {
+  test_strtod();
   vf_num nm;
   vf_num_init(&nm);
   /* conventions */
