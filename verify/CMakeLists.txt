@@ -46,6 +46,7 @@ function(vf_test name)
 endfunction()
 vf_test(test_vf_mutation SOURCES tests/test_vf_mutation.c)
 vf_test(test_vf_num SOURCES tests/test_vf_num.c)
+vf_test(test_vf_tri2d SOURCES tests/test_vf_tri2d.c)
 vf_test(test_vf_gaps SOURCES tests/test_vf_gaps.c)
 # The verifier's PLC readers against libcdt3's: built-in cases here, every
 # corpus file in verify_plcread_corpus (the script passes the files).
@@ -64,6 +65,8 @@ cdt3_script_test(verify_enclosed_ring verify/tests/enclosed_ring.sh)
 # Segments absent from a carved mesh: only those wholly outside its closure.
 cdt3_script_test(verify_outside_segments verify/tests/outside_segments.sh)
 cdt3_script_test(verify_open_faces verify/tests/open_faces.sh)
+# An absent facet cell whose boundary touches itself at a vertex (a sliver gap).
+cdt3_script_test(verify_pinched_cells verify/tests/pinched_cells.sh)
 # Hand-made wrong meshes of every class once certified (cdt3 and TetGen meshes
 # of cubes): each rejected by its check.
 cdt3_script_test(verify_wrong_meshes verify/tests/wrong_meshes.sh LABELS nosan)

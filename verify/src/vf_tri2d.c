@@ -60,6 +60,88 @@ static int in_cone(const t2 *c, uint32_t a, uint32_t b, uint32_t n, uint32_t d) 
   return !(o2(c, a, b, d) <= 0 && o2(c, b, n, d) <= 0);
 }
 
+/* Where ray v -> q lies going clockwise from ray v -> p (region on the left
+ * of p -> v): 0 strictly within the first half turn, 1 at the half turn, 2
+ * within the second, 3 along v -> p itself (a full turn). */
+static int cw_class(const t2 *c, uint32_t p, uint32_t v, uint32_t q) {
+  int o = o2(c, v, p, q);
+  if (o < 0) return 0;
+  if (o > 0) return 2;
+  const double *P = X(p), *V = X(v), *Q = X(q);
+  int same = 1;
+  for (int k = 0; k < 2; k++) {
+    int i = k ? c->ay : c->ax;
+    same &= (P[i] > V[i]) == (Q[i] > V[i]) && (P[i] < V[i]) == (Q[i] < V[i]);
+  }
+  return same ? 3 : 1;
+}
+
+/* The boundary edge after p -> v where several leave v (cand: their n edge
+ * numbers, ends in key as local ids): the first one met turning clockwise
+ * from the direction back to p, which keeps the region beside p -> v on the
+ * left of both. UINT32_MAX when two candidates share that direction. */
+static uint32_t next_edge(const t2 *c, uint32_t p, uint32_t v, const uint32_t *vid,
+                          const uint64_t *key, const uint32_t *cand, uint32_t n) {
+  uint32_t best = UINT32_MAX, bq = 0;
+  int bcls = 4, tie = 0;
+  for (uint32_t k = 0; k < n; k++) {
+    uint32_t q = vid[key[2 * cand[k] + 1]];
+    int cls = cw_class(c, p, v, q), cmp = 0;
+    if (best == UINT32_MAX || cls != bcls)
+      cmp = best == UINT32_MAX || cls < bcls ? -1 : 1;
+    else if (cls == 0 || cls == 2)
+      cmp = -o2(c, v, bq, q); /* q clockwise of bq (right of v -> bq): later */
+    if (cmp < 0) {
+      best = cand[k];
+      bq = q;
+      bcls = cls;
+      tie = 0;
+    } else if (cmp == 0) {
+      tie = 1;
+    }
+  }
+  return tie ? UINT32_MAX : best;
+}
+
+/* 1 when the cycle's vertex sequence s[0..n) holds a vertex twice (mark: a
+ * zero byte per local id, left zero). */
+static int repeats(const uint32_t *s, uint32_t n, uint8_t *mark) {
+  int rep = 0;
+  for (uint32_t i = 0; i < n; i++) {
+    rep |= mark[s[i]];
+    mark[s[i]] = 1;
+  }
+  for (uint32_t i = 0; i < n; i++) mark[s[i]] = 0;
+  return rep;
+}
+
+/* Sign of the exact signed area of the closed polygon s[0..n) (local ids) in
+ * the projection: shoelace sum on the doubles scaled to integers. */
+static int area_sign(const t2 *c, const uint32_t *vid, const uint32_t *s, uint32_t n) {
+  const double **v = malloc(2 * (size_t)n * sizeof *v);
+  if (!v) return 0; /* undecided: the caller fails the region */
+  for (uint32_t i = 0; i < n; i++) {
+    v[2 * i] = X(vid[s[i]]) + c->ax;
+    v[2 * i + 1] = X(vid[s[i]]) + c->ay;
+  }
+  int emin = vf_num_emin(v, (int)(2 * n));
+  mpz_t sum, x0, y0, x1, y1;
+  mpz_inits(sum, x0, y0, x1, y1, NULL);
+  for (uint32_t i = 0; i < n; i++) {
+    uint32_t j = (i + 1) % n;
+    vf_num_mpz(x0, *v[2 * i], emin);
+    vf_num_mpz(y0, *v[2 * i + 1], emin);
+    vf_num_mpz(x1, *v[2 * j], emin);
+    vf_num_mpz(y1, *v[2 * j + 1], emin);
+    mpz_addmul(sum, x0, y1);
+    mpz_submul(sum, x1, y0);
+  }
+  int sg = mpz_sgn(sum);
+  mpz_clears(sum, x0, y0, x1, y1, NULL);
+  free(v);
+  return sg;
+}
+
 int vf_tri2d(vf_num *nm, const double *xyz, int ax, int ay, uint32_t ne, const uint32_t *e,
              vf_u32v *out) {
   t2 cc = {nm, xyz, ax, ay}, *c = &cc;
@@ -70,6 +152,8 @@ int vf_tri2d(vf_num *nm, const double *xyz, int ax, int ay, uint32_t ne, const u
   uint32_t *nxt = malloc((2 * (size_t)ne + 1) * sizeof *nxt);
   uint8_t *done = calloc(2 * (size_t)ne + 1, 1);
   uint32_t *poly = NULL, *cyc_off = NULL, *cyc = NULL, *prv = NULL, *nx2 = NULL;
+  uint32_t *eoff = NULL, *eout = NULL, *enext = NULL;
+  uint8_t *mark = NULL;
   if (!key || !vid || !nxt || !done) goto out;
   /* local ids: the distinct point ids, sorted */
   uint32_t nv = 0;
@@ -81,35 +165,45 @@ int vf_tri2d(vf_num *nm, const double *xyz, int ax, int ay, uint32_t ne, const u
     nxt[pos] = nv - 1; /* scratch: the local id of end pos */
   }
   for (uint32_t i = 0; i < 2 * ne; i++) key[i] = nxt[i];
-  for (uint32_t j = 0; j < nv; j++) nxt[j] = UINT32_MAX;
+  /* the edges leaving each vertex (counting sort); each edge's successor */
+  eoff = calloc((size_t)nv + 2, sizeof *eoff);
+  eout = malloc(((size_t)ne + 1) * sizeof *eout);
+  enext = malloc(((size_t)ne + 1) * sizeof *enext);
+  uint8_t *taken = calloc((size_t)ne + 1, 1);
+  mark = calloc((size_t)nv + 1, 1);
+  if (!eoff || !eout || !enext || !taken || !mark) {
+    free(taken);
+    goto out;
+  }
+  for (uint32_t i = 0; i < ne; i++) eoff[key[2 * i] + 2]++;
+  for (uint32_t j = 0; j < nv; j++) eoff[j + 2] += eoff[j + 1];
+  for (uint32_t i = 0; i < ne; i++) eout[eoff[key[2 * i] + 1]++] = i;
   for (uint32_t i = 0; i < ne; i++) {
-    if (nxt[key[2 * i]] != UINT32_MAX) {
-      rc = 1; /* two edges leave one vertex: a pinched boundary */
+    uint32_t v = (uint32_t)key[2 * i + 1], n = eoff[v + 1] - eoff[v];
+    uint32_t pick = n == 1 ? eout[eoff[v]] : UINT32_MAX;
+    if (n > 1) /* a pinched boundary: the region's side decides */
+      pick = next_edge(c, vid[key[2 * i]], vid[v], vid, key, eout + eoff[v], n);
+    if (pick == UINT32_MAX || taken[pick]) {
+      free(taken);
+      rc = 1; /* an open chain, two edges along one direction, or no consistent pairing */
       goto out;
     }
-    nxt[key[2 * i]] = (uint32_t)key[2 * i + 1];
+    taken[pick] = 1;
+    enext[i] = pick;
   }
-  /* cycles */
-  cyc_off = malloc(((size_t)nv + 2) * sizeof *cyc_off);
-  cyc = malloc(((size_t)nv + 1) * sizeof *cyc);
+  free(taken);
+  /* cycles of edges, each as the sequence of its edges' tails (a vertex where
+   * the boundary is pinched appears more than once) */
+  cyc_off = malloc(((size_t)ne + 2) * sizeof *cyc_off);
+  cyc = malloc(((size_t)ne + 1) * sizeof *cyc);
   if (!cyc_off || !cyc) goto out;
   uint32_t ncyc = 0, nc = 0;
-  for (uint32_t j = 0; j < nv; j++) {
-    if (done[j] || nxt[j] == UINT32_MAX) continue;
+  for (uint32_t j = 0; j < ne; j++) {
+    if (done[j]) continue;
     cyc_off[ncyc++] = nc;
-    uint32_t k = j;
-    while (!done[k]) {
-      if (nxt[k] == UINT32_MAX) {
-        rc = 1; /* an open chain */
-        goto out;
-      }
+    for (uint32_t k = j; !done[k]; k = enext[k]) {
       done[k] = 1;
-      cyc[nc++] = k;
-      k = nxt[k];
-    }
-    if (k != j) {
-      rc = 1;
-      goto out;
+      cyc[nc++] = (uint32_t)key[2 * k];
     }
   }
   cyc_off[ncyc] = nc;
@@ -129,7 +223,9 @@ int vf_tri2d(vf_num *nm, const double *xyz, int ax, int ay, uint32_t ne, const u
       if (lex_after(c, vid[cyc[cyc_off[q] + i]], vid[cyc[cyc_off[q] + best]])) best = i;
     uint32_t a = vid[cyc[cyc_off[q] + (best + n - 1) % n]], b = vid[cyc[cyc_off[q] + best]],
              d = vid[cyc[cyc_off[q] + (best + 1) % n]];
-    ori[q] = n < 3 ? 0 : o2(c, a, b, d);
+    /* a pinched cycle may pass its top vertex twice: then its exact area */
+    ori[q] = n < 3 ? 0 : repeats(cyc + cyc_off[q], n, mark) ? area_sign(c, vid, cyc + cyc_off[q], n)
+                                                             : o2(c, a, b, d);
     top[q] = best;
     if (ori[q] > 0) {
       if (outer != UINT32_MAX) ori[q] = 0; /* a second outer cycle */
@@ -259,5 +355,9 @@ out:
   free(cyc);
   free(prv);
   free(nx2);
+  free(eoff);
+  free(eout);
+  free(enext);
+  free(mark);
   return rc;
 }
