@@ -199,7 +199,10 @@ cdt3_status cdt3_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
   }
   warn_region_volumes(ctx, plc);
   cdt3_status status;
-  if (plc->nfacets == 0 && plc->nsegments == 0)
+  if (plc->npoints == 0) /* nothing to mesh: bad input, not a failure of the algorithm */
+    status = core_error(ctx, CDT3_EINPUT, "%s: no points (an empty PLC)",
+                        plc->name && plc->name[0] ? plc->name : "<plc>");
+  else if (plc->nfacets == 0 && plc->nsegments == 0)
     status = points_only(ctx, plc, opt, out, st);
   else if (opt->algo == CDT3_ALGO_CLASSIC)
     status = cl_tetrahedralize(ctx, plc, opt, out, st); /* the TetGen 1.4.2 baseline */

@@ -618,6 +618,16 @@ cdt3_status plc_prep_build_keep(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_o
     st = plc_collapse(plc, pp->rep, &pp->own_plc);
     if (!st) pp->plc = plc = pp->own_plc;
   }
+  /* A point exactly inside a segment becomes a vertex of it (same points,
+   * facet ids and representatives): segments then meet only at vertices. */
+  if (!st) {
+    cdt3_plc *split = NULL;
+    st = plc_split_segments(plc, pp->rep, &split);
+    if (!st && split) {
+      cdt3_plc_free(pp->own_plc);
+      pp->plc = plc = pp->own_plc = split;
+    }
+  }
   if (!st) st = check_polygons(pp);
   for (uint32_t f = 0; !st && f < plc->nfacets; f++) {
     line_facet[f] = (uint8_t)is_line_facet(plc, f);

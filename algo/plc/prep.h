@@ -231,6 +231,18 @@ cdt3_status plc_point_reps(const cdt3_plc *plc, uint32_t **rep, uint32_t *ndup);
  * plc.edges_collapsed, plc.segments_collapsed. *out has the same points
  * (ids and coordinates), facet ids, markers, lines, holes and regions. */
 cdt3_status plc_collapse(const cdt3_plc *plc, const uint32_t *rep, cdt3_plc **out);
+/* Segments through points (split.c): every point (a representative) that
+ * lies exactly on a polygon edge or explicit segment of plc, strictly between
+ * its ends (exact collinearity and betweenness on the coordinates), becomes a
+ * vertex of it: inserted into each polygon having that edge (a straight
+ * angle), in order along the edge; a 2-vertex polygon or an explicit segment
+ * becomes one piece per part. An edge is left whole in a polygon that has
+ * the point as a corner (plc_check_segments refuses it). *out is NULL when
+ * no point lies on a segment, else a copy with the same points, facet ids,
+ * markers, lines, holes and regions; one warning names the first point and
+ * segment (FILE:LINE) and counts the segments split; event
+ * plc.segments_split. Uses the uniform grid: near-linear. */
+cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_plc **out);
 /* Exact: the three points are collinear. */
 int plc_collinear3(const double *a, const double *b, const double *c);
 #if CDT3_CHECKS

@@ -11,7 +11,12 @@
 # and the merge rule never changes the verdict on the input facets:
 #   a tetrahedron 9e-9 thin (its top pair and bottom pair are each coplanar
 #   within the merge tolerance; merged, the two facets would cross)      kept apart, certified
-#   a point exactly on an edge of a sliver that merging would hide       exit 3, the point and facet named
+#   a point exactly on an edge of a sliver that merging would hide       split there; exit 3, the crossing named
+# T-junctions (a point exactly inside a segment splits it):
+#   a cube with one triangle split at the exact midpoint of an edge     certified, one warning
+#   the mesh without the pieces (edge 0-1 whole)                         not certified
+#   the midpoint 1e-12 off the edge, into or below the neighbour         exit 3, named
+#   a file with no points                                                exit 3
 set -u
 source "$(dirname "$0")/lib.sh"
 e2e_begin
@@ -69,5 +74,47 @@ refused "$work/flat.off" collinear "flat.off:12: facet 4 has zero area: its 3 ve
 printf 'OFF\n4 4 0\n0 0 -8.867029649240052e-09\n1 0 0\n1 1 0\n0 1 0\n3 1 0 3\n3 1 3 2\n3 3 0 2\n3 1 2 0\n' >"$work/flat_tet.off"
 certified "$work/flat_tet.off" flat_tet "facet 0 and 3 others not merged: merged with their nearly coplanar neighbours they would fold or meet another facet"
 printf 'OFF\n6 3 0\n0.154508 0.0 0.475528\n0 0 0\n-0.293893 0.0 -0.404508\n-0.154508 0.0 -0.475528\n-0.0 0.0 -0.5\n-0.20558122392898268 -1.8148675152349415e-14 -0.4495049676547541\n3 3 4 0\n3 5 3 0\n3 5 2 1\n' >"$work/hidden.off"
-refused "$work/hidden.off" hidden_tjunction "hidden.off:4: point 1 lies on facet 0 (line 9) but is not one of its vertices"
+refused "$work/hidden.off" hidden_tjunction "hidden.off:11: facets 2 and 0 intersect (segment 1-5 of facet 2 crosses facet 0, line 9)"
+# T-junctions: the cube's front triangle 0 1 5 split at the exact midpoint 8
+# of edge 0-1, the bottom triangle 0 2 1 not: point 8 splits segment 0-1 (one
+# warning), the mesh has edges 0-8 and 8-1 and is certified
+tj_cube() { # $1: the coordinates of point 8
+  printf 'OFF\n9 13 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n%s\n' "$1"
+  printf '3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 8 5\n3 8 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n'
+}
+tj_cube "0.5 0 0" >"$work/tj.off"
+certified "$work/tj.off" tjunction "tj.off:11: point 8 lies on segment 0-1 \(line 12\), strictly between its ends; the segment is split there \(1 segment split at 1 point in all\)"
+set -- $(e2e_steiner "$work/tjunction")
+[ "${1:-x}" = 0 ] || { echo "FAILED: tjunction: $1 Steiner points (want 0)"; fail=1; }
+# the verifier still rejects a mesh without the pieces: the plain cube's mesh
+# (edge 0-1 whole) with point 8 listed but in no tetrahedron
+printf 'OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' >"$work/plain.off"
+if "$CDT3_BIN/cdt3" mesh "$work/plain.off" -o "$work/wrong" -q; then
+  /usr/bin/python3 - "$work/wrong.node" <<'PY'
+import sys
+rows = [l for l in open(sys.argv[1]).read().splitlines() if l.strip() and not l.startswith('#')]
+head = rows[0].split(); n = int(head[0]); head[0] = str(n + 1)
+body = rows[1:n + 1]; cols = len(body[0].split()); base = int(body[0].split()[0])
+open(sys.argv[1], 'w').write('\n'.join([' '.join(head)] + body + [' '.join([str(n + base), '0.5', '0', '0'] + ['0'] * (cols - 4))]) + '\n')
+PY
+  vrc=0
+  "$CDT3_BIN/cdt3-verify" --plc "$work/tj.off" "$work/wrong" >"$work/wrong.vlog" 2>&1 || vrc=$?
+  if [ $vrc != 0 ] && grep -q "NOT CERTIFIED" "$work/wrong.vlog" && grep -q "^P PASS" "$work/wrong.vlog"; then
+    echo "ok: tjunction_wrong: not certified: $(grep -E '^[VTS] FAIL' "$work/wrong.vlog" | head -1 | cut -c1-160)"
+  else
+    echo "FAILED: tjunction_wrong: verify exit $vrc: $(tail -3 "$work/wrong.vlog")"; fail=1
+  fi
+else
+  echo "FAILED: tjunction_wrong: the plain cube did not mesh"; fail=1
+fi
+# near misses: point 8 1e-12 off the edge, into the bottom face (a point on a
+# facet) or below it (the front triangles then cross the bottom): refused,
+# facets or the point named, no split
+tj_cube "0.5 1e-12 0" >"$work/tj_in.off"
+refused "$work/tj_in.off" tjunction_near_in "tj_in.off:11: point 8 lies on facet 0 (line 12) but is not one of its vertices"
+tj_cube "0.5 0 -1e-12" >"$work/tj_below.off"
+refused "$work/tj_below.off" tjunction_near_below "tj_below.off:12: segments 0-1 and 5-8 cross (line 16)"
+# a file with no points is bad input: exit 3 naming the file
+printf 'OFF\n0 0 0\n' >"$work/empty.off"
+refused "$work/empty.off" empty "empty.off: no points (an empty PLC)"
 exit $fail

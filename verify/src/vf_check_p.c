@@ -1217,8 +1217,8 @@ int vf_check_p(vf_state *st) {
           (unsigned long long)c.nloose_pt, (unsigned long long)ntest);
   if (c.gid) vf_info(r, "merge_groups=%u group_constraints=%zu", c.ngroups2, c.ngcon);
   else vf_info(r, "merge_groups=not_needed");
-  vf_info(r, "merged_points=%u collapsed_polygons=%u zero_area_facets=%u empty_facets=%u", p->ndup,
-          p->ncollapsed, p->nzero, p->nempty);
+  vf_info(r, "merged_points=%u collapsed_polygons=%u zero_area_facets=%u empty_facets=%u split_segments=%u",
+          p->ndup, p->ncollapsed, p->nzero, p->nempty, p->nsplit);
   rc = 0;
 out:
   free(c.tv);

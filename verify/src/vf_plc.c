@@ -37,6 +37,274 @@ static int zero_area(vf_num *nm, const vf_plc *p, uint32_t from, uint32_t to) {
   return big;
 }
 
+/* ---- segments through points: the verifier's own rule, exact ----
+ * A point (canonical) that lies exactly on a polygon edge or explicit
+ * segment, strictly between its ends (exact collinearity in the three
+ * coordinate planes, then betweenness on one coordinate where the ends
+ * differ), is a vertex of it: it is inserted into every polygon of 3 or
+ * more corners having that edge (unless it is already a corner of that
+ * polygon, which then passes through it twice: check P refuses that), and
+ * the segments derived from the edge are its pieces. Candidates come from a
+ * uniform grid of the points (an edge visits the cells of its box). */
+typedef struct sp_split {
+  size_t n;          /* edges with points inside */
+  uint64_t *key;     /* sorted: lo << 32 | hi */
+  uint32_t *off;     /* n + 1 */
+  uint32_t *pt;      /* the points inside each edge, in order from lo to hi */
+} sp_split;
+
+static void sp_free(sp_split *s) {
+  free(s->key);
+  free(s->off);
+  free(s->pt);
+  memset(s, 0, sizeof *s);
+}
+
+/* The points inside edge {a, b}: *first and the count (0 when none). */
+static uint32_t sp_find(const sp_split *s, uint32_t a, uint32_t b, uint32_t *first) {
+  uint64_t k = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
+  size_t lo = 0, hi = s->n;
+  while (lo < hi) {
+    size_t m = (lo + hi) / 2;
+    if (s->key[m] < k) lo = m + 1; else hi = m;
+  }
+  if (lo == s->n || s->key[lo] != k) return 0;
+  *first = s->off[lo];
+  return s->off[lo + 1] - s->off[lo];
+}
+
+typedef struct sp_hitrec {
+  uint64_t key;      /* the edge */
+  double t;          /* place along it, increasing from lo to hi */
+  uint32_t p;
+} sp_hitrec;
+
+static int sp_hit_cmp(const void *x, const void *y) {
+  const sp_hitrec *a = x, *b = y;
+  if (a->key != b->key) return a->key < b->key ? -1 : 1;
+  if (a->t != b->t) return a->t < b->t ? -1 : 1;
+  return (a->p > b->p) - (a->p < b->p);
+}
+
+static int sp_cell_of(double x, double lo, double scale, uint32_t n) {
+  double c = floor((x - lo) * scale); /* monotone in x */
+  if (!(c >= 0)) c = 0;
+  if (c > (double)(n - 1)) c = (double)(n - 1);
+  return (int)c;
+}
+
+/* Finds the points inside the edges (polygon edges of 2 or more corners and
+ * explicit segments) of p. 0 ok, -1 out of memory. */
+static int sp_build(vf_plc *p, sp_split *out) {
+  memset(out, 0, sizeof *out);
+  uint32_t np = p->npoints;
+  size_t ne = 0;
+  for (uint32_t q = 0; q < p->fpoly[p->nfacets]; q++) {
+    uint32_t k = p->pvert[q + 1] - p->pvert[q];
+    ne += k >= 3 ? k : (k == 2 ? 1 : 0);
+  }
+  ne += p->nexpl;
+  if (!ne || !np) return 0;
+  uint64_t *ek = vf_alloc(ne, sizeof(uint64_t));
+  if (!ek) return -1;
+  size_t m = 0;
+  for (uint32_t q = 0; q < p->fpoly[p->nfacets]; q++) {
+    uint32_t k = p->pvert[q + 1] - p->pvert[q];
+    const uint32_t *v = p->vert + p->pvert[q];
+    for (uint32_t j = 0; j < (k >= 3 ? k : (k == 2 ? 1u : 0u)); j++) {
+      uint32_t a = v[j], b = v[(j + 1) % k];
+      if (a != b) ek[m++] = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
+    }
+  }
+  for (uint32_t s = 0; s < p->nexpl; s++) {
+    uint32_t a = p->expl[2 * s], b = p->expl[2 * s + 1];
+    if (a != b) ek[m++] = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
+  }
+  if (vf_sort_u64(ek, m, NULL)) {
+    free(ek);
+    return -1;
+  }
+  size_t nu = 0;
+  for (size_t i = 0; i < m; i++)
+    if (!nu || ek[i] != ek[nu - 1]) ek[nu++] = ek[i];
+  /* the grid of the canonical points: about one point per cell */
+  double lo[3], ext[3], scale[3];
+  uint32_t dim[3];
+  uint32_t nc = 0;
+  for (uint32_t i = 0; i < np; i++) nc += p->canon[i] == i;
+  double cells = nc < 8 ? 1 : (double)nc, vol = 1;
+  int kd = 0;
+  for (int d = 0; d < 3; d++) {
+    lo[d] = p->bbox[d];
+    ext[d] = p->bbox[3 + d] - p->bbox[d];
+    if (ext[d] > 0) vol *= ext[d], kd++;
+  }
+  double h = kd ? pow(vol / cells, 1.0 / kd) : 1;
+  for (int d = 0; d < 3; d++) {
+    double nd = ext[d] > 0 && h > 0 ? ceil(ext[d] / h) : 1;
+    if (!(nd >= 1)) nd = 1;
+    if (nd > 512) nd = 512;
+    dim[d] = (uint32_t)nd;
+    scale[d] = ext[d] > 0 ? dim[d] / ext[d] : 0;
+  }
+  size_t ncell = (size_t)dim[0] * dim[1] * dim[2];
+  uint32_t *cstart = vf_zalloc(ncell + 1, sizeof(uint32_t)), *citem = vf_alloc((size_t)nc + 1, sizeof(uint32_t));
+  uint32_t *fill = vf_alloc(ncell + 1, sizeof(uint32_t));
+  sp_hitrec *hit = NULL;
+  size_t nhit = 0, caphit = 0;
+  int rc = -1;
+  if (!cstart || !citem || !fill) goto done;
+#define SP_CELL(x) \
+  (((size_t)sp_cell_of((x)[2], lo[2], scale[2], dim[2]) * dim[1] + \
+    (size_t)sp_cell_of((x)[1], lo[1], scale[1], dim[1])) * dim[0] + \
+   (size_t)sp_cell_of((x)[0], lo[0], scale[0], dim[0]))
+  for (uint32_t i = 0; i < np; i++)
+    if (p->canon[i] == i) cstart[SP_CELL(p->xyz + 3 * (size_t)i) + 1]++;
+  for (size_t c = 0; c < ncell; c++) cstart[c + 1] += cstart[c];
+  memcpy(fill, cstart, ncell * sizeof(uint32_t));
+  for (uint32_t i = 0; i < np; i++)
+    if (p->canon[i] == i) citem[fill[SP_CELL(p->xyz + 3 * (size_t)i)]++] = i;
+#undef SP_CELL
+  vf_num nm;
+  vf_num_init(&nm);
+  vf_num_range(&nm, p->xyz, 3 * (size_t)np);
+  for (size_t e = 0; e < nu; e++) {
+    uint32_t a = (uint32_t)(ek[e] >> 32), b = (uint32_t)ek[e];
+    const double *xa = p->xyz + 3 * (size_t)a, *xb = p->xyz + 3 * (size_t)b;
+    int c0[3], c1[3], ax = -1;
+    double bl[3], bh[3];
+    for (int d = 0; d < 3; d++) {
+      bl[d] = xa[d] < xb[d] ? xa[d] : xb[d];
+      bh[d] = xa[d] < xb[d] ? xb[d] : xa[d];
+      c0[d] = sp_cell_of(bl[d], lo[d], scale[d], dim[d]);
+      c1[d] = sp_cell_of(bh[d], lo[d], scale[d], dim[d]);
+      if (ax < 0 && xa[d] != xb[d]) ax = d;
+    }
+    if (ax < 0) continue;
+    for (int z = c0[2]; z <= c1[2]; z++)
+      for (int y = c0[1]; y <= c1[1]; y++)
+        for (int x = c0[0]; x <= c1[0]; x++) {
+          size_t c = ((size_t)z * dim[1] + (size_t)y) * dim[0] + (size_t)x;
+          for (uint32_t k = cstart[c]; k < cstart[c + 1]; k++) {
+            uint32_t q = citem[k];
+            const double *xq = p->xyz + 3 * (size_t)q;
+            if (q == a || q == b) continue;
+            int in = 1;
+            for (int d = 0; d < 3 && in; d++) in = xq[d] >= bl[d] && xq[d] <= bh[d];
+            /* strictly between: on the coordinate where the ends differ */
+            if (!in || xq[ax] == xa[ax] || xq[ax] == xb[ax]) continue;
+            int col = 1;
+            for (int d = 0; d < 3 && col; d++) col = vf_orient2d(&nm, xa, xb, xq, d, (d + 1) % 3) == 0;
+            if (!col) continue;
+            if (nhit == caphit) {
+              size_t nc2 = caphit ? 2 * caphit : 16;
+              sp_hitrec *t = vf_realloc(hit, nc2, sizeof *hit);
+              if (!t) {
+                vf_num_clear(&nm);
+                goto done;
+              }
+              hit = t, caphit = nc2;
+            }
+            hit[nhit].key = ek[e];
+            hit[nhit].t = xa[ax] < xb[ax] ? xq[ax] : -xq[ax]; /* exact: increasing from a to b */
+            hit[nhit].p = q;
+            nhit++;
+          }
+        }
+  }
+  vf_num_clear(&nm);
+  rc = 0;
+  if (!nhit) goto done;
+  qsort(hit, nhit, sizeof *hit, sp_hit_cmp);
+  size_t nk = 0;
+  for (size_t i = 0; i < nhit; i++) nk += !i || hit[i].key != hit[i - 1].key;
+  out->key = vf_alloc(nk, sizeof(uint64_t));
+  out->off = vf_alloc(nk + 1, sizeof(uint32_t));
+  out->pt = vf_alloc(nhit, sizeof(uint32_t));
+  if (!out->key || !out->off || !out->pt) {
+    sp_free(out);
+    rc = -1;
+    goto done;
+  }
+  for (size_t i = 0; i < nhit; i++) {
+    if (!i || hit[i].key != hit[i - 1].key) {
+      out->key[out->n] = hit[i].key;
+      out->off[out->n++] = (uint32_t)i;
+    }
+    out->pt[i] = hit[i].p;
+  }
+  out->off[out->n] = (uint32_t)nhit;
+done:
+  free(ek);
+  free(cstart);
+  free(citem);
+  free(fill);
+  free(hit);
+  return rc;
+}
+
+/* Appends to v (grown) the points inside edge a -> b, in order from a. */
+static int sp_between(const sp_split *s, uint32_t a, uint32_t b, vf_u32v *v) {
+  uint32_t f0 = 0, k = sp_find(s, a, b, &f0);
+  for (uint32_t i = 0; i < k; i++)
+    if (vf_u32v_push(v, s->pt[a < b ? f0 + i : f0 + k - 1 - i])) return -1;
+  return 0;
+}
+
+/* Inserts the points inside polygon edges into polygons of 3 or more corners
+ * (vert, pvert, fv, fvoff rebuilt; fpoly unchanged). 0 ok, -1 out of memory. */
+static int sp_apply_polygons(vf_plc *p, const sp_split *s) {
+  uint32_t nq = p->fpoly[p->nfacets], nf = p->nfacets;
+  vf_u32v nv = {0}, tmp = {0};
+  uint32_t *npv = vf_alloc((size_t)nq + 1, sizeof(uint32_t));
+  if (!npv) return -1;
+  npv[0] = 0;
+  for (uint32_t q = 0; q < nq; q++) {
+    uint32_t k = p->pvert[q + 1] - p->pvert[q];
+    const uint32_t *v = p->vert + p->pvert[q];
+    for (uint32_t j = 0; j < k; j++) {
+      if (vf_u32v_push(&nv, v[j])) goto oom;
+      if (k < 3) continue;
+      tmp.n = 0;
+      if (sp_between(s, v[j], v[(j + 1) % k], &tmp)) goto oom;
+      int own = 0; /* a corner of this polygon inside its own edge: left whole */
+      for (size_t i = 0; i < tmp.n && !own; i++)
+        for (uint32_t jj = 0; jj < k && !own; jj++) own = v[jj] == tmp.v[i];
+      for (size_t i = 0; i < tmp.n && !own; i++)
+        if (vf_u32v_push(&nv, tmp.v[i])) goto oom;
+    }
+    npv[q + 1] = (uint32_t)nv.n;
+  }
+  /* distinct sorted vertices per facet */
+  uint32_t *nfv = vf_alloc(nv.n + 1, sizeof(uint32_t));
+  if (!nfv) goto oom;
+  uint32_t w = 0;
+  for (uint32_t f = 0; f < nf; f++) {
+    uint32_t s0 = w;
+    for (uint32_t j = npv[p->fpoly[f]]; j < npv[p->fpoly[f + 1]]; j++) nfv[w++] = nv.v[j];
+    qsort(nfv + s0, w - s0, sizeof(uint32_t), cmp_u32);
+    uint32_t u = s0;
+    for (uint32_t j = s0; j < w; j++)
+      if (j == s0 || nfv[j] != nfv[u - 1]) nfv[u++] = nfv[j];
+    w = u;
+    p->fvoff[f] = s0;
+  }
+  p->fvoff[nf] = w;
+  free(p->vert);
+  free(p->pvert);
+  free(p->fv);
+  p->vert = nv.v;
+  p->pvert = npv;
+  p->fv = nfv;
+  vf_u32v_free(&tmp);
+  return 0;
+oom:
+  free(npv);
+  vf_u32v_free(&nv);
+  vf_u32v_free(&tmp);
+  return -1;
+}
+
 int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, size_t errlen) {
   memset(p, 0, sizeof *p);
   p->file = *pf;
@@ -173,18 +441,41 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
     p->expl[2 * s + 1] = p->canon[src->seg[2 * s + 1]];
   }
 
+  /* points inside segments become their vertices (see sp_build) */
+  sp_split sp;
+  if (sp_build(p, &sp)) goto oom;
+  p->nsplit = (uint32_t)sp.n;
+  if (sp.n && sp_apply_polygons(p, &sp)) {
+    sp_free(&sp);
+    goto oom;
+  }
+  ip = p->fpoly[nf];
+
   /* derived segments: records (min << 32 | max) with the facet (or explicit
-   * marker) alongside, sorted; runs of equal pairs are one segment. */
+   * marker) alongside, sorted; runs of equal pairs are one segment. A
+   * 2-corner polygon or explicit segment with points inside gives its pieces. */
   {
     size_t nrec = 0;
     for (uint32_t q = 0; q < ip; q++) {
       uint32_t k = p->pvert[q + 1] - p->pvert[q];
       nrec += k >= 3 ? k : (k == 2 ? 1 : 0);
+      if (k == 2) {
+        uint32_t f0;
+        nrec += sp_find(&sp, p->vert[p->pvert[q]], p->vert[p->pvert[q] + 1], &f0);
+      }
     }
     nrec += ne;
+    for (uint32_t s = 0; s < ne; s++) {
+      uint32_t f0;
+      nrec += sp_find(&sp, p->expl[2 * s], p->expl[2 * s + 1], &f0);
+    }
+    vf_u32v chain = {0};
     /* rec: pair key and, in a second array sorted along, facet id or UINT32_MAX */
     uint64_t *rec = vf_alloc(nrec, 2 * sizeof(uint64_t));
-    if (!rec) goto oom;
+    if (!rec) {
+      sp_free(&sp);
+      goto oom;
+    }
     size_t r = 0;
     for (uint32_t f = 0; f < nf; f++)
       for (uint32_t q = p->fpoly[f]; q < p->fpoly[f + 1]; q++) {
@@ -197,10 +488,18 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
             p->ndegenerate++;
             continue;
           }
-          uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
-          rec[2 * r] = (uint64_t)lo << 32 | hi;
-          rec[2 * r + 1] = vf_plc_line_facet(p, f) ? UINT32_MAX : f; /* a line facet's edge: explicit */
-          r++;
+          chain.n = 0;
+          if (vf_u32v_push(&chain, a) || (k == 2 && sp_between(&sp, a, b, &chain)) ||
+              vf_u32v_push(&chain, b)) {
+            free(rec), vf_u32v_free(&chain), sp_free(&sp);
+            goto oom;
+          }
+          for (size_t i = 0; i + 1 < chain.n; i++) {
+            uint32_t x = chain.v[i], y = chain.v[i + 1];
+            rec[2 * r] = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
+            rec[2 * r + 1] = vf_plc_line_facet(p, f) ? UINT32_MAX : f; /* a line facet's edge: explicit */
+            r++;
+          }
         }
       }
     for (uint32_t s = 0; s < ne; s++) {
@@ -209,11 +508,20 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
         p->ndegenerate++;
         continue;
       }
-      uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
-      rec[2 * r] = (uint64_t)lo << 32 | hi;
-      rec[2 * r + 1] = UINT32_MAX;
-      r++;
+      chain.n = 0;
+      if (vf_u32v_push(&chain, a) || sp_between(&sp, a, b, &chain) || vf_u32v_push(&chain, b)) {
+        free(rec), vf_u32v_free(&chain), sp_free(&sp);
+        goto oom;
+      }
+      for (size_t i = 0; i + 1 < chain.n; i++) {
+        uint32_t x = chain.v[i], y = chain.v[i + 1];
+        rec[2 * r] = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
+        rec[2 * r + 1] = UINT32_MAX;
+        r++;
+      }
     }
+    vf_u32v_free(&chain);
+    sp_free(&sp);
     { /* by key, stably (radix): inside a run the facets stay ascending, explicit last */
       uint64_t *rk = vf_alloc(r + 1, sizeof(uint64_t)), *tk = vf_alloc(r + 1, sizeof(uint64_t));
       uint32_t *val = vf_alloc(r + 1, sizeof(uint32_t)), *tv = vf_alloc(r + 1, sizeof(uint32_t));

@@ -12,8 +12,12 @@
  * facet all of whose polygons collapsed keeps its id with no polygons (it
  * constrains nothing). Counted in ncollapsed / nempty, the first of each
  * kept for messages. A facet whose corners (3 or more points) all lie on one
- * line has no area and is dropped the same way (nzero; exact test). Segments are derived as TetGen derives
- * them: every edge of every polygon with >= 2 vertices, plus the explicit
+ * line has no area and is dropped the same way (nzero; exact test). A point
+ * that lies exactly on a polygon edge or explicit segment, strictly between
+ * its ends, is a vertex of it (a corner of each polygon of 3 or more corners
+ * with that edge, unless the polygon has it as a corner already; the pieces
+ * of a 2-corner polygon or explicit segment); nsplit counts the edges split.
+ * Segments are derived as TetGen derives them: every edge of every polygon with >= 2 vertices, plus the explicit
  * segments, each with the facets it bounds. */
 #ifndef VF_PLC_H
 #define VF_PLC_H
@@ -52,6 +56,7 @@ typedef struct vf_plc {
   uint32_t *sfoff;      /* nsegs+1: facets having segment s as a polygon edge, in sf */
   uint32_t *sf;
   uint32_t ndegenerate; /* polygon edges / explicit segments with equal endpoints */
+  uint32_t nsplit;      /* polygon edges / explicit segments split at points inside them */
 
   uint32_t nvholes;     /* volume holes */
   double *vhole_xyz;

@@ -98,7 +98,7 @@ ${A}1 1 0
 1 3 0
 3 0 1 2
 3 3 4 5
-" 3 "INVALID PLC: facet 1 .*:10\) and facet 0 .*:9\) intersect: point 3 \(1, 1, 0\)"
+" 3 "INVALID PLC: facet 0 .*:9\) and facet 1 .*:10\) overlap" "split_segments=1"
 
 case_ duplicate_facet.off "OFF
 4 3 0
@@ -108,7 +108,8 @@ ${A}0 0 1
 3 2 1 0
 " 3 "INVALID PLC: facet 0 \(${F}duplicate_facet.off:7\) and facet 2 \(${F}duplicate_facet.off:9\) overlap: both hold"
 
-# T-junction: (1,0,0) lies on the edge (0,0,0)-(2,0,0) of facet 0
+# T-junction: (1,0,0) lies exactly on the edge (0,0,0)-(2,0,0) of facet 0:
+# a vertex of it (the edge is two segments), valid
 case_ t_junction.off "OFF
 5 3 0
 0 0 0
@@ -119,7 +120,19 @@ case_ t_junction.off "OFF
 3 0 1 2
 3 0 3 4
 3 3 1 4
-" 3 "INVALID PLC: facet 1 \(${F}t_junction.off:9\) and facet 0 \(${F}t_junction.off:8\) intersect: point 3 \(1, 0, 0\)"
+" 0 "^P PASS" "segments=7 " "split_segments=1"
+# near it: 1e-12 inside facet 0 is a point in a facet (the edge stays whole)
+case_ t_junction_near.off "OFF
+5 3 0
+0 0 0
+2 0 0
+1 2 0
+1 1e-12 0
+1 -1 0
+3 0 1 2
+3 0 3 4
+3 3 1 4
+" 3 "INVALID PLC: .*point 3 \(1, 9.99" "split_segments=0"
 
 # a segment (a facet of one 2-corner polygon) through a triangle facet
 case_ seg_through.poly "5 3 0 0
@@ -340,8 +353,7 @@ case_ zero_area_t_junction.off "OFF
 3 1 2 3
 3 2 0 3
 3 0 4 1
-" 3 "INVALID PLC: point 4 \(${F}zero_area_t_junction.off:7\) lies in facet 0 \(${F}zero_area_t_junction.off:8\)" \
-   "zero_area_facets=1"
+" 0 "^VALID PLC" "zero_area_facets=1" "split_segments=1"
 
 # many violations: the one reported and the counts do not depend on --threads
 {

@@ -65,7 +65,8 @@ expect "zero area" "$tmp/area.poly" 'area\.poly:24: facet 7 has zero area'
 cube $'9 0 1 1\n' $'1\n2 7 9\n' 1 > "$tmp/zlen.poly"
 collapsed "zero-length segment" "$tmp/zlen.poly" 'zlen\.poly:24: facet 7 collapses and is dropped \(its points 7 and 9 coincide\)'
 cube $'9 0.5 0 0\n' "" 0 > "$tmp/vseg.poly"
-expect "vertex in a segment" "$tmp/vseg.poly" 'vseg\.poly:10: point 9 lies in the interior of segment 1-2'
+collapsed "vertex exactly in a segment (split there)" "$tmp/vseg.poly" \
+  'vseg\.poly:10: point 9 lies on segment 1-2 \(line 12\), strictly between its ends; the segment is split there \(1 segment split at 1 point in all\)'
 cube $'9 0.25 0.5 1\n' "" 0 > "$tmp/vfac.poly"
 expect "vertex on a facet" "$tmp/vfac.poly" 'vfac\.poly:10: point 9 lies on facet 2 \(line 14\)'
 cube $'9 0.5 -1 0.5\n10 0.5 2 0.5\n11 -1 0.5 0.5\n12 2 0.5 0.5\n' $'1\n2 9 10\n1\n2 11 12\n' 2 > "$tmp/sseg.poly"

@@ -249,10 +249,44 @@ int main(void) {
     plc_prep_free(pp);
     cdt3_plc_free(plc);
   }
-  { /* a vertex in the interior of a segment */
+  { /* a point exactly inside a segment splits it: a corner of both quads on
+       edge 0-1, segments 0-8 and 8-1 instead of 0-1 */
     cdt3_plc *plc = cube();
     pt(plc, 0.5, 0, 0); /* on edge 0-1 */
-    expect_invalid(plc, "t.poly:108: point 8 lies in the interior of segment 0-1", NULL);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(core_event_get(ctx, "plc.segments_split") == 1);
+    CHECK(pp->nsegs == 13 && plc_prep_find_segment(pp, 0, 1) == PLC_NONE);
+    CHECK(plc_prep_find_segment(pp, 0, 8) != PLC_NONE && plc_prep_find_segment(pp, 8, 1) != PLC_NONE);
+    uint32_t five = 0;
+    for (uint32_t q = 0; q < pp->npolys; q++) five += plc_prep_poly_nverts(pp, q) == 5;
+    CHECK(five == 2);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
+  { /* an explicit segment through two points: three pieces, in order */
+    cdt3_plc *plc = cube();
+    uint32_t a = pt(plc, 0.5, 0.5, 0.25), b = pt(plc, 0.5, 0.5, 0.75);
+    uint32_t c = pt(plc, 0.5, 0.5, 0.5), d = pt(plc, 0.5, 0.5, 0.625);
+    REQUIRE(plc_add_segment_line(plc, a, b, 0, 70) == CDT3_OK);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(core_event_get(ctx, "plc.segments_split") == 1);
+    CHECK(plc_prep_find_segment(pp, a, b) == PLC_NONE && plc_prep_find_segment(pp, a, c) != PLC_NONE &&
+          plc_prep_find_segment(pp, c, d) != PLC_NONE && plc_prep_find_segment(pp, d, b) != PLC_NONE);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
+  { /* a point near a segment (off it by one unit in the last place) is no vertex of it */
+    cdt3_plc *plc = cube();
+    uint32_t a = pt(plc, 0.5, 0.5, 0.25), b = pt(plc, 0.5, 0.5, 0.75);
+    pt(plc, 0.5, nextafter(0.5, 1), 0.5);
+    REQUIRE(plc_add_segment_line(plc, a, b, 0, 70) == CDT3_OK);
+    core_events_clear(ctx);
+    REQUIRE(prepare(plc, NULL, &pp) == CDT3_OK);
+    CHECK(core_event_get(ctx, "plc.segments_split") == 0 && plc_prep_find_segment(pp, a, b) != PLC_NONE);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
   }
   { /* two segments crossing */
     cdt3_plc *plc = cube();
