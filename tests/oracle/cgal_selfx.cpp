@@ -6,7 +6,11 @@
 //
 // Reads an OFF triangle surface, merges points with identical coordinates
 // (-0 == +0) into the first, drops the triangles that then repeat a point
-// (collapsed), and asks CGAL whether what is left self-intersects: two
+// (collapsed), splits every triangle that has a point exactly inside one of
+// its edges (a T-junction: the edge then passes through that vertex, as
+// cdt3 and cdt3-verify define it) into the fan from its exact centroid over
+// its corners and those points, and asks CGAL whether what is left
+// self-intersects: two
 // triangles meeting other than in a shared vertex or a shared edge, or a
 // triangle whose corners are collinear. Prints one line; exit 0: no
 // intersection, 1: intersection (the line names two input face numbers,
@@ -28,6 +32,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -52,6 +57,8 @@ struct Soup {
   std::vector<std::array<size_t, 3>> tri;  // kept triangles over merged points
   std::vector<size_t> orig;                // input face number of each kept triangle
   size_t collapsed = 0;
+  std::vector<Point> extra;                // exact centroids of split triangles (ids from xyz.size())
+  size_t split = 0;                        // triangles split at points inside their edges
 };
 
 // Whitespace-separated tokens with '#' comments.
@@ -131,7 +138,67 @@ bool read_off(const char *path, Soup &soup, std::string &err) {
   return true;
 }
 
-Point pt(const Soup &s, size_t i) { return Point(s.xyz[i][0], s.xyz[i][1], s.xyz[i][2]); }
+Point pt(const Soup &s, size_t i) {
+  if (i >= s.xyz.size()) return s.extra[i - s.xyz.size()];
+  return Point(s.xyz[i][0], s.xyz[i][1], s.xyz[i][2]);
+}
+
+// T-junctions: each triangle with points strictly inside its edges (exact:
+// collinear and strictly between, CGAL's predicates) becomes the fan from
+// its exact centroid over its boundary (corners and those points in order).
+// Candidates: the points sorted by x, each edge scans its x-range.
+void split_tjunctions(Soup &s) {
+  size_t n = s.xyz.size();
+  std::vector<size_t> byx(n);
+  for (size_t i = 0; i < n; i++) byx[i] = i;
+  std::sort(byx.begin(), byx.end(), [&](size_t a, size_t b) { return s.xyz[a][0] < s.xyz[b][0]; });
+  auto inside = [&](size_t a, size_t b, std::vector<size_t> &out) {
+    out.clear();
+    const auto &A = s.xyz[a], &B = s.xyz[b];
+    double lo = std::min(A[0], B[0]), hi = std::max(A[0], B[0]);
+    auto it = std::lower_bound(byx.begin(), byx.end(), lo, [&](size_t i, double x) { return s.xyz[i][0] < x; });
+    Point pa = pt(s, a), pb = pt(s, b);
+    for (; it != byx.end() && s.xyz[*it][0] <= hi; ++it) {
+      size_t q = *it;
+      if (q == a || q == b) continue;
+      const auto &Q = s.xyz[q];
+      bool box = true;
+      for (int d = 1; d < 3; d++) box = box && Q[d] >= std::min(A[d], B[d]) && Q[d] <= std::max(A[d], B[d]);
+      if (!box) continue;
+      Point pq = pt(s, q);
+      if (CGAL::collinear(pa, pb, pq) && CGAL::collinear_are_strictly_ordered_along_line(pa, pq, pb))
+        out.push_back(q);
+    }
+    std::sort(out.begin(), out.end(), [&](size_t x, size_t y) {  // along a -> b
+      return CGAL::collinear_are_strictly_ordered_along_line(pa, pt(s, x), pt(s, y));
+    });
+  };
+  std::vector<std::array<size_t, 3>> tri;
+  std::vector<size_t> orig, on, ring;
+  for (size_t t = 0; t < s.tri.size(); t++) {
+    const auto &v = s.tri[t];
+    ring.clear();
+    for (int c = 0; c < 3; c++) {
+      ring.push_back(v[c]);
+      inside(v[c], v[(c + 1) % 3], on);
+      ring.insert(ring.end(), on.begin(), on.end());
+    }
+    if (ring.size() == 3) {
+      tri.push_back(v);
+      orig.push_back(s.orig[t]);
+      continue;
+    }
+    s.split++;
+    size_t g = s.xyz.size() + s.extra.size();
+    s.extra.push_back(CGAL::centroid(pt(s, v[0]), pt(s, v[1]), pt(s, v[2])));
+    for (size_t i = 0; i < ring.size(); i++) {
+      tri.push_back({g, ring[i], ring[(i + 1) % ring.size()]});
+      orig.push_back(s.orig[t]);
+    }
+  }
+  s.tri.swap(tri);
+  s.orig.swap(orig);
+}
 
 // The rules of CGAL's pairwise test, on the merged points.
 bool pair_intersects(const Soup &s, size_t a, size_t b) {
@@ -184,8 +251,17 @@ int main(int argc, char **argv) {
       return 1;
     }
   }
+  split_tjunctions(soup);
+  for (size_t f = 0; f < soup.tri.size(); f++) {
+    const auto &v = soup.tri[f];
+    if (CGAL::collinear(pt(soup, v[0]), pt(soup, v[1]), pt(soup, v[2]))) {
+      std::printf("intersect %zu %zu degenerate (collinear corners), %zu collapsed dropped\n",
+                  soup.orig[f], soup.orig[f], soup.collapsed);
+      return 1;
+    }
+  }
   std::vector<Point> points;
-  for (size_t i = 0; i < soup.xyz.size(); i++) points.push_back(pt(soup, i));
+  for (size_t i = 0; i < soup.xyz.size() + soup.extra.size(); i++) points.push_back(pt(soup, i));
   std::vector<std::vector<size_t>> polys;
   for (const auto &v : soup.tri) polys.push_back({v[0], v[1], v[2]});
   bool exact_combinatorics = true;
@@ -203,12 +279,13 @@ int main(int argc, char **argv) {
     size_t a = (size_t)fp.first, b = (size_t)fp.second;
     if (exact_combinatorics || pair_intersects(soup, a, b)) {
       if (soup.orig[a] > soup.orig[b]) std::swap(a, b);
-      std::printf("intersect %zu %zu (%zu pairs reported by CGAL), %zu collapsed dropped\n",
-                  soup.orig[a], soup.orig[b], pairs.size(), soup.collapsed);
+      if (soup.orig[a] == soup.orig[b]) continue;  // two parts of one split triangle: never
+      std::printf("intersect %zu %zu (%zu pairs reported by CGAL), %zu collapsed dropped, %zu split\n",
+                  soup.orig[a], soup.orig[b], pairs.size(), soup.collapsed, soup.split);
       return 1;
     }
   }
-  std::printf("none: %zu triangles, %zu collapsed dropped, %zu CGAL pairs shared merged points only\n",
-              soup.tri.size(), soup.collapsed, pairs.size());
+  std::printf("none: %zu triangles, %zu collapsed dropped, %zu split at T-junctions, %zu CGAL pairs shared merged points only\n",
+              soup.tri.size(), soup.collapsed, soup.split, pairs.size());
   return 0;
 }

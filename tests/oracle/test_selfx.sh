@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # test_selfx.sh -- the oracle cgal-selfx decides small surfaces as CGAL's
-# self-intersection test does, after merging coincident points:
-#   a tetrahedron; the cube with a repeated vertex; three triangles on one edge  none
+# self-intersection test does, after merging coincident points and splitting
+# triangles at points exactly inside their edges:
+#   a tetrahedron; the cube with a repeated vertex; three triangles on one
+#   edge; a T-junction                                                          none
 #   a triangle piercing a tetrahedron; a repeated face; a flipped repeated face;
-#   a T-junction; a vertex on another face; two coplanar overlapping triangles;
+#   a T-junction folded onto its neighbour; a vertex 1e-12 off an edge, on the
+#   face; a vertex on another face; two coplanar overlapping triangles;
 #   a triangle with collinear corners                                           intersect
 set -u
 X=$CDT3_BIN/cgal-selfx
@@ -60,13 +63,36 @@ case_ flipped_face 1 "OFF
 $tet
 $tetf
 3 0 1 2"
-case_ tjunction 1 "OFF
+# a T-junction: point 4 exactly inside edge 0-1 of triangle 0 splits it
+case_ tjunction 0 "OFF
 5 3 0
 0 0 0
 2 0 0
 1 1 0
 1 -1 0
 1 0 0
+3 0 1 2
+3 0 4 3
+3 4 1 3"
+# the same, the split halves folded onto triangle 0 (coplanar, one side)
+case_ tjunction_fold 1 "OFF
+5 3 0
+0 0 0
+2 0 0
+1 1 0
+1 0.5 0
+1 0 0
+3 0 1 2
+3 0 4 3
+3 4 1 3"
+# point 4 1e-12 inside triangle 0, off its edge: no T-junction, a vertex on a face
+case_ tjunction_near 1 "OFF
+5 3 0
+0 0 0
+2 0 0
+1 1 0
+1 -1 0
+1 1e-12 0
 3 0 1 2
 3 0 4 3
 3 4 1 3"
