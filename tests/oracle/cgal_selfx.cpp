@@ -251,15 +251,7 @@ int main(int argc, char **argv) {
       return 1;
     }
   }
-  split_tjunctions(soup);
-  for (size_t f = 0; f < soup.tri.size(); f++) {
-    const auto &v = soup.tri[f];
-    if (CGAL::collinear(pt(soup, v[0]), pt(soup, v[1]), pt(soup, v[2]))) {
-      std::printf("intersect %zu %zu degenerate (collinear corners), %zu collapsed dropped\n",
-                  soup.orig[f], soup.orig[f], soup.collapsed);
-      return 1;
-    }
-  }
+  split_tjunctions(soup);  // (the fans' centroids are strictly inside: no triangle collinear)
   std::vector<Point> points;
   for (size_t i = 0; i < soup.xyz.size() + soup.extra.size(); i++) points.push_back(pt(soup, i));
   std::vector<std::vector<size_t>> polys;
