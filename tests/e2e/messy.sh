@@ -16,6 +16,7 @@
 #   a cube with one triangle split at the exact midpoint of an edge     certified, one warning
 #   the mesh without the pieces (edge 0-1 whole)                         not certified
 #   the midpoint 1e-12 off the edge, into or below the neighbour         exit 3, named
+#   the midpoint 1e-12 off the edge, outward (an open gap)               the hull kept, certified
 #   a file with no points                                                exit 3
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -114,6 +115,19 @@ tj_cube "0.5 1e-12 0" >"$work/tj_in.off"
 refused "$work/tj_in.off" tjunction_near_in "tj_in.off:11: point 8 lies on facet 0 (line 12) but is not one of its vertices"
 tj_cube "0.5 0 -1e-12" >"$work/tj_below.off"
 refused "$work/tj_below.off" tjunction_near_below "tj_below.off:12: segments 0-1 and 5-8 cross (line 16)"
+# outward (below the bottom's edge, in front of the front face): no
+# intersection, but the edges 0-8, 8-1 and 0-1 bound a gap 5e-13 wide, so
+# the surface is open: the convex hull is kept (one warning), certified as such
+tj_cube "0.5 -1e-12 0" >"$work/tj_out.off"
+rc=0
+"$CDT3_BIN/cdt3" mesh "$work/tj_out.off" -o "$work/tj_out" >"$work/tj_out.log" 2>&1 || rc=$?
+vrc=-
+[ $rc = 0 ] && { vrc=0; "$CDT3_BIN/cdt3-verify" --plc "$work/tj_out.off" "$work/tj_out" --hull >"$work/tj_out.vlog" 2>&1 || vrc=$?; }
+if [ $rc = 0 ] && [ "$vrc" = 0 ] && grep -q "the facets enclose no volume" "$work/tj_out.log" && ! grep -q "split there" "$work/tj_out.log"; then
+  echo "ok: tjunction_near_out: hull kept, certified (--hull)"
+else
+  echo "FAILED: tjunction_near_out: mesh exit $rc, verify $vrc: $(cat "$work/tj_out.log") $(tail -2 "$work/tj_out.vlog" 2>/dev/null)"; fail=1
+fi
 # a file with no points is bad input: exit 3 naming the file
 printf 'OFF\n0 0 0\n' >"$work/empty.off"
 refused "$work/empty.off" empty "empty.off: no points (an empty PLC)"
