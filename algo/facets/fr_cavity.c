@@ -10,8 +10,9 @@
  *    vertices on its side), built with symbolic indices in the order of the
  *    global ids so that ties break as in T. Every boundary face of H must be a
  *    face of D; if one is missing, the tet of T behind it joins C (the cavity
- *    grows) and everything starts again. A vertex it brings that lies on the
- *    other side of Omega is the known gap of the algorithm: FR_WRONG_SIDE.
+ *    grows) and everything starts again. Where a vertex belongs is decided
+ *    by the flood of dC, never by its side of Omega's plane: a vertex in
+ *    both halves (off the facet) is FR_WRONG_SIDE.
  * 3. H's tets are those of D reached from its boundary faces' inner sides
  *    without crossing a boundary face or a face on the facet (three co-facet
  *    vertices). Their faces on the facet, M_H, must be a triangulation of
@@ -548,17 +549,20 @@ fr_res fr_remesh_cavity(fr_state *st) {
     if (res == FR_OK) res = half(st, &w, 1);
     if (res == FR_OK) res = outer_delaunay(st, &w);
     if (res == FR_FAIL && w.grow.n) {
-      /* grow C by the tets behind the missing faces */
+      /* grow C by the tets behind the missing faces. No geometric test on
+       * the vertices they bring: the next round's boundary() assigns every
+       * vertex of dC to a half by the flood of dC alone, and the checks of
+       * half() and agree() are what make the result a tetrahedralization of
+       * C (each half's tets have exactly its part of dC and M as boundary,
+       * M is oriented up for the top and down for the bottom, so the two
+       * solids tile C). A vertex on the far side of Omega's plane that lies
+       * beside Omega is harmless; one that would make a half cross Omega
+       * fails those checks. */
       fr_tnew(st);
-      fr_vnew(st);
-      for (size_t k = 0; k < st->cv.cav.n; k++) {
-        fr_tset(st, st->cv.cav.a[k]);
-        for (int c = 0; c < 4; c++) fr_vset(st, st->T->vert[4 * (size_t)st->cv.cav.a[k] + c]);
-      }
+      for (size_t k = 0; k < st->cv.cav.n; k++) fr_tset(st, st->cv.cav.a[k]);
       res = FR_OK;
       for (size_t k = 0; res == FR_OK && k < w.grow.n; k += 2) {
         uint32_t u = w.grow.a[k];
-        int want = w.grow.a[k + 1] == 0 ? 1 : w.grow.a[k + 1] == 1 ? -1 : 0; /* 0: either side */
         if (fr_tis(st, u)) continue;
         if (dt_is_ghost(st->T, u)) {
           res = why(st, FR_FAIL, "the cavity would grow beyond the hull");
@@ -566,16 +570,6 @@ fr_res fr_remesh_cavity(fr_state *st) {
         }
         fr_tset(st, u);
         if (ct_push(ctx, &st->cv.cav, u)) res = FR_ERROR;
-        /* the gap: the tet behind a face of one half brings a vertex that
-         * lies on the other side of the region (or on both) */
-        for (int c = 0; c < 4 && res == FR_OK; c++) {
-          uint32_t v = st->T->vert[4 * (size_t)u + c];
-          if (fr_vis(st, v)) continue;
-          fr_vset(st, v);
-          int side = fr_region_side(st, v);
-          if (side == 2 || (want && side == -want))
-            res = why(st, FR_WRONG_SIDE, "growth brought a vertex from the other side");
-        }
       }
       if (res != FR_OK) break;
       if (w.grow.n && w.grow.a[1] != 2) st->n.enlarged++;

@@ -102,7 +102,7 @@ typedef enum fr_res {
   FR_OK = 0,       /* done */
   FR_FAIL,         /* this step failed; nothing changed: escalate */
   FR_DISAGREE,     /* the two halves triangulate the region differently */
-  FR_WRONG_SIDE,   /* cavity growth pulled in a vertex on the wrong side */
+  FR_WRONG_SIDE,   /* a vertex of C on both sides: in both halves of dC, or interior and on no side */
   FR_LOST_SEGMENT, /* a subsegment is missing: recover it first (queued) */
   FR_FLAT_CROSSING, /* an edge in the facet's plane crosses the region (st->xflat) */
   FR_ERROR         /* a hard error (out of memory ...): message in the

@@ -603,9 +603,10 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
   int8_t *axis = core_malloc(ctx, (size_t)nf + 1);
   double *box = core_malloc(ctx, ((size_t)nf + 1) * 6 * sizeof(double));
   uint32_t *tid = core_malloc(ctx, ((size_t)nf + 1) * sizeof(uint32_t));
+  uint8_t *poly = core_malloc(ctx, (size_t)nf + 1);
   uint64_t *vg = NULL;
   cdt3_status st = CDT3_OK;
-  if (!cnt || !mem || !axis || !box || !tid) {
+  if (!cnt || !mem || !axis || !box || !tid || !poly) {
     st = CDT3_ELIMIT;
     goto out;
   }
@@ -644,11 +645,32 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
     axis[r] = (int8_t)k;
   }
   /* triangle members: degenerate in the projection (a sliver standing on
-   * its edge) are unsafe; the others get a 2D box (dropped coordinate 0) */
+   * its edge) are unsafe; the others get a 2D box (dropped coordinate 0).
+   * Polygon members get the 2D box of all their vertices (poly[i] = 1): the
+   * segment test of part 2 takes that box for the polygon, which can only
+   * undo a merge too many, never keep an unsafe one. */
   uint32_t nt = 0;
   for (uint32_t f = 0; f < nf; f++) {
     int ax = axis[group[f]];
-    if (ax < 0 || !tri_member(plc, f)) continue;
+    if (ax < 0) continue;
+    if (!tri_member(plc, f)) {
+      double *bx = box + 6 * (size_t)nt;
+      int any = 0;
+      for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++)
+        for (uint32_t i = 0; i < plc_poly_nverts(plc, p); i++) {
+          const double *x = xyz + 3 * (size_t)rep[plc_poly_verts(plc, p)[i]];
+          for (int d = 0; d < 3; d++) {
+            if (!any || x[d] < bx[d]) bx[d] = x[d];
+            if (!any || x[d] > bx[3 + d]) bx[3 + d] = x[d];
+          }
+          any = 1;
+        }
+      if (!any) continue;
+      bx[ax] = bx[3 + ax] = 0;
+      poly[nt] = 1;
+      tid[nt++] = f;
+      continue;
+    }
     const uint32_t *v = plc_poly_verts(plc, plc->facet_poly[f]);
     uint32_t tv[3] = {rep[v[0]], rep[v[1]], rep[v[2]]};
     if (!orient2_ax(xyz + 3 * (size_t)tv[0], xyz + 3 * (size_t)tv[1], xyz + 3 * (size_t)tv[2], ax)) {
@@ -657,6 +679,7 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
     }
     box_of(xyz, tv, 3, box + 6 * (size_t)nt);
     box[6 * (size_t)nt + ax] = box[6 * (size_t)nt + 3 + ax] = 0;
+    poly[nt] = 0;
     tid[nt++] = f;
   }
   /* 1. two members of one group overlapping in its projection (a fold) */
@@ -676,7 +699,7 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
           for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
             uint32_t j = g.item[k], fj = tid[j];
             const double *bj = box + 6 * (size_t)j;
-            if (j <= i || group[fj] != group[fi] || !box_overlap(bi, bj) ||
+            if (j <= i || poly[i] || poly[j] || group[fj] != group[fi] || !box_overlap(bi, bj) ||
                 !first_cell(lo, ilo + 3 * (size_t)j, x, y, z))
               continue;
             const uint32_t *vi = plc_poly_verts(plc, plc->facet_poly[fi]);
@@ -743,6 +766,10 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
             for (uint32_t q = g.cell_start[c]; q < g.cell_start[c + 1]; q++) {
               uint32_t j = g.item[q], f = tid[j];
               if (group[f] != r || !box_overlap(bs, box + 6 * (size_t)j)) continue;
+              if (poly[j]) {
+                hit = 1, audit_keep(keep, f, nnew, &first);
+                continue;
+              }
               const uint32_t *v = plc_poly_verts(plc, plc->facet_poly[f]);
               uint32_t tv[3] = {rep[v[0]], rep[v[1]], rep[v[2]]};
               if (seg_meets_tri_2d(xyz, a, b, tv, ax)) hit = 1, audit_keep(keep, f, nnew, &first);
@@ -776,6 +803,7 @@ out:
   core_free(ctx, axis);
   core_free(ctx, box);
   core_free(ctx, tid);
+  core_free(ctx, poly);
   core_free(ctx, vg);
   return st;
 }

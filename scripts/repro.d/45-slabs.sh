@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The known open failure of facet recovery (issue 6): the generated stack of
+# The hardest family of inputs the team knows for facet recovery: the generated stack of
 # ten slabs 1e-5 thin (slab_stack_10_thin) with its vertices jittered by
 # relative 4.5e-7, 1e-6 and 2e-6 (a few percent of the thickness), seeds 1-40
 # each: every run meshed (120 s limit) and every output verified. Writes
@@ -34,7 +34,7 @@ echo "-- slabs: $((SECONDS - t0)) s, 120 runs"
 "$PY" - "$tsv" "$((SECONDS - t0))" > "$out/45-slabs.section.md" <<'PYEOF'
 import sys, statistics
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1])]
-print("## Known open: jittered stacked thin slabs (issue 6)")
+print("## Jittered stacked thin slabs")
 print()
 print("`slab_stack_10_thin` (`corpora/generate`: ten slabs 1e-5 thin) jittered with `cdt3 perturb "
       "--mode jitter`, seeds 1-40 for each E; every run `cdt3 mesh` (120 s limit), every output "

@@ -17,12 +17,19 @@
 #   repair_round  a cavity gives up another facet's subfaces inside it
 #               (facets.cavity_gave_up_subfaces)
 #   slab_near_end with one point doubled: the duplicate is warned about once.
+#   merged_quads_chord  a segment of another facet between two vertices of
+#               a nearly planar pair of quads, through their union in
+#               projection: the quads are not merged (a warning says so).
+#   slab_wrong_side  a cavity grown for a face of its boundary that is not
+#               locally Delaunay takes in a vertex beyond the region's plane,
+#               beside the region: the halves come from the flood of the
+#               cavity boundary, so it is remeshed without a Steiner point.
 # Meshes of the convex hull (facets that enclose no volume) are verified with
 # --hull, as cdt3 reports them (event carve.no_volume).
 . "${CDT3_SRC:-$(pwd)}/algo/facets/tests/lib.sh"
 
 for name in slab_rounds slab_small issue6_j2 issue6_j6 truncated_jitter repair_round rounds_exhausted \
-            slab_near_end slab_deferred slab_off_centre slab_corner_piece part1_jitter; do
+            slab_near_end slab_deferred slab_off_centre slab_corner_piece slab_wrong_side merged_quads_chord part1_jitter; do
   run $name
   echo "$name: exit $rc: $msg"
   must_certify $name
@@ -48,6 +55,10 @@ exercised issue6_j2 facets.cavity_grown_delaunay
 exercised issue6_j6 facets.insert_swallowed_subfaces
 exercised issue6_j6 facets.insert_fill_grown
 exercised repair_round facets.cavity_gave_up_subfaces
+
+"$bin/cdt3" mesh "$d/merged_quads_chord.poly" -o "$tmp/mq" 2> "$tmp/mq.err"
+grep -q 'not merged' "$tmp/mq.err" ||
+  { echo "FAIL merged_quads_chord: no warning that the quads stay apart"; fail=1; }
 
 # the same with its last point doubled, not quiet: the warning once
 awk 'd == 0 && !/^#/ && NF == 4 {n = $1; $1 = n + 1; d = 1; print; next}
