@@ -7,9 +7,11 @@ cdt3_status segdt_insert(segdt *d, const double p[3], uint32_t hint, uint32_t *v
   dt_insert_res r;
   cdt3_status s = dt_insert(d, p, &o, &r);
   if (s) return s;
-  if (r.vid == DT_NONE)
+  if (r.vid == DT_NONE) {
+    *v = r.duplicate_of;
     return core_error(d->ctx, CDT3_EFAIL, "segment recovery: a split point coincides with vertex %u",
                       r.duplicate_of);
+  }
   *v = r.vid;
   return CDT3_OK;
 }

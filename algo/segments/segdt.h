@@ -38,7 +38,7 @@ static inline uint32_t segdt_adj_corner(const segdt *d, uint32_t t, int i) { ret
 static inline uint32_t segdt_vertex_tet(const segdt *d, uint32_t v) { return d->vtet[v]; }
 /* Inserts a new vertex at p (Bowyer-Watson, Delaunay with the symbolic
  * perturbation), starting the search at tet hint; *v = its id. CDT3_EFAIL
- * when p coincides with a vertex. */
+ * when p coincides with a vertex, *v = that vertex (the caller names it). */
 cdt3_status segdt_insert(segdt *d, const double p[3], uint32_t hint, uint32_t *v);
 
 #endif

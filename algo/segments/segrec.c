@@ -594,8 +594,10 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
                       "%s: segment recovery needs more than %llu Steiner points (--max-steiner)",
                       plc_where(st->pp->plc, 0, w, sizeof w), (unsigned long long)st->max_steiner);
   }
-  uint32_t q;
+  uint32_t q = NONE;
   cdt3_status s = segdt_insert(d, p, hint, &q);
+  if (s == CDT3_EFAIL && q != NONE) /* the point rounds onto a vertex: name the subsegment */
+    return seg_fail(st, i, "its split point coincides with", q);
   if (s) return s;
   st->nsteiner++;
   if ((s = ct_set_prov(st->c, q, CDT3_POINT_SEGMENT, sg))) return s;
