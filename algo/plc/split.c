@@ -1,7 +1,12 @@
-/* split.c -- segments through input vertices: a point that lies exactly on a
- * polygon edge or explicit segment, strictly between its ends, becomes a
- * vertex of it. Every decision is exact (orient2d in the three coordinate
- * projections, comparisons of coordinates); the grid only prunes. */
+/* split.c -- segments through input vertices: a point that lies on a
+ * polygon edge or explicit segment strictly between its ends -- exactly, or
+ * within the rounding of its coordinates (some point of the open segment
+ * rounds to it: a T-junction written with rounded coordinates, or moved by a
+ * rigid motion) -- becomes a vertex of it. No split point of such a segment
+ * could be told apart from the point in double precision. Every decision is
+ * exact (orient2d in the three coordinate projections, the segment against
+ * the point's rounding box, comparisons of coordinates); the grid only
+ * prunes. */
 #include "prep.h"
 #include "predicates.h"
 
@@ -47,12 +52,15 @@ static int edge_axis(const double *a, const double *b, double *sign) {
   return 0;
 }
 
-/* p strictly between a != b, given that a, b, p are collinear: one
- * coordinate where a and b differ decides. */
-static int between_open(const double *a, const double *b, const double *p) {
-  double s;
-  int d = edge_axis(a, b, &s);
-  return (a[d] < p[d] && p[d] < b[d]) || (b[d] < p[d] && p[d] < a[d]);
+/* p strictly between a and b on every coordinate where they differ and
+ * equal to them on the others: what a point on the open segment satisfies,
+ * and what orders the points of an edge by any one such coordinate. */
+static int between_all(const double *a, const double *b, const double *p) {
+  for (int d = 0; d < 3; d++) {
+    if (a[d] == b[d] ? p[d] != a[d] : !((a[d] < p[d] && p[d] < b[d]) || (b[d] < p[d] && p[d] < a[d])))
+      return 0;
+  }
+  return 1;
 }
 
 typedef struct sp_ws {
@@ -179,7 +187,8 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
           x[2] < be[2] || x[2] > be[5])
         continue;
       const double *xa = xyz + 3 * (size_t)a, *xb = xyz + 3 * (size_t)b;
-      if (!plc_collinear3(xa, xb, x) || !between_open(xa, xb, x)) continue;
+      if (!between_all(xa, xb, x) || (!plc_collinear3(xa, xb, x) && !pred_segment_rounds_to(xa, xb, x)))
+        continue;
       if (w.nhit == w.cap_hit && core_grow(ctx, (void **)&w.hit, &w.cap_hit, w.nhit + 1, sizeof(sp_hit))) {
         st = CDT3_ELIMIT;
         break;

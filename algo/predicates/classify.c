@@ -2,6 +2,11 @@
  * orientations (for segment and facet recovery). */
 #include "predicates.h"
 
+#include "expansion.h"
+
+#include <math.h>
+#include <string.h>
+
 int pred_collinear3d(const double *a, const double *b, const double *c) {
   /* The cross product (b-a) x (c-a) has the three coordinate-plane
    * orientations as components: collinear iff all vanish. */
@@ -62,4 +67,79 @@ pred_st_type pred_segment_triangle(const double *p, const double *q, const doubl
     out->index = 3 - z[0] - z[1];
   }
   return out->type;
+}
+
+/* ---- a segment through the rounding box of a point */
+
+static int in_window(double x) {
+  double m = fabs(x);
+  return m == 0 || (m >= 0x1p-400 && m <= 0x1p400);
+}
+
+/* The slab of axis d as a t-range [lo / q, hi / q] with q > 0: lo, hi up to
+ * 3 components, q up to 2. */
+typedef struct rt_slab {
+  double lo[3], hi[3], q[2];
+  int nlo, nhi, nq;
+} rt_slab;
+
+/* sign(x * q2 - y * q1) for expansions x (nx <= 3), y (ny <= 3), q1, q2 (<= 2). */
+static int cross_sign(const double *x, int nx, const double *q2, int nq2, const double *y, int ny,
+                      const double *q1, int nq1) {
+  double a[12], b[12], t[24], h[24];
+  int na = pred_exp_mul(nx, x, nq2, q2, a, t);
+  int nb = pred_exp_mul(ny, y, nq1, q1, b, t);
+  nb = pred_exp_neg(nb, b, b);
+  int nh = pred_exp_sum(na, a, nb, b, h);
+  return pred_exp_sign(nh, h);
+}
+
+int pred_segment_rounds_to(const double *a, const double *b, const double *v) {
+  rt_slab s[3];
+  int ns = 0;
+  for (int d = 0; d < 3; d++)
+    if (!in_window(a[d]) || !in_window(b[d]) || !in_window(v[d])) return 0;
+  for (int d = 0; d < 3; d++) {
+    if (a[d] == b[d]) {
+      /* a double in v's box is v itself */
+      if (v[d] != a[d]) return 0;
+      continue;
+    }
+    double hl = 0, hh = 0;
+    if (v[d] != 0) {
+      hl = (v[d] - nextafter(v[d], -INFINITY)) * 0.5; /* exact: a power of two, halved */
+      hh = (nextafter(v[d], INFINITY) - v[d]) * 0.5;
+    }
+    rt_slab *z = &s[ns++];
+    double dv[2], mh[1] = {-hl}, ph[1] = {hh}, q[2];
+    pred_two_diff(v[d], a[d], &dv[1], &dv[0]);
+    pred_two_diff(b[d], a[d], &q[1], &q[0]);
+    int ndv = dv[0] != 0 ? 2 : (dv[1] != 0 ? 1 : 0);
+    const double *dvp = dv[0] != 0 ? dv : dv + 1;
+    z->nlo = pred_exp_sum(ndv, dvp, hl != 0, mh, z->lo);
+    z->nhi = pred_exp_sum(ndv, dvp, hh != 0, ph, z->hi);
+    z->nq = q[0] != 0 ? 2 : 1;
+    memcpy(z->q, q[0] != 0 ? q : q + 1, (size_t)z->nq * sizeof(double));
+    if (pred_exp_sign(z->nq, z->q) < 0) { /* t-range of a decreasing coordinate */
+      double lo[3];
+      int nlo = z->nlo;
+      memcpy(lo, z->lo, sizeof lo);
+      z->nlo = pred_exp_neg(z->nhi, z->hi, z->lo);
+      z->nhi = pred_exp_neg(nlo, lo, z->hi);
+      pred_exp_neg(z->nq, z->q, z->q);
+    }
+  }
+  if (!ns) return 0; /* a == b */
+  for (int i = 0; i < ns; i++) {
+    /* U_i > 0 and L_i < 1 */
+    if (pred_exp_sign(s[i].nhi, s[i].hi) <= 0) return 0;
+    double nq[2], h[5];
+    int nn = pred_exp_neg(s[i].nq, s[i].q, nq);
+    if (pred_exp_sign(pred_exp_sum(s[i].nlo, s[i].lo, nn, nq, h), h) >= 0) return 0;
+  }
+  for (int i = 0; i < ns; i++)
+    for (int j = 0; j < ns; j++)
+      if (i != j && cross_sign(s[i].lo, s[i].nlo, s[j].q, s[j].nq, s[j].hi, s[j].nhi, s[i].q, s[i].nq) > 0)
+        return 0; /* L_i > U_j */
+  return 1;
 }

@@ -140,6 +140,16 @@ typedef enum pred_ps {
 /* Where p lies relative to the segment ab (a != b). */
 pred_ps pred_point_segment(const double *p, const double *a, const double *b);
 
+/* 1 when some point of the open segment ab (a != b) rounds to v, coordinate
+ * by coordinate round-to-nearest: the segment meets the box of the reals
+ * that round to v (closed at the midpoints between v and its neighbouring
+ * doubles; a zero coordinate of v stands for exactly 0). Exact. 0 as well
+ * when a coordinate is nonzero and outside [2^-400, 2^400] in magnitude (the
+ * expansions would underflow or overflow there). A point exactly on the open
+ * segment gives 1; so does an end (points of the open segment next to it
+ * round to it): callers exclude the ends. */
+int pred_segment_rounds_to(const double *a, const double *b, const double *v);
+
 /* Intersection of the closed segment pq (p != q) with the closed triangle abc
  * (non-degenerate). */
 typedef enum pred_st_type {

@@ -75,7 +75,40 @@ refused "$work/flat.off" collinear "flat.off:12: facet 4 has zero area: its 3 ve
 printf 'OFF\n4 4 0\n0 0 -8.867029649240052e-09\n1 0 0\n1 1 0\n0 1 0\n3 1 0 3\n3 1 3 2\n3 3 0 2\n3 1 2 0\n' >"$work/flat_tet.off"
 certified "$work/flat_tet.off" flat_tet "facet 0 and 3 others not merged: merged with their nearly coplanar neighbours they would fold or meet another facet"
 printf 'OFF\n6 3 0\n0.154508 0.0 0.475528\n0 0 0\n-0.293893 0.0 -0.404508\n-0.154508 0.0 -0.475528\n-0.0 0.0 -0.5\n-0.20558122392898268 -1.8148675152349415e-14 -0.4495049676547541\n3 3 4 0\n3 5 3 0\n3 5 2 1\n' >"$work/hidden.off"
-refused "$work/hidden.off" hidden_tjunction "hidden.off:11: facets 2 and 0 intersect (segment 1-5 of facet 2 crosses facet 0, line 9)"
+# (point 1 splits segment 0-3, which makes facets 0 and 1 quadrilaterals
+# that stay apart: the pair named is 2 and 1)
+refused "$work/hidden.off" hidden_tjunction "hidden.off:11: facets 2 and 1 intersect (segment 1-5 of facet 2 crosses facet 1, line 10)"
+# certified_no_steiner IN NAME RE: certified (as certified) with 0 Steiner points
+certified_no_steiner() {
+  certified "$@"
+  set -- $(e2e_steiner "$work/$2")
+  [ "${1:-x}" = 0 ] || { echo "FAILED: $2: $1 Steiner points (want 0)"; fail=1; }
+}
+# wrong_mesh NAME PLAIN PLC X Y Z: the mesh of PLAIN with the point X Y Z
+# listed but in no tetrahedron must not be certified against PLC (which P
+# accepts)
+wrong_mesh() {
+  local name=$1 plain=$2 plc=$3
+  shift 3
+  if ! "$CDT3_BIN/cdt3" mesh "$plain" -o "$work/$name" -q; then
+    echo "FAILED: $name: $plain did not mesh"; fail=1; return
+  fi
+  /usr/bin/python3 - "$work/$name.node" "$@" <<'PY'
+import sys
+rows = [l for l in open(sys.argv[1]).read().splitlines() if l.strip() and not l.startswith('#')]
+head = rows[0].split(); n = int(head[0]); head[0] = str(n + 1)
+body = rows[1:n + 1]; cols = len(body[0].split()); base = int(body[0].split()[0])
+extra = [str(n + base)] + sys.argv[2:5] + ['0'] * (cols - 4)
+open(sys.argv[1], 'w').write('\n'.join([' '.join(head)] + body + [' '.join(extra)]) + '\n')
+PY
+  local vrc=0
+  "$CDT3_BIN/cdt3-verify" --plc "$plc" "$work/$name" >"$work/$name.vlog" 2>&1 || vrc=$?
+  if [ $vrc != 0 ] && grep -q "NOT CERTIFIED" "$work/$name.vlog" && grep -q "^P PASS" "$work/$name.vlog"; then
+    echo "ok: $name: not certified: $(grep -E '^[VTS] FAIL' "$work/$name.vlog" | head -1 | cut -c1-160)"
+  else
+    echo "FAILED: $name: verify exit $vrc: $(tail -3 "$work/$name.vlog")"; fail=1
+  fi
+}
 # T-junctions: the cube's front triangle 0 1 5 split at the exact midpoint 8
 # of edge 0-1, the bottom triangle 0 2 1 not: point 8 splits segment 0-1 (one
 # warning), the mesh has edges 0-8 and 8-1 and is certified
@@ -84,30 +117,11 @@ tj_cube() { # $1: the coordinates of point 8
   printf '3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 8 5\n3 8 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n'
 }
 tj_cube "0.5 0 0" >"$work/tj.off"
-certified "$work/tj.off" tjunction "tj.off:11: point 8 lies on segment 0-1 \(line 12\), strictly between its ends; the segment is split there \(1 segment split at 1 point in all\)"
-set -- $(e2e_steiner "$work/tjunction")
-[ "${1:-x}" = 0 ] || { echo "FAILED: tjunction: $1 Steiner points (want 0)"; fail=1; }
+certified_no_steiner "$work/tj.off" tjunction "tj.off:11: point 8 lies on segment 0-1 \(line 12\), strictly between its ends; the segment is split there \(1 segment split at 1 point in all\)"
 # the verifier still rejects a mesh without the pieces: the plain cube's mesh
 # (edge 0-1 whole) with point 8 listed but in no tetrahedron
 printf 'OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' >"$work/plain.off"
-if "$CDT3_BIN/cdt3" mesh "$work/plain.off" -o "$work/wrong" -q; then
-  /usr/bin/python3 - "$work/wrong.node" <<'PY'
-import sys
-rows = [l for l in open(sys.argv[1]).read().splitlines() if l.strip() and not l.startswith('#')]
-head = rows[0].split(); n = int(head[0]); head[0] = str(n + 1)
-body = rows[1:n + 1]; cols = len(body[0].split()); base = int(body[0].split()[0])
-open(sys.argv[1], 'w').write('\n'.join([' '.join(head)] + body + [' '.join([str(n + base), '0.5', '0', '0'] + ['0'] * (cols - 4))]) + '\n')
-PY
-  vrc=0
-  "$CDT3_BIN/cdt3-verify" --plc "$work/tj.off" "$work/wrong" >"$work/wrong.vlog" 2>&1 || vrc=$?
-  if [ $vrc != 0 ] && grep -q "NOT CERTIFIED" "$work/wrong.vlog" && grep -q "^P PASS" "$work/wrong.vlog"; then
-    echo "ok: tjunction_wrong: not certified: $(grep -E '^[VTS] FAIL' "$work/wrong.vlog" | head -1 | cut -c1-160)"
-  else
-    echo "FAILED: tjunction_wrong: verify exit $vrc: $(tail -3 "$work/wrong.vlog")"; fail=1
-  fi
-else
-  echo "FAILED: tjunction_wrong: the plain cube did not mesh"; fail=1
-fi
+wrong_mesh tjunction_wrong "$work/plain.off" "$work/tj.off" 0.5 0 0
 # near misses: point 8 1e-12 off the edge, into the bottom face (a point on a
 # facet) or below it (the front triangles then cross the bottom): refused,
 # facets or the point named, no split
@@ -128,6 +142,17 @@ if [ $rc = 0 ] && [ "$vrc" = 0 ] && grep -q "the facets enclose no volume" "$wor
 else
   echo "FAILED: tjunction_near_out: mesh exit $rc, verify $vrc: $(cat "$work/tj_out.log") $(tail -2 "$work/tj_out.vlog" 2>/dev/null)"; fail=1
 fi
+# a T-junction written with rounded coordinates: a tetrahedron's face 0 2 1
+# split at the double-rounded midpoint 4 of its oblique edge 0-1 (not exactly
+# on the edge, but the rounding of a point of it), the face 0 1 3 not: no
+# split point of 0-1 could be told apart from point 4, so point 4 splits the
+# segment; the mesh is carved and certified without Steiner points
+printf 'OFF\n5 5 0\n0.1 0.2 0.3\n0.7 1.1 1.9\n1.3 0.1 0.2\n0.4 0.9 0.1\n0.39999999999999997 0.65 1.0999999999999999\n3 0 2 4\n3 4 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$work/rtj.off"
+certified_no_steiner "$work/rtj.off" tjunction_rounded "rtj.off:7: point 4 lies on segment 0-1 \(line 10\), strictly between its ends; the segment is split there"
+# and the verifier rejects the plain tetrahedron's mesh (edge 0-1 whole) with
+# point 4 listed but in no tetrahedron
+printf 'OFF\n4 4 0\n0.1 0.2 0.3\n0.7 1.1 1.9\n1.3 0.1 0.2\n0.4 0.9 0.1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$work/rtj_plain.off"
+wrong_mesh tjunction_rounded_wrong "$work/rtj_plain.off" "$work/rtj.off" 0.39999999999999997 0.65 1.0999999999999999
 # a file with no points is bad input: exit 3 naming the file
 printf 'OFF\n0 0 0\n' >"$work/empty.off"
 refused "$work/empty.off" empty "empty.off: no points (an empty PLC)"

@@ -37,11 +37,71 @@ static int zero_area(vf_num *nm, const vf_plc *p, uint32_t from, uint32_t to) {
   return big;
 }
 
+/* 1 when some point of the open segment ab rounds to q coordinate by
+ * coordinate (round to nearest): the segment meets the box of the reals that
+ * round to q, closed at the midpoints between q and its neighbouring doubles;
+ * a zero coordinate of q stands for exactly 0. Rationals (GMP). 0 as well
+ * when a coordinate is nonzero and outside [2^-400, 2^400] in magnitude
+ * (the mesher's rule, which its expansions bound). */
+static int rounds_to(const double *a, const double *b, const double *q) {
+  for (int d = 0; d < 3; d++) {
+    const double xs[3] = {a[d], b[d], q[d]};
+    for (int k = 0; k < 3; k++) {
+      double m = fabs(xs[k]);
+      if (m != 0 && (m < 0x1p-400 || m > 0x1p400)) return 0;
+    }
+  }
+  mpq_t lo, hi, t, L, U, x;
+  mpq_inits(lo, hi, t, L, U, x, NULL);
+  mpq_set_ui(L, 0, 1);
+  mpq_set_ui(U, 1, 1);
+  int ok = 1, lstrict = 1, ustrict = 1, any = 0; /* t in (0,1): both ends open at first */
+  for (int d = 0; d < 3 && ok; d++) {
+    if (a[d] == b[d]) {
+      ok = q[d] == a[d];
+      continue;
+    }
+    any = 1;
+    double hl = 0, hh = 0;
+    if (q[d] != 0) {
+      hl = (q[d] - nextafter(q[d], -INFINITY)) * 0.5;
+      hh = (nextafter(q[d], INFINITY) - q[d]) * 0.5;
+    }
+    /* t range of this axis: [(q - hl - a) / (b - a), (q + hh - a) / (b - a)] */
+    mpq_set_d(x, b[d]);
+    mpq_set_d(t, a[d]);
+    mpq_sub(x, x, t); /* b - a */
+    mpq_set_d(lo, q[d]);
+    mpq_sub(lo, lo, t);
+    mpq_set(hi, lo);
+    mpq_set_d(t, hl);
+    mpq_sub(lo, lo, t);
+    mpq_set_d(t, hh);
+    mpq_add(hi, hi, t);
+    mpq_div(lo, lo, x);
+    mpq_div(hi, hi, x);
+    if (mpq_sgn(x) < 0) mpq_swap(lo, hi);
+    /* a slab's ends are closed; at a tie with the open 0 or 1 the bound stays open */
+    if (mpq_cmp(lo, L) > 0) mpq_set(L, lo), lstrict = 0;
+    if (mpq_cmp(hi, U) < 0) mpq_set(U, hi), ustrict = 0;
+  }
+  if (ok && any) {
+    int c = mpq_cmp(L, U);
+    ok = c < 0 || (c == 0 && !lstrict && !ustrict);
+  } else {
+    ok = 0;
+  }
+  mpq_clears(lo, hi, t, L, U, x, NULL);
+  return ok;
+}
+
 /* ---- segments through points: the verifier's own rule, exact ----
- * A point (canonical) that lies exactly on a polygon edge or explicit
- * segment, strictly between its ends (exact collinearity in the three
- * coordinate planes, then betweenness on one coordinate where the ends
- * differ), is a vertex of it: it is inserted into every polygon of 3 or
+ * A point (canonical) that lies on a polygon edge or explicit segment,
+ * strictly between its ends -- exactly (collinearity in the three
+ * coordinate planes) or within the rounding of its coordinates (some point
+ * of the open segment rounds to it, rounds_to), and strictly between the
+ * ends on every coordinate where they differ, equal to them on the others
+ * -- is a vertex of it: it is inserted into every polygon of 3 or
  * more corners having that edge (unless it is already a corner of that
  * polygon, which then passes through it twice: check P refuses that), and
  * the segments derived from the edge are its pieces. Candidates come from a
@@ -190,12 +250,13 @@ static int sp_build(vf_plc *p, sp_split *out) {
             const double *xq = p->xyz + 3 * (size_t)q;
             if (q == a || q == b) continue;
             int in = 1;
-            for (int d = 0; d < 3 && in; d++) in = xq[d] >= bl[d] && xq[d] <= bh[d];
-            /* strictly between: on the coordinate where the ends differ */
-            if (!in || xq[ax] == xa[ax] || xq[ax] == xb[ax]) continue;
+            /* strictly between on every coordinate where the ends differ */
+            for (int d = 0; d < 3 && in; d++)
+              in = bl[d] == bh[d] ? xq[d] == bl[d] : xq[d] > bl[d] && xq[d] < bh[d];
+            if (!in) continue;
             int col = 1;
             for (int d = 0; d < 3 && col; d++) col = vf_orient2d(&nm, xa, xb, xq, d, (d + 1) % 3) == 0;
-            if (!col) continue;
+            if (!col && !rounds_to(xa, xb, xq)) continue;
             if (nhit == caphit) {
               size_t nc2 = caphit ? 2 * caphit : 16;
               sp_hitrec *t = vf_realloc(hit, nc2, sizeof *hit);

@@ -392,6 +392,27 @@ static void check_classify(void) {
   CHECK(pred_point_segment(off, a, b) == PRED_PS_OFF);
   CHECK(pred_collinear3d(a, b, o));
   CHECK(!pred_collinear3d(a, b, off));
+  /* the rounding of a point of the open segment */
+  CHECK(pred_segment_rounds_to(a, b, m));  /* exactly on it */
+  CHECK(pred_segment_rounds_to(a, b, off)); /* z one ulp up: a point with t a little above 1/2 rounds to it */
+  double far[3] = {2, 1, 3.000000000000002}, beyond[3] = {4.000000000000001, 2, 6};
+  CHECK(!pred_segment_rounds_to(a, b, far));
+  CHECK(!pred_segment_rounds_to(a, b, o));
+  CHECK(!pred_segment_rounds_to(a, b, beyond));
+  {
+    /* the double-rounded midpoint of an oblique edge: off the line, yet the
+     * rounding of the true midpoint; two ulps further it is not */
+    double p[3] = {0.1, 0.2, 0.3}, q[3] = {0.7, 1.1, 1.9}, h[3], h2[3];
+    for (int d = 0; d < 3; d++) h[d] = (p[d] + q[d]) * 0.5, h2[d] = h[d];
+    h2[2] = nextafter(nextafter(h[2], 2), 2);
+    CHECK(!pred_collinear3d(p, q, h));
+    CHECK(pred_segment_rounds_to(p, q, h));
+    CHECK(!pred_segment_rounds_to(p, q, h2));
+    /* an axis-parallel segment: the other coordinates must be equal */
+    double x0[3] = {0, 0, 0}, x1[3] = {1, 0, 0}, up[3] = {0.5, 1e-20, 0}, on[3] = {0.5, 0, 0};
+    CHECK(!pred_segment_rounds_to(x0, x1, up));
+    CHECK(pred_segment_rounds_to(x0, x1, on));
+  }
 
   /* segment/triangle on integer constructions: target T = la A + mu B + nu C
    * (triangle scaled by s = la + mu + nu), segment T + d .. T - 2d */
