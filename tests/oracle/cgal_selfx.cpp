@@ -6,9 +6,9 @@
 //
 // Reads an OFF triangle surface, merges points with identical coordinates
 // (-0 == +0) into the first, drops the triangles that then repeat a point
-// (collapsed), splits every triangle that has a point exactly inside one of
-// its edges (a T-junction: the edge then passes through that vertex, as
-// cdt3 and cdt3-verify define it) into the fan from its exact centroid over
+// (collapsed), splits every triangle that has a point inside one of its
+// edges, exactly or as the rounding of one of its points (a T-junction: the
+// edge then passes through that vertex, as cdt3 and cdt3-verify define it) into the fan from its exact centroid over
 // its corners and those points, and asks CGAL whether what is left
 // self-intersects: two
 // triangles meeting other than in a shared vertex or a shared edge, or a
@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -143,10 +144,48 @@ Point pt(const Soup &s, size_t i) {
   return Point(s.xyz[i][0], s.xyz[i][1], s.xyz[i][2]);
 }
 
-// T-junctions: each triangle with points strictly inside its edges (exact:
-// collinear and strictly between, CGAL's predicates) becomes the fan from
-// its exact centroid over its boundary (corners and those points in order).
-// Candidates: the points sorted by x, each edge scans its x-range.
+// Some point of the open segment AB rounds to Q, coordinate by coordinate
+// (round to nearest): the segment meets the box of the reals that round to
+// Q, closed at the midpoints between Q and its neighbouring doubles (a zero
+// coordinate stands for exactly 0), decided in CGAL's exact numbers; never
+// when a coordinate is nonzero and outside [2^-400, 2^400] in magnitude.
+bool rounds_to(const std::array<double, 3> &A, const std::array<double, 3> &B, const std::array<double, 3> &Q) {
+  typedef K::FT FT;
+  for (int d = 0; d < 3; d++)
+    for (double x : {A[d], B[d], Q[d]}) {
+      double m = std::fabs(x);
+      if (m != 0 && (m < 0x1p-400 || m > 0x1p400)) return false;
+    }
+  FT L(0), U(1);  // the open t-interval (0, 1) first
+  bool lopen = true, uopen = true, any = false;
+  for (int d = 0; d < 3; d++) {
+    if (A[d] == B[d]) {
+      if (Q[d] != A[d]) return false;
+      continue;
+    }
+    any = true;
+    double hl = 0, hh = 0;
+    if (Q[d] != 0) {
+      hl = (Q[d] - std::nextafter(Q[d], -INFINITY)) * 0.5;
+      hh = (std::nextafter(Q[d], INFINITY) - Q[d]) * 0.5;
+    }
+    FT len = FT(B[d]) - FT(A[d]);
+    FT lo = (FT(Q[d]) - FT(hl) - FT(A[d])) / len, hi = (FT(Q[d]) + FT(hh) - FT(A[d])) / len;
+    if (len < 0) std::swap(lo, hi);
+    if (lo > L) L = lo, lopen = false;
+    if (hi < U) U = hi, uopen = false;
+  }
+  return any && (L < U || (L == U && !lopen && !uopen));
+}
+
+// T-junctions: each triangle with points strictly inside its edges becomes
+// the fan from its exact centroid over its boundary (corners and those points
+// in order). Inside: strictly between the ends on every coordinate where they
+// differ (equal on the others), and on the edge exactly (collinear, CGAL's
+// predicate) or as the rounding of one of its points (rounds_to) -- the rule
+// cdt3 and cdt3-verify follow. Candidates: the points sorted by x, each edge
+// scans its x-range; the points of an edge are ordered on a coordinate where
+// its ends differ.
 void split_tjunctions(Soup &s) {
   size_t n = s.xyz.size();
   std::vector<size_t> byx(n);
@@ -163,14 +202,16 @@ void split_tjunctions(Soup &s) {
       if (q == a || q == b) continue;
       const auto &Q = s.xyz[q];
       bool box = true;
-      for (int d = 1; d < 3; d++) box = box && Q[d] >= std::min(A[d], B[d]) && Q[d] <= std::max(A[d], B[d]);
+      for (int d = 0; d < 3; d++)
+        box = box && (A[d] == B[d] ? Q[d] == A[d] : Q[d] > std::min(A[d], B[d]) && Q[d] < std::max(A[d], B[d]));
       if (!box) continue;
-      Point pq = pt(s, q);
-      if (CGAL::collinear(pa, pb, pq) && CGAL::collinear_are_strictly_ordered_along_line(pa, pq, pb))
-        out.push_back(q);
+      if (CGAL::collinear(pa, pb, pt(s, q)) || rounds_to(A, B, Q)) out.push_back(q);
     }
+    int ax = A[0] != B[0] ? 0 : A[1] != B[1] ? 1 : 2;
+    double dir = A[ax] < B[ax] ? 1 : -1;
     std::sort(out.begin(), out.end(), [&](size_t x, size_t y) {  // along a -> b
-      return CGAL::collinear_are_strictly_ordered_along_line(pa, pt(s, x), pt(s, y));
+      double u = dir * s.xyz[x][ax], v = dir * s.xyz[y][ax];
+      return u != v ? u < v : x < y;
     });
   };
   std::vector<std::array<size_t, 3>> tri;

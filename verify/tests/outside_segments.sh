@@ -27,13 +27,16 @@
 #     outside the domain from its vertices and edges (data/fins_*.off), where
 #     the absent cells' sheet sides join boundary patches (a patch whose
 #     union-find root was a sheet side, an overrun before): cdt3's meshes
-#     CERTIFIED.
+#     CERTIFIED (fins_model2's T-junction, written rounded, splits its
+#     segment: split_segments=1).
 #  8. The fuzzer's prism with an edge collapsed (two coincident corners) and
 #     a sliver facet whose exact normal has a zero x component and whose
 #     rounded Newell normal is zero (data/sliver_prism.off): F projects the
 #     facet on the plane of the exact normal's largest component (it was
-#     projected on (y,z), where it is a line: "region is ill-defined"); two
-#     segments hang outside the domain: cdt3's mesh CERTIFIED, outside=2.
+#     projected on (y,z), where it is a line: "region is ill-defined"); one
+#     segment hangs outside the domain (a second one is split by a point
+#     that is the rounding of one of its points): cdt3's mesh CERTIFIED,
+#     outside=1.
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 M="${CDT3_BIN:?}/cdt3"
 [ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
@@ -285,16 +288,21 @@ if mesh "$W/cpt.poly" "$W/cpt"; then
 fi
 
 # 7. the fuzzer's fins
+# (fins_model2's hanging triangle was cut off by a T-junction written with
+# rounded coordinates: that point now splits the segment, which is then a
+# chain of the mesh; the certificate must still hold)
 for f in fins_cubes fins_model2; do
+  want='outside=[1-9]'
+  [ $f = fins_model2 ] && want='split_segments=1$'
   if mesh "$D/$f.off" "$W/$f"; then
-    want_cert "$f" 'outside=[1-9]' "$D/$f.off" "$W/$f"
-    want_cert "$f, no claims" 'outside=[1-9]' "$D/$f.off" "$W/$f" --ignore-claims
+    want_cert "$f" "$want" "$D/$f.off" "$W/$f"
+    want_cert "$f, no claims" "$want" "$D/$f.off" "$W/$f" --ignore-claims
   fi
 done
 # 8. the sliver facet's projection
 if mesh "$D/sliver_prism.off" "$W/sliver"; then
-  want_cert "sliver facet" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver"
-  want_cert "sliver facet, no claims" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver" --ignore-claims
+  want_cert "sliver facet" 'outside=1 ' "$D/sliver_prism.off" "$W/sliver"
+  want_cert "sliver facet, no claims" 'outside=1 ' "$D/sliver_prism.off" "$W/sliver" --ignore-claims
 fi
 echo "outside_segments: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

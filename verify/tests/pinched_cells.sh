@@ -13,6 +13,9 @@
 #  1. The mesh is CERTIFIED, with its claims and with --ignore-claims.
 #  2. With any one .face row dropped it is rejected, either way.
 #  3. With one tet dropped it is rejected.
+# (point 40 of pinched_gap.off, the rounded T-junction of the fuzz case, is moved 3 ulps
+# further off segment 15-16, in .off and .node alike: farther than its rounding, so the
+# segment stays whole and the gap real; as written it would split the segment)
 m=pinched_gap
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 for how in claims ignore; do
