@@ -222,9 +222,11 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
     st = plc_add_point_line(p, xyz + 3 * (size_t)i, plc->point_marker[i], plc->point_line[i], NULL);
   uint32_t split_edges = 0;
   for (size_t e = 0; e < w.nedge; e++) split_edges += hstart[e + 1] > hstart[e];
-  /* Polygons: each edge gets its interior points, in order. An edge is left
-   * whole when one of those points is a corner of the same polygon (the
-   * polygon would pass through it twice): the segment check then refuses it. */
+  /* Polygons: each edge gets its interior points, in order. A polygon one of
+   * whose corners is the rounding of a point of another of its edges (a
+   * sliver triangle whose apex rounds onto its base) would pass through that
+   * corner twice: bad input, exit 3. A corner exactly on another edge leaves
+   * that edge whole: validity then reports the collinear corners. */
   for (uint32_t f = 0; !st && f < plc->nfacets; f++) {
     verts.n = sizes.n = 0;
     for (uint32_t q = plc->facet_poly[f]; !st && q < plc->facet_poly[f + 1]; q++) {
@@ -249,9 +251,24 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
         if (st || n < 3) continue;
         tmp.n = 0;
         st = push_between(ctx, &w, hstart, v[i], v[(i + 1) % n], &tmp);
-        int own = 0;
-        for (size_t j = 0; j < tmp.n; j++) own |= mark[tmp.a[j]] == q + 1;
-        for (size_t j = 0; !st && !own && j < tmp.n; j++) st = vpush(ctx, &verts, tmp.a[j]);
+        uint32_t own = PLC_NONE;
+        for (size_t j = 0; j < tmp.n && own == PLC_NONE; j++)
+          if (mark[tmp.a[j]] == q + 1) own = tmp.a[j];
+        /* exactly on it: its corners are collinear, which validity reports
+         * as a zero-area facet; the edge stays whole for it */
+        if (own != PLC_NONE && plc_collinear3(xyz + 3 * (size_t)v[i], xyz + 3 * (size_t)v[(i + 1) % n],
+                                              xyz + 3 * (size_t)own))
+          tmp.n = 0, own = PLC_NONE;
+        if (!st && own != PLC_NONE) {
+          char wh[300];
+          st = core_error(ctx, CDT3_EINPUT,
+                          "%s: facet %u passes through point %u twice: the point is a corner of it and, within "
+                          "the rounding of its coordinates, lies on its edge %u-%u",
+                          plc_where(plc, plc->facet_line[f], wh, sizeof wh), f + (uint32_t)plc->firstnumber,
+                          own + (uint32_t)plc->firstnumber, v[i] + (uint32_t)plc->firstnumber,
+                          v[(i + 1) % n] + (uint32_t)plc->firstnumber);
+        }
+        for (size_t j = 0; !st && j < tmp.n; j++) st = vpush(ctx, &verts, tmp.a[j]);
       }
       if (!st) st = vpush(ctx, &sizes, (uint32_t)(verts.n - n0));
     }

@@ -153,6 +153,11 @@ certified_no_steiner "$work/rtj.off" tjunction_rounded "rtj.off:7: point 4 lies 
 # point 4 listed but in no tetrahedron
 printf 'OFF\n4 4 0\n0.1 0.2 0.3\n0.7 1.1 1.9\n1.3 0.1 0.2\n0.4 0.9 0.1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$work/rtj_plain.off"
 wrong_mesh tjunction_rounded_wrong "$work/rtj_plain.off" "$work/rtj.off" 0.39999999999999997 0.65 1.0999999999999999
+# a sliver triangle whose apex 3 is the rounding of a point of its base 0-2
+# (a rotated zero-area triangle) beside a triangle on that base: splitting
+# the base at 3 would make the sliver pass through its apex twice: exit 3
+printf 'OFF\n4 2 0\n-2.8421709430404007e-14 2.4868995751603507e-14 9.9999999999999964\n2.8421709430404007e-14 10.000000000000011 -1.7763568394002505e-14\n-7.1054273576010019e-15 1.0658141036401503e-14 -2.6645352591003757e-15\n-1.7763568394002505e-14 1.7763568394002505e-14 4.9999999999999973\n3 2 3 0\n3 0 1 2\n' >"$work/sliver_round.off"
+refused "$work/sliver_round.off" sliver_rounded "sliver_round.off:7: facet 0 passes through point 3 twice: the point is a corner of it and, within the rounding of its coordinates, lies on its edge 0-2"
 # a file with no points is bad input: exit 3 naming the file
 printf 'OFF\n0 0 0\n' >"$work/empty.off"
 refused "$work/empty.off" empty "empty.off: no points (an empty PLC)"
