@@ -33,10 +33,12 @@
 #     a sliver facet whose exact normal has a zero x component and whose
 #     rounded Newell normal is zero (data/sliver_prism.off): F projects the
 #     facet on the plane of the exact normal's largest component (it was
-#     projected on (y,z), where it is a line: "region is ill-defined"); one
-#     segment hangs outside the domain (a second one is split by a point
-#     that is the rounding of one of its points): cdt3's mesh CERTIFIED,
-#     outside=1.
+#     projected on (y,z), where it is a line: "region is ill-defined"); two
+#     segments hang outside the domain: cdt3's mesh CERTIFIED, outside=2.
+#     (Point 6, the rounded midpoint of edge 1-5 in the fuzz case, is moved
+#     3 ulps in x, which leaves the facets' x normal components as they
+#     were: as the rounding of a point of 1-5 it would make the sliver
+#     facet 8 pass through it twice, which cdt3 refuses.)
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 M="${CDT3_BIN:?}/cdt3"
 [ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
@@ -301,8 +303,8 @@ for f in fins_cubes fins_model2; do
 done
 # 8. the sliver facet's projection
 if mesh "$D/sliver_prism.off" "$W/sliver"; then
-  want_cert "sliver facet" 'outside=1 ' "$D/sliver_prism.off" "$W/sliver"
-  want_cert "sliver facet, no claims" 'outside=1 ' "$D/sliver_prism.off" "$W/sliver" --ignore-claims
+  want_cert "sliver facet" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver"
+  want_cert "sliver facet, no claims" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver" --ignore-claims
 fi
 echo "outside_segments: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
