@@ -292,6 +292,23 @@ int main(int argc, char **argv) {
       return 1;
     }
   }
+  // a corner that is the rounding of a point of the opposite edge: by the
+  // T-junction rule that edge passes through it, so the triangle passes
+  // through its corner twice (degenerate, as cdt3 refuses it)
+  for (size_t f = 0; f < soup.tri.size(); f++) {
+    const auto &v = soup.tri[f];
+    for (int c = 0; c < 3; c++) {
+      const auto &A = soup.xyz[v[(c + 1) % 3]], &B = soup.xyz[v[(c + 2) % 3]], &Q = soup.xyz[v[c]];
+      bool between = true;
+      for (int d = 0; d < 3; d++)
+        between = between && (A[d] == B[d] ? Q[d] == A[d] : Q[d] > std::min(A[d], B[d]) && Q[d] < std::max(A[d], B[d]));
+      if (between && rounds_to(A, B, Q)) {
+        std::printf("intersect %zu %zu degenerate (a corner on the opposite edge within rounding), %zu collapsed dropped\n",
+                    soup.orig[f], soup.orig[f], soup.collapsed);
+        return 1;
+      }
+    }
+  }
   split_tjunctions(soup);  // (the fans' centroids are strictly inside: no triangle collinear)
   std::vector<Point> points;
   for (size_t i = 0; i < soup.xyz.size() + soup.extra.size(); i++) points.push_back(pt(soup, i));
