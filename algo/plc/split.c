@@ -1,8 +1,8 @@
 /* split.c -- segments through input vertices: a point that lies on a
  * polygon edge or explicit segment strictly between its ends -- exactly, or
  * within the rounding of its coordinates (some point of the open segment
- * rounds to it: a T-junction written with rounded coordinates, or moved by a
- * rigid motion) -- becomes a vertex of it. No split point of such a segment
+ * rounds to it: a T-junction whose point was written rounded) -- becomes a
+ * vertex of it. No split point of such a segment
  * could be told apart from the point in double precision. Every decision is
  * exact (orient2d in the three coordinate projections, the segment against
  * the point's rounding box, comparisons of coordinates); the grid only
