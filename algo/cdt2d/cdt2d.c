@@ -19,18 +19,6 @@ static inline uint32_t prv(uint32_t c) { return c % 3 == 0 ? c + 2 : c - 1; }
 
 /* ------------------------------------------------------------ scratch */
 
-typedef struct vec {
-  uint32_t *a;
-  size_t n, cap;
-} vec;
-
-static cdt3_status vpush(cdt3_ctx *ctx, vec *v, uint32_t x) {
-  if (v->n == v->cap && core_grow(ctx, (void **)&v->a, &v->cap, v->n + 1, sizeof(uint32_t)))
-    return CDT3_ELIMIT;
-  v->a[v->n++] = x;
-  return CDT3_OK;
-}
-
 typedef struct half {
   uint32_t lo, hi, corner, flag; /* flag: 1 = on the old side (outer), 2 = constrained */
 } half;
@@ -38,7 +26,7 @@ typedef struct half {
 /* Per-operation scratch, kept with the CDT between calls. */
 struct fct_ws {
   cdt3_ctx *ctx;
-  vec cav, bnd_u, bnd_v, bnd_out, bnd_flag, newt, left, right, stack;
+  core_u32v cav, bnd_u, bnd_v, bnd_out, bnd_flag, newt, left, right, stack;
   half *h;
   size_t nh, caph;
 };
@@ -51,8 +39,8 @@ fct_ws *fct_ws_new(cdt3_ctx *ctx) {
 
 void fct_ws_free(fct_ws *w) {
   if (!w) return;
-  vec *v[] = {&w->cav, &w->bnd_u, &w->bnd_v, &w->bnd_out, &w->bnd_flag,
-              &w->newt, &w->left, &w->right, &w->stack};
+  core_u32v *v[] = {&w->cav, &w->bnd_u, &w->bnd_v, &w->bnd_out, &w->bnd_flag,
+                    &w->newt, &w->left, &w->right, &w->stack};
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) core_free(w->ctx, v[i]->a);
   core_free(w->ctx, w->h);
   core_free(w->ctx, w);
@@ -387,7 +375,7 @@ static cdt3_status bw_insert(fct_cdt *c, uint32_t q, const uint32_t *seeds, int 
   for (int k = 0; k < nseeds; k++) {
     if (c->tf[seeds[k]] & FCT_MARK) continue;
     c->tf[seeds[k]] |= FCT_MARK;
-    if (vpush(ctx, &w->cav, seeds[k])) return CDT3_ELIMIT;
+    if (core_u32v_push(ctx, &w->cav, seeds[k])) return CDT3_ELIMIT;
   }
   for (size_t k = 0; k < w->cav.n; k++) {
     uint32_t t = w->cav.a[k];
@@ -400,13 +388,13 @@ static cdt3_status bw_insert(fct_cdt *c, uint32_t q, const uint32_t *seeds, int 
         const uint32_t *v = c->tv + 3 * (size_t)n;
         if (fct_cdt_incircle(c, v[0], v[1], v[2], q) > 0) {
           c->tf[n] |= FCT_MARK;
-          if (vpush(ctx, &w->cav, n)) return CDT3_ELIMIT;
+          if (core_u32v_push(ctx, &w->cav, n)) return CDT3_ELIMIT;
           continue;
         }
       }
-      if (vpush(ctx, &w->bnd_u, c->tv[3 * t + (i + 1) % 3]) ||
-          vpush(ctx, &w->bnd_v, c->tv[3 * t + (i + 2) % 3]) || vpush(ctx, &w->bnd_out, o) ||
-          vpush(ctx, &w->bnd_flag, (uint32_t)(con ? 2 : 0) | ((c->tf[t] & FCT_IN) ? 4u : 0u)))
+      if (core_u32v_push(ctx, &w->bnd_u, c->tv[3 * t + (i + 1) % 3]) ||
+          core_u32v_push(ctx, &w->bnd_v, c->tv[3 * t + (i + 2) % 3]) || core_u32v_push(ctx, &w->bnd_out, o) ||
+          core_u32v_push(ctx, &w->bnd_flag, (uint32_t)(con ? 2 : 0) | ((c->tf[t] & FCT_IN) ? 4u : 0u)))
         return CDT3_ELIMIT;
     }
   }
@@ -425,7 +413,7 @@ static cdt3_status bw_insert(fct_cdt *c, uint32_t q, const uint32_t *seeds, int 
     c->tv[3 * t + 1] = w->bnd_v.a[k];
     c->tv[3 * t + 2] = q;
     if (w->bnd_flag.a[k] & 4) c->tf[t] |= FCT_IN;
-    if (vpush(ctx, &w->newt, t) ||
+    if (core_u32v_push(ctx, &w->newt, t) ||
         half_push(c, w, w->bnd_u.a[k], w->bnd_v.a[k], w->bnd_out.a[k], 1 | (w->bnd_flag.a[k] & 2)))
       return CDT3_ELIMIT;
   }
@@ -488,8 +476,8 @@ static cdt3_status pseudo_polygon(fct_cdt *c, fct_ws *w, uint32_t a, uint32_t b,
                                   uint32_t n) {
   cdt3_ctx *ctx = c->ctx;
   w->stack.n = 0;
-  if (vpush(ctx, &w->stack, a) || vpush(ctx, &w->stack, b) || vpush(ctx, &w->stack, 0) ||
-      vpush(ctx, &w->stack, n))
+  if (core_u32v_push(ctx, &w->stack, a) || core_u32v_push(ctx, &w->stack, b) || core_u32v_push(ctx, &w->stack, 0) ||
+      core_u32v_push(ctx, &w->stack, n))
     return CDT3_ELIMIT;
   while (w->stack.n) {
     uint32_t hi = w->stack.a[--w->stack.n], lo = w->stack.a[--w->stack.n];
@@ -504,11 +492,11 @@ static cdt3_status pseudo_polygon(fct_cdt *c, fct_ws *w, uint32_t a, uint32_t b,
     c->tv[3 * t] = x;
     c->tv[3 * t + 1] = y;
     c->tv[3 * t + 2] = chain[m];
-    if (vpush(ctx, &w->newt, t)) return CDT3_ELIMIT;
+    if (core_u32v_push(ctx, &w->newt, t)) return CDT3_ELIMIT;
     uint32_t cm = chain[m];
-    if (vpush(ctx, &w->stack, x) || vpush(ctx, &w->stack, cm) || vpush(ctx, &w->stack, lo) ||
-        vpush(ctx, &w->stack, m) || vpush(ctx, &w->stack, cm) || vpush(ctx, &w->stack, y) ||
-        vpush(ctx, &w->stack, m + 1) || vpush(ctx, &w->stack, hi))
+    if (core_u32v_push(ctx, &w->stack, x) || core_u32v_push(ctx, &w->stack, cm) || core_u32v_push(ctx, &w->stack, lo) ||
+        core_u32v_push(ctx, &w->stack, m) || core_u32v_push(ctx, &w->stack, cm) || core_u32v_push(ctx, &w->stack, y) ||
+        core_u32v_push(ctx, &w->stack, m + 1) || core_u32v_push(ctx, &w->stack, hi))
       return CDT3_ELIMIT;
   }
   return CDT3_OK;
@@ -547,7 +535,7 @@ static cdt3_status insert_segment(fct_cdt *c, uint32_t a, uint32_t b) {
   w->cav.n = w->left.n = w->right.n = w->newt.n = 0;
   w->nh = 0;
   uint32_t u = c->tv[3 * t + (ci + 1) % 3], wl = c->tv[3 * t + (ci + 2) % 3];
-  if (vpush(ctx, &w->left, wl) || vpush(ctx, &w->right, u)) return CDT3_ELIMIT;
+  if (core_u32v_push(ctx, &w->left, wl) || core_u32v_push(ctx, &w->right, u)) return CDT3_ELIMIT;
   for (;;) {
     if (c->tf[t] & (FCT_CON0 << ci)) {
       for (size_t j = 0; j < w->cav.n; j++) c->tf[w->cav.a[j]] &= (uint8_t)~FCT_MARK;
@@ -556,11 +544,11 @@ static cdt3_status insert_segment(fct_cdt *c, uint32_t a, uint32_t b) {
       return fold(c, "segments %s and %s cross", e1, e2);
     }
     c->tf[t] |= FCT_MARK;
-    if (vpush(ctx, &w->cav, t)) return CDT3_ELIMIT;
+    if (core_u32v_push(ctx, &w->cav, t)) return CDT3_ELIMIT;
     uint32_t nc = c->tn[3 * t + ci], t2 = nc / 3, x = c->tv[nc];
     if (x == b) {
       c->tf[t2] |= FCT_MARK;
-      if (vpush(ctx, &w->cav, t2)) return CDT3_ELIMIT;
+      if (core_u32v_push(ctx, &w->cav, t2)) return CDT3_ELIMIT;
       break;
     }
     int s = pred_orient2d(A, B, UV(c, x));
@@ -570,11 +558,11 @@ static cdt3_status insert_segment(fct_cdt *c, uint32_t a, uint32_t b) {
                   vname(c, a, n2, sizeof n2), vname(c, b, n3, sizeof n3));
     }
     if (s > 0) {
-      if (vpush(ctx, &w->left, x)) return CDT3_ELIMIT;
+      if (core_u32v_push(ctx, &w->left, x)) return CDT3_ELIMIT;
       wl = x;
       t = t2, ci = nxt(nc) % 3;
     } else {
-      if (vpush(ctx, &w->right, x)) return CDT3_ELIMIT;
+      if (core_u32v_push(ctx, &w->right, x)) return CDT3_ELIMIT;
       u = x;
       t = t2, ci = prv(nc) % 3;
     }
@@ -613,7 +601,7 @@ static cdt3_status flood(fct_cdt *c, uint32_t t0, int set_in) {
   fct_ws *w = ws_of(c);
   if (!w) return CDT3_ELIMIT;
   w->stack.n = 0;
-  if (vpush(c->ctx, &w->stack, t0)) return CDT3_ELIMIT;
+  if (core_u32v_push(c->ctx, &w->stack, t0)) return CDT3_ELIMIT;
   c->tf[t0] |= FCT_MARK;
   while (w->stack.n) {
     uint32_t t = w->stack.a[--w->stack.n];
@@ -625,7 +613,7 @@ static cdt3_status flood(fct_cdt *c, uint32_t t0, int set_in) {
       uint32_t o = c->tn[3 * t + i];
       if (o == NONE || (c->tf[t] & (FCT_CON0 << i)) || (c->tf[o / 3] & FCT_MARK)) continue;
       c->tf[o / 3] |= FCT_MARK;
-      if (vpush(c->ctx, &w->stack, o / 3)) return CDT3_ELIMIT;
+      if (core_u32v_push(c->ctx, &w->stack, o / 3)) return CDT3_ELIMIT;
     }
   }
   return CDT3_OK;

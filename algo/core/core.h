@@ -56,6 +56,18 @@ cdt3_status core_mul_size(cdt3_ctx *ctx, size_t count, size_t size, size_t *out)
 /* Grows a dynamic array *p of *cap elements of size elt so that it holds at
  * least need elements (doubling). CDT3_ELIMIT on overflow or out of memory. */
 cdt3_status core_grow(cdt3_ctx *ctx, void **p, size_t *cap, size_t need, size_t elt);
+/* A growable array of uint32 ({0} is empty; free a with core_free). */
+typedef struct core_u32v {
+  uint32_t *a;
+  size_t n, cap;
+} core_u32v;
+/* Appends x. CDT3_ELIMIT when the array cannot grow. */
+static inline cdt3_status core_u32v_push(cdt3_ctx *ctx, core_u32v *v, uint32_t x) {
+  if (v->n == v->cap && core_grow(ctx, (void **)&v->a, &v->cap, v->n + 1, sizeof(uint32_t)))
+    return CDT3_ELIMIT;
+  v->a[v->n++] = x;
+  return CDT3_OK;
+}
 
 /* ---- errors. Sets the message (printf style) and returns status, so that
  * code reads `return core_error(ctx, CDT3_EINPUT, "%s:%lu: bad count", f, line);` */

@@ -68,19 +68,6 @@ int plc_collinear3(const double *a, const double *b, const double *c) {
   return 1;
 }
 
-/* Growable uint32 array. */
-typedef struct cl_vec {
-  uint32_t *a;
-  size_t n, cap;
-} cl_vec;
-
-static cdt3_status cl_push(cdt3_ctx *ctx, cl_vec *v, uint32_t x) {
-  if (v->n == v->cap && core_grow(ctx, (void **)&v->a, &v->cap, v->n + 1, sizeof(uint32_t)))
-    return CDT3_ELIMIT;
-  v->a[v->n++] = x;
-  return CDT3_OK;
-}
-
 /* What collapsed, and the first thing that did (for the one warning). */
 typedef struct cl_count {
   uint32_t facets, polys, edges, segs;
@@ -92,7 +79,7 @@ typedef struct cl_count {
 /* The scratch of one facet: its output polygons (sizes, vertices), the
  * loop stack and each point's place on it (pos, PLC_NONE off it). */
 typedef struct cl_ws {
-  cl_vec sizes, verts, q, stack;
+  core_u32v sizes, verts, q, stack;
   uint32_t *pos;
 } cl_ws;
 
@@ -115,9 +102,9 @@ static cdt3_status emit_loop(const cdt3_plc *plc, cl_ws *w, const uint32_t *v, s
     return CDT3_OK;
   }
   for (size_t i = 0; i < n; i++)
-    if (cl_push(ctx, &w->verts, v[i])) return CDT3_ELIMIT;
+    if (core_u32v_push(ctx, &w->verts, v[i])) return CDT3_ELIMIT;
   if (n >= 3) *area = 1;
-  return cl_push(ctx, &w->sizes, (uint32_t)n);
+  return core_u32v_push(ctx, &w->sizes, (uint32_t)n);
 }
 
 /* Polygon v[0..n) (n >= 3) over representatives: consecutive repeats
@@ -135,7 +122,7 @@ static cdt3_status clean_polygon(const cdt3_plc *plc, const uint32_t *rep, const
       c->edges++;
       continue;
     }
-    if (cl_push(ctx, &w->q, r)) return CDT3_ELIMIT;
+    if (core_u32v_push(ctx, &w->q, r)) return CDT3_ELIMIT;
   }
   while (w->q.n > 1 && w->q.a[w->q.n - 1] == w->q.a[0]) {
     w->q.n--;
@@ -155,7 +142,7 @@ static cdt3_status clean_polygon(const cdt3_plc *plc, const uint32_t *rep, const
       continue;
     }
     w->pos[x] = (uint32_t)w->stack.n;
-    st = cl_push(ctx, &w->stack, x);
+    st = core_u32v_push(ctx, &w->stack, x);
   }
   if (!st) st = emit_loop(plc, w, w->stack.a, w->stack.n, edge_collapsed, !split, c, kept);
   for (size_t j = 0; j < w->stack.n; j++) w->pos[w->stack.a[j]] = PLC_NONE;
@@ -244,8 +231,8 @@ cdt3_status plc_collapse(const cdt3_plc *plc, const uint32_t *rep, cdt3_plc **ou
       } else if (n == 2 && rep[v[0]] == rep[v[1]]) {
         c.edges++;
       } else {
-        for (uint32_t i = 0; !st && i < n; i++) st = cl_push(ctx, &w.verts, rep[v[i]]);
-        if (!st) st = cl_push(ctx, &w.sizes, n);
+        for (uint32_t i = 0; !st && i < n; i++) st = core_u32v_push(ctx, &w.verts, rep[v[i]]);
+        if (!st) st = core_u32v_push(ctx, &w.sizes, n);
       }
     }
     if (st) break;

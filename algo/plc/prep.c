@@ -260,43 +260,30 @@ static cdt3_status derive_segments(plc_prep *pp, const uint8_t *line_facet, raw_
 
 /* ------------------------------------------------------------ merged facets */
 
-/* Growable uint32 array. */
-typedef struct u32v {
-  uint32_t *a;
-  size_t n, cap;
-} u32v;
-
-static cdt3_status push(cdt3_ctx *ctx, u32v *v, uint32_t x) {
-  if (v->n == v->cap && core_grow(ctx, (void **)&v->a, &v->cap, v->n + 1, sizeof(uint32_t)))
-    return CDT3_ELIMIT;
-  v->a[v->n++] = x;
-  return CDT3_OK;
-}
-
 /* Output being built: polygons of the merged facets. */
 typedef struct poly_out {
-  u32v fct_poly, poly_vert, vert;
+  core_u32v fct_poly, poly_vert, vert;
 } poly_out;
 
 static cdt3_status out_poly(cdt3_ctx *ctx, poly_out *o, const uint32_t *v, uint32_t n) {
   for (uint32_t i = 0; i < n; i++)
-    if (push(ctx, &o->vert, v[i])) return CDT3_ELIMIT;
-  return push(ctx, &o->poly_vert, (uint32_t)o->vert.n);
+    if (core_u32v_push(ctx, &o->vert, v[i])) return CDT3_ELIMIT;
+  return core_u32v_push(ctx, &o->poly_vert, (uint32_t)o->vert.n);
 }
 
 /* Scratch for the loop decomposition of one group, sized by npoints. */
 typedef struct loop_ws {
   uint32_t *loc;  /* global -> local vertex, PLC_NONE outside the group */
-  u32v glob;      /* local -> global */
-  u32v eu, ev;    /* edges, local endpoints */
-  u32v adj_start, adj, ptr, pos, pv, pe;
-  u32v used;
+  core_u32v glob;      /* local -> global */
+  core_u32v eu, ev;    /* edges, local endpoints */
+  core_u32v adj_start, adj, ptr, pos, pv, pe;
+  core_u32v used;
 } loop_ws;
 
 static uint32_t local_of(cdt3_ctx *ctx, loop_ws *w, uint32_t g, int *oom) {
   if (w->loc[g] == PLC_NONE) {
     w->loc[g] = (uint32_t)w->glob.n;
-    if (push(ctx, &w->glob, g)) *oom = 1;
+    if (core_u32v_push(ctx, &w->glob, g)) *oom = 1;
   }
   return w->loc[g];
 }
@@ -320,23 +307,23 @@ static cdt3_status group_polygons(plc_prep *pp, const raw_segs *rs, const uint32
   }
   for (uint32_t k = 0; k < nsegs; k++) {
     uint32_t s = segs[k];
-    if (push(ctx, &w->eu, local_of(ctx, w, rs->ab[2 * (size_t)s], &oom)) ||
-        push(ctx, &w->ev, local_of(ctx, w, rs->ab[2 * (size_t)s + 1], &oom)))
+    if (core_u32v_push(ctx, &w->eu, local_of(ctx, w, rs->ab[2 * (size_t)s], &oom)) ||
+        core_u32v_push(ctx, &w->ev, local_of(ctx, w, rs->ab[2 * (size_t)s + 1], &oom)))
       oom = 1;
   }
   size_t nv = w->glob.n, ne = w->eu.n;
   /* Adjacency CSR of edges per local vertex. */
   w->adj_start.n = w->adj.n = w->ptr.n = w->pos.n = w->used.n = 0;
-  for (size_t i = 0; i <= nv && !oom; i++) oom |= push(ctx, &w->adj_start, 0) != 0;
+  for (size_t i = 0; i <= nv && !oom; i++) oom |= core_u32v_push(ctx, &w->adj_start, 0) != 0;
   for (size_t e = 0; e < ne && !oom; e++) {
     w->adj_start.a[w->eu.a[e] + 1]++;
     w->adj_start.a[w->ev.a[e] + 1]++;
-    oom |= push(ctx, &w->used, 0) != 0;
-    oom |= push(ctx, &w->adj, 0) || push(ctx, &w->adj, 0);
+    oom |= core_u32v_push(ctx, &w->used, 0) != 0;
+    oom |= core_u32v_push(ctx, &w->adj, 0) || core_u32v_push(ctx, &w->adj, 0);
   }
   for (size_t i = 0; i < nv && !oom; i++) {
     w->adj_start.a[i + 1] += w->adj_start.a[i];
-    oom |= push(ctx, &w->ptr, w->adj_start.a[i]) || push(ctx, &w->pos, PLC_NONE);
+    oom |= core_u32v_push(ctx, &w->ptr, w->adj_start.a[i]) || core_u32v_push(ctx, &w->pos, PLC_NONE);
   }
   if (oom) return CDT3_ELIMIT;
   for (size_t e = 0; e < ne; e++) {
@@ -348,7 +335,7 @@ static cdt3_status group_polygons(plc_prep *pp, const raw_segs *rs, const uint32
   for (size_t e0 = 0; e0 < ne; e0++) {
     if (w->used.a[e0]) continue;
     w->pv.n = w->pe.n = 0;
-    if (push(ctx, &w->pv, w->eu.a[e0])) return CDT3_ELIMIT;
+    if (core_u32v_push(ctx, &w->pv, w->eu.a[e0])) return CDT3_ELIMIT;
     w->pos.a[w->eu.a[e0]] = 0;
     while (w->pv.n) {
       uint32_t x = w->pv.a[w->pv.n - 1];
@@ -370,14 +357,14 @@ static cdt3_status group_polygons(plc_prep *pp, const raw_segs *rs, const uint32
       if (w->pos.a[y] != PLC_NONE) { /* a simple cycle pv[pos[y]..] closed by e */
         size_t k = w->pos.a[y];
         for (size_t i = k; i < w->pv.n; i++)
-          if (push(ctx, &o->vert, w->glob.a[w->pv.a[i]])) return CDT3_ELIMIT;
-        if (push(ctx, &o->poly_vert, (uint32_t)o->vert.n)) return CDT3_ELIMIT;
+          if (core_u32v_push(ctx, &o->vert, w->glob.a[w->pv.a[i]])) return CDT3_ELIMIT;
+        if (core_u32v_push(ctx, &o->poly_vert, (uint32_t)o->vert.n)) return CDT3_ELIMIT;
         for (size_t i = k + 1; i < w->pv.n; i++) w->pos.a[w->pv.a[i]] = PLC_NONE;
         w->pv.n = k + 1;
         w->pe.n = k;
       } else {
         w->pos.a[y] = (uint32_t)w->pv.n;
-        if (push(ctx, &w->pv, y) || push(ctx, &w->pe, e)) return CDT3_ELIMIT;
+        if (core_u32v_push(ctx, &w->pv, y) || core_u32v_push(ctx, &w->pe, e)) return CDT3_ELIMIT;
       }
     }
   }
@@ -388,7 +375,7 @@ static cdt3_status group_polygons(plc_prep *pp, const raw_segs *rs, const uint32
   return CDT3_OK;
 }
 
-static void u32v_free(cdt3_ctx *ctx, u32v *v) {
+static void u32v_free(cdt3_ctx *ctx, core_u32v *v) {
   core_free(ctx, v->a);
   v->a = NULL;
   v->n = v->cap = 0;
@@ -449,7 +436,7 @@ static cdt3_status build_facets(plc_prep *pp, const raw_segs *rs, const uint8_t 
   /* Remaining segments of each merged group (CSR over merged facets). */
   uint32_t *gseg_start = core_calloc(ctx, n1, sizeof(uint32_t));
   uint32_t *last = core_malloc(ctx, n1 * sizeof(uint32_t));
-  u32v gseg = {0};
+  core_u32v gseg = {0};
   loop_ws w;
   memset(&w, 0, sizeof w);
   w.loc = core_malloc(ctx, (pp->npoints ? pp->npoints : 1) * sizeof(uint32_t));
@@ -482,7 +469,7 @@ static cdt3_status build_facets(plc_prep *pp, const raw_segs *rs, const uint8_t 
       gseg_start[0] = 0;
     }
   }
-  if (!st && (push(ctx, &o.fct_poly, 0) || push(ctx, &o.poly_vert, 0))) st = CDT3_ELIMIT;
+  if (!st && (core_u32v_push(ctx, &o.fct_poly, 0) || core_u32v_push(ctx, &o.poly_vert, 0))) st = CDT3_ELIMIT;
   uint32_t nholes = 0;
   for (uint32_t m = 0; !st && m < nf; m++) {
     const uint32_t *mem = pp->fct_in + pp->fct_in_start[m];
@@ -493,8 +480,8 @@ static cdt3_status build_facets(plc_prep *pp, const raw_segs *rs, const uint8_t 
       uint32_t f = mem[0];
       for (uint32_t p = plc->facet_poly[f]; !st && p < plc->facet_poly[f + 1]; p++) {
         for (uint32_t i = 0; !st && i < plc_poly_nverts(plc, p); i++)
-          st = push(ctx, &o.vert, pp->rep[plc_poly_verts(plc, p)[i]]);
-        if (!st) st = push(ctx, &o.poly_vert, (uint32_t)o.vert.n);
+          st = core_u32v_push(ctx, &o.vert, pp->rep[plc_poly_verts(plc, p)[i]]);
+        if (!st) st = core_u32v_push(ctx, &o.poly_vert, (uint32_t)o.vert.n);
       }
     } else {
       st = group_polygons(pp, rs, mem, nmem, gseg.a + gseg_start[m],
@@ -508,13 +495,13 @@ static cdt3_status build_facets(plc_prep *pp, const raw_segs *rs, const uint8_t 
       nholes += h1 - h0;
     }
     pp->fct_hole[m + 1] = nholes;
-    if (!st) st = push(ctx, &o.fct_poly, (uint32_t)(o.poly_vert.n - 1));
+    if (!st) st = core_u32v_push(ctx, &o.fct_poly, (uint32_t)(o.poly_vert.n - 1));
   }
   core_free(ctx, gseg_start);
   core_free(ctx, last);
   u32v_free(ctx, &gseg);
   core_free(ctx, w.loc);
-  u32v *wv[] = {&w.glob, &w.eu, &w.ev, &w.adj_start, &w.adj, &w.ptr, &w.pos, &w.pv, &w.pe, &w.used};
+  core_u32v *wv[] = {&w.glob, &w.eu, &w.ev, &w.adj_start, &w.adj, &w.ptr, &w.pos, &w.pv, &w.pe, &w.used};
   for (size_t i = 0; i < sizeof wv / sizeof wv[0]; i++) u32v_free(ctx, wv[i]);
   if (st) {
     u32v_free(ctx, &o.fct_poly);

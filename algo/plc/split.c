@@ -105,29 +105,16 @@ static uint32_t edge_hits(const uint32_t *hstart, uint32_t e, uint32_t *first) {
   return hstart[e + 1] - hstart[e];
 }
 
-/* Growable uint32 array. */
-typedef struct sp_vec {
-  uint32_t *a;
-  size_t n, cap;
-} sp_vec;
-
-static cdt3_status vpush(cdt3_ctx *ctx, sp_vec *v, uint32_t x) {
-  if (v->n == v->cap && core_grow(ctx, (void **)&v->a, &v->cap, v->n + 1, sizeof(uint32_t)))
-    return CDT3_ELIMIT;
-  v->a[v->n++] = x;
-  return CDT3_OK;
-}
-
 /* Appends to out the points of edge u -> v strictly between its ends, in
  * order from u to v. */
 static cdt3_status push_between(cdt3_ctx *ctx, const sp_ws *w, const uint32_t *hstart, uint32_t u,
-                                uint32_t v, sp_vec *out) {
+                                uint32_t v, core_u32v *out) {
   uint32_t e = find_edge(w, u, v), h0;
   if (e == PLC_NONE) return CDT3_OK;
   uint32_t k = edge_hits(hstart, e, &h0);
   int forward = u < v; /* hits run from the edge's lower id to its higher */
   for (uint32_t i = 0; i < k; i++)
-    if (vpush(ctx, out, w->hit[forward ? h0 + i : h0 + k - 1 - i].p)) return CDT3_ELIMIT;
+    if (core_u32v_push(ctx, out, w->hit[forward ? h0 + i : h0 + k - 1 - i].p)) return CDT3_ELIMIT;
   return CDT3_OK;
 }
 
@@ -209,7 +196,7 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
   qsort(w.hit, w.nhit, sizeof(sp_hit), hit_cmp);
   uint32_t *hstart = core_calloc(ctx, w.nedge + 1, sizeof(uint32_t));
   uint32_t *mark = core_calloc(ctx, plc->npoints, sizeof(uint32_t)); /* polygon stamp + 1 */
-  sp_vec verts = {0}, sizes = {0}, tmp = {0};
+  core_u32v verts = {0}, sizes = {0}, tmp = {0};
   cdt3_plc *p = NULL;
   if (!hstart || !mark) st = CDT3_ELIMIT;
   for (size_t i = 0; !st && i < w.nhit; i++) hstart[w.hit[i].e + 1]++;
@@ -235,19 +222,19 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
       for (uint32_t i = 0; i < n; i++) mark[v[i]] = q + 1;
       if (n == 2) { /* a segment in the facet: one 2-vertex polygon per piece */
         tmp.n = 0;
-        st = vpush(ctx, &tmp, v[0]);
+        st = core_u32v_push(ctx, &tmp, v[0]);
         if (!st) st = push_between(ctx, &w, hstart, v[0], v[1], &tmp);
-        if (!st) st = vpush(ctx, &tmp, v[1]);
+        if (!st) st = core_u32v_push(ctx, &tmp, v[1]);
         for (size_t i = 0; !st && i + 1 < tmp.n; i++) {
-          st = vpush(ctx, &verts, tmp.a[i]);
-          if (!st) st = vpush(ctx, &verts, tmp.a[i + 1]);
-          if (!st) st = vpush(ctx, &sizes, 2);
+          st = core_u32v_push(ctx, &verts, tmp.a[i]);
+          if (!st) st = core_u32v_push(ctx, &verts, tmp.a[i + 1]);
+          if (!st) st = core_u32v_push(ctx, &sizes, 2);
         }
         continue;
       }
       size_t n0 = verts.n;
       for (uint32_t i = 0; !st && i < n; i++) {
-        st = vpush(ctx, &verts, v[i]);
+        st = core_u32v_push(ctx, &verts, v[i]);
         if (st || n < 3) continue;
         tmp.n = 0;
         st = push_between(ctx, &w, hstart, v[i], v[(i + 1) % n], &tmp);
@@ -268,9 +255,9 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
                           own + (uint32_t)plc->firstnumber, v[i] + (uint32_t)plc->firstnumber,
                           v[(i + 1) % n] + (uint32_t)plc->firstnumber);
         }
-        for (size_t j = 0; !st && j < tmp.n; j++) st = vpush(ctx, &verts, tmp.a[j]);
+        for (size_t j = 0; !st && j < tmp.n; j++) st = core_u32v_push(ctx, &verts, tmp.a[j]);
       }
-      if (!st) st = vpush(ctx, &sizes, (uint32_t)(verts.n - n0));
+      if (!st) st = core_u32v_push(ctx, &sizes, (uint32_t)(verts.n - n0));
     }
     if (st) break;
     uint32_t h0 = plc->facet_hole[f];
@@ -281,9 +268,9 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
   for (uint32_t s = 0; !st && s < plc->nsegments; s++) {
     uint32_t a = plc->seg[2 * (size_t)s], b = plc->seg[2 * (size_t)s + 1];
     tmp.n = 0;
-    st = vpush(ctx, &tmp, a);
+    st = core_u32v_push(ctx, &tmp, a);
     if (!st) st = push_between(ctx, &w, hstart, a, b, &tmp);
-    if (!st) st = vpush(ctx, &tmp, b);
+    if (!st) st = core_u32v_push(ctx, &tmp, b);
     for (size_t i = 0; !st && i + 1 < tmp.n; i++)
       st = plc_add_segment_line(p, tmp.a[i], tmp.a[i + 1], plc->seg_marker[s], plc->seg_line[s]);
   }
