@@ -146,7 +146,6 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
     st->time_segments = core_now() - t2;
     count_steiner(&c, st);
   }
-  if (!status) status = fct_set_complete(c.fs); /* phase 3 reads every facet's CDT */
   if (!status) status = facets_and_carve(ctx, &c, opt, out, st);
 #if CDT3_CHECKS
   if (!status && pp->ndup && (status = check_merged_unused(ctx, pp, *out))) {

@@ -137,12 +137,22 @@ static int tri_tri(const double *xyz, const uint32_t *t1, const uint32_t *t2) {
     int j = sh1[i];
     const double *v = X(t1[i]), *b = X(t1[(i + 1) % 3]), *c = X(t1[(i + 2) % 3]);
     const double *e = X(t2[(j + 1) % 3]), *f = X(t2[(j + 2) % 3]);
+    /* One triangle strictly on one side of the other's plane but for v: they
+     * meet in v only. */
+    if (pred_orient3d(v, e, f, b) * pred_orient3d(v, e, f, c) > 0 ||
+        pred_orient3d(v, b, c, e) * pred_orient3d(v, b, c, f) > 0)
+      return 0;
     return seg_tri(b, c, v, e, f) || seg_tri(e, f, v, b, c) || sector(v, b, e, f) ||
            sector(v, c, e, f) || sector(v, e, b, c) || sector(v, f, b, c);
   }
   const double *a = X(t1[0]), *b = X(t1[1]), *c = X(t1[2]);
   const double *d = X(t2[0]), *e = X(t2[1]), *f = X(t2[2]);
 #undef X
+  /* One triangle strictly on one side of the other's plane: disjoint. */
+  int od = pred_orient3d(a, b, c, d), oe = pred_orient3d(a, b, c, e), of = pred_orient3d(a, b, c, f);
+  if ((od > 0 && oe > 0 && of > 0) || (od < 0 && oe < 0 && of < 0)) return 0;
+  int oa = pred_orient3d(d, e, f, a), ob = pred_orient3d(d, e, f, b), oc = pred_orient3d(d, e, f, c);
+  if ((oa > 0 && ob > 0 && oc > 0) || (oa < 0 && ob < 0 && oc < 0)) return 0;
   return seg_tri(a, b, d, e, f) || seg_tri(b, c, d, e, f) || seg_tri(c, a, d, e, f) ||
          seg_tri(d, e, a, b, c) || seg_tri(e, f, a, b, c) || seg_tri(f, d, a, b, c);
 }
@@ -200,7 +210,7 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
   if (!box) return CDT3_ELIMIT;
   for (uint32_t s = 0; s < pp->nsegs; s++) box_of(xyz, pp->seg + 2 * (size_t)s, 2, box + 6 * (size_t)s);
   plc_grid g;
-  cdt3_status st = plc_grid_build(ctx, box, pp->nsegs, 1.0, &g);
+  cdt3_status st = plc_grid_build(ctx, box, pp->nsegs, 8.0, &g);
   uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, pp->nsegs);
   if (!st && !ilo) st = CDT3_ELIMIT;
   char w[300], sn[64], sn2[64], ln[32];
@@ -314,11 +324,32 @@ static cdt3_status facet_pass(fc_pass *r) {
   double *box = core_malloc(ctx, (size_t)ntri * 6 * sizeof(double));
   if (!box) return CDT3_ELIMIT;
   for (uint32_t t = 0; t < ntri; t++) box_of(xyz, tri + 3 * (size_t)t, 3, box + 6 * (size_t)t);
+  /* The grid holds the triangles that can be hit: all of them (validity), the
+   * merged groups' (safety: tg[j] is the triangle of grid item j, tbox its
+   * box); points, segments and all triangles query it. */
+  uint32_t nt = ntri, *tg = NULL;
+  double *tbox = box;
+  cdt3_status st = CDT3_OK;
+  if (safety) {
+    nt = 0;
+    for (uint32_t t = 0; t < ntri; t++) nt += r->grouped[tri_fct[t]];
+    tg = core_malloc(ctx, ((size_t)nt + 1) * sizeof(uint32_t));
+    tbox = core_malloc(ctx, ((size_t)nt + 1) * 6 * sizeof(double));
+    if (!tg || !tbox) st = CDT3_ELIMIT;
+    for (uint32_t t = 0, j = 0; !st && t < ntri; t++)
+      if (r->grouped[tri_fct[t]]) {
+        memcpy(tbox + 6 * (size_t)j, box + 6 * (size_t)t, 6 * sizeof(double));
+        tg[j++] = t;
+      }
+  }
+#define TRI_OF(j) (tg ? tg[j] : (j))
   plc_grid g;
-  cdt3_status st = plc_grid_build(ctx, box, ntri, 1.0, &g);
-  uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, ntri);
-  if (!st && !ilo) st = CDT3_ELIMIT;
+  memset(&g, 0, sizeof g);
+  uint32_t *ilo = NULL;
   char w[300], sn[64], ln[32];
+  if (!st && !nt) goto done;
+  if (!st) st = plc_grid_build(ctx, tbox, nt, 8.0, &g);
+  if (!st && !(ilo = item_lows(ctx, &g, tbox, nt))) st = CDT3_ELIMIT;
   /* A vertex on a facet triangle it is not a vertex of. */
   for (uint32_t p = 0; !st && p < pp->npoints; p++) {
     if (pp->rep[p] != p) continue;
@@ -328,11 +359,9 @@ static cdt3_status facet_pass(fc_pass *r) {
     plc_grid_range(&g, pb, lo, hi);
     uint32_t c = plc_grid_cell(&g, lo[0], lo[1], lo[2]);
     for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
-      uint32_t t = g.item[k];
+      uint32_t t = TRI_OF(g.item[k]);
       const uint32_t *v = tri + 3 * (size_t)t;
-      if (v[0] == p || v[1] == p || v[2] == p || !box_overlap(pb, box + 6 * (size_t)t) ||
-          (safety && !r->grouped[tri_fct[t]]))
-        continue;
+      if (v[0] == p || v[1] == p || v[2] == p || !box_overlap(pb, box + 6 * (size_t)t)) continue;
       const double *a = xyz + 3 * (size_t)v[0], *b = xyz + 3 * (size_t)v[1], *cc = xyz + 3 * (size_t)v[2];
       if (pred_orient3d(a, b, cc, x) != 0 || !point_in_tri_2d(x, a, b, cc, tri_axis(a, b, cc)) ||
           (!safety && vertex_of_facet(pp, tri_fct[t], p)))
@@ -360,10 +389,10 @@ static cdt3_status facet_pass(fc_pass *r) {
         for (uint32_t x = lo[0]; !st && x <= hi[0]; x++) {
           uint32_t c = plc_grid_cell(&g, x, y, z);
           for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
-            uint32_t t = g.item[k];
+            uint32_t j = g.item[k], t = TRI_OF(j);
             const double *bt = box + 6 * (size_t)t;
-            if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)t, x, y, z) ||
-                (safety && !r->grouped[tri_fct[t]]) || seg_on_facet(pp, s, tri_fct[t]))
+            if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)j, x, y, z) ||
+                seg_on_facet(pp, s, tri_fct[t]))
               continue;
             const uint32_t *v = tri + 3 * (size_t)t;
             int ia = -1, ib = -1;
@@ -406,9 +435,11 @@ static cdt3_status facet_pass(fc_pass *r) {
           }
         }
   }
-  /* Two facets intersecting. */
+  /* Two facets intersecting: each pair once (a pair of two grid triangles
+   * from its lower one). */
   for (uint32_t t = 0; !st && t < ntri; t++) {
     const double *bt = box + 6 * (size_t)t;
+    int t_in = !safety || r->grouped[tri_fct[t]];
     uint32_t lo[3], hi[3];
     plc_grid_range(&g, bt, lo, hi);
     for (uint32_t z = lo[2]; !st && z <= hi[2]; z++)
@@ -416,11 +447,10 @@ static cdt3_status facet_pass(fc_pass *r) {
         for (uint32_t x = lo[0]; !st && x <= hi[0]; x++) {
           uint32_t c = plc_grid_cell(&g, x, y, z);
           for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
-            uint32_t u = g.item[k];
+            uint32_t j = g.item[k], u = TRI_OF(j);
             const double *bu = box + 6 * (size_t)u;
-            if (u <= t || tri_fct[u] == tri_fct[t] || !box_overlap(bt, bu) ||
-                (safety && !r->grouped[tri_fct[t]] && !r->grouped[tri_fct[u]]) ||
-                !first_cell(ilo + 3 * (size_t)t, ilo + 3 * (size_t)u, x, y, z))
+            if ((t_in && u <= t) || tri_fct[u] == tri_fct[t] || !box_overlap(bt, bu) ||
+                !first_cell(lo, ilo + 3 * (size_t)j, x, y, z))
               continue;
             if (!tri_tri(xyz, tri + 3 * (size_t)t, tri + 3 * (size_t)u)) continue;
             if (safety) {
@@ -439,8 +469,12 @@ static cdt3_status facet_pass(fc_pass *r) {
           }
         }
   }
+#undef TRI_OF
+done:
   plc_grid_free(&g);
+  if (tbox != box) core_free(ctx, tbox);
   core_free(ctx, box);
+  core_free(ctx, tg);
   core_free(ctx, ilo);
   return st;
 }
@@ -686,7 +720,7 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
   plc_grid g;
   memset(&g, 0, sizeof g);
   uint32_t *ilo = NULL;
-  if (nt) st = plc_grid_build(ctx, box, nt, 1.0, &g);
+  if (nt) st = plc_grid_build(ctx, box, nt, 8.0, &g);
   if (nt && !st && !(ilo = item_lows(ctx, &g, box, nt))) st = CDT3_ELIMIT;
   for (uint32_t i = 0; !st && i < nt; i++) {
     uint32_t lo[3], hi[3], fi = tid[i];

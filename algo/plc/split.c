@@ -159,7 +159,7 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
   }
   plc_grid g;
   memset(&g, 0, sizeof g);
-  if (!st) st = plc_grid_build(ctx, box, (uint32_t)w.nedge, 1.0, &g);
+  if (!st) st = plc_grid_build(ctx, box, (uint32_t)w.nedge, 8.0, &g);
   for (uint32_t p = 0; !st && p < plc->npoints; p++) {
     if (rep[p] != p) continue;
     const double *x = xyz + 3 * (size_t)p;
