@@ -8,11 +8,12 @@
 #include <stdint.h>
 #include <string.h>
 
-/* 1 when some tet around the edge ab (an edge of T) is kept; -1 out of
- * memory. Edge look-ups only move T's walk start (see cv_carve.c). */
-static int edge_kept(const ct *c, const cv_result *res, ct_vec *ring, uint32_t a, uint32_t b) {
+/* 1 when some tet around subsegment e (an edge of T) is kept; 0 when none
+ * is or e is no edge; -1 out of memory. Look-ups only move T's walk start
+ * and the hints (see cv_carve.c). */
+static int edge_kept(const ct *c, const cv_result *res, ct_vec *ring, uint32_t e) {
   uint32_t n;
-  int g = ct_ring((ct *)(uintptr_t)c, a, b, ring, &n);
+  int g = ct_seg_ring((ct *)(uintptr_t)c, e, ring, &n);
   if (g <= 0) return g;
   for (uint32_t k = 0; k < n; k++)
     if (res->keep[ring->a[k]]) return 1;
@@ -54,7 +55,7 @@ cdt3_status cv_output(const ct *c, const cv_result *res, cdt3_mesh **out, cdt3_s
     const uint32_t *v = S->v + 3 * (size_t)s;
     uint32_t t;
     int i;
-    if (!dt_find_face(T, v[0], v[1], v[2], &t, &i)) {
+    if (!ct_surf_face((ct *)(uintptr_t)c, s, &t, &i)) {
       err = core_error(ctx, CDT3_EFAIL, "output: subface %u-%u-%u is not in the mesh (internal error)", v[0], v[1], v[2]);
       break;
     }
@@ -68,7 +69,7 @@ cdt3_status cv_output(const ct *c, const cv_result *res, cdt3_mesh **out, cdt3_s
         nhull++;
   for (uint32_t e = 0; !err && e < G->n; e++) {
     if (G->flags[e] & CT_SEG_DEAD) continue;
-    int k = res->hull ? 1 : edge_kept(c, res, &ring, G->ab[2 * (size_t)e], G->ab[2 * (size_t)e + 1]);
+    int k = res->hull ? 1 : edge_kept(c, res, &ring, e);
     if (k < 0) err = CDT3_ENOMEM;
     if (k > 0) ekeep[e] = 1, nedge++;
   }

@@ -155,15 +155,17 @@ cdt3_status ct_seg_add(cdt3_ctx *ctx, ct_segs *G, uint32_t a, uint32_t b, uint32
   size_t need = (size_t)G->n + 1;
   if (G->n >= CT_TOMB / 2 - 1) return core_error(ctx, CDT3_ELIMIT, "too many subsegments");
   if (need > G->cap) {
-    size_t c1 = G->cap, c2 = G->cap, c3 = G->cap, c4 = G->cap;
+    size_t c1 = G->cap, c2 = G->cap, c3 = G->cap, c4 = G->cap, c5 = G->cap;
     if (core_grow(ctx, (void **)&G->ab, &c1, need, 2 * sizeof(uint32_t)) ||
         core_grow(ctx, (void **)&G->seg, &c2, need, sizeof(uint32_t)) ||
         core_grow(ctx, (void **)&G->flags, &c3, need, 1) ||
-        core_grow(ctx, (void **)&G->next, &c4, need, 2 * sizeof(uint32_t)))
+        core_grow(ctx, (void **)&G->next, &c4, need, 2 * sizeof(uint32_t)) ||
+        core_grow(ctx, (void **)&G->tet, &c5, need, sizeof(uint32_t)))
       return CDT3_ENOMEM;
     size_t c = c1 < c2 ? c1 : c2;
     c = c < c3 ? c : c3;
-    G->cap = c < c4 ? c : c4;
+    c = c < c4 ? c : c4;
+    G->cap = c < c5 ? c : c5;
   }
   uint32_t m = a > b ? a : b;
   if (m >= G->cap_head) {
@@ -178,6 +180,7 @@ cdt3_status ct_seg_add(cdt3_ctx *ctx, ct_segs *G, uint32_t a, uint32_t b, uint32
   G->ab[2 * (size_t)i + 1] = b;
   G->seg[i] = seg;
   G->flags[i] = 0;
+  G->tet[i] = CT_NONE;
   G->next[2 * (size_t)i] = G->head[a];
   G->head[a] = 2 * i;
   G->next[2 * (size_t)i + 1] = G->head[b];
@@ -203,6 +206,7 @@ static void segs_free(cdt3_ctx *ctx, ct_segs *G) {
   core_free(ctx, G->seg);
   core_free(ctx, G->flags);
   core_free(ctx, G->next);
+  core_free(ctx, G->tet);
   core_free(ctx, G->head);
   ct_hash_free(ctx, &G->h);
   memset(G, 0, sizeof *G);
@@ -215,6 +219,7 @@ static cdt3_status segs_copy(cdt3_ctx *ctx, const ct_segs *s, ct_segs *d) {
   d->seg = dup(ctx, s->seg, s->cap * sizeof(uint32_t), &st);
   d->flags = dup(ctx, s->flags, s->cap, &st);
   d->next = dup(ctx, s->next, 2 * s->cap * sizeof(uint32_t), &st);
+  d->tet = dup(ctx, s->tet, s->cap * sizeof(uint32_t), &st);
   d->head = dup(ctx, s->head, s->cap_head * sizeof(uint32_t), &st);
   memset(&d->h, 0, sizeof d->h);
   if (!st) st = ct_hash_copy(ctx, &s->h, &d->h);
@@ -252,12 +257,15 @@ cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, 
                         ct_facet_name(c, f, nm, sizeof nm), e[k][0], e[k][1]);
     }
   if ((size_t)S->n + 1 > S->cap) {
-    size_t c1 = S->cap, c2 = S->cap, c3 = S->cap;
+    size_t c1 = S->cap, c2 = S->cap, c3 = S->cap, c4 = S->cap;
     if (core_grow(ctx, (void **)&S->v, &c1, (size_t)S->n + 1, 3 * sizeof(uint32_t)) ||
         core_grow(ctx, (void **)&S->fct, &c2, (size_t)S->n + 1, sizeof(uint32_t)) ||
-        core_grow(ctx, (void **)&S->fl, &c3, (size_t)S->n + 1, 1))
+        core_grow(ctx, (void **)&S->fl, &c3, (size_t)S->n + 1, 1) ||
+        core_grow(ctx, (void **)&S->tet, &c4, (size_t)S->n + 1, sizeof(uint32_t)))
       return CDT3_ENOMEM;
-    S->cap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
+    size_t m = c1 < c2 ? c1 : c2;
+    m = m < c3 ? m : c3;
+    S->cap = m < c4 ? m : c4;
   }
   uint32_t k3[3];
   sort3(a, b, cc, k3);
@@ -279,6 +287,7 @@ cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, 
   S->v[3 * (size_t)s + 2] = cc;
   S->fct[s] = f;
   S->fl[s] = 0;
+  S->tet[s] = CT_NONE;
   cdt3_status r = CDT3_OK;
   for (int k = 0; !r && k < 3; k++) r = ct_hash_put(ctx, &S->edge, f, e[k][0], e[k][1], s);
   if (!r) r = ct_hash_put(ctx, &S->face, k3[0], k3[1], k3[2], s);
@@ -289,13 +298,47 @@ cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, 
   return CDT3_OK;
 }
 
+/* Tet u of T is live and holds the n vertices v: their corners into loc. */
+static int tet_holds(const dt_tess *T, uint32_t u, const uint32_t *v, int n, int *loc) {
+  if (u == CT_NONE || u >= T->ntets || dt_is_dead(T, u)) return 0;
+  for (int k = 0; k < n; k++)
+    if ((loc[k] = dt_local(T, u, v[k])) < 0) return 0;
+  return 1;
+}
+
+int ct_surf_face(ct *c, uint32_t s, uint32_t *t, int *i) {
+  const uint32_t *v = c->surf.v + 3 * (size_t)s;
+  int loc[3];
+  uint32_t u = c->surf.tet[s];
+  if (tet_holds(&c->T, u, v, 3, loc)) {
+    *t = u;
+    *i = 6 - loc[0] - loc[1] - loc[2];
+    return 1;
+  }
+  if (!dt_find_face(&c->T, v[0], v[1], v[2], t, i)) return 0;
+  c->surf.tet[s] = *t;
+  return 1;
+}
+
+int ct_seg_edge(ct *c, uint32_t g, uint32_t *t, int *ia, int *ib) {
+  const uint32_t *v = c->segs.ab + 2 * (size_t)g;
+  int loc[2];
+  uint32_t u = c->segs.tet[g];
+  if (tet_holds(&c->T, u, v, 2, loc)) {
+    *t = u, *ia = loc[0], *ib = loc[1];
+    return 1;
+  }
+  if (!dt_find_edge(&c->T, v[0], v[1], t, ia, ib)) return 0;
+  c->segs.tet[g] = *t;
+  return 1;
+}
+
 void ct_surf_unmark(ct *c, uint32_t s) {
   ct_surf *S = &c->surf;
   if (!(S->fl[s] & CT_S_DONE)) return;
-  const uint32_t *v = S->v + 3 * (size_t)s;
   uint32_t t;
   int i;
-  if (dt_find_face(&c->T, v[0], v[1], v[2], &t, &i)) dt_set_constraint(&c->T, t, i, 0);
+  if (ct_surf_face(c, s, &t, &i)) dt_set_constraint(&c->T, t, i, 0);
   S->fl[s] &= (uint8_t)~CT_S_DONE;
 }
 
@@ -325,10 +368,9 @@ uint32_t ct_surf_find(const ct_surf *S, uint32_t a, uint32_t b, uint32_t cc) {
 }
 
 int ct_surf_mark(ct *c, uint32_t s) {
-  const uint32_t *v = c->surf.v + 3 * (size_t)s;
   uint32_t t;
   int i;
-  if (!dt_find_face(&c->T, v[0], v[1], v[2], &t, &i)) return 0;
+  if (!ct_surf_face(c, s, &t, &i)) return 0;
   dt_set_constraint(&c->T, t, i, 1);
   c->surf.fl[s] |= CT_S_DONE;
   return 1;
@@ -345,6 +387,7 @@ static void surf_free(cdt3_ctx *ctx, ct_surf *S) {
   core_free(ctx, S->v);
   core_free(ctx, S->fct);
   core_free(ctx, S->fl);
+  core_free(ctx, S->tet);
   ct_hash_free(ctx, &S->edge);
   ct_hash_free(ctx, &S->face);
   ct_hash_free(ctx, &S->cof);
@@ -373,6 +416,7 @@ static cdt3_status surf_copy(cdt3_ctx *ctx, const ct_surf *s, ct_surf *d) {
   d->v = dup(ctx, s->v, 3 * (size_t)s->n * sizeof(uint32_t), &st);
   d->fct = dup(ctx, s->fct, (size_t)s->n * sizeof(uint32_t), &st);
   d->fl = dup(ctx, s->fl, s->n, &st);
+  d->tet = dup(ctx, s->tet, (size_t)s->n * sizeof(uint32_t), &st);
   if (!st && s->nfct) memcpy(d->ku, s->ku, s->nfct), memcpy(d->kv, s->kv, s->nfct);
   for (uint32_t f = 0; !st && f < s->nfct; f++) st = vec_copy(ctx, &s->list[f], &d->list[f]);
   if (!st) st = ct_hash_copy(ctx, &s->edge, &d->edge);
@@ -481,10 +525,7 @@ int ct_has_edge(ct *c, uint32_t a, uint32_t b) {
   return dt_find_edge(&c->T, a, b, &t, &ia, &ib);
 }
 
-int ct_ring(ct *c, uint32_t a, uint32_t b, ct_vec *out, uint32_t *n) {
-  uint32_t t;
-  int ia, ib;
-  if (!dt_find_edge(&c->T, a, b, &t, &ia, &ib)) return 0;
+static int ring_at(ct *c, uint32_t t, int ia, int ib, ct_vec *out, uint32_t *n) {
   *n = dt_edge_ring(&c->T, t, ia, ib, out->a, (uint32_t)out->cap);
   if (*n > out->cap) {
     if (core_grow(c->ctx, (void **)&out->a, &out->cap, *n, sizeof(uint32_t))) return -1;
@@ -492,6 +533,20 @@ int ct_ring(ct *c, uint32_t a, uint32_t b, ct_vec *out, uint32_t *n) {
   }
   out->n = *n;
   return 1;
+}
+
+int ct_ring(ct *c, uint32_t a, uint32_t b, ct_vec *out, uint32_t *n) {
+  uint32_t t;
+  int ia, ib;
+  if (!dt_find_edge(&c->T, a, b, &t, &ia, &ib)) return 0;
+  return ring_at(c, t, ia, ib, out, n);
+}
+
+int ct_seg_ring(ct *c, uint32_t g, ct_vec *out, uint32_t *n) {
+  uint32_t t;
+  int ia, ib;
+  if (!ct_seg_edge(c, g, &t, &ia, &ib)) return 0;
+  return ring_at(c, t, ia, ib, out, n);
 }
 
 const char *ct_facet_name(const ct *c, uint32_t f, char *buf, size_t n) { return fct_name(c->pp, f, buf, n); }

@@ -84,6 +84,8 @@ typedef struct ct_segs {
   uint32_t *seg;  /* prepared segment it lies on */
   uint8_t *flags; /* CT_SEG_* */
   uint32_t *next; /* 2 per subsegment: next list entry 2j+side of ab[0], of ab[1] */
+  uint32_t *tet;  /* per subsegment: a tet of T that held it when last found, or
+                     CT_NONE (a hint: ct_seg_edge checks it before use) */
   uint32_t *head; /* per vertex: first list entry 2i+side, CT_NONE */
   size_t cap_head;
   ct_hash h;      /* (min, max, 0) -> live subsegment */
@@ -118,6 +120,7 @@ typedef struct ct_surf {
   uint32_t *v;   /* 3 per subface, counterclockwise in its facet's projection */
   uint32_t *fct; /* merged facet */
   uint8_t *fl;   /* CT_S_* */
+  uint32_t *tet; /* a tet of T on it when last found, or CT_NONE (a hint: ct_surf_face checks it) */
   ct_hash edge;  /* directed edge (facet, a, b) -> the live subface holding it */
   ct_hash face;  /* sorted vertex triple -> live subface */
   ct_hash cof;   /* (facet, vertex, 0): the vertex belongs to that facet */
@@ -197,15 +200,25 @@ cdt3_status ct_surf_add_vertex(ct *c, uint32_t f, uint32_t v);
 int ct_surf_mark(ct *c, uint32_t s);
 /* Clears the recovered state of s and its constraint bit. */
 void ct_surf_unmark(ct *c, uint32_t s);
+/* Subface s as a face of T: 1 with a tet *t and its face index *i, else 0.
+ * Tries the tet it was last found on first (its vertices decide), then
+ * dt_find_face; remembers the tet. */
+int ct_surf_face(ct *c, uint32_t s, uint32_t *t, int *i);
 /* orient2d of points a, b, c of T in facet f's projection. */
 int ct_orient2d(const ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc);
 
 /* ---- queries */
 /* 1 when {a, b} is an edge of T. */
 int ct_has_edge(ct *c, uint32_t a, uint32_t b);
+/* Live subsegment g as an edge of T: 1 with a tet *t holding it and the
+ * corners *ia, *ib of its ends ab[2g], ab[2g+1], else 0. With a hint as
+ * ct_surf_face. */
+int ct_seg_edge(ct *c, uint32_t g, uint32_t *t, int *ia, int *ib);
 /* The ring of tets around edge ab of T into *out (grown as needed), *n of
  * them: 1; 0 when ab is no edge of T; -1 when out of memory. */
 int ct_ring(ct *c, uint32_t a, uint32_t b, ct_vec *out, uint32_t *n);
+/* ct_ring of live subsegment g, found with ct_seg_edge. */
+int ct_seg_ring(ct *c, uint32_t g, ct_vec *out, uint32_t *n);
 /* Message prefix "NAME:LINE: facet F" of merged facet f. */
 const char *ct_facet_name(const ct *c, uint32_t f, char *buf, size_t n);
 

@@ -271,8 +271,7 @@ static cdt3_status insert_filled(fr_state *st, const double *p, uint32_t *q) {
   for (size_t k = 0; !r && k < st->unmarked.n; k++) {
     uint32_t s = st->unmarked.a[k], t;
     int i;
-    const uint32_t *sv = st->c->surf.v + 3 * (size_t)s;
-    if (!dt_find_face(T, sv[0], sv[1], sv[2], &t, &i)) continue;
+    if (!ct_surf_face(st->c, s, &t, &i)) continue;
     uint32_t side[2] = {t, dt_nbr(T, t, i)};
     for (int d = 0; !r && d < 2; d++)
       if (!fr_tis(st, side[d])) fr_tset(st, side[d]), r = ct_push(ctx, &C, side[d]);

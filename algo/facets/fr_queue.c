@@ -218,7 +218,7 @@ static cdt3_status check_done(fr_state *st) {
     const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
     uint32_t t;
     int i;
-    if (!(fl & CT_S_DONE) || !dt_find_face(st->T, v[0], v[1], v[2], &t, &i) || !dt_constraint(st->T, t, i))
+    if (!(fl & CT_S_DONE) || !ct_surf_face(st->c, s, &t, &i) || !dt_constraint(st->T, t, i))
       return core_error(st->ctx, CDT3_EFAIL, "%s: facet recovery left subface %u-%u-%u missing",
                         ct_facet_name(st->c, st->c->surf.fct[s], nm, sizeof nm),
                         v[0] + (uint32_t)st->pp->plc->firstnumber, v[1] + (uint32_t)st->pp->plc->firstnumber,
@@ -226,8 +226,9 @@ static cdt3_status check_done(fr_state *st) {
   }
   for (uint32_t g = 0; g < st->c->segs.n; g++) {
     if ((st->c->segs.flags[g] & CT_SEG_DEAD)) continue;
-    uint32_t a = st->c->segs.ab[2 * (size_t)g], b = st->c->segs.ab[2 * (size_t)g + 1];
-    if (!ct_has_edge(st->c, a, b))
+    uint32_t a = st->c->segs.ab[2 * (size_t)g], b = st->c->segs.ab[2 * (size_t)g + 1], t;
+    int ia, ib;
+    if (!ct_seg_edge(st->c, g, &t, &ia, &ib))
       return core_error(st->ctx, CDT3_EFAIL, "facet recovery left subsegment %u-%u missing",
                         a + (uint32_t)st->pp->plc->firstnumber, b + (uint32_t)st->pp->plc->firstnumber);
   }
@@ -253,9 +254,12 @@ cdt3_status fr_step_check(fr_state *st, const char *step) {
 static cdt3_status run(fr_state *st) {
   cdt3_status r = CDT3_OK;
   /* phase 2 leaves every subsegment an edge; make sure before relying on it */
-  for (uint32_t g = 0; !r && g < st->c->segs.n; g++)
-    if (!(st->c->segs.flags[g] & CT_SEG_DEAD) && !ct_has_edge(st->c, st->c->segs.ab[2 * (size_t)g], st->c->segs.ab[2 * (size_t)g + 1]))
+  for (uint32_t g = 0; !r && g < st->c->segs.n; g++) {
+    uint32_t t;
+    int ia, ib;
+    if (!(st->c->segs.flags[g] & CT_SEG_DEAD) && !ct_seg_edge(st->c, g, &t, &ia, &ib))
       r = ct_push(st->ctx, &st->missing, g);
+  }
   if (!r) r = fr_segs_recover(st);
   if (!r) r = fr_step_check(st, "the start of facet recovery");
   ct_vec *q = &st->queue;

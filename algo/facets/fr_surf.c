@@ -72,10 +72,9 @@ static int incircle_pt(const fr_state *st, uint32_t f, uint32_t s, const double 
  * so the 2D test alone does not decide this). */
 static int face_conflicts(fr_state *st, uint32_t s, const double *p) {
   dt_tess *T = st->T;
-  const uint32_t *v = st->c->surf.v + 3 * (size_t)s;
   uint32_t t;
   int i;
-  if (!dt_find_face(T, v[0], v[1], v[2], &t, &i)) return 0;
+  if (!ct_surf_face(st->c, s, &t, &i)) return 0;
   uint32_t side[2] = {t, dt_nbr(T, t, i)};
   for (int k = 0; k < 2; k++) {
     const uint32_t *q = T->vert + 4 * (size_t)side[k];
