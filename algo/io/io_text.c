@@ -222,3 +222,77 @@ cdt3_status io_get_word(io_text *t, const char *what, char *buf, size_t cap) {
   buf[n] = '\0';
   return CDT3_OK;
 }
+
+/* ---------------------------------------------------------------- %.17g */
+
+#if defined(__SIZEOF_INT128__)
+__extension__ typedef unsigned __int128 g17_u128;
+
+char *io_put_g17(char *p, double x) {
+  double ax = fabs(x);
+  if (!(ax >= 1e-5 && ax < 1e17)) return p + snprintf(p, IO_G17_MAX, "%.17g", x);
+  /* ax = m 2^ex exactly, m < 2^53 */
+  int e;
+  double fr = frexp(ax, &e);
+  uint64_t m = (uint64_t)ldexp(fr, 53);
+  int ex = e - 53;
+  /* X: the decimal exponent of the first digit; N = round(ax 10^(16 - X))
+   * must have 17 digits, else X was off by one */
+  int X = (int)floor(log10(ax));
+  uint64_t N = 0;
+  for (int round = 0; round < 3; round++) {
+    int k = 16 - X;
+    if (k < 0 || k > 21) return p + snprintf(p, IO_G17_MAX, "%.17g", x);
+    g17_u128 v = m, five = 1;
+    for (int i = 0; i < k; i++) five *= 5;
+    v *= five; /* < 2^53 5^21 < 2^102 */
+    int sh = ex + k; /* ax 10^k = v 2^sh */
+    if (sh >= 0) {
+      v <<= sh;
+    } else {
+      int s = -sh;
+      g17_u128 q = v >> s, r = v - (q << s), half = (g17_u128)1 << (s - 1);
+      if (r > half || (r == half && (q & 1))) q++;
+      v = q;
+    }
+    N = (uint64_t)v;
+    if (N >= 100000000000000000ull)
+      X++;
+    else if (N < 10000000000000000ull)
+      X--;
+    else
+      break;
+    N = 0;
+  }
+  if (!N) return p + snprintf(p, IO_G17_MAX, "%.17g", x);
+  char d[17];
+  for (int i = 16; i >= 0; i--) d[i] = (char)('0' + N % 10), N /= 10;
+  int nd = 17; /* significant digits left after dropping trailing zeros */
+  while (nd > 1 && d[nd - 1] == '0') nd--;
+  if (x < 0) *p++ = '-';
+  if (X < -4) { /* %e style: d.ddd e-XX */
+    *p++ = d[0];
+    if (nd > 1) {
+      *p++ = '.';
+      for (int i = 1; i < nd; i++) *p++ = d[i];
+    }
+    int a = -X;
+    *p++ = 'e', *p++ = '-', *p++ = (char)('0' + a / 10), *p++ = (char)('0' + a % 10);
+    return p;
+  }
+  if (X < 0) { /* 0.000ddd */
+    *p++ = '0', *p++ = '.';
+    for (int i = 0; i < -X - 1; i++) *p++ = '0';
+    for (int i = 0; i < nd; i++) *p++ = d[i];
+    return p;
+  }
+  for (int i = 0; i <= X; i++) *p++ = d[i];
+  if (nd > X + 1) {
+    *p++ = '.';
+    for (int i = X + 1; i < nd; i++) *p++ = d[i];
+  }
+  return p;
+}
+#else
+char *io_put_g17(char *p, double x) { return p + snprintf(p, IO_G17_MAX, "%.17g", x); }
+#endif

@@ -73,4 +73,12 @@ int io_parse_int(const char *s, size_t n, int64_t *out);
 /* Copies a token for a message: at most 32 characters, unprintables as '?'. */
 void io_show(const char *s, size_t n, char *buf, size_t cap);
 
+/* Writes x at p exactly as snprintf's "%.17g" (C locale) would, NUL not
+ * included; returns the end. At most IO_G17_MAX bytes. Coordinates in
+ * [1e-5, 1e17) in magnitude take an exact integer path (the 17 digits are
+ * the correctly rounded x * 10^k, ties to even, in 128-bit arithmetic),
+ * others snprintf. */
+#define IO_G17_MAX 32
+char *io_put_g17(char *p, double x);
+
 #endif

@@ -6,6 +6,7 @@
 #include "fileio.h"
 #include "mesh.h"
 #include "io.h"
+#include "io_text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +19,46 @@ typedef struct wr_arg {
   const uint32_t *nb;  /* io_tet_neighbours, for .neigh */
 } wr_arg;
 
+/* Rows are formatted into a line buffer without printf for the integers
+ * (a mesh has millions of them); coordinates keep %.17g. */
+static char *put_u(char *p, uint64_t v) {
+  char d[20];
+  int n = 0;
+  do d[n++] = (char)('0' + v % 10);
+  while (v /= 10);
+  while (n) *p++ = d[--n];
+  return p;
+}
+static char *put_i(char *p, int64_t v) {
+  if (v < 0) {
+    *p++ = '-';
+    return put_u(p, (uint64_t)0 - (uint64_t)v);
+  }
+  return put_u(p, (uint64_t)v);
+}
+/* " %u" for each of the n values v[k] + b */
+static char *put_row(char *p, const uint32_t *v, int n, unsigned b) {
+  for (int k = 0; k < n; k++) *p++ = ' ', p = put_u(p, (uint64_t)v[k] + b);
+  return p;
+}
+/* Rows go through one buffer per file: ob_line gives room for a row of up
+ * to OB_ROW bytes, ob_end closes it with its newline. */
+#define OB_ROW 256
+typedef struct obuf {
+  FILE *f;
+  size_t n;
+  char b[1 << 15];
+} obuf;
+static char *ob_line(obuf *o) {
+  if (o->n > sizeof o->b - OB_ROW) fwrite(o->b, 1, o->n, o->f), o->n = 0;
+  return o->b + o->n;
+}
+static void ob_end(obuf *o, char *p) {
+  *p++ = '\n';
+  o->n = (size_t)(p - o->b);
+}
+static void ob_flush(obuf *o) { fwrite(o->b, 1, o->n, o->f), o->n = 0; }
+
 static int body_node(FILE *f, void *arg) {
   const wr_arg *w = arg;
   const cdt3_mesh *m = w->m;
@@ -27,11 +68,18 @@ static int body_node(FILE *f, void *arg) {
   fprintf(f, "# cdt3 mesh points%s; attribute: point kind (0 input, 1 segment, 2 facet, 3 volume)\n",
           m->has_carriers ? " with claims" : "");
   fprintf(f, "%u 3 1 1\n", m->npoints);
+  obuf o;
+  o.f = f, o.n = 0;
   for (uint32_t i = 0; i < m->npoints; i++) {
     const double *x = m->xyz + 3 * (size_t)i;
-    fprintf(f, "%u %.17g %.17g %.17g %u %d\n", i + b, x[0], x[1], x[2], (unsigned)m->kind[i],
-            (int)m->point_marker[i]);
+    char *p = ob_line(&o);
+    p = put_u(p, (uint64_t)i + b);
+    for (int d = 0; d < 3; d++) *p++ = ' ', p = io_put_g17(p, x[d]);
+    *p++ = ' ', p = put_u(p, m->kind[i]);
+    *p++ = ' ', p = put_i(p, m->point_marker[i]);
+    ob_end(&o, p);
   }
+  ob_flush(&o);
   return 0;
 }
 
@@ -40,12 +88,15 @@ static int body_ele(FILE *f, void *arg) {
   const cdt3_mesh *m = w->m;
   unsigned b = w->base;
   fprintf(f, "%u 4 %d\n", m->ntets, m->tet_region ? 1 : 0);
+  obuf o;
+  o.f = f, o.n = 0;
   for (uint32_t i = 0; i < m->ntets; i++) {
-    const uint32_t *t = m->tet + 4 * (size_t)i;
-    fprintf(f, "%u %u %u %u %u", i + b, t[0] + b, t[1] + b, t[2] + b, t[3] + b);
-    if (m->tet_region) fprintf(f, " %.17g", m->tet_region[i]);
-    fputc('\n', f);
+    char *p = ob_line(&o);
+    p = put_row(put_u(p, (uint64_t)i + b), m->tet + 4 * (size_t)i, 4, b);
+    if (m->tet_region) *p++ = ' ', p = io_put_g17(p, m->tet_region[i]);
+    ob_end(&o, p);
   }
+  ob_flush(&o);
   return 0;
 }
 
@@ -54,10 +105,15 @@ static int body_face(FILE *f, void *arg) {
   const cdt3_mesh *m = w->m;
   unsigned b = w->base;
   fprintf(f, "%u 1\n", m->nfaces);
+  obuf o;
+  o.f = f, o.n = 0;
   for (uint32_t i = 0; i < m->nfaces; i++) {
-    const uint32_t *t = m->face + 3 * (size_t)i;
-    fprintf(f, "%u %u %u %u %d\n", i + b, t[0] + b, t[1] + b, t[2] + b, (int)m->face_marker[i]);
+    char *p = ob_line(&o);
+    p = put_row(put_u(p, (uint64_t)i + b), m->face + 3 * (size_t)i, 3, b);
+    *p++ = ' ', p = put_i(p, m->face_marker[i]);
+    ob_end(&o, p);
   }
+  ob_flush(&o);
   return 0;
 }
 
@@ -66,10 +122,15 @@ static int body_edge(FILE *f, void *arg) {
   const cdt3_mesh *m = w->m;
   unsigned b = w->base;
   fprintf(f, "%u 1\n", m->nedges);
+  obuf o;
+  o.f = f, o.n = 0;
   for (uint32_t i = 0; i < m->nedges; i++) {
-    const uint32_t *e = m->edge + 2 * (size_t)i;
-    fprintf(f, "%u %u %u %d\n", i + b, e[0] + b, e[1] + b, (int)m->edge_marker[i]);
+    char *p = ob_line(&o);
+    p = put_row(put_u(p, (uint64_t)i + b), m->edge + 2 * (size_t)i, 2, b);
+    *p++ = ' ', p = put_i(p, m->edge_marker[i]);
+    ob_end(&o, p);
   }
+  ob_flush(&o);
   return 0;
 }
 
@@ -82,18 +143,27 @@ static int body_claims(FILE *f, void *arg) {
   const wr_arg *w = arg;
   const cdt3_mesh *m = w->m;
   uint32_t ns = 0;
+  obuf o;
+  o.f = f, o.n = 0;
   for (uint32_t i = 0; i < m->npoints; i++) ns += m->kind[i] != CDT3_POINT_INPUT;
   fprintf(f, "# cdt3 claims: carrier of every Steiner point, input facet of every .face row\n");
   fprintf(f, "%u %u\n", ns, m->nfaces);
   for (uint32_t i = 0; i < m->npoints; i++) {
     if (m->kind[i] == CDT3_POINT_INPUT) continue;
     const uint32_t *c = m->carrier + 2 * (size_t)i;
-    fprintf(f, "%u %u %llu %llu\n", i + 1, (unsigned)m->kind[i],
-            c[0] == CDT3_NONE ? 0ull : (unsigned long long)c[0] + 1,
-            c[1] == CDT3_NONE ? 0ull : (unsigned long long)c[1] + 1);
+    char *p = ob_line(&o);
+    p = put_u(p, (uint64_t)i + 1);
+    *p++ = ' ', p = put_u(p, m->kind[i]);
+    for (int k = 0; k < 2; k++) *p++ = ' ', p = put_u(p, c[k] == CDT3_NONE ? 0 : (uint64_t)c[k] + 1);
+    ob_end(&o, p);
   }
-  for (uint32_t i = 0; i < m->nfaces; i++)
-    fprintf(f, "%u %lld\n", i + 1, m->face_facet[i] < 0 ? 0ll : (long long)m->face_facet[i] + 1);
+  for (uint32_t i = 0; i < m->nfaces; i++) {
+    char *p = ob_line(&o);
+    p = put_u(p, (uint64_t)i + 1);
+    *p++ = ' ', p = put_i(p, m->face_facet[i] < 0 ? 0 : (int64_t)m->face_facet[i] + 1);
+    ob_end(&o, p);
+  }
+  ob_flush(&o);
   uint32_t nm = 0;
   for (uint32_t i = 0; m->facet_rep && i < m->nfacets_in; i++)
     nm += m->facet_rep[i] != i && m->facet_rep[i] != CDT3_NONE;
@@ -111,17 +181,19 @@ static int body_neigh(FILE *f, void *arg) {
   const cdt3_mesh *m = w->m;
   unsigned b = w->base;
   fprintf(f, "%u 4\n", m->ntets);
+  obuf o;
+  o.f = f, o.n = 0;
   for (uint32_t i = 0; i < m->ntets; i++) {
-    fprintf(f, "%u", i + b);
+    char *p = ob_line(&o);
+    p = put_u(p, (uint64_t)i + b);
     for (int j = 0; j < 4; j++) {
       uint32_t n = w->nb[4 * (size_t)i + (size_t)j];
-      if (n == UINT32_MAX)
-        fputs(" -1", f);
-      else
-        fprintf(f, " %u", n + b);
+      *p++ = ' ';
+      p = n == UINT32_MAX ? put_i(p, -1) : put_u(p, (uint64_t)n + b);
     }
-    fputc('\n', f);
+    ob_end(&o, p);
   }
+  ob_flush(&o);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "core/core.h"
 #include "core/mesh.h"
+#include "io/io_text.h"
 #include "test_io_util.h"
 
 #include <math.h>
@@ -413,11 +414,55 @@ static void test_write_oom(void) {
   cdt3_mesh_free(m);
 }
 
+/* io_put_g17 writes exactly what snprintf's %.17g writes: random bit
+ * patterns (every exponent), decimal-looking values, powers of ten and their
+ * neighbours, the ends of the exact path, ties of the 18th digit, specials. */
+static int g17_same(double x) {
+  char a[64], b[64];
+  int n = snprintf(a, sizeof a, "%.17g", x);
+  char *e = io_put_g17(b, x);
+  *e = 0;
+  if ((int)(e - b) == n && !strcmp(a, b)) return 1;
+  fprintf(stderr, "  %%.17g of %a: snprintf '%s', io_put_g17 '%s'\n", x, a, b);
+  return 0;
+}
+
+static void test_g17(void) {
+  uint64_t s = 0x9e3779b97f4a7c15ull;
+  int bad = 0;
+  for (long i = 0; i < 400000 && bad < 5; i++) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    double x;
+    memcpy(&x, &s, sizeof x);
+    if (isfinite(x)) bad += !g17_same(x);
+    /* in the exact path's range: mantissa bits random, exponent 2^-17..2^57 */
+    uint64_t u = (s & 0x800fffffffffffffull) | ((uint64_t)(1023 - 17 + (s >> 52) % 74) << 52);
+    memcpy(&x, &u, sizeof x);
+    bad += !g17_same(x);
+    bad += !g17_same((double)(int64_t)(s % 2000001) / 1000.0 - 1000.0);
+    bad += !g17_same((double)(s % 1000000007) * 1e-9);
+  }
+  for (int k = -8; k <= 18 && bad < 5; k++) {
+    double t = pow(10, k);
+    bad += !g17_same(t) + !g17_same(-t) + !g17_same(nextafter(t, 0)) + !g17_same(nextafter(t, 1e300));
+  }
+  /* ties at the 18th significant digit: n + 1/2 for n of 17 digits is exact
+   * below 2^53 only when scaled down: use k / 2^j with short expansions */
+  for (int j = 1; j <= 40 && bad < 5; j++)
+    for (uint64_t n = 1; n < 2000 && bad < 5; n += 7) bad += !g17_same(ldexp((double)(n * 2 + 1), -j));
+  const double sp[] = {0.0, -0.0, 1e-5, -1e-5, 9.9999999999999991e-06, 1e17, 99999999999999984.0,
+                       5e-324, 1.7976931348623157e308, INFINITY, -INFINITY, 0.1, 1.0 / 3, 123456789.0};
+  for (size_t i = 0; i < sizeof sp / sizeof *sp; i++) bad += !g17_same(sp[i]);
+  bad += !g17_same(NAN);
+  CHECKF(bad == 0, "%d values written unlike %%.17g", bad);
+}
+
 int main(void) {
   ctx = cdt3_ctx_new(NULL, NULL);
   REQUIRE(ctx);
   snprintf(dir, sizeof dir, "/tmp/cdt3_test_io_XXXXXX");
   REQUIRE(mkdtemp(dir));
+  test_g17();
   test_plc_round_trips();
   test_mesh();
   test_write_oom();
