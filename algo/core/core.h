@@ -69,6 +69,17 @@ static inline cdt3_status core_u32v_push(cdt3_ctx *ctx, core_u32v *v, uint32_t x
   return CDT3_OK;
 }
 
+/* Stable sort of perm[0..n) (indices into key) by key[perm[i]] ascending:
+ * equal keys keep their order in perm, so sorting by a minor key and then by
+ * a major one orders by both. n < 2^32. CDT3_ELIMIT when out of memory (perm
+ * unchanged). */
+cdt3_status core_sort_perm(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, size_t n);
+/* Sorts the n records of elt bytes at a by (major[i], minor[i]) ascending
+ * (minor NULL: major only; ties keep their order), the keys given per record
+ * in a's current order. CDT3_ELIMIT when out of memory (a unchanged). */
+cdt3_status core_sort_records(cdt3_ctx *ctx, void *a, size_t elt, size_t n, const uint64_t *major,
+                              const uint64_t *minor);
+
 /* ---- errors. Sets the message (printf style) and returns status, so that
  * code reads `return core_error(ctx, CDT3_EINPUT, "%s:%lu: bad count", f, line);` */
 cdt3_status core_error(cdt3_ctx *ctx, cdt3_status status, const char *fmt, ...)

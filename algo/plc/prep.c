@@ -140,14 +140,6 @@ typedef struct seg_rec {
   uint32_t src;   /* explicit segment or input facet */
 } seg_rec;
 
-static int rec_cmp(const void *pa, const void *pb) {
-  const seg_rec *x = pa, *y = pb;
-  if (x->a != y->a) return x->a < y->a ? -1 : 1;
-  if (x->b != y->b) return x->b < y->b ? -1 : 1;
-  if (x->kind != y->kind) return x->kind < y->kind ? -1 : 1;
-  return x->src < y->src ? -1 : x->src > y->src;
-}
-
 /* Segments before merging, with their input facets (area facets only). */
 typedef struct raw_segs {
   uint32_t n;
@@ -202,7 +194,16 @@ static cdt3_status derive_segments(plc_prep *pp, const uint8_t *line_facet, raw_
     rec[k].src = s;
     k++;
   }
-  qsort(rec, nrec, sizeof *rec, rec_cmp);
+  /* by (a, b, kind, src) */
+  uint64_t *k1 = core_malloc(ctx, (2 * nrec + 1) * sizeof(uint64_t)), *k2 = k1 + nrec;
+  for (size_t i = 0; k1 && i < nrec; i++)
+    k1[i] = (uint64_t)rec[i].a << 32 | rec[i].b, k2[i] = (uint64_t)rec[i].kind << 32 | rec[i].src;
+  cdt3_status sst = k1 ? core_sort_records(ctx, rec, sizeof *rec, nrec, k1, k2) : CDT3_ELIMIT;
+  core_free(ctx, k1);
+  if (sst) {
+    core_free(ctx, rec);
+    return sst;
+  }
   uint32_t nseg = 0;
   size_t nin = 0;
   for (size_t i = 0; i < nrec; i++) {

@@ -27,13 +27,6 @@ typedef struct sp_hit {
   double key;
 } sp_hit;
 
-static int edge_cmp(const void *pa, const void *pb) {
-  const sp_edge *x = pa, *y = pb;
-  if (x->a != y->a) return x->a < y->a ? -1 : 1;
-  if (x->b != y->b) return x->b < y->b ? -1 : 1;
-  return x->line < y->line ? -1 : (x->line > y->line); /* the first line first */
-}
-
 static int hit_cmp(const void *pa, const void *pb) {
   const sp_hit *x = pa, *y = pb;
   if (x->e != y->e) return x->e < y->e ? -1 : 1;
@@ -141,7 +134,16 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
     core_free(ctx, w.edge);
     return st;
   }
-  qsort(w.edge, w.nedge, sizeof(sp_edge), edge_cmp);
+  /* by (a, b), the first line first: the one kept of a repeated edge */
+  uint64_t *k1 = core_malloc(ctx, 2 * w.nedge * sizeof(uint64_t)), *k2 = k1 + w.nedge;
+  for (size_t i = 0; k1 && i < w.nedge; i++)
+    k1[i] = (uint64_t)w.edge[i].a << 32 | w.edge[i].b, k2[i] = w.edge[i].line;
+  st = k1 ? core_sort_records(ctx, w.edge, sizeof(sp_edge), w.nedge, k1, k2) : CDT3_ELIMIT;
+  core_free(ctx, k1);
+  if (st) {
+    core_free(ctx, w.edge);
+    return st;
+  }
   size_t m = 0;
   for (size_t i = 0; i < w.nedge; i++)
     if (!m || w.edge[i].a != w.edge[m - 1].a || w.edge[i].b != w.edge[m - 1].b) w.edge[m++] = w.edge[i];

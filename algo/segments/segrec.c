@@ -101,33 +101,24 @@ static cdt3_status find_acute(seg_state *st) {
  * spheres. */
 static int acute_end(const seg_state *st, uint32_t e) { return e < st->pp->npoints && st->acute[e]; }
 
-typedef struct len_key {
-  double len2;
-  uint32_t pos, sub;
-} len_key;
-
-static int len_cmp(const void *pa, const void *pb) {
-  const len_key *a = pa, *b = pb; /* descending: the stack pops from the end */
-  if (a->len2 != b->len2) return a->len2 > b->len2 ? -1 : 1;
-  return a->pos < b->pos ? -1 : a->pos > b->pos;
-}
-
-/* Sorts the (shuffled) initial stack so that the shortest pops first. */
+/* Sorts the (shuffled) initial stack so that the shortest pops first: by
+ * squared length descending, ties in stack order. The key of a length is its
+ * bit pattern complemented (a non-negative double's bits ascend with it). */
 static cdt3_status order_by_length(seg_state *st) {
   const double *xyz = st->dt->xyz;
-  len_key *k = core_malloc(st->ctx, (st->nstack + 1) * sizeof *k);
+  uint64_t *k = core_malloc(st->ctx, (st->nstack + 1) * sizeof *k);
   if (!k) return CDT3_ELIMIT;
   for (size_t i = 0; i < st->nstack; i++) {
     uint32_t j = st->stack[i];
     const double *a = xyz + 3 * (size_t)st->sub->ab[2 * (size_t)j], *b = xyz + 3 * (size_t)st->sub->ab[2 * (size_t)j + 1];
-    k[i].len2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
-    k[i].pos = (uint32_t)i;
-    k[i].sub = j;
+    double len2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+    uint64_t bits;
+    memcpy(&bits, &len2, sizeof bits);
+    k[i] = ~bits;
   }
-  qsort(k, st->nstack, sizeof *k, len_cmp);
-  for (size_t i = 0; i < st->nstack; i++) st->stack[i] = k[i].sub;
+  cdt3_status s = core_sort_records(st->ctx, st->stack, sizeof(uint32_t), st->nstack, k, NULL);
   core_free(st->ctx, k);
-  return CDT3_OK;
+  return s;
 }
 
 cdt3_status seg_state_init(seg_state *st, ct *c, const seg_policy *pol) {
