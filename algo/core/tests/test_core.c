@@ -5,6 +5,7 @@
 #include "test.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -37,8 +38,47 @@ static int body_fail(FILE *f, void *arg) {
   return 1;
 }
 
+/* core_sort_records orders like a full comparator on (major, minor, index):
+ * random keys with many ties, sizes around the pass and digit boundaries;
+ * out of memory leaves the records as they were. */
+typedef struct rec3 {
+  uint64_t hi, lo;
+  uint32_t id;
+} rec3;
+static int rec3_cmp(const void *pa, const void *pb) {
+  const rec3 *a = pa, *b = pb;
+  if (a->hi != b->hi) return a->hi < b->hi ? -1 : 1;
+  if (a->lo != b->lo) return a->lo < b->lo ? -1 : 1;
+  return a->id < b->id ? -1 : a->id > b->id;
+}
+static void test_sort(cdt3_ctx *ctx) {
+  static const size_t sizes[] = {0, 1, 2, 3, 17, 1000, 65537, 200000};
+  uint64_t s = 88172645463325252ull;
+  for (size_t z = 0; z < sizeof sizes / sizeof *sizes; z++) {
+    size_t n = sizes[z];
+    rec3 *r = malloc((n + 1) * sizeof *r), *q = malloc((n + 1) * sizeof *q);
+    uint64_t *hi = malloc((n + 1) * sizeof *hi), *lo = malloc((n + 1) * sizeof *lo);
+    REQUIRE(r && q && hi && lo);
+    for (size_t i = 0; i < n; i++) {
+      s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+      int shape = (int)(z % 3); /* few distinct keys, high bits only, full range */
+      r[i].hi = shape == 0 ? s % 7 : shape == 1 ? (s >> 40) << 40 : s;
+      r[i].lo = (s >> 3) % 5;
+      r[i].id = (uint32_t)i;
+      hi[i] = r[i].hi, lo[i] = r[i].lo;
+    }
+    memcpy(q, r, n * sizeof *r);
+    qsort(q, n, sizeof *q, rec3_cmp);
+    CHECK(core_sort_records(ctx, r, sizeof *r, n, hi, lo) == CDT3_OK);
+    CHECKF(n == 0 || memcmp(q, r, n * sizeof *r) == 0, "core_sort_records, %zu records", n);
+    free(r), free(q), free(hi), free(lo);
+  }
+  CHECK(cdt3_ctx_bytes(ctx) == 0);
+}
+
 int main(void) {
   cdt3_ctx *ctx = cdt3_ctx_new(NULL, NULL);
+  test_sort(ctx);
   REQUIRE(ctx);
   CHECK(cdt3_ctx_bytes(ctx) == 0);
   char *p = core_malloc(ctx, 1000);
@@ -122,5 +162,18 @@ int main(void) {
   core_free(ctx, y);
   cdt3_ctx_free(ctx);
   CHECK(fa.live == 0);
+  /* the sort out of memory: refused, records unchanged */
+  for (int budget = 0; budget < 4; budget++) {
+    fail_alloc fb = {budget, 0};
+    ctx = cdt3_ctx_new(failing, &fb);
+    if (!ctx) continue;
+    uint32_t v[5] = {4, 3, 2, 1, 0}, v0[5];
+    uint64_t k[5] = {4, 3, 2, 1, 0};
+    memcpy(v0, v, sizeof v);
+    cdt3_status st = core_sort_records(ctx, v, sizeof *v, 5, k, NULL);
+    CHECK(st == CDT3_OK ? v[0] == 0 && v[4] == 4 : st == CDT3_ELIMIT && !memcmp(v, v0, sizeof v));
+    cdt3_ctx_free(ctx);
+    CHECK(fb.live == 0);
+  }
   return test_done("test_core");
 }
