@@ -12,7 +12,10 @@
  * is or e is no edge; -1 out of memory. Look-ups only move T's walk start
  * and the hints (see cv_carve.c). */
 static int edge_kept(const ct *c, const cv_result *res, ct_vec *ring, uint32_t e) {
-  uint32_t n;
+  uint32_t n, t;
+  int ia, ib;
+  if (!ct_seg_edge((ct *)(uintptr_t)c, e, &t, &ia, &ib)) return 0;
+  if (res->keep[t]) return 1; /* often: no ring needed */
   int g = ct_seg_ring((ct *)(uintptr_t)c, e, ring, &n);
   if (g <= 0) return g;
   for (uint32_t k = 0; k < n; k++)

@@ -306,11 +306,31 @@ static int tet_holds(const dt_tess *T, uint32_t u, const uint32_t *v, int n, int
   return 1;
 }
 
+/* Around an edge of subface s that is a subsegment with a valid hint, the
+ * tet holding s's third vertex: a ring of a few tets instead of a star. */
+static int face_by_ring(ct *c, const uint32_t *v, uint32_t *t) {
+  const dt_tess *T = &c->T;
+  for (int k = 0; k < 3; k++) {
+    uint32_t g = ct_seg_find(&c->segs, v[k], v[(k + 1) % 3]), ring[32];
+    int loc[2];
+    if (g == CT_NONE || !tet_holds(T, c->segs.tet[g], c->segs.ab + 2 * (size_t)g, 2, loc)) continue;
+    uint32_t n = dt_edge_ring(T, c->segs.tet[g], loc[0], loc[1], ring, 32);
+    for (uint32_t j = 0; j < n && j < 32; j++)
+      if (dt_local(T, ring[j], v[(k + 2) % 3]) >= 0) {
+        *t = ring[j];
+        return 1;
+      }
+    if (n <= 32) return 0; /* the whole ring: s is no face */
+  }
+  return 0;
+}
+
 int ct_surf_face(ct *c, uint32_t s, uint32_t *t, int *i) {
   const uint32_t *v = c->surf.v + 3 * (size_t)s;
   int loc[3];
   uint32_t u = c->surf.tet[s];
-  if (tet_holds(&c->T, u, v, 3, loc)) {
+  if (tet_holds(&c->T, u, v, 3, loc) || (face_by_ring(c, v, &u) && tet_holds(&c->T, u, v, 3, loc))) {
+    c->surf.tet[s] = u;
     *t = u;
     *i = 6 - loc[0] - loc[1] - loc[2];
     return 1;

@@ -49,7 +49,6 @@ void seg_state_free(seg_state *st) {
   core_free(ctx, st->tstamp);
   core_free(ctx, st->vstamp);
   core_free(ctx, st->tmask);
-  core_free(ctx, st->ehint);
   memset(st, 0, sizeof *st);
 }
 
@@ -256,18 +255,13 @@ static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes, uin
 }
 
 /* Is subsegment j an edge of the tetrahedralization? The tet where it was
- * last found (st->ehint) answers at once when it is still live and holds
- * both ends (any such tet is a witness); else has_edge, which renews it. */
+ * last found (st->sub->tet, which phase 3 reads too) answers at once when it
+ * is still live and holds both ends (any such tet is a witness); else
+ * has_edge, which renews it. */
 static cdt3_status sub_is_edge(seg_state *st, uint32_t j, int *yes) {
   const segdt *d = st->dt;
   uint32_t a = st->sub->ab[2 * (size_t)j], b = st->sub->ab[2 * (size_t)j + 1];
-  if (j >= st->cap_ehint) {
-    size_t old = st->cap_ehint;
-    if (core_grow(st->ctx, (void **)&st->ehint, &st->cap_ehint, (size_t)j + 1, sizeof(uint32_t)))
-      return CDT3_ELIMIT;
-    for (size_t k = old; k < st->cap_ehint; k++) st->ehint[k] = NONE;
-  }
-  uint32_t t = st->ehint[j];
+  uint32_t t = st->sub->tet[j];
   if (t != NONE && t < segdt_ntet_slots(d) && segdt_tet_live(d, t)) {
     const uint32_t *v = segdt_tet(d, t);
     if (corner_of(v, a) >= 0 && corner_of(v, b) >= 0) {
@@ -275,7 +269,7 @@ static cdt3_status sub_is_edge(seg_state *st, uint32_t j, int *yes) {
       return CDT3_OK;
     }
   }
-  return has_edge(st, a, b, yes, &st->ehint[j]);
+  return has_edge(st, a, b, yes, &st->sub->tet[j]);
 }
 
 /* ------------------------------------------------------------ crossing tets */

@@ -63,8 +63,6 @@ typedef struct seg_state {
   size_t cap_tstamp, cap_vstamp;
   uint16_t *tmask;  /* per tet slot: split candidates it conflicts with (valid in the current epoch) */
   size_t cap_tmask;
-  uint32_t *ehint;  /* per subsegment: a tet it was last found in (PLC_NONE: none) */
-  size_t cap_ehint;
   uint32_t epoch, vepoch;
 } seg_state;
 
