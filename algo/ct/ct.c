@@ -6,12 +6,17 @@
 
 /* ---------------------------------------------------------------- hash */
 
+/* The home slot of a key: the high half of a mixed 64-bit hash scaled to
+ * [0, cap) (cap < 2^32), so that any capacity works, not only powers of 2. */
 static size_t slot(uint32_t a, uint32_t b, uint32_t c, size_t cap) {
   uint64_t h = (uint64_t)a * 0x9E3779B97F4A7C15ull ^ (uint64_t)b * 0xC2B2AE3D27D4EB4Full ^
                (uint64_t)c * 0x165667B19E3779F9ull;
   h ^= h >> 29;
-  return (size_t)(h & (cap - 1));
+  h *= 0xBF58476D1CE4E5B9ull;
+  return (size_t)(((h >> 32) * (uint64_t)cap) >> 32);
 }
+
+static size_t next_slot(size_t j, size_t cap) { return j + 1 == cap ? 0 : j + 1; }
 
 static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
   uint32_t *k = core_malloc(ctx, ncap * 3 * sizeof(uint32_t));
@@ -26,7 +31,7 @@ static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
     if (h->val[i] >= CT_TOMB) continue;
     const uint32_t *q = h->key + 3 * i;
     size_t j = slot(q[0], q[1], q[2], ncap);
-    while (v[j] != CT_NONE) j = (j + 1) & (ncap - 1);
+    while (v[j] != CT_NONE) j = next_slot(j, ncap);
     memcpy(k + 3 * j, q, 3 * sizeof(uint32_t));
     v[j] = h->val[i];
   }
@@ -40,13 +45,17 @@ static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
 }
 
 cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint32_t c, uint32_t val) {
-  if (2 * (h->used + 1) > h->cap) {
-    size_t ncap = h->cap ? h->cap : 64;
-    while (4 * (h->n + 1) > ncap) ncap *= 2; /* live keys at most 1/4 after rebuilding */
+  /* at most 7/10 of the slots used (live or tombstones); a rebuild leaves
+   * the live keys at half the slots: probes stay short while the table
+   * takes 1.4 to 2 slots per key */
+  if (10 * (h->used + 1) > 7 * h->cap) {
+    if (h->n + 1 > ((size_t)1 << 31)) return core_error(ctx, CDT3_ELIMIT, "too many hash keys");
+    size_t ncap = 2 * (h->n + 1);
+    if (ncap < 64) ncap = 64;
     if (rehash(ctx, h, ncap)) return CDT3_ENOMEM;
   }
   size_t j = slot(a, b, c, h->cap), tomb = SIZE_MAX;
-  for (;; j = (j + 1) & (h->cap - 1)) {
+  for (;; j = next_slot(j, h->cap)) {
     uint32_t x = h->val[j];
     if (x == CT_NONE) break;
     if (x == CT_TOMB) {
@@ -71,7 +80,7 @@ cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint3
 
 uint32_t ct_hash_get(const ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
   if (!h->cap) return CT_NONE;
-  for (size_t j = slot(a, b, c, h->cap);; j = (j + 1) & (h->cap - 1)) {
+  for (size_t j = slot(a, b, c, h->cap);; j = next_slot(j, h->cap)) {
     uint32_t x = h->val[j];
     if (x == CT_NONE) return CT_NONE;
     if (x == CT_TOMB) continue;
@@ -82,7 +91,7 @@ uint32_t ct_hash_get(const ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
 
 void ct_hash_del(ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
   if (!h->cap) return;
-  for (size_t j = slot(a, b, c, h->cap);; j = (j + 1) & (h->cap - 1)) {
+  for (size_t j = slot(a, b, c, h->cap);; j = next_slot(j, h->cap)) {
     uint32_t x = h->val[j];
     if (x == CT_NONE) return;
     if (x == CT_TOMB) continue;

@@ -39,7 +39,8 @@
 /* ---------------------------------------------------------------- tools */
 
 /* Open-addressing hash from a key of three 32-bit words to a value
- * (< CT_TOMB): linear probing, tombstones, rebuilt at half load. */
+ * (< CT_TOMB): linear probing, tombstones, any capacity; rebuilt when 7/10
+ * of the slots are used, to twice the live keys. */
 typedef struct ct_hash {
   uint32_t *key; /* 3 per slot */
   uint32_t *val; /* per slot: CT_NONE empty, CT_TOMB deleted */
