@@ -144,7 +144,16 @@ const char *fct_name(const plc_prep *pp, uint32_t f, char *buf, size_t n);
 
 /* All facets' CDTs of a prepared PLC. A facet that is a single triangle
  * (one polygon of 3 vertices, no hole point) gets no CDT until it is first
- * needed (fct_set_get): in a triangle soup most never are. */
+ * needed (fct_set_get): in a triangle soup most never are. The splits of a
+ * deferred CDT's edges (fct_set_split_edge) are recorded and replayed, in
+ * their order, when it is built: the same operations on the same start, so
+ * the same triangulation as if it had been built at the first split, while
+ * the phase that splits holds 40 bytes a split instead of a CDT a facet. */
+typedef struct fct_pend {
+  uint32_t ga, gb, gq, next; /* next: the facet's next recorded split, PLC_NONE */
+  double q[3];
+} fct_pend;
+
 typedef struct fct_set {
   cdt3_ctx *ctx;
   const plc_prep *pp;
@@ -152,6 +161,9 @@ typedef struct fct_set {
   uint32_t n;
   fct_cdt **cdt; /* n, one per merged facet; NULL for a plain triangle not yet needed */
   fct_ws *ws;    /* shared by all */
+  fct_pend *pend; /* recorded splits of deferred CDTs, in order */
+  size_t npend, cap_pend;
+  uint32_t *pend_head, *pend_tail; /* n each once a split is recorded: a facet's first, last; PLC_NONE */
 } fct_set;
 
 /* Builds every facet's CDT (fct_cdt_build; plain triangles lazily) and then
@@ -171,12 +183,21 @@ cdt3_status fct_set_build(const plc_prep *pp, uint64_t seed, fct_set **out);
  * it was built: the caller frees it); *fs NULL on failure. */
 cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *opt, int tiebreak,
                         plc_prep **pp, fct_set **fs);
-/* The CDT of facet f, built now if it was deferred. */
+/* The CDT of facet f, built now (its recorded splits replayed) if it was
+ * deferred; the errors of fct_cdt_build and fct_cdt_split_edge. */
 cdt3_status fct_set_get(fct_set *s, uint32_t f, fct_cdt **out);
+/* 1 when facet f's CDT is deferred and splits of it are recorded. */
+static inline int fct_set_pending(const fct_set *s, uint32_t f) {
+  return !s->cdt[f] && s->pend_head && s->pend_head[f] != PLC_NONE;
+}
+/* fct_cdt_split_edge on facet f's CDT, or, while that is deferred, the split
+ * recorded (q copied) for fct_set_get to replay. */
+cdt3_status fct_set_split_edge(fct_set *s, uint32_t f, uint32_t ga, uint32_t gb, uint32_t gq, const double *q);
 /* Builds every deferred CDT: afterwards s->cdt[f] is non-NULL for all f. */
 cdt3_status fct_set_complete(fct_set *s);
 void fct_set_free(fct_set *s);
-/* A deep copy of s (the CDTs built so far, with their own scratch). */
+/* A deep copy of s (the CDTs built so far, with their own scratch, and the
+ * recorded splits). */
 cdt3_status fct_set_copy(const fct_set *s, fct_set **out);
 
 #endif

@@ -9,6 +9,9 @@ void fct_set_free(fct_set *s) {
   if (!s) return;
   for (uint32_t f = 0; s->cdt && f < s->n; f++) fct_cdt_free(s->cdt[f]);
   core_free(s->ctx, s->cdt);
+  core_free(s->ctx, s->pend);
+  core_free(s->ctx, s->pend_head);
+  core_free(s->ctx, s->pend_tail);
   fct_ws_free(s->ws);
   core_free(s->ctx, s);
 }
@@ -53,10 +56,18 @@ cdt3_status fct_set_copy(const fct_set *s, fct_set **out) {
   fct_set *d = core_calloc(ctx, 1, sizeof *d);
   if (!d) return CDT3_ELIMIT;
   *d = *s;
+  d->pend = NULL, d->pend_head = d->pend_tail = NULL, d->npend = d->cap_pend = 0;
   d->cdt = core_calloc(ctx, s->n ? s->n : 1, sizeof(fct_cdt *));
   d->ws = fct_ws_new(ctx);
   cdt3_status st = d->cdt && d->ws ? CDT3_OK : CDT3_ELIMIT;
   if (!d->cdt) d->n = 0;
+  if (!st && s->pend_head) {
+    d->pend = core_memdup(ctx, s->pend, (s->npend ? s->npend : 1) * sizeof(fct_pend));
+    d->pend_head = core_memdup(ctx, s->pend_head, (size_t)s->n * sizeof(uint32_t));
+    d->pend_tail = core_memdup(ctx, s->pend_tail, (size_t)s->n * sizeof(uint32_t));
+    if (d->pend && d->pend_head && d->pend_tail) d->npend = d->cap_pend = s->npend;
+    else st = CDT3_ELIMIT;
+  }
   for (uint32_t f = 0; !st && f < s->n; f++)
     if (s->cdt[f]) st = cdt_copy(s->cdt[f], d->ws, &d->cdt[f]);
   if (st) {
@@ -88,8 +99,39 @@ cdt3_status fct_set_get(fct_set *s, uint32_t f, fct_cdt **out) {
   if (!s->cdt[f]) {
     cdt3_status st = fct_cdt_build(s->pp, f, s->seed, s->ws, &s->cdt[f]);
     if (st) return st;
+    for (uint32_t k = s->pend_head ? s->pend_head[f] : PLC_NONE; k != PLC_NONE; k = s->pend[k].next) {
+      const fct_pend *e = s->pend + k;
+      if ((st = fct_cdt_split_edge(s->cdt[f], e->ga, e->gb, e->gq, e->q))) return st;
+    }
+    if (s->pend_head) s->pend_head[f] = s->pend_tail[f] = PLC_NONE;
   }
   *out = s->cdt[f];
+  return CDT3_OK;
+}
+
+cdt3_status fct_set_split_edge(fct_set *s, uint32_t f, uint32_t ga, uint32_t gb, uint32_t gq, const double *q) {
+  if (s->cdt[f]) return fct_cdt_split_edge(s->cdt[f], ga, gb, gq, q);
+  cdt3_ctx *ctx = s->ctx;
+  if (!s->pend_head) {
+    s->pend_head = core_malloc(ctx, ((size_t)s->n + 1) * sizeof(uint32_t));
+    s->pend_tail = core_malloc(ctx, ((size_t)s->n + 1) * sizeof(uint32_t));
+    if (!s->pend_head || !s->pend_tail) {
+      core_free(ctx, s->pend_head);
+      core_free(ctx, s->pend_tail);
+      s->pend_head = s->pend_tail = NULL;
+      return CDT3_ELIMIT;
+    }
+    for (uint32_t g = 0; g < s->n; g++) s->pend_head[g] = s->pend_tail[g] = PLC_NONE;
+  }
+  if (s->npend >= PLC_NONE) return core_error(ctx, CDT3_ELIMIT, "too many facet edge splits");
+  if (core_grow(ctx, (void **)&s->pend, &s->cap_pend, s->npend + 1, sizeof(fct_pend))) return CDT3_ELIMIT;
+  uint32_t k = (uint32_t)s->npend++;
+  fct_pend *e = s->pend + k;
+  e->ga = ga, e->gb = gb, e->gq = gq, e->next = PLC_NONE;
+  memcpy(e->q, q, sizeof e->q);
+  if (s->pend_tail[f] == PLC_NONE) s->pend_head[f] = k;
+  else s->pend[s->pend_tail[f]].next = k;
+  s->pend_tail[f] = k;
   return CDT3_OK;
 }
 

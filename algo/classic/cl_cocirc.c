@@ -228,7 +228,11 @@ cdt3_status cl_break_cocircular(cl_state *st, uint64_t *added) {
   cdt3_status r = CDT3_OK;
   *added = 0;
   for (uint32_t f = 0; !r && f < st->fs->n; f++) {
-    if (!st->fs->cdt[f]) continue; /* a plain triangle never split: no interior edge */
+    if (!st->fs->cdt[f]) {
+      if (!fct_set_pending(st->fs, f)) continue; /* a plain triangle never split: no interior edge */
+      fct_cdt *c; /* split since: its CDT now, the recorded splits replayed */
+      if ((r = fct_set_get(st->fs, f, &c))) break;
+    }
     for (;;) {
       uint64_t before = *added;
       st->n_cocirc_rounds++;

@@ -588,9 +588,7 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
   if ((s = ct_set_prov(st->c, q, CDT3_POINT_SEGMENT, sg))) return s;
   /* The facets of the segment get the point on their constrained edge. */
   for (uint32_t k = st->pp->seg_fct_start[sg]; k < st->pp->seg_fct_start[sg + 1]; k++) {
-    fct_cdt *c;
-    if ((s = fct_set_get(st->c->fs, st->pp->seg_fct[k], &c)) || (s = fct_cdt_split_edge(c, a, b, q, XYZ(q))))
-      return s;
+    if ((s = fct_set_split_edge(st->c->fs, st->pp->seg_fct[k], a, b, q, XYZ(q)))) return s;
   }
   uint32_t h1, h2;
   ct_seg_kill(st->sub, i);

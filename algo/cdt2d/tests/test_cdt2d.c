@@ -262,6 +262,59 @@ int main(void) {
     plc_prep_free(pp);
     cdt3_plc_free(plc);
   }
+  /* A deferred CDT's recorded splits, replayed when it is built, give the
+   * triangulation that splitting it directly gives; a copy of the set
+   * carries the recorded splits. Facet 0 of a tetrahedron, its edge 0-1
+   * split three times. */
+  {
+    cdt3_plc *plc;
+    REQUIRE(cdt3_plc_new(ctx, &plc) == CDT3_OK);
+    double p[4][3] = {{0, 0, 0}, {3, 0.2, 0.1}, {0.4, 2.5, 0.3}, {0.7, 0.6, 2.9}};
+    uint32_t v[4], three = 3;
+    for (int i = 0; i < 4; i++) REQUIRE(cdt3_plc_add_point(plc, p[i], 0, &v[i]) == CDT3_OK);
+    const uint32_t fv[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {0, 2, 3}};
+    for (int f = 0; f < 4; f++) {
+      uint32_t q[3] = {v[fv[f][0]], v[fv[f][1]], v[fv[f][2]]};
+      REQUIRE(cdt3_plc_add_facet(plc, 1, &three, q, 0, NULL, 1, NULL) == CDT3_OK);
+    }
+    REQUIRE(plc_prep_build(ctx, plc, NULL, &pp) == CDT3_OK);
+    REQUIRE(plc_check_segments(pp) == CDT3_OK);
+    REQUIRE(pp->nfacets == 4);
+    fct_set *direct, *deferred, *copy;
+    REQUIRE(fct_set_build(pp, 1, &direct) == CDT3_OK);
+    REQUIRE(fct_set_build(pp, 1, &deferred) == CDT3_OK);
+    CHECK(direct->cdt[0] == NULL && deferred->cdt[0] == NULL); /* a plain triangle waits */
+    fct_cdt *c;
+    REQUIRE(fct_set_get(direct, 0, &c) == CDT3_OK);
+    /* q4 on 0-1 (a little off the line), q5 on 0-q4, q6 on q4-1 */
+    const double q[3][3] = {{1.5, 0.1 + 1e-9, 0.05}, {0.75, 0.05, 0.025}, {2.25, 0.15, 0.075}};
+    const uint32_t sp[3][3] = {{0, 1, 4}, {0, 4, 5}, {4, 1, 6}};
+    for (int k = 0; k < 3; k++) {
+      CHECK(fct_set_split_edge(direct, 0, sp[k][0], sp[k][1], sp[k][2], q[k]) == CDT3_OK);
+      CHECK(fct_set_split_edge(deferred, 0, sp[k][0], sp[k][1], sp[k][2], q[k]) == CDT3_OK);
+    }
+    CHECK(deferred->cdt[0] == NULL); /* recorded, not built */
+    REQUIRE(fct_set_copy(deferred, &copy) == CDT3_OK);
+    uint32_t *t[3] = {NULL, NULL, NULL};
+    size_t n[3] = {0, 0, 0}, cap[3] = {0, 0, 0};
+    fct_set *sets[3] = {direct, deferred, copy};
+    for (int k = 0; k < 3; k++) {
+      REQUIRE(fct_set_get(sets[k], 0, &c) == CDT3_OK);
+      CHECK(cdt2d_check(c, "replayed splits") == 0);
+      CHECK(fct_cdt_is_constrained(c, 0, 5) && fct_cdt_is_constrained(c, 5, 4) && fct_cdt_is_constrained(c, 4, 6) &&
+            fct_cdt_is_constrained(c, 6, 1));
+      REQUIRE(fct_cdt_region(c, &t[k], &n[k], &cap[k]) == CDT3_OK);
+    }
+    CHECKF(n[0] == 4 && n[1] == n[0] && n[2] == n[0], "%zu %zu %zu region triangles", n[0], n[1], n[2]);
+    CHECK(n[1] == n[0] && memcmp(t[0], t[1], 3 * n[0] * sizeof(uint32_t)) == 0);
+    CHECK(n[2] == n[0] && memcmp(t[0], t[2], 3 * n[0] * sizeof(uint32_t)) == 0);
+    for (int k = 0; k < 3; k++) {
+      core_free(ctx, t[k]);
+      fct_set_free(sets[k]);
+    }
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
   CHECK(cdt3_ctx_bytes(ctx) == 0);
   cdt3_ctx_free(ctx);
   return test_done("test_cdt2d");

@@ -59,6 +59,10 @@ static cdt3_status run(const cdt3_plc *plc, const cdt3_options *opt, const char 
   if (!s) s = seg_run(&st);
   if (!s) {
     CHECKF(dt_check(dt, &st, name) == 0, "%s", name);
+    /* deferred CDTs are built now, their recorded splits replayed: then
+     * every facet's CDT holds its subsegments */
+    cdt3_status cs = fct_set_complete(fs);
+    CHECKF(cs == CDT3_OK, "%s: %s", name, cdt3_ctx_error(ctx));
     for (uint32_t f = 0; f < fs->n; f++)
       if (fs->cdt[f]) CHECKF(cdt2d_check(fs->cdt[f], name) == 0, "%s facet %u", name, f);
     for (uint32_t i = 0; i < st.sub->n; i++) {
@@ -66,11 +70,8 @@ static cdt3_status run(const cdt3_plc *plc, const cdt3_options *opt, const char 
       uint32_t sg = st.sub->seg[i];
       for (uint32_t k = pp->seg_fct_start[sg]; k < pp->seg_fct_start[sg + 1]; k++) {
         const fct_cdt *c = fs->cdt[pp->seg_fct[k]];
-        if (!c) { /* a deferred triangle: its segments were never split */
-          CHECKF(pp->seg[2 * sg] == st.sub->ab[2 * i] || pp->seg[2 * sg] == st.sub->ab[2 * i + 1], "%s", name);
-          CHECKF(pp->seg[2 * sg + 1] == st.sub->ab[2 * i] || pp->seg[2 * sg + 1] == st.sub->ab[2 * i + 1], "%s", name);
-          continue;
-        }
+        CHECKF(c != NULL, "%s: facet %u has no CDT after fct_set_complete", name, pp->seg_fct[k]);
+        if (!c) continue;
         CHECKF(fct_cdt_is_constrained(c, st.sub->ab[2 * i], st.sub->ab[2 * i + 1]),
                "%s: subsegment %u-%u not in facet %u's CDT", name, st.sub->ab[2 * i], st.sub->ab[2 * i + 1],
                pp->seg_fct[k]);
