@@ -138,6 +138,9 @@ cdt3_status ct_hash_copy(cdt3_ctx *ctx, const ct_hash *src, ct_hash *dst) {
 /* ---------------------------------------------------------------- vectors */
 
 cdt3_status ct_push(cdt3_ctx *ctx, ct_vec *v, uint32_t x) {
+  /* the first block holds 4 ids: most per-facet subface lists stay that short */
+  if (!v->cap && !(v->a = core_malloc(ctx, 4 * sizeof(uint32_t)))) return CDT3_ENOMEM;
+  if (!v->cap) v->cap = 4;
   if (v->n == v->cap && core_grow(ctx, (void **)&v->a, &v->cap, v->n + 1, sizeof(uint32_t)))
     return CDT3_ENOMEM;
   v->a[v->n++] = x;
@@ -425,6 +428,15 @@ static void surf_free(cdt3_ctx *ctx, ct_surf *S) {
   core_free(ctx, S->ku);
   core_free(ctx, S->kv);
   memset(S, 0, sizeof *S);
+}
+
+void ct_surf_seal(ct *c) {
+  ct_surf *S = &c->surf;
+  ct_hash_free(c->ctx, &S->edge);
+  ct_hash_free(c->ctx, &S->cof);
+  for (uint32_t f = 0; S->list && f < S->nfct; f++) ct_vec_free(c->ctx, &S->list[f]);
+  core_free(c->ctx, S->list);
+  S->list = NULL;
 }
 
 static cdt3_status surf_init(cdt3_ctx *ctx, ct_surf *S, uint32_t nf) {

@@ -197,6 +197,12 @@ static inline int ct_cofacet(const ct_surf *S, uint32_t f, uint32_t v) {
   return v != DT_INF && ct_hash_get(&S->cof, f, v, 0) != CT_NONE;
 }
 cdt3_status ct_surf_add_vertex(ct *c, uint32_t f, uint32_t v);
+/* Once the subfaces are final (after phase 3): frees the tables only their
+ * editing needs -- the directed-edge table, facet membership, the per-facet
+ * lists. Afterwards S->v, S->fct, S->fl and ct_surf_find stay valid;
+ * ct_surf_add, ct_surf_add_vertex, ct_surf_dedge, ct_surf_across and
+ * ct_cofacet must not be used. */
+void ct_surf_seal(ct *c);
 /* Marks s recovered when it is a face of T (constraint bit set): 1, else 0. */
 int ct_surf_mark(ct *c, uint32_t s);
 /* Clears the recovered state of s and its constraint bit. */

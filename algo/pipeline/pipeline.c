@@ -81,6 +81,7 @@ static cdt3_status facets_and_carve(cdt3_ctx *ctx, ct *c, const cdt3_options *op
   fr_policy pol = {opt->max_steiner, 0};
   cdt3_status status = core_phase(ctx, "facets");
   if (!status) status = fr_recover(c, &pol);
+  if (!status) ct_surf_seal(c); /* carving and the output only read the subfaces */
   st->time_facets = core_now() - t3;
   count_steiner(c, st);
   if (!status) status = core_phase(ctx, "carve");
