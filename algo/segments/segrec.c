@@ -502,41 +502,55 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     }
   }
   for (int c = from; c < to; c++) cnt[c] = !(va >> c & 1) + !(vb >> c & 1);
-  /* Every subsegment that is an edge of a tet of the union, found from that
-   * tet: its corners' subsegment lists, the other end a corner too. Each is
-   * taken once (SEG_SEEN, listed in st->cand to be cleared). */
+  /* Every subsegment that is an edge of a tet of the union: both ends are
+   * vertices of the union (listed once each in st->cand, marked in vstamp),
+   * and some tet around it is in the union (else its masks are 0 and it
+   * counts nothing). Each is taken from its lower end, around its edge from
+   * the tet it was last found in (or a star walk when that tet is gone). */
   uint32_t every = (uint32_t)((1u << to) - (1u << from));
+  if (++st->vepoch == 0) {
+    memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
+    st->vepoch = 1;
+  }
   st->ncand = 0;
   for (size_t k = 0; !s && k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
     for (int ix = 0; !s && ix < 4; ix++) {
       uint32_t x = t[ix];
-      if (x == inf) continue;
-      for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
-        uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
-        int iy;
-        if ((iy = corner_of(t, y)) < 0 || j == i || (st->sub->flags[j] & SEG_SEEN)) continue;
-        if ((s = core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t))))
-          break;
-        st->cand[st->ncand++] = j;
-        st->sub->flags[j] |= SEG_SEEN;
-        uint32_t all = every, any = 0;
-        ring_masks(st, st->cav[k], ix, iy, want_enc, &all, &any);
-        const double *X = XYZ(x), *Y = XYZ(y);
-        for (int c = from; c < to; c++) {
-          if (all >> c & 1) {
-            cnt[c]++; /* removed by the insertion */
-          } else if (want_enc && (any >> c & 1)) {
-            const double *p = cand[c];
-            double dot = 0;
-            for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
-            if (dot < 0) enc[c]++; /* strictly inside its diametral ball: a later split nearby may remove it */
-          }
+      if (x == inf || st->vstamp[x] == st->vepoch) continue;
+      st->vstamp[x] = st->vepoch;
+      if ((s = core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t)))) break;
+      st->cand[st->ncand++] = x;
+    }
+  }
+  for (size_t k = 0; !s && k < st->ncand; k++) {
+    uint32_t x = st->cand[k];
+    for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
+      uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
+      if (y < x || j == i || st->vstamp[y] != st->vepoch) continue;
+      uint32_t w = st->sub->tet[j];
+      int ix = -1, iy = -1;
+      if (w != NONE && w < segdt_ntet_slots(d) && segdt_tet_live(d, w))
+        ix = corner_of(segdt_tet(d, w), x), iy = corner_of(segdt_tet(d, w), y);
+      if (ix < 0 || iy < 0) {
+        if (!dt_find_edge(d, x, y, &w, &ix, &iy)) continue; /* no edge: in no tet of the union */
+        st->sub->tet[j] = w;
+      }
+      uint32_t all = every, any = 0;
+      ring_masks(st, w, ix, iy, want_enc, &all, &any);
+      const double *X = XYZ(x), *Y = XYZ(y);
+      for (int c = from; c < to; c++) {
+        if (all >> c & 1) {
+          cnt[c]++; /* removed by the insertion */
+        } else if (want_enc && (any >> c & 1)) {
+          const double *p = cand[c];
+          double dot = 0;
+          for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
+          if (dot < 0) enc[c]++; /* strictly inside its diametral ball: a later split nearby may remove it */
         }
       }
     }
   }
-  for (size_t k = 0; k < st->ncand; k++) st->sub->flags[st->cand[k]] &= (uint8_t)~SEG_SEEN;
   return s;
 }
 

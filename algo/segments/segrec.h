@@ -20,10 +20,6 @@
 #include "ct.h"
 #include "segdt.h"
 
-/* SEG_SEEN: a mark of split_cost's scan on the subsegment flags (above ct's
- * CT_SEG_DEAD and CT_SEG_QUEUED), clear between calls. */
-enum { SEG_SEEN = CT_SEG_WORK };
-
 /* How each Steiner point was placed (events segments.steiner_*): the three
  * rules, or shifted along the subsegment because the rules' points would
  * leave more subsegments missing. */
