@@ -169,6 +169,39 @@ cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32
 
 /* ------------------------------------------------------------ setup */
 
+/* A facet that is one triangle, its CDT deferred and never split (fct_set
+ * builds those lazily): the projection as cdt2d would choose it (largest
+ * component of the normal, counterclockwise agreeing with it), so the
+ * polygon's order is counterclockwise. Building its CDT only to read the
+ * triangle back would cost more than all of this. */
+static cdt3_status plain_triangle(fr_state *st, uint32_t f) {
+  const plc_prep *pp = st->pp;
+  const uint32_t *v = plc_prep_poly_verts(pp, pp->fct_poly[f]);
+  const double *a = dt_point(st->T, v[0]), *b = dt_point(st->T, v[1]), *c = dt_point(st->T, v[2]);
+  double x[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, y[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  double n[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+  int ax = 0;
+  for (int d = 1; d < 3; d++)
+    if (fabs(n[d]) > fabs(n[ax])) ax = d;
+  int ku = (ax + 1) % 3, kv = (ax + 2) % 3;
+  if (n[ax] < 0) {
+    int t = ku;
+    ku = kv, kv = t;
+  }
+  ct_surf_set_proj(st->c, f, ku, kv);
+  cdt3_status r = CDT3_OK;
+  for (int k = 0; !r && k < 3; k++) r = ct_surf_add_vertex(st->c, f, v[k]);
+  if (r) return r;
+  /* the exact projected orientation decides (the rounded normal may not) */
+  int o = ct_orient2d(st->c, f, v[0], v[1], v[2]);
+  if (o == 0) {
+    char nm[400];
+    return core_error(st->ctx, CDT3_EFAIL, "%s: facet recovery: the triangle is degenerate in projection",
+                      ct_facet_name(st->c, f, nm, sizeof nm));
+  }
+  return o > 0 ? fr_surf_add(st, f, v[0], v[1], v[2], NULL) : fr_surf_add(st, f, v[0], v[2], v[1], NULL);
+}
+
 /* ---- which region triangles of a merged facet are in its members
  *
  * The CDT region of a merged facet can include areas that are in none of its
@@ -316,9 +349,13 @@ cdt3_status fr_surf_init(fr_state *st) {
   size_t cap = 0, capk = 0;
   cdt3_status r = CDT3_OK;
   for (uint32_t f = 0; !r && f < nf; f++) {
-    /* a deferred CDT (a plain triangle) is built now, and each CDT is freed
-     * once its subfaces exist, so that at most one is held beyond those of
-     * phase 2 */
+    /* a deferred CDT (a plain triangle) with splits recorded is built now,
+     * one without is its own triangle, and each CDT is freed once its
+     * subfaces exist, so that at most one is held beyond those of phase 2 */
+    if (!fs->cdt[f] && !fct_set_pending(fs, f)) {
+      r = plain_triangle(st, f);
+      continue;
+    }
     fct_cdt *c;
     r = fct_set_get(fs, f, &c);
     if (r) break;
