@@ -142,9 +142,10 @@ static inline int fr_in_region_s(const fr_state *st, uint32_t s) {
 
 /* ---- fr_surf.c: subfaces */
 /* Subfaces from the region triangles of every facet CDT of c->fs (a
- * deferred one built on the spot; each freed once its subfaces exist, c->fs
- * freed at the end); projections from the CDTs; facet membership of every
- * CDT vertex; every subface queued. */
+ * deferred one with recorded splits built on the spot, one without taken as
+ * its own triangle; each freed once its subfaces exist, c->fs freed at the
+ * end); projections from the CDTs; facet membership of every CDT vertex;
+ * every subface queued. */
 cdt3_status fr_surf_init(fr_state *st);
 /* Appends subface (a, b, c) of facet f (counterclockwise in f's projection),
  * queued. *id may be NULL. */

@@ -90,7 +90,7 @@ int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out) {
   if (c->gxoff) /* the in-facet constraints, once found */
     for (uint32_t i = c->gxoff[g]; i < c->gxoff[g + 1]; i++)
       if (vf_u32v_push(out, c->gxs[i])) return -1;
-  qsort(out->v, out->n, sizeof(uint32_t), cmp_u32);
+  if (out->n > 1) qsort(out->v, out->n, sizeof(uint32_t), cmp_u32); /* v may be NULL when empty */
   size_t w = 0;
   for (size_t i = 0; i < out->n; i++)
     if (i == 0 || out->v[i] != out->v[w - 1]) out->v[w++] = out->v[i];
