@@ -9,7 +9,7 @@ add_library(cdt3verify STATIC
   src/vf_util.c src/vf_mem.c src/vf_num.c src/vf_par.c src/vf_hash.c src/vf_text.c
   src/vf_rd.c src/vf_rd_tetgen.c src/vf_rd_surf.c src/vf_rd_stl.c src/vf_rd_ply.c
   src/vf_mesh.c src/vf_order.c src/vf_plc.c src/vf_input.c src/vf_json.c
-  src/vf_topo.c src/vf_tedge.c src/vf_locate.c src/vf_domain.c src/vf_tri2d.c src/vf_geom.c src/vf_angle.c src/vf_region.c
+  src/vf_topo.c src/vf_tedge.c src/vf_locate.c src/vf_domain.c src/vf_tri2d.c src/vf_geom.c src/vf_angle.c src/vf_maudit.c src/vf_region.c
   src/vf_facet.c src/vf_facet_extra.c src/vf_verify.c src/vf_check_v.c src/vf_check_t.c
   src/vf_check_s.c src/vf_check_f.c src/vf_check_d.c src/vf_check_n.c src/vf_check_r.c
   src/vf_report.c src/vf_ftri.c src/vf_check_p.c)

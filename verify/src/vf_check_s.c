@@ -19,6 +19,7 @@
 #include "vf_angle.h"
 #include "vf_geom.h"
 #include "vf_locate.h"
+#include "vf_maudit.h"
 #include "vf_util.h"
 
 #include <math.h>
@@ -610,6 +611,58 @@ static int seg_outside(vf_state *st, const uint32_t *seg, uint32_t n, uint8_t *o
   return 0;
 }
 
+/* Merged-away segments (state 1) of the members vf_merge_audit finds unsafe
+ * that meet no closed tet become outside (state 4), and the audit runs again
+ * on the groups left, until it finds nothing new. sdev: per segment its
+ * merge deviation (< 0: merged by angle). Returns how many, -1 oom. */
+static int64_t unmerge_outside(vf_state *st, const double *sdev) {
+  const vf_plc *p = st->plc;
+  uint8_t *join = vf_zalloc((size_t)p->nsegs + 1, 1), *tried = vf_zalloc((size_t)p->nsegs + 1, 1);
+  uint8_t *unsafe = vf_zalloc((size_t)p->nfacets + 1, 1), *out = vf_zalloc((size_t)p->nsegs + 1, 1);
+  uint32_t *cand = vf_alloc((size_t)p->nsegs + 1, sizeof(uint32_t));
+  int64_t n = -1;
+  if (!join || !tried || !unsafe || !out || !cand) goto done;
+  for (uint32_t s = 0; s < p->nsegs; s++) join[s] = st->seg_state[s] == 1;
+  n = 0;
+  for (;;) {
+    long k = vf_merge_audit(st, join, unsafe);
+    if (k < 0) {
+      n = -1;
+      break;
+    }
+    uint32_t nc = 0;
+    for (uint32_t s = 0; k && s < p->nsegs; s++)
+      if (join[s] && !tried[s] && (unsafe[p->sf[p->sfoff[s]]] || unsafe[p->sf[p->sfoff[s] + 1]])) {
+        tried[s] = 1;
+        cand[nc++] = s;
+      }
+    if (!nc) break;
+    if (seg_outside(st, cand, nc, out)) {
+      n = -1;
+      break;
+    }
+    int64_t n0 = n;
+    for (uint32_t i = 0; i < nc; i++) {
+      if (!out[i]) continue;
+      uint32_t s = cand[i];
+      st->seg_state[s] = 4;
+      join[s] = 0;
+      st->nmerged--;
+      if (sdev[s] < 0) st->nmerged_angle--;
+      st->nunmerged_unsafe++;
+      n++;
+    }
+    if (n == n0) break;
+  }
+done:
+  free(join);
+  free(tried);
+  free(unsafe);
+  free(out);
+  free(cand);
+  return n;
+}
+
 /* A segment with no chain, before it is known whether it lies outside the
  * meshed domain: what its failure message needs. */
 typedef struct smiss {
@@ -639,6 +692,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   if (!st->chain_off || !st->seg_state || !st->vseg) return -1;
   for (uint32_t v = 0; v < m->npoints; v++) st->vseg[v] = VF_NONE;
   size_t npairs = 0;
+  double *sdev = NULL; /* per segment merged away: its deviation (< 0: by angle) */
   mpair *mp = merge_pairs(st, st->opt->merge_tol, sc ? sc->rep : NULL, &npairs);
   if (!mp) return -1;
   vf_angle ang;
@@ -651,6 +705,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   }
   mpq_inits(wk.tv, wk.l2, NULL);
   wk.dead = vf_zalloc(m->npoints ? m->npoints : 1, sizeof(uint32_t));
+  sdev = vf_zalloc((size_t)p->nsegs + 1, sizeof(double));
   wk.ekey = vf_alloc((size_t)m->nedges + 1, sizeof(uint64_t));
   if (wk.ekey)
     for (uint32_t e = 0; e < m->nedges; e++) {
@@ -659,7 +714,8 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
       wk.ekey[wk.nekey++] = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
     }
   if (wk.ekey) qsort(wk.ekey, wk.nekey, sizeof(uint64_t), cmp_u64);
-  if (!wk.dead || !wk.ekey) {
+  if (!wk.dead || !wk.ekey || !sdev) {
+    free(sdev);
     free(mp);
     swalk_free(&wk);
     vf_angle_free(&ang);
@@ -756,7 +812,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
     if (seg_mergeable(p, mp, npairs, s, &dev)) {
       st->seg_state[s] = 1;
       st->nmerged++;
-      if (dev > merge_dev) merge_dev = dev;
+      sdev[s] = dev;
       continue;
     }
     double adev = INFINITY;
@@ -767,7 +823,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
         st->seg_state[s] = 1;
         st->nmerged++;
         st->nmerged_angle++;
-        if (adev > st->merge_angle_dev) st->merge_angle_dev = adev;
+        sdev[s] = -1 - adev; /* by angle */
         continue;
       }
     }
@@ -776,6 +832,20 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
     miss[nmiss++] = (smiss){s, cur, !p->seg_explicit[s] && nf == 2 ? 1 : 2, dev};
   }
   st->chain_off[p->nsegs] = (uint32_t)ch.n;
+  /* carved mode, without claims: a merged-away segment of a member whose
+   * group is no planar region (vf_maudit.h) that no closed tet meets is a
+   * constraint outside the meshed domain (state 4), as the mesher that
+   * kept the member apart left it, not a merge */
+  if (!sc && !st->opt->hull && st->nmerged) {
+    int64_t nout = unmerge_outside(st, sdev);
+    if (nout < 0) goto out;
+    outside += (uint64_t)nout;
+  }
+  for (uint32_t s = 0; s < p->nsegs; s++) {
+    if (st->seg_state[s] != 1) continue;
+    if (sdev[s] >= 0 && sdev[s] > merge_dev) merge_dev = sdev[s];
+    if (sdev[s] < 0 && -1 - sdev[s] > st->merge_angle_dev) st->merge_angle_dev = -1 - sdev[s];
+  }
   /* carved mode: a segment with no chain that no closed tet meets lies
    * outside the closure of the meshed domain: no constraint of the mesh
    * (state 4; F then requires the facet cells beside it to be absent, with
@@ -863,6 +933,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
             p->nsegs, p->nsegs - st->nmerged - (uint32_t)missing - (uint32_t)outside, st->nmerged,
             st->nmerged_present, (unsigned long long)missing, (unsigned long long)outside,
             (unsigned long long)nsteiner);
+    if (st->nunmerged_unsafe) vf_info(r, "outside_unsafe_merges=%u", st->nunmerged_unsafe);
     vf_info(r, "max_dev_abs=%.3g max_dev_of_tol=%.3g merge_max_dev_rel=%.3g", st->seg_dev_abs,
             dev_frac, merge_dev);
     if (st->nwalk_choices)
@@ -877,6 +948,7 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
   }
   rc = 0;
 out:
+  free(sdev);
   free(miss);
   free(mseg);
   free(mout);
@@ -941,6 +1013,7 @@ static void reset_s(vf_state *st) {
   st->sub_key = NULL;
   st->nsub = 0;
   st->nmerged = st->nmerged_present = st->nmerged_angle = st->nwalk_choices = 0;
+  st->nunmerged_unsafe = 0;
   st->seg_dev_abs = st->merge_dev_rel = st->merge_angle_dev = 0;
   memset(&st->res[VF_CS], 0, sizeof st->res[VF_CS]);
   st->res[VF_CS].status = VF_PASS;

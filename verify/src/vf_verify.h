@@ -76,6 +76,8 @@ typedef struct vf_state {
   uint32_t *vseg;        /* per mesh point: segment it is a Steiner point of, or VF_NONE */
   uint32_t nmerged, nmerged_present;
   uint32_t nmerged_angle; /* of nmerged: by --merge-angle only */
+  uint32_t nunmerged_unsafe; /* mergeable segments of members whose group is no planar
+                                region, taken as constraints outside the mesh (S) */
   int walk_finest;        /* the walk tries b last (vf_check_s.c) */
   uint32_t nwalk_choices; /* segments whose walk could take b or a Steiner point */
   double merge_angle_dev; /* their largest deviation from flat, degrees */

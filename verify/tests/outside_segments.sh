@@ -39,6 +39,25 @@
 #     3 ulps in x, which leaves the facets' x normal components as they
 #     were: as the rounding of a point of 1-5 it would make the sliver
 #     facet 8 pass through it twice, which cdt3 refuses.)
+#  9. Merges that make no planar region, outside the domain: the structural
+#     fuzzer's model2 with a T-junction that misses its segment after a
+#     rigid motion (data/unsafe_merge_model2.off): the split triangle's two
+#     halves and the unsplit neighbour overlap in the projection of the
+#     nearly coplanar fan around them, so cdt3 keeps the three apart (a
+#     warning says so); the fan lies outside the carved domain, so their
+#     segments have no chain. Without claims the verifier must not join
+#     those members either (outside_unsafe_merges=3, the segments outside, as
+#     with claims: it joined them and rejected the mesh before). The mesh
+#     with a tet deleted (a hole) and with a subface row dropped: REJECTED,
+#     with claims and without.
+# 10. Open surfaces with a T-junction: a point exactly inside a segment of
+#     one triangle splits it, but a sliver gap elsewhere leaves the surface
+#     open (data/tjunction_gap_schoenhardt.off; and a cube with its top
+#     missing and a T-junction on its front): cdt3 keeps the convex hull
+#     (carve.no_volume), which is CERTIFIED in --hull mode with claims and
+#     without, and REJECTED as a carved mesh (its hull faces lie on no
+#     facet: the facets enclose no volume, so a carved mesh would be empty).
+#     The hull mesh with a subface row dropped: REJECTED in --hull mode.
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 M="${CDT3_BIN:?}/cdt3"
 [ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
@@ -306,5 +325,65 @@ if mesh "$D/sliver_prism.off" "$W/sliver"; then
   want_cert "sliver facet" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver"
   want_cert "sliver facet, no claims" 'outside=2 ' "$D/sliver_prism.off" "$W/sliver" --ignore-claims
 fi
+# mesh_w PLC PREFIX [ARGS...]: mesh, keeping the warnings in $W/mesh.out
+mesh_w() {
+  local plc=$1 out=$2
+  shift 2
+  if ! "$M" mesh "$plc" -o "$out" "$@" > "$W/mesh.out" 2>&1; then
+    echo "FAIL: cdt3 mesh $plc $*"; sed 's/^/    /' "$W/mesh.out" | head -5
+    fails=$((fails + 1))
+    return 1
+  fi
+}
+# drop_face PREFIX OUT: OUT.* = PREFIX.* without the first subface row
+drop_face() {
+  for e in node ele edge claims; do [ -f "$1.$e" ] && cp "$1.$e" "$2.$e"; done
+  awk 'NR == 1 { $1 = $1 - 1; print; next } /^#/ || !NF { print; next } !done { done = 1; next } { print }' \
+    "$1.face" > "$2.face"
+  # the claims name .face rows by position: drop the first row's claim too
+  if [ -f "$1.claims" ]; then rm -f "$2.claims"; fi
+}
+# drop_tet PREFIX OUT: OUT.* = PREFIX.* without the last tet row
+drop_tet() {
+  for e in node face edge claims; do [ -f "$1.$e" ] && cp "$1.$e" "$2.$e"; done
+  awk 'NR == 1 { n = $1; $1 = $1 - 1; print; next } /^#/ || !NF { print; next } { if (++k < n) print }' \
+    "$1.ele" > "$2.ele"
+}
+
+# 9. merges that make no planar region, outside the domain
+if mesh_w "$D/unsafe_merge_model2.off" "$W/um"; then
+  grep -q 'not merged: merged with nearly coplanar neighbours' "$W/mesh.out" ||
+    { echo "FAIL: model2: no warning about the members kept apart"; fails=$((fails + 1)); }
+  want_cert "unsafe merge outside" 'outside=18 ' "$D/unsafe_merge_model2.off" "$W/um"
+  want_cert "unsafe merge outside, no claims" 'outside_unsafe_merges=3' "$D/unsafe_merge_model2.off" "$W/um" \
+    --ignore-claims
+  drop_tet "$W/um" "$W/umt"
+  want_reject "unsafe merge outside, a tet deleted" 'NOT CERTIFIED' "$D/unsafe_merge_model2.off" "$W/umt"
+  want_reject "unsafe merge outside, a tet deleted, no claims" 'NOT CERTIFIED' "$D/unsafe_merge_model2.off" \
+    "$W/umt" --ignore-claims
+  drop_face "$W/um" "$W/umf"
+  want_reject "unsafe merge outside, a subface dropped" 'NOT CERTIFIED' "$D/unsafe_merge_model2.off" "$W/umf"
+fi
+
+# 10. open surfaces with a T-junction: the hull kept
+tj_open() { # $1 PLC $2 label
+  local plc=$1 label=$2
+  mesh_w "$plc" "$W/tjo" --stats "$W/tjo.json" || return
+  grep -q '"carve.no_volume": *1' "$W/tjo.json" ||
+    { echo "FAIL: $label: the hull was not kept (carve.no_volume)"; fails=$((fails + 1)); }
+  grep -q 'the segment is split there' "$W/mesh.out" ||
+    { echo "FAIL: $label: no T-junction split"; fails=$((fails + 1)); }
+  want_cert "$label, hull" 'convex-hull CDT' "$plc" "$W/tjo" --hull
+  want_cert "$label, hull, no claims" 'convex-hull CDT' "$plc" "$W/tjo" --hull --ignore-claims
+  want_reject "$label, carved" 'claimed to lie on no facet' "$plc" "$W/tjo"
+  want_reject "$label, carved, no claims" 'lies on no input facet' "$plc" "$W/tjo" --ignore-claims
+  drop_face "$W/tjo" "$W/tjof"
+  want_reject "$label, hull, a subface dropped" 'NOT CERTIFIED' "$plc" "$W/tjof" --hull
+}
+tj_open "$D/tjunction_gap_schoenhardt.off" "schoenhardt T-junction with a gap"
+printf 'OFF\n9 11 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n0.5 0 0\n' > "$W/tjcube.off"
+printf '3 0 2 1\n3 0 3 2\n3 0 8 5\n3 8 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' \
+  >> "$W/tjcube.off"
+tj_open "$W/tjcube.off" "open cube with a T-junction"
 echo "outside_segments: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
