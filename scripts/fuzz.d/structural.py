@@ -456,7 +456,9 @@ def save_and_minimize(o, case, pts, tris, res, oline, work, minimize=True):
         fh.write("# case %d (%s): run from this folder\n" % (case["id"], case["class"]))
         fh.write("%s in.off\n" % o["oracle"])
         fh.write("%s mesh in.off -o out --stats out.json\n" % os.path.join(o["bin"], "cdt3"))
-        fh.write("%s --plc in.off out --stats out.json\n" % o["verifier"])
+        # a kept convex hull (its stats say so) is verified in --hull mode, as run_case does
+        fh.write("hull=$(grep -Eq '\"carve.no_volume\": *1|\"facets_in\": *0[^0-9.]' out.json && echo --hull)\n")
+        fh.write("%s --plc in.off out --stats out.json $hull\n" % o["verifier"])
     return os.path.relpath(d, o["out"])
 
 
