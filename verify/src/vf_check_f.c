@@ -1455,6 +1455,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
             (unsigned long long)n_bymarker, (unsigned long long)n_bydist);
   if (n_subset)
     vf_info(r, "groups_tiled_by_part_of_their_hull_faces=%llu", (unsigned long long)n_subset);
+  if (c.nkept_unsafe) vf_info(r, "mergeable_chains_kept_unsafe=%u", c.nkept_unsafe);
   if (c.nextra_tested || k.points)
     vf_info(r, "in_facet_segments=%llu in_facet_candidates=%llu facet_points=%llu",
             (unsigned long long)c.nextra, (unsigned long long)c.nextra_tested,

@@ -4,6 +4,8 @@
  * 3); such segments lie inside their group and never constrain it. */
 #include "vf_facet.h"
 
+#include "vf_maudit.h"
+
 #include "vf_geom.h"
 #include "vf_tri2d.h"
 
@@ -432,6 +434,29 @@ static int mark_joined(vf_fctx *c) {
     c->joined[s] = (uint8_t)join;
   }
   free(ek);
+  /* without claims, a mergeable chain of a member whose group would be no
+   * planar region (vf_maudit.h) stays a constraint: the mesh has its edges,
+   * and the literal PLC is a reading of itself; repeated on the groups left */
+  if (st->claims || c->merge_present == 0) return 0;
+  uint8_t *unsafe = vf_zalloc((size_t)p->nfacets + 1, 1);
+  if (!unsafe) return -1;
+  for (;;) {
+    long k = vf_merge_audit(c->st, c->joined, unsafe);
+    if (k < 0) {
+      free(unsafe);
+      return -1;
+    }
+    int changed = 0;
+    for (uint32_t s = 0; k && s < p->nsegs; s++)
+      if (st->seg_state[s] == 3 && c->joined[s] &&
+          (unsafe[p->sf[p->sfoff[s]]] || unsafe[p->sf[p->sfoff[s] + 1]])) {
+        c->joined[s] = 0;
+        c->nkept_unsafe++;
+        changed = 1;
+      }
+    if (!changed) break;
+  }
+  free(unsafe);
   return 0;
 }
 

@@ -31,6 +31,8 @@ typedef struct vf_fctx {
   int merge_present;      /* which of S's mergeable chains (state 3) are joined:
                              0 none, 1 those the tiling ignores, 2 all */
   uint8_t *joined;        /* per segment: its facets are joined across it */
+  uint32_t nkept_unsafe;  /* mergeable chains not joined: a member of their group
+                             would make it no planar region (vf_maudit.h) */
   uint8_t *gaxis;         /* per group: 1 + the axis its projection drops, 0 not yet
                              known (vf_fg_axes fills it; one thread) */
 } vf_fctx;

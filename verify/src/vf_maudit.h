@@ -1,4 +1,4 @@
-/* vf_maudit.h -- merges that make no planar region (internal to S).
+/* vf_maudit.h -- merges that make no planar region (internal to S and F).
  *
  * Facets joined across merged-away segments are tiled as one planar region
  * in the projection of their group. That reading holds only when the
@@ -7,7 +7,10 @@
  * sliver on a merged facet, a T-junction that misses its segment by less
  * than the merge tolerance) give groups whose members overlap, while the
  * exact 3D checks pass. Such members are unsafe: merging them is no reading
- * of the PLC, and they are kept apart (as a mesher must keep them). */
+ * of the PLC, and they are kept apart (as a mesher must keep them): without
+ * claims, S takes their merged-away segments that meet no closed tet as
+ * constraints outside the domain, and F does not join them across their
+ * mergeable chains (the literal PLC is always a reading of itself). */
 #ifndef VF_MAUDIT_H
 #define VF_MAUDIT_H
 

@@ -58,6 +58,16 @@
 #     without, and REJECTED as a carved mesh (its hull faces lie on no
 #     facet: the facets enclose no volume, so a carved mesh would be empty).
 #     The hull mesh with a subface row dropped: REJECTED in --hull mode.
+# 11. A merge that makes no planar region, inside the mesh: five triangles of
+#     the structural fuzzer's rotated donut (data/unsafe_merge_hull.off): a
+#     quad whose diagonal was split at a point 1.3e-11 of its length off it
+#     (so the segment of the triangle across it runs through the split
+#     halves in projection: cdt3 keeps the halves apart), and a nearly
+#     coplanar quad cdt3 merges; an open surface, so the hull is kept. Both
+#     merges' chains are mesh edges. Without claims F must join the second
+#     quad and not the halves (mergeable_chains_kept_unsafe=1; it joined
+#     both or neither and rejected the mesh before). A subface row dropped:
+#     REJECTED, with claims and without.
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 M="${CDT3_BIN:?}/cdt3"
 [ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
@@ -335,13 +345,18 @@ mesh_w() {
     return 1
   fi
 }
-# drop_face PREFIX OUT: OUT.* = PREFIX.* without the first subface row
+# drop_face PREFIX OUT: OUT.* = PREFIX.* without the first .face row (and,
+# in the claims, without its claim, the later rows renumbered)
 drop_face() {
-  for e in node ele edge claims; do [ -f "$1.$e" ] && cp "$1.$e" "$2.$e"; done
+  for e in node ele edge; do [ -f "$1.$e" ] && cp "$1.$e" "$2.$e"; done
   awk 'NR == 1 { $1 = $1 - 1; print; next } /^#/ || !NF { print; next } !done { done = 1; next } { print }' \
     "$1.face" > "$2.face"
-  # the claims name .face rows by position: drop the first row's claim too
-  if [ -f "$1.claims" ]; then rm -f "$2.claims"; fi
+  [ -f "$1.claims" ] || return 0
+  awk '/^#/ || !NF { print; next }
+       !hd { hd = 1; ns = $1; nf = $2; print ns, nf - 1; next }
+       ns > 0 { ns--; print; next }
+       nf > 0 { nf--; if ($1 != 1) print $1 - 1, $2; next }
+       { print }' "$1.claims" > "$2.claims"
 }
 # drop_tet PREFIX OUT: OUT.* = PREFIX.* without the last tet row
 drop_tet() {
@@ -385,5 +400,20 @@ printf 'OFF\n9 11 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n0.5
 printf '3 0 2 1\n3 0 3 2\n3 0 8 5\n3 8 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' \
   >> "$W/tjcube.off"
 tj_open "$W/tjcube.off" "open cube with a T-junction"
+# 11. a merge that makes no planar region, inside the mesh (hull mode)
+if mesh_w "$D/unsafe_merge_hull.off" "$W/uh" --stats "$W/uh.json"; then
+  grep -q 'not merged: merged with nearly coplanar neighbours' "$W/mesh.out" ||
+    { echo "FAIL: unsafe merge in the hull: no warning about the halves kept apart"; fails=$((fails + 1)); }
+  grep -q '"carve.no_volume": *1' "$W/uh.json" ||
+    { echo "FAIL: unsafe merge in the hull: the hull was not kept"; fails=$((fails + 1)); }
+  want_cert "unsafe merge in the hull" 'convex-hull CDT' "$D/unsafe_merge_hull.off" "$W/uh" --hull
+  want_cert "unsafe merge in the hull, no claims" 'mergeable_chains_kept_unsafe=1' "$D/unsafe_merge_hull.off" \
+    "$W/uh" --hull --ignore-claims
+  drop_face "$W/uh" "$W/uhf"
+  want_reject "unsafe merge in the hull, a subface dropped" 'NOT CERTIFIED' "$D/unsafe_merge_hull.off" "$W/uhf" \
+    --hull
+  want_reject "unsafe merge in the hull, a subface dropped, no claims" 'NOT CERTIFIED' "$D/unsafe_merge_hull.off" \
+    "$W/uhf" --hull --ignore-claims
+fi
 echo "outside_segments: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
