@@ -663,6 +663,21 @@ done:
   return n;
 }
 
+/* The number of unsafe members (vf_merge_audit) of the groups joined across
+ * every mergeable segment (merged away or a chain), -1 oom. */
+static long audit_any(vf_state *st) {
+  const vf_plc *p = st->plc;
+  uint8_t *join = vf_zalloc((size_t)p->nsegs + 1, 1), *unsafe = vf_zalloc((size_t)p->nfacets + 1, 1);
+  long k = -1;
+  if (join && unsafe) {
+    for (uint32_t s = 0; s < p->nsegs; s++) join[s] = st->seg_state[s] == 1 || st->seg_state[s] == 3;
+    k = vf_merge_audit(st, join, unsafe);
+  }
+  free(join);
+  free(unsafe);
+  return k;
+}
+
 /* A segment with no chain, before it is known whether it lies outside the
  * meshed domain: what its failure message needs. */
 typedef struct smiss {
@@ -832,11 +847,20 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
     miss[nmiss++] = (smiss){s, cur, !p->seg_explicit[s] && nf == 2 ? 1 : 2, dev};
   }
   st->chain_off[p->nsegs] = (uint32_t)ch.n;
-  /* carved mode, without claims: a merged-away segment of a member whose
-   * group is no planar region (vf_maudit.h) that no closed tet meets is a
-   * constraint outside the meshed domain (state 4), as the mesher that
-   * kept the member apart left it, not a merge */
-  if (!sc && !st->opt->hull && st->nmerged) {
+  /* carved mode, without claims, in the retry with the merge audit: a
+   * merged-away segment of a member whose group is no planar region
+   * (vf_maudit.h) that no closed tet meets is a constraint outside the
+   * meshed domain (state 4), as a mesher that kept the member apart left
+   * it, not a merge. Either reading is one of the PLC; the retry runs only
+   * when the merged one fails F (a mesher that merged such members anyway
+   * may cut the segment's corner: it then meets no closed tet, yet the
+   * cells beside it are tiled). */
+  if (!sc && !st->merge_audit) { /* whether a retry with the audit could change anything */
+    long k = audit_any(st);
+    if (k < 0) goto out;
+    st->audit_unsafe = k > 0;
+  }
+  if (!sc && st->merge_audit && !st->opt->hull && st->nmerged) {
     int64_t nout = unmerge_outside(st, sdev);
     if (nout < 0) goto out;
     outside += (uint64_t)nout;

@@ -434,10 +434,11 @@ static int mark_joined(vf_fctx *c) {
     c->joined[s] = (uint8_t)join;
   }
   free(ek);
-  /* without claims, a mergeable chain of a member whose group would be no
-   * planar region (vf_maudit.h) stays a constraint: the mesh has its edges,
-   * and the literal PLC is a reading of itself; repeated on the groups left */
-  if (st->claims || c->merge_present == 0) return 0;
+  /* without claims, in the retry with the merge audit: a mergeable chain of
+   * a member whose group would be no planar region (vf_maudit.h) stays a
+   * constraint (the mesh has its edges, and the literal PLC is a reading of
+   * itself); repeated on the groups left */
+  if (st->claims || !st->merge_audit || c->merge_present == 0) return 0;
   uint8_t *unsafe = vf_zalloc((size_t)p->nfacets + 1, 1);
   if (!unsafe) return -1;
   for (;;) {

@@ -7,10 +7,11 @@
  * sliver on a merged facet, a T-junction that misses its segment by less
  * than the merge tolerance) give groups whose members overlap, while the
  * exact 3D checks pass. Such members are unsafe: merging them is no reading
- * of the PLC, and they are kept apart (as a mesher must keep them): without
- * claims, S takes their merged-away segments that meet no closed tet as
- * constraints outside the domain, and F does not join them across their
- * mergeable chains (the literal PLC is always a reading of itself). */
+ * of the PLC, and a mesher keeps them apart. Without claims, when F fails
+ * on the merged reading, S and F try again with them kept apart: S takes
+ * their merged-away segments that meet no closed tet as constraints outside
+ * the domain, and F does not join them across their mergeable chains (the
+ * literal PLC is always a reading of itself). */
 #ifndef VF_MAUDIT_H
 #define VF_MAUDIT_H
 

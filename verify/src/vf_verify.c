@@ -124,7 +124,8 @@ typedef struct sf_saved {
   size_t nsub;
   uint32_t nmerged, nmerged_present, nmerged_angle, nwalk_choices, nmerged_groups;
   double seg_dev_abs, merge_dev_rel, merge_angle_dev, facet_dev_abs;
-  int joined_mode, walk_finest;
+  uint32_t nunmerged_unsafe;
+  int joined_mode, walk_finest, merge_audit;
   vf_result rs, rf;
 } sf_saved;
 
@@ -168,6 +169,8 @@ static void sf_move(vf_state *st, sf_saved *sv, int to_st) {
   SF_MV(facet_dev_abs);
   SF_MV(joined_mode);
   SF_MV(walk_finest);
+  SF_MV(merge_audit);
+  SF_MV(nunmerged_unsafe);
 #undef SF_MV
   if (to_st) {
     st->res[VF_CS] = sv->rs;
@@ -183,18 +186,25 @@ static void sf_move(vf_state *st, sf_saved *sv, int to_st) {
     st->nmerged_groups = 0;
     st->seg_dev_abs = st->merge_dev_rel = st->merge_angle_dev = st->facet_dev_abs = 0;
     st->joined_mode = 0;
+    st->nunmerged_unsafe = 0;
   }
 }
 
-/* F failed after a walk that took a segment's far endpoint beside Steiner
- * candidates: S and F again with the walk through every such point
- * (walk_finest). Kept when both pass (either chain certifies the mesh),
- * else the first results are restored. 0 ok, -1 out of memory. */
-static int retry_finest_walk(vf_state *st) {
+/* F failed: S and F again another way, kept when both pass (each way
+ * certifies the mesh), else the first results are restored. finest: after
+ * a walk that took a segment's far endpoint beside Steiner candidates, the
+ * walk through every such point (walk_finest); else, without claims, with
+ * the unsafe members of merged groups kept apart (merge_audit). 0 ok, -1
+ * out of memory. */
+static int retry_sf(vf_state *st, int finest) {
   sf_saved sv;
   memset(&sv, 0, sizeof sv);
+  int walk = st->walk_finest;
   sf_move(st, &sv, 0);
-  st->walk_finest = 1;
+  if (finest)
+    st->walk_finest = 1;
+  else
+    st->walk_finest = walk, st->merge_audit = 1;
   memset(&st->res[VF_CS], 0, sizeof st->res[VF_CS]);
   memset(&st->res[VF_CF], 0, sizeof st->res[VF_CF]);
   double t0 = vf_seconds();
@@ -301,7 +311,12 @@ int vf_run(vf_state *st, const vf_opts *opt, const vf_plc *plc, const vf_mesh *m
     }
     r->seconds = vf_seconds() - t0;
     if (c == VF_CF && r->status != VF_PASS && st->nwalk_choices && !st->walk_finest &&
-        retry_finest_walk(st)) {
+        retry_sf(st, 1)) {
+      snprintf(err, errlen, "check F: out of memory");
+      return -1;
+    }
+    if (c == VF_CF && r->status != VF_PASS && !st->claims && st->audit_unsafe && !st->merge_audit &&
+        retry_sf(st, 0)) {
       snprintf(err, errlen, "check F: out of memory");
       return -1;
     }

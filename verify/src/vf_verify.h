@@ -78,6 +78,10 @@ typedef struct vf_state {
   uint32_t nmerged_angle; /* of nmerged: by --merge-angle only */
   uint32_t nunmerged_unsafe; /* mergeable segments of members whose group is no planar
                                 region, taken as constraints outside the mesh (S) */
+  int merge_audit;        /* S and F keep the unsafe members of merged groups apart
+                             (vf_maudit.h; a retry without claims when F fails) */
+  int audit_unsafe;       /* S found unsafe members in the groups joined across the
+                             mergeable segments (so that retry can change something) */
   int walk_finest;        /* the walk tries b last (vf_check_s.c) */
   uint32_t nwalk_choices; /* segments whose walk could take b or a Steiner point */
   double merge_angle_dev; /* their largest deviation from flat, degrees */

@@ -68,6 +68,14 @@
 #     quad and not the halves (mergeable_chains_kept_unsafe=1; it joined
 #     both or neither and rejected the mesh before). A subface row dropped:
 #     REJECTED, with claims and without.
+# 12. A mesher that merges such members anyway: the perturbed fuzzer's
+#     rotated orthogonal_6_irregular (data/unsafe_merged_classic.poly), whose
+#     merged pairs the audit finds unsafe by its polygon-box rule, meshed by
+#     the classic algorithm, which merges them; its merged facets cut their
+#     segments' corners, which then meet no closed tet: the merged reading,
+#     tried first, certifies it without claims (taken outside, the cells
+#     beside those segments would be tiled). CERTIFIED with claims and
+#     without, no outside_unsafe_merges.
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 M="${CDT3_BIN:?}/cdt3"
 [ -x "$M" ] || { echo "cdt3 not built"; exit 1; }
@@ -414,6 +422,15 @@ if mesh_w "$D/unsafe_merge_hull.off" "$W/uh" --stats "$W/uh.json"; then
     --hull
   want_reject "unsafe merge in the hull, a subface dropped, no claims" 'NOT CERTIFIED' "$D/unsafe_merge_hull.off" \
     "$W/uhf" --hull --ignore-claims
+fi
+# 12. a mesher that merges the unsafe members anyway: the merged reading first
+if mesh "$D/unsafe_merged_classic.poly" "$W/uc" --algo classic; then
+  want_cert "unsafe members merged" 'CERTIFIED' "$D/unsafe_merged_classic.poly" "$W/uc"
+  want_cert "unsafe members merged, no claims" 'merged_away=17 ' "$D/unsafe_merged_classic.poly" "$W/uc" \
+    --ignore-claims
+  if grep -q outside_unsafe_merges "$W/out"; then
+    echo "FAIL: unsafe members merged: taken outside"; fails=$((fails + 1))
+  fi
 fi
 echo "outside_segments: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
