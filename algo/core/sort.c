@@ -9,7 +9,7 @@ cdt3_status core_sort_perm(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, s
   if (n < 2) return CDT3_OK;
   uint64_t *k0 = core_malloc(ctx, 2 * n * sizeof(uint64_t));
   uint32_t *p1 = core_malloc(ctx, n * sizeof(uint32_t));
-  uint32_t *cnt = core_malloc(ctx, 65536 * sizeof(uint32_t));
+  uint32_t *cnt = core_malloc(ctx, (n < 65536 ? 256 : 65536) * sizeof(uint32_t));
   if (!k0 || !p1 || !cnt) {
     core_free(ctx, k0), core_free(ctx, p1), core_free(ctx, cnt);
     return CDT3_ELIMIT;
@@ -20,20 +20,23 @@ cdt3_status core_sort_perm(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, s
     all_or |= k0[i], all_and &= k0[i];
   }
   uint32_t *p0 = perm;
-  /* four stable passes of 16 bits, least significant first; a digit that
+  /* stable passes of 16-bit digits (8-bit for few keys, whose counters
+   * would cost more than the keys), least significant first; a digit that
    * is the same in every key is skipped */
-  for (int shift = 0; shift < 64; shift += 16) {
-    if ((((all_or ^ all_and) >> shift) & 0xffff) == 0) continue;
-    memset(cnt, 0, 65536 * sizeof(uint32_t));
-    for (size_t i = 0; i < n; i++) cnt[(k0[i] >> shift) & 0xffff]++;
+  int w = n < 65536 ? 8 : 16;
+  uint64_t mask = ((uint64_t)1 << w) - 1;
+  for (int shift = 0; shift < 64; shift += w) {
+    if ((((all_or ^ all_and) >> shift) & mask) == 0) continue;
+    memset(cnt, 0, ((size_t)mask + 1) * sizeof(uint32_t));
+    for (size_t i = 0; i < n; i++) cnt[(k0[i] >> shift) & mask]++;
     uint32_t sum = 0;
-    for (size_t d = 0; d < 65536; d++) {
+    for (size_t d = 0; d <= mask; d++) {
       uint32_t c = cnt[d];
       cnt[d] = sum;
       sum += c;
     }
     for (size_t i = 0; i < n; i++) {
-      uint32_t j = cnt[(k0[i] >> shift) & 0xffff]++;
+      uint32_t j = cnt[(k0[i] >> shift) & mask]++;
       k1[j] = k0[i];
       p1[j] = p0[i];
     }

@@ -50,31 +50,6 @@ static uint64_t hilbert(uint32_t x, uint32_t y, uint32_t z, int b) {
   return spread3(X[0]) << 2 | spread3(X[1]) << 1 | spread3(X[2]);
 }
 
-/* LSD radix sort of (key, id) over n items with keys below 2^bits, 11-bit
- * digits; skips digits on which all keys agree. Result in key/id (tk/ti are
- * scratch of n items). */
-static void radix_sort(uint64_t *key, uint32_t *id, uint64_t *tk, uint32_t *ti, size_t n, int bits) {
-  size_t count[2048];
-  for (int shift = 0; shift < bits; shift += 11) {
-    memset(count, 0, sizeof count);
-    for (size_t i = 0; i < n; i++) count[(key[i] >> shift) & 2047]++;
-    if (count[(key[0] >> shift) & 2047] == n) continue; /* one bucket: no move */
-    size_t sum = 0;
-    for (int b = 0; b < 2048; b++) {
-      size_t c = count[b];
-      count[b] = sum;
-      sum += c;
-    }
-    for (size_t i = 0; i < n; i++) {
-      size_t d = count[(key[i] >> shift) & 2047]++;
-      tk[d] = key[i];
-      ti[d] = id[i];
-    }
-    memcpy(key, tk, n * sizeof *key);
-    memcpy(id, ti, n * sizeof *id);
-  }
-}
-
 /* Bits per axis of the Hilbert keys of a round of c points: about 64 cells
  * per point, so that a cell rarely holds two (finer keys only cost time). */
 static int level_bits(size_t c) {
@@ -108,16 +83,13 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
   /* q = (p - lo) / 2 * scale lies in [0, 2^21 - 1] */
   double scale = ext > 0 ? (double)((1u << 21) - 1) / ext : 0.0;
   if (!(scale < 1e300)) scale = 0.0; /* extent subnormal-tiny: one cell */
-  uint64_t *key = core_malloc(ctx, 2 * (size_t)n * sizeof(uint64_t));
-  uint32_t *tid = core_malloc(ctx, (size_t)n * sizeof(uint32_t));
+  uint64_t *key = core_malloc(ctx, (size_t)n * sizeof(uint64_t)); /* per point */
   uint8_t *lev = core_malloc(ctx, (size_t)n);
-  if (!key || !tid || !lev) {
+  if (!key || !lev) {
     core_free(ctx, key);
-    core_free(ctx, tid);
     core_free(ctx, lev);
     return CDT3_ELIMIT;
   }
-  uint64_t *tkey = key + n;
   /* Rounds: point i goes to round L with probability (3/4) 4^-L (two random
    * bits per level), round L inserted before round L-1; the last round holds
    * about 3/4 of the points. Sequential passes only: random access into the
@@ -158,19 +130,18 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
   for (uint32_t i = 0; i < n; i++) {
     size_t d = fill[lev[i]]++;
     order[d] = i;
-    tkey[d] = key[i];
   }
-  memcpy(key, tkey, (size_t)n * sizeof *key);
   core_free(ctx, lev);
   *nlev = 0;
-  for (int L = MAXLEV; L >= 0; L--) {
-    if (count[L] > 1) radix_sort(key + start[L], order + start[L], tkey, tid, count[L], 3 * bits[L]);
+  cdt3_status st = CDT3_OK;
+  for (int L = MAXLEV; !st && L >= 0; L--) {
+    /* each round along the curve (stable: ties keep point order) */
+    if (count[L] > 1) st = core_sort_perm(ctx, key, order + start[L], count[L]);
     if (count[L]) {
       levs[*nlev] = (uint32_t)start[L];
       levs[++*nlev] = (uint32_t)(start[L] + count[L]);
     }
   }
   core_free(ctx, key);
-  core_free(ctx, tid);
-  return CDT3_OK;
+  return st;
 }
