@@ -506,7 +506,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
    * vertices of the union (listed once each in st->cand, marked in vstamp),
    * and some tet around it is in the union (else its masks are 0 and it
    * counts nothing). Each is taken from its lower end, around its edge from
-   * the tet it was last found in (or a star walk when that tet is gone). */
+   * the tet ct_seg_edge finds (its hint, or a star walk when that is gone). */
   uint32_t every = (uint32_t)((1u << to) - (1u << from));
   if (++st->vepoch == 0) {
     memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
@@ -528,16 +528,11 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
       uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
       if (y < x || j == i || st->vstamp[y] != st->vepoch) continue;
-      uint32_t w = st->sub->tet[j];
-      int ix = -1, iy = -1;
-      if (w != NONE && w < segdt_ntet_slots(d) && segdt_tet_live(d, w))
-        ix = corner_of(segdt_tet(d, w), x), iy = corner_of(segdt_tet(d, w), y);
-      if (ix < 0 || iy < 0) {
-        if (!dt_find_edge(d, x, y, &w, &ix, &iy)) continue; /* no edge: in no tet of the union */
-        st->sub->tet[j] = w;
-      }
+      uint32_t w;
+      int ia, ib;
+      if (!ct_seg_edge(st->c, j, &w, &ia, &ib)) continue; /* no edge: in no tet of the union */
       uint32_t all = every, any = 0;
-      ring_masks(st, w, ix, iy, want_enc, &all, &any);
+      ring_masks(st, w, ia, ib, want_enc, &all, &any);
       const double *X = XYZ(x), *Y = XYZ(y);
       for (int c = from; c < to; c++) {
         if (all >> c & 1) {
