@@ -157,6 +157,65 @@ static int into_facet(vf_angle *A, uint32_t s, uint32_t q, mpq_t u[3]) {
   return rc;
 }
 
+/* Facet f's normal (b - a) x (c - a) in doubles when f is a triangle (one
+ * polygon, 3 vertices, no holes) with PLC points pa and pb among its
+ * vertices, and *r with |n - n'| <= *r |n'| for the exact normal n (each
+ * component errs by at most 2^-51 (|t1| + |t2|), Shewchuk's orient2d bound);
+ * 0 when f is no such triangle or the bound is not below 1e-3. Only for
+ * coordinates in vf_num's filter range. */
+static int tri_normal(const vf_plc *p, uint32_t f, uint32_t pa, uint32_t pb, double n[3],
+                      double *r) {
+  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return 0;
+  uint32_t q = p->fpoly[f];
+  if (p->pvert[q + 1] - p->pvert[q] != 3) return 0;
+  const uint32_t *v = p->vert + p->pvert[q];
+  int ha = 0, hb = 0;
+  for (int i = 0; i < 3; i++) {
+    ha |= v[i] == pa;
+    hb |= v[i] == pb;
+  }
+  if (!ha || !hb) return 0;
+  const double *o = p->xyz + 3 * (size_t)v[0], *a = p->xyz + 3 * (size_t)v[1],
+               *b = p->xyz + 3 * (size_t)v[2];
+  double x[3] = {a[0] - o[0], a[1] - o[1], a[2] - o[2]};
+  double y[3] = {b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+  double E = 0;
+  for (int k = 0; k < 3; k++) {
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    double t1 = x[i] * y[j], t2 = x[j] * y[i];
+    n[k] = t1 - t2;
+    E += ldexp(fabs(t1) + fabs(t2), -51);
+  }
+  double N = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(N > 0)) return 0;
+  *r = E / N * (1 + 1e-9);
+  return *r <= 1e-3;
+}
+
+/* 1 when segment s is surely no mergeable pair: an edge of two triangle
+ * facets whose normals' lines make an angle phi with cos(phi) < c, c the
+ * double cos(DEG) the exact test compares with. The exact test accepts only
+ * cos(theta) >= c, theta the dihedral angle's deviation from flat, and
+ * cos(theta) <= cos(phi) (phi = min(theta, pi - theta): both normals are
+ * orthogonal to the edge). With the computed normals n' (directions within
+ * asin(r) <= 2r of the exact ones), cos(phi) <= |n_f'.n_g'| / |n_f'||n_g'| +
+ * 2 (r_f + r_g); 1e-14 covers the rounding of the dot product, the norms
+ * and this bound. */
+static int tri_refuse(vf_angle *A, uint32_t s) {
+  const vf_plc *p = A->st->plc;
+  if (!A->st->num.filter_ok) return 0;
+  uint32_t pa = p->seg[2 * s], pb = p->seg[2 * s + 1];
+  double nf[3], ng[3], rf, rg;
+  if (!tri_normal(p, p->sf[p->sfoff[s]], pa, pb, nf, &rf) ||
+      !tri_normal(p, p->sf[p->sfoff[s] + 1], pa, pb, ng, &rg))
+    return 0;
+  double c = cos(A->deg * (3.14159265358979323846 / 180.0));
+  double d = nf[0] * ng[0] + nf[1] * ng[1] + nf[2] * ng[2];
+  double l = sqrt((nf[0] * nf[0] + nf[1] * nf[1] + nf[2] * nf[2]) *
+                  (ng[0] * ng[0] + ng[1] * ng[1] + ng[2] * ng[2]));
+  return fabs(d) < (c - 2 * (rf + rg) - 1e-14) * l;
+}
+
 static void dot3(mpq_t out, mpq_t x[3], mpq_t y[3]) {
   mpq_t t;
   mpq_init(t);
@@ -184,6 +243,7 @@ int vf_angle_mergeable(vf_angle *A, uint32_t s, double *dev) {
     double lim = 2 * A->deg * (3.14159265358979323846 / 180.0) + 1e-6;
     if (lim < 1.5 && fabs(d) < cos(lim) * l) return 0;
   }
+  if (tri_refuse(A, s)) return 0;
   mpq_t u[3], v[3], uv, uu, vv, c2;
   for (int d = 0; d < 3; d++) {
     mpq_init(u[d]);

@@ -441,10 +441,10 @@ static int claim_segment(vf_state *st, sclaims *sc, uint32_t s, uint32_t a, uint
     if (!nm) return -1;
     sc->tmp = nm;
   }
+  int bad = 0;
   mpq_t l2;
   mpq_init(l2);
-  vf_seg_len2(P(a), P(b), l2);
-  int bad = 0;
+  if (n) vf_seg_len2(P(a), P(b), l2); /* only claimed points are compared with it */
   for (uint32_t i = 0; i < n && !bad; i++) {
     double dist;
     sc->ord[i] = i;

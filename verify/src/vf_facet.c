@@ -44,6 +44,14 @@ int vf_fg_vertex_groups(const vf_fctx *c, uint32_t v, uint32_t *out) {
   return (int)w;
 }
 
+/* The 3 vertices (PLC ids) of facet f when it is a triangle (one polygon of
+ * three vertices, no holes), else NULL. */
+static const uint32_t *tri_verts(const vf_plc *p, uint32_t f) {
+  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return NULL;
+  uint32_t q = p->fpoly[f];
+  return p->pvert[q + 1] - p->pvert[q] == 3 ? p->vert + p->pvert[q] : NULL;
+}
+
 /* Projection plane of group g: the one orthogonal to the largest component
  * of the sum of its facets' exact Newell normals (vf_facet_newell, as P
  * projects a facet), each turned to agree with the sum so far. Exact: a
@@ -55,6 +63,19 @@ void vf_fg_axes(const vf_fctx *c, uint32_t g, int *ax, int *ay) {
     *ax = c->gaxis[g] % 3;
     *ay = (c->gaxis[g] + 1) % 3;
     return;
+  }
+  if (c->goff[g + 1] - c->goff[g] == 1 && c->st->num.filter_ok) {
+    /* a triangle facet alone: its Newell normal is (b - a) x (c - a) */
+    const uint32_t *t = tri_verts(c->p, c->gfac[c->goff[g]]);
+    int k = t ? vf_tri_major_axis(c->p->xyz + 3 * (size_t)t[0], c->p->xyz + 3 * (size_t)t[1],
+                                  c->p->xyz + 3 * (size_t)t[2])
+              : -1;
+    if (k >= 0) {
+      *ax = (k + 1) % 3;
+      *ay = (k + 2) % 3;
+      if (c->gaxis) c->gaxis[g] = (uint8_t)(k + 1);
+      return;
+    }
   }
   mpq_t n[3], nf[3], dot;
   vf_q3_init(n);
@@ -98,14 +119,6 @@ int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out) {
     if (i == 0 || out->v[i] != out->v[w - 1]) out->v[w++] = out->v[i];
   out->n = w;
   return 0;
-}
-
-/* The 3 vertices (PLC ids) of facet f when it is a triangle (one polygon of
- * three vertices, no holes), else NULL. */
-static const uint32_t *tri_verts(const vf_plc *p, uint32_t f) {
-  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return NULL;
-  uint32_t q = p->fpoly[f];
-  return p->pvert[q + 1] - p->pvert[q] == 3 ? p->vert + p->pvert[q] : NULL;
 }
 
 /* The one polygon (its vertices, *n of them) of facet f when f is a simple

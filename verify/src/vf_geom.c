@@ -390,3 +390,27 @@ int vf_major_axis(mpq_t n[3]) {
   mpq_clears(a, b, NULL);
   return k;
 }
+
+int vf_tri_major_axis(const double *a, const double *b, const double *c) {
+  /* component k = orient2d of the projections on the other two axes; its
+   * computed value errs by at most (3 + 16 eps) eps (|t1| + |t2|) (Shewchuk's
+   * ccwerrboundA, eps = 2^-53); 2^-51 (|t1| + |t2|) bounds that */
+  double v[3], e[3];
+  for (int k = 0; k < 3; k++) {
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    double t1 = (b[i] - a[i]) * (c[j] - a[j]), t2 = (b[j] - a[j]) * (c[i] - a[i]);
+    v[k] = fabs(t1 - t2);
+    e[k] = ldexp(fabs(t1) + fabs(t2), -51);
+  }
+  /* |n_d| > |n_k| for sure when |v_d| - |v_k| > e_d + e_k, and not when
+   * |v_k| - |v_d| > e_d + e_k; the factor covers the rounding of these sums */
+  int k = 0;
+  for (int d = 1; d < 3; d++) {
+    double x = v[d] - v[k], E = (e[d] + e[k]) * (1 + 0x1p-40);
+    if (x > E)
+      k = d;
+    else if (!(-x > E))
+      return -1;
+  }
+  return k;
+}

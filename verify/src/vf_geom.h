@@ -33,6 +33,12 @@ void vf_q3_clear(mpq_t v[3]);
 void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]);
 /* The coordinate axis of n's largest |component| (exact; the first on ties). */
 int vf_major_axis(mpq_t n[3]);
+/* vf_major_axis of the Newell normal (b - a) x (c - a) of triangle abc,
+ * decided in doubles with a forward error bound, or -1 when the bound cannot
+ * decide a comparison (then the caller takes the exact path). Only for
+ * coordinates in vf_num's filter range (vf_num.filter_ok): 0 or magnitude in
+ * [2^-100, 2^100], where no product here underflows or overflows. */
+int vf_tri_major_axis(const double *a, const double *b, const double *c);
 
 /* A plane measure over a vertex set: normal n (exact), centroid c (exact) and
  * the largest |n.(v-c)| over the set ("slab"), all in mpq. */
