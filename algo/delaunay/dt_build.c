@@ -98,8 +98,19 @@ static cdt3_status make_first(dt_tess *T) {
   return CDT3_OK;
 }
 
-cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order) {
+cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order, int copy) {
   uint32_t n = T->npoints;
+  if (copy) { /* one scatter pass: independent writes, no dependent chain of loads */
+    double *y = core_malloc(T->ctx, 3 * (size_t)T->cap_points * sizeof(double) + 1);
+    if (y) {
+      const double *x = T->xyz;
+      for (uint32_t r = 0; r < n; r++) memcpy(y + 3 * (size_t)order[r], x + 3 * (size_t)r, 3 * sizeof(double));
+      core_free(T->ctx, T->xyz);
+      T->xyz = y;
+      return CDT3_OK;
+    }
+    /* no room for the copy: in place below */
+  }
   uint8_t *done = core_calloc(T->ctx, (size_t)n / 8 + 1, 1);
   if (!done) return CDT3_ELIMIT;
   double *x = T->xyz;
@@ -388,7 +399,7 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
     }
     T->last = B.w[0].last; /* the last insertion's */
   }
-  if ((st = dt_unpermute(T, order))) goto done;
+  if ((st = dt_unpermute(T, order, 0))) goto done;
   /* Constraint bits start now (zero): phase 1 never needs flags[], so the
    * array is only allocated here and the insertions never write it. */
   if (!(T->flags = core_calloc(ctx, T->cap_tets + 1, 1))) st = CDT3_ELIMIT;

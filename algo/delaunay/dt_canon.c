@@ -86,15 +86,28 @@ static void prefix(uint32_t *start, uint32_t npoints) {
 static cdt3_status sort_bucket(cdt3_ctx *ctx, uint32_t *o, uint32_t b0, uint32_t b1, sort_rec **rec,
                                size_t *cap_rec) {
   if (b1 - b0 <= 64) {
-    for (uint32_t i = b0 + 1; i < b1; i++) {
-      uint32_t x[4];
-      memcpy(x, o + 4 * (size_t)i, sizeof x);
-      uint32_t j = i;
-      while (j > b0 && tail_less(x, o + 4 * (size_t)(j - 1))) {
-        memcpy(o + 4 * (size_t)j, o + 4 * (size_t)(j - 1), sizeof x);
+    /* keys (v1, v2) as one 64-bit number, v3 apart: (v1, v2) is shared by at
+     * most the two tets on one triangle, so the second comparison is rare */
+    uint64_t key[64];
+    uint32_t v3[64], n = b1 - b0, v0 = o[4 * (size_t)b0];
+    for (uint32_t i = 0; i < n; i++) {
+      const uint32_t *q = o + 4 * (size_t)(b0 + i);
+      uint64_t k = (uint64_t)q[1] << 32 | q[2];
+      uint32_t w = q[3], j = i;
+      while (j > 0 && (key[j - 1] > k || (key[j - 1] == k && v3[j - 1] > w))) {
+        key[j] = key[j - 1];
+        v3[j] = v3[j - 1];
         j--;
       }
-      memcpy(o + 4 * (size_t)j, x, sizeof x);
+      key[j] = k;
+      v3[j] = w;
+    }
+    for (uint32_t i = 0; i < n; i++) {
+      uint32_t *q = o + 4 * (size_t)(b0 + i);
+      q[0] = v0;
+      q[1] = (uint32_t)(key[i] >> 32);
+      q[2] = (uint32_t)key[i];
+      q[3] = v3[i];
     }
     return CDT3_OK;
   }
@@ -105,13 +118,26 @@ static cdt3_status sort_bucket(cdt3_ctx *ctx, uint32_t *o, uint32_t b0, uint32_t
   return CDT3_OK;
 }
 
+/* Ids per coarse bucket of dt_canonical_tets (a power of two): the tets of
+ * one coarse bucket (about 7 per id) fit in the L2 cache. */
+#define DT_CANON_FINE_BITS 10
+
 cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_t npoints,
                               const uint32_t *relabel, uint32_t **out) {
   *out = NULL;
+  /* Two counting-sort passes on the smallest vertex v0, then each bucket of
+   * one v0 by (v1, v2, v3): first by v0's high bits into o (one write stream
+   * per coarse bucket instead of one per id, which would scatter the records
+   * over the whole array), then each coarse bucket by v0's low bits, from o
+   * into the same range of tet (free by then) and back. */
+  const uint32_t fine = 1u << DT_CANON_FINE_BITS;
+  uint32_t ncoarse = (uint32_t)(((size_t)npoints + fine - 1) >> DT_CANON_FINE_BITS);
   uint32_t *o = core_malloc(ctx, 4 * (size_t)nt * sizeof(uint32_t) + 1);
-  uint32_t *start = count_buckets(ctx, npoints);
-  if (!o || !start) {
+  uint32_t *cstart = count_buckets(ctx, ncoarse);
+  uint32_t *start = count_buckets(ctx, fine);
+  if (!o || !cstart || !start) {
     core_free(ctx, o);
+    core_free(ctx, cstart);
     core_free(ctx, start);
     return CDT3_ELIMIT;
   }
@@ -121,18 +147,31 @@ cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_
     canon_perm(q, P);
     for (int k = 0; k < 4; k++) r[k] = q[P[k]];
     memcpy(q, r, sizeof r);
-    start[r[0] + 1]++;
+    cstart[(r[0] >> DT_CANON_FINE_BITS) + 1]++;
   }
-  prefix(start, npoints);
+  prefix(cstart, ncoarse);
   for (uint32_t t = 0; t < nt; t++)
-    memcpy(o + 4 * (size_t)start[tet[4 * (size_t)t] + 1]++, tet + 4 * (size_t)t, 16);
+    memcpy(o + 4 * (size_t)cstart[(tet[4 * (size_t)t] >> DT_CANON_FINE_BITS) + 1]++,
+           tet + 4 * (size_t)t, 16);
   cdt3_status st = CDT3_OK;
   sort_rec *rec = NULL;
   size_t cap_rec = 0;
-  for (uint32_t v = 0; v < npoints && !st; v++)
-    if (start[v + 1] - start[v] > 1) st = sort_bucket(ctx, o, start[v], start[v + 1], &rec, &cap_rec);
+  for (uint32_t c = 0; c < ncoarse && !st; c++) {
+    uint32_t c0 = cstart[c], c1 = cstart[c + 1];
+    if (c1 - c0 < 2) continue;
+    memset(start, 0, ((size_t)fine + 2) * sizeof(uint32_t));
+    for (uint32_t i = c0; i < c1; i++) start[(o[4 * (size_t)i] & (fine - 1)) + 1]++;
+    prefix(start, fine);
+    uint32_t *dst = tet + 4 * (size_t)c0;
+    for (uint32_t i = c0; i < c1; i++)
+      memcpy(dst + 4 * (size_t)start[(o[4 * (size_t)i] & (fine - 1)) + 1]++, o + 4 * (size_t)i, 16);
+    for (uint32_t v = 0; v < fine && !st; v++)
+      if (start[v + 1] - start[v] > 1) st = sort_bucket(ctx, dst, start[v], start[v + 1], &rec, &cap_rec);
+    memcpy(o + 4 * (size_t)c0, dst, 16 * (size_t)(c1 - c0));
+  }
   core_free(ctx, rec);
   core_free(ctx, start);
+  core_free(ctx, cstart);
   if (st) {
     core_free(ctx, o);
     return st;

@@ -81,7 +81,7 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
   core_free(ctx, comp);
   T->vert = NULL;
   if (T->relabel) { /* points from build slots back to input order */
-    cdt3_status st = dt_unpermute(T, T->relabel);
+    cdt3_status st = dt_unpermute(T, T->relabel, 1); /* the tets are sorted: room for a copy */
     core_free(ctx, T->relabel);
     T->relabel = NULL;
     if (st) {
