@@ -360,7 +360,11 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   if (threads > 1 && !distinct && (st = round_dups(T, levs, nlev, &sd))) goto done;
   B.sdup = sd.a;
   B.nsdup = sd.n;
-  if ((st = dt_reserve_total(T, 1024)) || (st = make_first(T))) goto done;
+  /* Capacity for about 3 tets per point from the start (points in convex
+   * position give that many, uniform ones over 6): the arrays are then not
+   * regrown through a series of small copies, whose freed blocks the
+   * allocator keeps (touched memory that the peak RSS counts). */
+  if ((st = dt_reserve_total(T, 3 * (size_t)nact + 1024)) || (st = make_first(T))) goto done;
   B.w[0].last = T->last;
   B.inserted = 4;
   for (int L = 0; L < nlev && !st; L++) {
