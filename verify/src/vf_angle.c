@@ -19,7 +19,9 @@ int vf_angle_init(vf_angle *A, vf_state *st, double deg) {
   A->fsoff = vf_zalloc((size_t)nf + 1, sizeof(uint32_t));
   A->fseg = vf_alloc((size_t)ne + 1, sizeof(uint32_t));
   A->side = vf_alloc((size_t)ne + 1, 1);
-  if (!A->fsoff || !A->fseg || !A->side) return -1;
+  A->tn = vf_alloc(4 * (size_t)nf + 1, sizeof(double));
+  A->tn_state = vf_zalloc((size_t)nf + 1, 1);
+  if (!A->fsoff || !A->fseg || !A->side || !A->tn || !A->tn_state) return -1;
   for (uint32_t k = 0; k < ne; k++) A->side[k] = 2;
   for (uint32_t s = 0; s < p->nsegs; s++)
     for (uint32_t k = p->sfoff[s]; k < p->sfoff[s + 1]; k++) A->fsoff[p->sf[k] + 1]++;
@@ -37,6 +39,8 @@ void vf_angle_free(vf_angle *A) {
   free(A->fsoff);
   free(A->fseg);
   free(A->side);
+  free(A->tn);
+  free(A->tn_state);
   memset(A, 0, sizeof *A);
 }
 
@@ -157,39 +161,43 @@ static int into_facet(vf_angle *A, uint32_t s, uint32_t q, mpq_t u[3]) {
   return rc;
 }
 
-/* Facet f's normal (b - a) x (c - a) in doubles when f is a triangle (one
- * polygon, 3 vertices, no holes) with PLC points pa and pb among its
- * vertices, and *r with |n - n'| <= *r |n'| for the exact normal n (each
- * component errs by at most 2^-51 (|t1| + |t2|), Shewchuk's orient2d bound);
- * 0 when f is no such triangle or the bound is not below 1e-3. Only for
+/* Facet f's normal n' = (b - a) x (c - a) in doubles when f is a triangle
+ * (one polygon, 3 vertices, no holes) with PLC points pa and pb among its
+ * vertices (then n' is at 0..2 of the result), and at 3 r with
+ * |n - n'| <= r |n'| for the exact normal n (each component errs by at most
+ * 2^-51 (|t1| + |t2|), Shewchuk's orient2d bound); NULL when f is no such
+ * triangle or the bound is not below 1e-3. Remembered per facet. Only for
  * coordinates in vf_num's filter range. */
-static int tri_normal(const vf_plc *p, uint32_t f, uint32_t pa, uint32_t pb, double n[3],
-                      double *r) {
-  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return 0;
+static const double *tri_normal(vf_angle *A, uint32_t f, uint32_t pa, uint32_t pb) {
+  const vf_plc *p = A->st->plc;
+  if (p->fpoly[f + 1] - p->fpoly[f] != 1 || p->fhole[f + 1] != p->fhole[f]) return NULL;
   uint32_t q = p->fpoly[f];
-  if (p->pvert[q + 1] - p->pvert[q] != 3) return 0;
+  if (p->pvert[q + 1] - p->pvert[q] != 3) return NULL;
   const uint32_t *v = p->vert + p->pvert[q];
   int ha = 0, hb = 0;
   for (int i = 0; i < 3; i++) {
     ha |= v[i] == pa;
     hb |= v[i] == pb;
   }
-  if (!ha || !hb) return 0;
-  const double *o = p->xyz + 3 * (size_t)v[0], *a = p->xyz + 3 * (size_t)v[1],
-               *b = p->xyz + 3 * (size_t)v[2];
-  double x[3] = {a[0] - o[0], a[1] - o[1], a[2] - o[2]};
-  double y[3] = {b[0] - o[0], b[1] - o[1], b[2] - o[2]};
-  double E = 0;
-  for (int k = 0; k < 3; k++) {
-    int i = (k + 1) % 3, j = (k + 2) % 3;
-    double t1 = x[i] * y[j], t2 = x[j] * y[i];
-    n[k] = t1 - t2;
-    E += ldexp(fabs(t1) + fabs(t2), -51);
+  if (!ha || !hb) return NULL;
+  double *n = A->tn + 4 * (size_t)f;
+  if (A->tn_state[f] == 0) {
+    const double *o = p->xyz + 3 * (size_t)v[0], *a = p->xyz + 3 * (size_t)v[1],
+                 *b = p->xyz + 3 * (size_t)v[2];
+    double x[3] = {a[0] - o[0], a[1] - o[1], a[2] - o[2]};
+    double y[3] = {b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+    double E = 0;
+    for (int k = 0; k < 3; k++) {
+      int i = (k + 1) % 3, j = (k + 2) % 3;
+      double t1 = x[i] * y[j], t2 = x[j] * y[i];
+      n[k] = t1 - t2;
+      E += ldexp(fabs(t1) + fabs(t2), -51);
+    }
+    double N = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    n[3] = N > 0 ? E / N * (1 + 1e-9) : INFINITY;
+    A->tn_state[f] = n[3] <= 1e-3 ? 1 : 2;
   }
-  double N = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (!(N > 0)) return 0;
-  *r = E / N * (1 + 1e-9);
-  return *r <= 1e-3;
+  return A->tn_state[f] == 1 ? n : NULL;
 }
 
 /* 1 when segment s is surely no mergeable pair: an edge of two triangle
@@ -205,10 +213,10 @@ static int tri_refuse(vf_angle *A, uint32_t s) {
   const vf_plc *p = A->st->plc;
   if (!A->st->num.filter_ok) return 0;
   uint32_t pa = p->seg[2 * s], pb = p->seg[2 * s + 1];
-  double nf[3], ng[3], rf, rg;
-  if (!tri_normal(p, p->sf[p->sfoff[s]], pa, pb, nf, &rf) ||
-      !tri_normal(p, p->sf[p->sfoff[s] + 1], pa, pb, ng, &rg))
-    return 0;
+  const double *nf = tri_normal(A, p->sf[p->sfoff[s]], pa, pb);
+  const double *ng = nf ? tri_normal(A, p->sf[p->sfoff[s] + 1], pa, pb) : NULL;
+  if (!ng) return 0;
+  double rf = nf[3], rg = ng[3];
   double c = cos(A->deg * (3.14159265358979323846 / 180.0));
   double d = nf[0] * ng[0] + nf[1] * ng[1] + nf[2] * ng[2];
   double l = sqrt((nf[0] * nf[0] + nf[1] * nf[1] + nf[2] * nf[2]) *
@@ -231,6 +239,7 @@ int vf_angle_mergeable(vf_angle *A, uint32_t s, double *dev) {
   const vf_plc *p = A->st->plc;
   *dev = INFINITY;
   if (p->seg_explicit[s] || p->sfoff[s + 1] - p->sfoff[s] != 2) return 0;
+  if (tri_refuse(A, s)) return 0;
   /* a fold or a flat pair has (anti)parallel normals: facets whose double
    * Newell normals are farther than twice DEG (and 1e-6 rad) from that are
    * no pair to merge; this only ever refuses, and exactly where the exact
@@ -243,7 +252,6 @@ int vf_angle_mergeable(vf_angle *A, uint32_t s, double *dev) {
     double lim = 2 * A->deg * (3.14159265358979323846 / 180.0) + 1e-6;
     if (lim < 1.5 && fabs(d) < cos(lim) * l) return 0;
   }
-  if (tri_refuse(A, s)) return 0;
   mpq_t u[3], v[3], uv, uu, vv, c2;
   for (int d = 0; d < 3; d++) {
     mpq_init(u[d]);

@@ -20,6 +20,9 @@ typedef struct vf_angle {
   uint32_t *fsoff, *fseg; /* per facet: its segments */
   int8_t *side;          /* per (segment, facet) entry of the PLC's sf list: +1 left,
                             -1 right (F's region side of a -> b), 0 none, 2 not computed */
+  double *tn;            /* per facet: its triangle normal in doubles and that
+                            normal's relative error bound (4 doubles) */
+  uint8_t *tn_state;     /* per facet: 0 not computed, 1 tn valid, 2 no such normal */
 } vf_angle;
 
 /* Prepares the criterion for st (V passed: plc2mesh valid). 0 ok, -1 oom. */

@@ -46,11 +46,6 @@
 
 #define P(v) (m->xyz + 3 * (size_t)(v))
 
-static int cmp_u32(const void *a, const void *b) {
-  uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-  return (x > y) - (x < y);
-}
-
 static uint32_t intersect(uint32_t *a, uint32_t na, const uint32_t *b, uint32_t nb) {
   uint32_t i = 0, j = 0, w = 0;
   while (i < na && j < nb) {
@@ -208,7 +203,7 @@ static int group_plane(const vf_fctx *c, uint32_t g, vf_plane *pl) {
     for (uint32_t q = p->fvoff[c->gfac[j]]; q < p->fvoff[c->gfac[j] + 1] && !rc; q++)
       rc = vf_u32v_push(&gv, p->fv[q]);
   if (!rc) {
-    qsort(gv.v, gv.n, sizeof(uint32_t), cmp_u32);
+    vf_sort_u32(gv.v, gv.n);
     size_t w = 0;
     for (size_t q = 0; q < gv.n; q++)
       if (q == 0 || gv.v[q] != gv.v[w - 1]) gv.v[w++] = gv.v[q];

@@ -290,7 +290,10 @@ static int check_edge_rows(vf_state *st, vf_result *r) {
     key[nk++] = x < y ? ((uint64_t)x << 32 | y) : ((uint64_t)y << 32 | x);
     if (vf_topo_edge_tet(&st->topo, m, x, y) == VF_NONE) not_edges++;
   }
-  qsort(key, nk, sizeof *key, cmp_u64);
+  if (vf_sort_u64(key, nk, NULL)) {
+    free(key);
+    return -1;
+  }
   uint64_t dup = 0;
   for (uint64_t i = 1; i < nk; i++) dup += key[i] == key[i - 1];
   int all_edges = nk == m->nedges && !dup && !not_edges && nk == st->topo.nedges;
@@ -728,7 +731,10 @@ static int check_s_pass(vf_state *st, const uint32_t *forbid, int listed_only, v
       if (x == VF_BADID || y == VF_BADID || x == y) continue;
       wk.ekey[wk.nekey++] = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
     }
-  if (wk.ekey) qsort(wk.ekey, wk.nekey, sizeof(uint64_t), cmp_u64);
+  if (wk.ekey && vf_sort_u64(wk.ekey, wk.nekey, NULL)) {
+    free(wk.ekey);
+    wk.ekey = NULL;
+  }
   if (!wk.dead || !wk.ekey || !sdev) {
     free(sdev);
     free(mp);
@@ -1145,7 +1151,13 @@ int vf_check_s(vf_state *st) {
       if (x == VF_BADID || y == VF_BADID) continue;
       ek[nek++] = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
     }
-    qsort(ek, nek, sizeof *ek, cmp_u64);
+    if (vf_sort_u64(ek, nek, NULL)) {
+      free(ek);
+      free(tie);
+      free(forbid);
+      vf_u32v_free(&conf);
+      return -1;
+    }
   }
   for (size_t i = 0; i + 2 < conf.n; i += 3) {
     uint32_t w = conf.v[i];

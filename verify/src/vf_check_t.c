@@ -52,13 +52,6 @@ typedef struct bedge {
   uint32_t fwd;  /* 1 when the face runs min -> max */
 } bedge;
 
-static int bedge_cmp(const void *pa, const void *pb) {
-  const bedge *a = pa, *b = pb;
-  if (a->key != b->key) return a->key < b->key ? -1 : 1;
-  if (a->fwd != b->fwd) return a->fwd < b->fwd ? -1 : 1;
-  return (a->face > b->face) - (a->face < b->face);
-}
-
 /* Outward face triple of tf. */
 static void out_face(const vf_mesh *m, uint32_t tf, uint32_t f[3]) {
   const uint32_t *t = m->tet + 4 * (size_t)(tf / 4);
@@ -312,7 +305,30 @@ int vf_check_t(vf_state *st) {
     }
   }
   size_t nbe = (size_t)tp->nbnd * 3;
-  if (nbe) qsort(be, nbe, sizeof *be, bedge_cmp);
+  if (nbe) { /* by (key, fwd, face): the rows are made in order of face, so
+               * stably by fwd, then stably by key */
+    uint64_t *k = vf_alloc(nbe + 1, sizeof(uint64_t)), kmax = 0;
+    uint32_t *p1 = vf_alloc(nbe + 1, sizeof(uint32_t)), *p2 = vf_alloc(nbe + 1, sizeof(uint32_t));
+    bedge *so = vf_alloc(nbe + 1, sizeof *so);
+    int bad = !k || !p1 || !p2 || !so;
+    for (size_t i = 0; i < nbe && !bad; i++) k[i] = be[i].fwd;
+    if (!bad) bad = vf_sort_order(k, nbe, 1, p1) != 0;
+    for (size_t i = 0; i < nbe && !bad; i++) {
+      k[i] = be[p1[i]].key;
+      if (k[i] > kmax) kmax = k[i];
+    }
+    if (!bad) bad = vf_sort_order(k, nbe, kmax, p2) != 0;
+    for (size_t i = 0; i < nbe && !bad; i++) so[i] = be[p1[p2[i]]];
+    free(k);
+    free(p1);
+    free(p2);
+    if (bad) {
+      free(so);
+      goto out;
+    }
+    free(be);
+    be = so;
+  }
   if (vf_uf_init(&uf, tp->nbnd ? tp->nbnd : 1)) goto out;
   bt = vf_alloc(3 * (size_t)tp->nbnd + 1, sizeof(uint32_t));
   if (!bt) goto out;

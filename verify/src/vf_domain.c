@@ -86,12 +86,6 @@ typedef struct sedge {
   uint32_t t;
 } sedge;
 
-static int sedge_cmp(const void *x, const void *y) {
-  const sedge *a = x, *b = y;
-  if (a->key != b->key) return a->key < b->key ? -1 : 1;
-  return (a->t > b->t) - (a->t < b->t);
-}
-
 int vf_surf_glue(vf_state *st, const vf_surf *sf, vf_uf *uf, uint64_t *folds, vf_result *r) {
   char b1[128], b2[128];
   size_t ne = 3 * (size_t)sf->ntri;
@@ -105,7 +99,27 @@ int vf_surf_glue(vf_state *st, const vf_surf *sf, vf_uf *uf, uint64_t *folds, vf
       se[3 * (size_t)t + k].key = x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x;
       se[3 * (size_t)t + k].t = t;
     }
-  qsort(se, ne, sizeof *se, sedge_cmp);
+  { /* by (key, t): the rows are made in order of t, so a stable sort by key */
+    uint64_t *k = vf_alloc(ne + 1, sizeof(uint64_t)), kmax = 0;
+    uint32_t *perm = vf_alloc(ne + 1, sizeof(uint32_t));
+    sedge *so = vf_alloc(ne + 1, sizeof *so);
+    int bad = !k || !perm || !so;
+    for (size_t i = 0; i < ne && !bad; i++) {
+      k[i] = se[i].key;
+      if (k[i] > kmax) kmax = k[i];
+    }
+    if (!bad) bad = vf_sort_order(k, ne, kmax, perm) != 0;
+    for (size_t i = 0; i < ne && !bad; i++) so[i] = se[perm[i]];
+    free(k);
+    free(perm);
+    if (bad) {
+      free(so);
+      free(se);
+      return -1;
+    }
+    free(se);
+    se = so;
+  }
   for (size_t i = 0; i < ne;) {
     size_t j = i;
     while (j < ne && se[j].key == se[i].key) j++;

@@ -14,11 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int cmp_u32(const void *a, const void *b) {
-  uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-  return (x > y) - (x < y);
-}
-
 /* Groups vertex v belongs to (sorted, distinct) into out; -1 = any (facet
  * Steiner point or interior), else the count. */
 int vf_fg_vertex_groups(const vf_fctx *c, uint32_t v, uint32_t *out) {
@@ -37,7 +32,7 @@ int vf_fg_vertex_groups(const vf_fctx *c, uint32_t v, uint32_t *out) {
   } else {
     return -1;
   }
-  qsort(out, n, sizeof *out, cmp_u32);
+  vf_sort_u32(out, n);
   uint32_t w = 0;
   for (uint32_t i = 0; i < n; i++)
     if (i == 0 || out[i] != out[w - 1]) out[w++] = out[i];
@@ -113,7 +108,7 @@ int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out) {
   if (c->gxoff) /* the in-facet constraints, once found */
     for (uint32_t i = c->gxoff[g]; i < c->gxoff[g + 1]; i++)
       if (vf_u32v_push(out, c->gxs[i])) return -1;
-  if (out->n > 1) qsort(out->v, out->n, sizeof(uint32_t), cmp_u32); /* v may be NULL when empty */
+  if (out->n > 1) vf_sort_u32(out->v, out->n); /* v may be NULL when empty */
   size_t w = 0;
   for (size_t i = 0; i < out->n; i++)
     if (i == 0 || out->v[i] != out->v[w - 1]) out->v[w++] = out->v[i];
@@ -135,6 +130,25 @@ static const uint32_t *poly_verts(const vf_plc *p, uint32_t f, uint32_t *n) {
  * exactly. */
 static int poly_sign(const vf_fctx *c, const uint32_t *v, uint32_t n, int ax, int ay) {
   const vf_state *st = c->st;
+  if (st->num.filter_ok) {
+    /* in doubles first: each of the 2n exact products is rounded at most
+     * n + 2 times on its way into the sum, so the sum errs by at most
+     * gamma_(n+2) (sum of |products|) (Higham, 2002, 3.1) < (n + 3) 2^-52
+     * times the computed sum of |products| (no underflow in the filter's
+     * range) */
+    double sum = 0, S = 0;
+    for (uint32_t i = 0; i < n; i++) {
+      const double *x = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[i]];
+      const double *y = st->mesh->xyz + 3 * (size_t)st->plc2mesh[v[(i + 1) % n]];
+      double p1 = x[ax] * y[ay], p2 = y[ax] * x[ay];
+      sum += p1 - p2;
+      S += fabs(p1) + fabs(p2);
+    }
+    if (S == 0) return 0; /* every product is 0 */
+    double E = ((double)n + 3) * 0x1p-52 * S;
+    if (sum > E) return 1;
+    if (sum < -E) return -1;
+  }
   mpq_t s, t, u;
   mpq_inits(s, t, u, NULL);
   for (uint32_t i = 0; i < n; i++) {
@@ -372,11 +386,6 @@ int vf_fg_region(vf_fctx *c, uint32_t g, const vf_u32v *gs, int ax, int ay, vf_r
   return rc;
 }
 
-static int cmp_u64(const void *a, const void *b) {
-  uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
-  return (x > y) - (x < y);
-}
-
 int vf_facet_holds(vf_fctx *c, uint32_t f, int ax, int ay, const double *a, const double *b,
                    const double *cc) {
   const vf_plc *p = c->p;
@@ -425,7 +434,10 @@ static int mark_joined(vf_fctx *c) {
         if (a == VF_BADID || b == VF_BADID) continue;
         ek[ne++] = a < b ? (uint64_t)a << 32 | b : (uint64_t)b << 32 | a;
       }
-    qsort(ek, ne, sizeof *ek, cmp_u64);
+    if (vf_sort_u64(ek, ne, NULL)) {
+      free(ek);
+      return -1;
+    }
   }
   for (uint32_t s = 0; s < p->nsegs; s++) {
     if (st->seg_state[s] == 1) c->joined[s] = 1;

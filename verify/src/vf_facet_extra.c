@@ -22,16 +22,11 @@ static int cmp_pair(const void *a, const void *b) {
   return (*x > *y) - (*x < *y);
 }
 
-static int cmp_u32(const void *a, const void *b) {
-  uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-  return (x > y) - (x < y);
-}
-
 /* The groups of PLC point q, sorted and distinct, into out (room VF_MAXG). */
 static uint32_t point_groups(const vf_fctx *c, uint32_t q, uint32_t *out) {
   uint32_t n = 0;
   for (uint32_t k = c->pfoff[q]; k < c->pfoff[q + 1] && n < VF_MAXG; k++) out[n++] = c->gid[c->pfac[k]];
-  qsort(out, n, sizeof *out, cmp_u32);
+  vf_sort_u32(out, n);
   uint32_t w = 0;
   for (uint32_t i = 0; i < n; i++)
     if (i == 0 || out[i] != out[w - 1]) out[w++] = out[i];

@@ -1,8 +1,11 @@
 /* vf_geom.c -- exact rational measures (see vf_geom.h). */
 #include "vf_geom.h"
 
+#include "vf_num.h"
 #include "vf_util.h"
 
+#include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -83,28 +86,46 @@ int vf_seg_locate(const double *a, const double *b, const double *w, double tol,
 
 static void poly_newell(const vf_plc *p, uint32_t q, mpq_t out[3]) {
   /* N = sum over edges (v_i, v_j) of (y_i - y_j)(z_i + z_j), (z_i - z_j)(x_i + x_j),
-   *     (x_i - x_j)(y_i + y_j) */
+   *     (x_i - x_j)(y_i + y_j), summed in integers: every coordinate is
+   *     z 2^e for the polygon's common exponent e (vf_num_emin), so N is the
+   *     integer sum times 2^(2e), exactly */
   uint32_t k = p->pvert[q + 1] - p->pvert[q];
   const uint32_t *v = p->vert + p->pvert[q];
-  mpq_t d, s, t;
-  mpq_inits(d, s, t, NULL);
   for (int c = 0; c < 3; c++) mpq_set_ui(out[c], 0, 1);
-  if (k >= 3)
-    for (uint32_t i = 0; i < k; i++) {
-      const double *x = p->xyz + 3 * (size_t)v[i], *y = p->xyz + 3 * (size_t)v[(i + 1) % k];
-      for (int c = 0; c < 3; c++) {
-        int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-        mpq_set_d(d, x[c1]);
-        mpq_set_d(t, y[c1]);
-        mpq_sub(d, d, t);
-        mpq_set_d(s, x[c2]);
-        mpq_set_d(t, y[c2]);
-        mpq_add(s, s, t);
-        mpq_mul(d, d, s);
-        mpq_add(out[c], out[c], d);
-      }
+  if (k < 3) return;
+  int emin = INT_MAX;
+  for (uint32_t i = 0; i < k; i++)
+    for (int c = 0; c < 3; c++) {
+      double x = p->xyz[3 * (size_t)v[i] + (size_t)c];
+      if (x == 0.0) continue;
+      int e;
+      (void)frexp(x, &e);
+      if (e - DBL_MANT_DIG < emin) emin = e - DBL_MANT_DIG;
     }
-  mpq_clears(d, s, t, NULL);
+  if (emin == INT_MAX) return; /* all coordinates 0 */
+  mpz_t d, s, t, acc[3];
+  mpz_inits(d, s, t, acc[0], acc[1], acc[2], NULL);
+  for (uint32_t i = 0; i < k; i++) {
+    const double *x = p->xyz + 3 * (size_t)v[i], *y = p->xyz + 3 * (size_t)v[(i + 1) % k];
+    for (int c = 0; c < 3; c++) {
+      int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+      vf_num_mpz(d, x[c1], emin);
+      vf_num_mpz(t, y[c1], emin);
+      mpz_sub(d, d, t);
+      vf_num_mpz(s, x[c2], emin);
+      vf_num_mpz(t, y[c2], emin);
+      mpz_add(s, s, t);
+      mpz_addmul(acc[c], d, s);
+    }
+  }
+  for (int c = 0; c < 3; c++) {
+    mpq_set_z(out[c], acc[c]);
+    if (emin >= 0)
+      mpq_mul_2exp(out[c], out[c], (mp_bitcnt_t)(2 * (long)emin));
+    else
+      mpq_div_2exp(out[c], out[c], (mp_bitcnt_t)(-2 * (long)emin));
+  }
+  mpz_clears(d, s, t, acc[0], acc[1], acc[2], NULL);
 }
 
 void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]) {

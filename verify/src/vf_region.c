@@ -3,6 +3,7 @@
 
 #include "vf_util.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,11 +11,6 @@
 #define X(v) (rg->xyz[3 * (size_t)rg->vid[v] + rg->ax])
 #define Y(v) (rg->xyz[3 * (size_t)rg->vid[v] + rg->ay])
 #define PT(v) (rg->xyz + 3 * (size_t)rg->vid[v])
-
-static int cmp_u32(const void *a, const void *b) {
-  uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-  return (x > y) - (x < y);
-}
 
 static uint32_t local_of(const uint32_t *vid, uint32_t nv, uint32_t id) {
   size_t l = 0, h = nv;
@@ -152,7 +148,7 @@ int vf_region_build(vf_region *rg, vf_num *nm, const vf_mesh *m, int ax, int ay,
   vf_uf uf = {0}, cuf = {0};
   if (!tmp) return -1;
   memcpy(tmp, seg, 2 * (size_t)ns * sizeof(uint32_t));
-  qsort(tmp, 2 * (size_t)ns, sizeof(uint32_t), cmp_u32);
+  vf_sort_u32(tmp, 2 * (size_t)ns);
   uint32_t nv = 0;
   for (size_t i = 0; i < 2 * (size_t)ns; i++)
     if (i == 0 || tmp[i] != tmp[nv - 1]) tmp[nv++] = tmp[i];
@@ -281,8 +277,45 @@ int vf_region_build(vf_region *rg, vf_num *nm, const vf_mesh *m, int ax, int ay,
     rg->cfirst[k] = VF_NONE;
   }
   rg->ncyc = ncyc; /* from here on vf_region_free clears the areas */
+  /* the cycles' area signs in doubles first: twice the area is the sum over
+   * the cycle's m half-edges uv of x_u y_v - x_v y_u, each exact product
+   * rounded at most m + 2 times on its way into the sum, so the computed sum
+   * errs by at most gamma_(m+2) (sum of |products|) (Higham, 2002, 3.1),
+   * which (m + 3) 2^-52 times the computed sum of |products| bounds (no
+   * underflow in the filter's range). When every sign is decided and at most
+   * one cycle is bounded, no two areas are ever compared and the exact areas
+   * are not needed (they stay 0); otherwise all are computed exactly. */
+  int need_exact = !nm->filter_ok;
+  if (!need_exact && ncyc) {
+    double *fs = vf_zalloc(3 * (size_t)ncyc, sizeof(double));
+    if (!fs) goto out;
+    for (uint32_t h = 0; h < 2 * ns; h++) {
+      uint32_t c = rg->hcyc[h], u = h_org(rg, h), v = h_dst(rg, h);
+      double p1 = X(u) * Y(v), p2 = X(v) * Y(u);
+      fs[3 * c] += p1 - p2;
+      fs[3 * c + 1] += fabs(p1) + fabs(p2);
+      fs[3 * c + 2] += 1;
+      if (rg->cfirst[c] == VF_NONE) rg->cfirst[c] = h;
+    }
+    uint32_t npos = 0;
+    for (uint32_t k = 0; k < ncyc && !need_exact; k++) {
+      double sum = fs[3 * k], S = fs[3 * k + 1], E = (fs[3 * k + 2] + 3) * 0x1p-52 * S;
+      if (S == 0)
+        rg->csign[k] = 0; /* every product is 0: so is the area */
+      else if (sum > E)
+        rg->csign[k] = 1, npos++;
+      else if (sum < -E)
+        rg->csign[k] = -1;
+      else
+        need_exact = 1;
+    }
+    if (npos > 1) need_exact = 1;
+    free(fs);
+    if (need_exact)
+      for (uint32_t k = 0; k < ncyc; k++) rg->cfirst[k] = VF_NONE;
+  }
   /* exact areas: all projected coordinates scaled by one power of two */
-  {
+  if (need_exact) {
     const double **vals = vf_alloc(2 * (size_t)nv, sizeof(double *));
     mpz_t *zx = vf_alloc(nv ? nv : 1, sizeof(mpz_t)), *zy = vf_alloc(nv ? nv : 1, sizeof(mpz_t));
     if (!vals || !zx || !zy) {
@@ -315,8 +348,8 @@ int vf_region_build(vf_region *rg, vf_num *nm, const vf_mesh *m, int ax, int ay,
     free(vals);
     free(zx);
     free(zy);
+    for (uint32_t k = 0; k < ncyc; k++) rg->csign[k] = mpz_sgn(rg->carea[k]);
   }
-  for (uint32_t k = 0; k < ncyc; k++) rg->csign[k] = mpz_sgn(rg->carea[k]);
   /* 4. components (by vertices) and their outer cycles (area <= 0, one each) */
   if (vf_uf_init(&uf, nv ? nv : 1)) goto out;
   for (uint32_t s = 0; s < ns; s++) vf_uf_union(&uf, rg->sv[2 * s], rg->sv[2 * s + 1]);

@@ -31,7 +31,8 @@ typedef struct vf_region {
   uint32_t *hcyc;      /* per half-edge: its face cycle */
   uint32_t ncyc;
   int *csign;          /* per cycle: sign of its exact area (> 0 bounded face) */
-  mpz_t *carea;        /* per cycle: twice its area, scaled */
+  mpz_t *carea;        /* per cycle: twice its area, scaled; all 0 when at most one
+                          cycle is bounded (areas are compared only between those) */
   uint32_t *cfirst;    /* per cycle: one of its half-edges */
   uint32_t *ccell;     /* per cycle: its cell (cycle id of the cell's face, or ncyc = unbounded) */
   uint8_t *cin;        /* per cycle: 1 when its cell is in the region */

@@ -39,27 +39,6 @@ int vf_local_index(const uint32_t *t, uint32_t v) {
   return -1;
 }
 
-static int cmp_u32(const void *a, const void *b) {
-  uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-  return (x > y) - (x < y);
-}
-
-static void sort_u32(uint32_t *v, size_t n) {
-  if (n > 64) {
-    qsort(v, n, sizeof *v, cmp_u32);
-    return;
-  }
-  for (size_t i = 1; i < n; i++) {
-    uint32_t x = v[i];
-    size_t j = i;
-    while (j > 0 && v[j - 1] > x) {
-      v[j] = v[j - 1];
-      j--;
-    }
-    v[j] = x;
-  }
-}
-
 static int tet_ok(const uint32_t *v) {
   for (int a = 0; a < 4; a++) {
     if (v[a] == VF_BADID) return 0;
@@ -605,7 +584,7 @@ int vf_topo_neighbours(const vf_topo *tp, const vf_mesh *m, uint32_t v, vf_u32v 
     for (int q = 0; q < 4; q++)
       if (t[q] != v && vf_u32v_push(out, t[q])) return -1;
   }
-  sort_u32(out->v, out->n);
+  vf_sort_u32(out->v, out->n);
   size_t w = 0;
   for (size_t i = 0; i < out->n; i++)
     if (i == 0 || out->v[i] != out->v[w - 1]) out->v[w++] = out->v[i];

@@ -115,6 +115,43 @@ void vf_sort3(uint32_t v[3]) {
   if (v[0] > v[1]) { t = v[0]; v[0] = v[1]; v[1] = t; }
 }
 
+int vf_sort_order(const uint64_t *key, size_t n, uint64_t maxkey, uint32_t *perm) {
+  uint64_t *k = vf_alloc(2 * n + 1, sizeof(uint64_t));
+  uint32_t *tv = vf_alloc(n + 1, sizeof(uint32_t));
+  if (!k || !tv) {
+    free(k);
+    free(tv);
+    return -1;
+  }
+  memcpy(k, key, n * sizeof *k);
+  for (size_t i = 0; i < n; i++) perm[i] = (uint32_t)i;
+  vf_sort_kv(k, perm, n, maxkey, k + n, tv);
+  free(k);
+  free(tv);
+  return 0;
+}
+
+static int cmp_u32(const void *a, const void *b) {
+  uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+  return (x > y) - (x < y);
+}
+
+void vf_sort_u32(uint32_t *v, size_t n) {
+  if (n > 64) {
+    qsort(v, n, sizeof *v, cmp_u32);
+    return;
+  }
+  for (size_t i = 1; i < n; i++) {
+    uint32_t x = v[i];
+    size_t j = i;
+    while (j > 0 && v[j - 1] > x) {
+      v[j] = v[j - 1];
+      j--;
+    }
+    v[j] = x;
+  }
+}
+
 void vf_sort_kv(uint64_t *key, uint32_t *val, size_t n, uint64_t maxkey, uint64_t *tk,
                 uint32_t *tv) {
   int bits = 0;

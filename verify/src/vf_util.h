@@ -79,5 +79,11 @@ double vf_seconds(void);
 
 /* Sorts the three ids ascending. */
 void vf_sort3(uint32_t v[3]);
+/* Stable sort order: perm[0..n) receives the indices 0..n-1 ordered by
+ * key[perm[i]] (equal keys in index order); keys at most maxkey; key is
+ * left as it is. 0 or -1 (out of memory). */
+int vf_sort_order(const uint64_t *key, size_t n, uint64_t maxkey, uint32_t *perm);
+/* Sorts n ids ascending (insertion sort when short, else qsort). */
+void vf_sort_u32(uint32_t *v, size_t n);
 
 #endif
