@@ -50,36 +50,82 @@ void vf_q3_clear(mpq_t v[3]) {
   for (int k = 0; k < 3; k++) mpq_clear(v[k]);
 }
 
+/* The common exponent of the 3n coordinates of points p[0..n) (vf_num_emin's). */
+static int pts_emin(const double *const *p, int n) {
+  const double *v[9];
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++) v[3 * i + k] = p[i] + k;
+  return vf_num_emin(v, 3 * n);
+}
+
+/* q = z 2^sh exactly (sh may be negative). */
+static void q_of_z(mpq_t q, const mpz_t z, long sh) {
+  mpq_set_z(q, z);
+  if (sh >= 0)
+    mpq_mul_2exp(q, q, (mp_bitcnt_t)sh);
+  else
+    mpq_div_2exp(q, q, (mp_bitcnt_t)-sh);
+}
+
+/* d = y - x in units of 2^emin. */
+static void z3_sub(mpz_t d[3], const double *y, const double *x, int emin, mpz_t t) {
+  for (int k = 0; k < 3; k++) {
+    vf_num_mpz(d[k], y[k], emin);
+    vf_num_mpz(t, x[k], emin);
+    mpz_sub(d[k], d[k], t);
+  }
+}
+
+static void z3_dot(mpz_t out, mpz_t a[3], mpz_t b[3]) {
+  mpz_mul(out, a[0], b[0]);
+  mpz_addmul(out, a[1], b[1]);
+  mpz_addmul(out, a[2], b[2]);
+}
+
+/* Both in integers on the coordinates scaled by their common power of two
+ * (exact), converted to rationals at the end: the same values as rational
+ * arithmetic on the doubles gives. */
 void vf_seg_len2(const double *a, const double *b, mpq_t out) {
-  mpq_t d[3];
-  vf_q3_init(d);
-  vf_q3_sub(d, b, a);
-  vf_q3_dot(out, d, d);
-  vf_q3_clear(d);
+  const double *p[2] = {a, b};
+  int e = pts_emin(p, 2);
+  mpz_t d[3], t;
+  mpz_inits(d[0], d[1], d[2], t, NULL);
+  z3_sub(d, b, a, e, t);
+  z3_dot(t, d, d);
+  q_of_z(out, t, 2 * (long)e);
+  mpz_clears(d[0], d[1], d[2], t, NULL);
 }
 
 int vf_seg_locate(const double *a, const double *b, const double *w, double tol, mpq_t num,
                   double *dist) {
-  mpq_t ab[3], aw[3], cr[3], c2, l2, t2;
-  vf_q3_init(ab);
-  vf_q3_init(aw);
-  vf_q3_init(cr);
+  const double *p[3] = {a, b, w};
+  int e = pts_emin(p, 3);
+  mpz_t ab[3], aw[3], cr[3], t;
+  for (int k = 0; k < 3; k++) mpz_inits(ab[k], aw[k], cr[k], NULL);
+  mpz_init(t);
+  z3_sub(ab, b, a, e, t);
+  z3_sub(aw, w, a, e, t);
+  z3_dot(t, aw, ab);
+  q_of_z(num, t, 2 * (long)e);
+  for (int k = 0; k < 3; k++) { /* aw x ab */
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    mpz_mul(cr[k], aw[i], ab[j]);
+    mpz_submul(cr[k], aw[j], ab[i]);
+  }
+  mpq_t c2, l2, t2;
   mpq_inits(c2, l2, t2, NULL);
-  vf_q3_sub(ab, b, a);
-  vf_q3_sub(aw, w, a);
-  vf_q3_dot(num, aw, ab);
-  vf_q3_dot(l2, ab, ab);
-  vf_q3_cross(cr, aw, ab);
-  vf_q3_dot(c2, cr, cr);
+  z3_dot(t, cr, cr);
+  q_of_z(c2, t, 4 * (long)e);
+  z3_dot(t, ab, ab);
+  q_of_z(l2, t, 2 * (long)e);
   mpq_set_d(t2, tol);
   mpq_mul(t2, t2, t2);
   mpq_mul(t2, t2, l2);
   int ok = mpq_cmp(c2, t2) <= 0;
   mpq_div(c2, c2, l2);
   *dist = sqrt(mpq_get_d(c2));
-  vf_q3_clear(ab);
-  vf_q3_clear(aw);
-  vf_q3_clear(cr);
+  for (int k = 0; k < 3; k++) mpz_clears(ab[k], aw[k], cr[k], NULL);
+  mpz_clear(t);
   mpq_clears(c2, l2, t2, NULL);
   return ok;
 }
