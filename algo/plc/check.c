@@ -312,6 +312,95 @@ static void mark_group(fc_pass *r, uint32_t m) {
   for (uint32_t k = pp->fct_in_start[m]; k < pp->fct_in_start[m + 1]; k++) r->unsafe[pp->fct_in[k]] = 1;
 }
 
+/* The search state of one kind of query (points, segments or triangles, the
+ * b side of plc_grid_pairs) against the grid's triangles. In validity mode
+ * the error is the hit of the lowest query, and for it of the lowest cell and
+ * triangle (the order a loop over the queries would meet them): the search
+ * skips queries above the lowest hit so far. */
+typedef struct fc_visit {
+  fc_pass *r;
+  const uint32_t *tg;  /* grid item -> triangle, or NULL: the same */
+  const uint32_t *sid; /* searched item -> segment, or NULL: the same */
+  uint32_t best, best_t;
+} fc_visit;
+
+/* A hit of query q on grid triangle t; u is a second triangle whose group
+ * the hit also makes unsafe (the query triangle of a triangle pair), or
+ * UINT32_MAX. */
+static void fc_hit(fc_visit *v, uint32_t q, uint32_t t, uint32_t u) {
+  fc_pass *r = v->r;
+  if (r->unsafe) {
+    mark_group(r, r->tri_fct[t]);
+    if (u != UINT32_MAX) mark_group(r, r->tri_fct[u]);
+    r->nunsafe++;
+  } else if (q < v->best) {
+    v->best = q, v->best_t = t;
+  }
+}
+
+/* A vertex on a facet triangle it is not a vertex of. */
+static int visit_point(void *arg, uint32_t j, uint32_t p, uint32_t c) {
+  (void)c;
+  fc_visit *vs = arg;
+  fc_pass *r = vs->r;
+  const plc_prep *pp = r->pp;
+  const double *xyz = pp->plc->xyz;
+  uint32_t t = vs->tg ? vs->tg[j] : j;
+  const uint32_t *v = r->tri + 3 * (size_t)t;
+  if (p >= vs->best || pp->rep[p] != p || v[0] == p || v[1] == p || v[2] == p) return 0;
+  const double *x = xyz + 3 * (size_t)p;
+  const double *a = xyz + 3 * (size_t)v[0], *b = xyz + 3 * (size_t)v[1], *cc = xyz + 3 * (size_t)v[2];
+  if (pred_orient3d(a, b, cc, x) != 0 || !point_in_tri_2d(x, a, b, cc, tri_axis(a, b, cc)) ||
+      (!r->unsafe && vertex_of_facet(pp, r->tri_fct[t], p)))
+    return 0;
+  fc_hit(vs, p, t, UINT32_MAX);
+  return 0;
+}
+
+/* A segment meeting a facet it does not lie on. */
+static int visit_segment(void *arg, uint32_t j, uint32_t s, uint32_t c) {
+  (void)c;
+  fc_visit *vs = arg;
+  if (vs->sid) s = vs->sid[s];
+  uint32_t t = vs->tg ? vs->tg[j] : j;
+  fc_pass *r = vs->r;
+  const plc_prep *pp = r->pp;
+  if (s >= vs->best || seg_on_facet(pp, s, r->tri_fct[t])) return 0;
+  const double *xyz = pp->plc->xyz;
+  const uint32_t *e = pp->seg + 2 * (size_t)s, *v = r->tri + 3 * (size_t)t;
+  int ia = -1, ib = -1;
+  for (int i = 0; i < 3; i++) {
+    if (v[i] == e[0]) ia = i;
+    if (v[i] == e[1]) ib = i;
+  }
+  const double *P = xyz + 3 * (size_t)e[0], *Q = xyz + 3 * (size_t)e[1];
+#define X(i) (xyz + 3 * (size_t)v[i])
+  int hit;
+  if (ia >= 0 && ib >= 0)
+    hit = 1; /* the segment is an edge of the facet's triangulation: inside the facet */
+  else if (ia >= 0)
+    hit = sector(P, Q, X((ia + 1) % 3), X((ia + 2) % 3));
+  else if (ib >= 0)
+    hit = sector(Q, P, X((ib + 1) % 3), X((ib + 2) % 3));
+  else
+    hit = seg_tri(P, Q, X(0), X(1), X(2));
+#undef X
+  if (hit) fc_hit(vs, s, t, UINT32_MAX);
+  return 0;
+}
+
+/* Two facets intersecting: a pair of two grid triangles from its lower one. */
+static int visit_triangle(void *arg, uint32_t j, uint32_t t, uint32_t c) {
+  (void)c;
+  fc_visit *vs = arg;
+  fc_pass *r = vs->r;
+  uint32_t u = vs->tg ? vs->tg[j] : j;
+  int t_in = !r->unsafe || r->grouped[r->tri_fct[t]];
+  if (t >= vs->best || (t_in && u <= t) || r->tri_fct[u] == r->tri_fct[t]) return 0;
+  if (tri_tri(r->pp->plc->xyz, r->tri + 3 * (size_t)t, r->tri + 3 * (size_t)u)) fc_hit(vs, t, u, t);
+  return 0;
+}
+
 static cdt3_status facet_pass(fc_pass *r) {
   const plc_prep *pp = r->pp;
   cdt3_ctx *ctx = pp->ctx;
@@ -322,12 +411,22 @@ static cdt3_status facet_pass(fc_pass *r) {
   int base = plc->firstnumber, safety = r->unsafe != NULL;
   if (!ntri) return CDT3_OK;
   double *box = core_malloc(ctx, (size_t)ntri * 6 * sizeof(double));
-  if (!box) return CDT3_ELIMIT;
+  double *sbox = core_malloc(ctx, ((size_t)pp->nsegs + 1) * 6 * sizeof(double));
+  uint32_t *sid = core_malloc(ctx, ((size_t)pp->nsegs + 1) * sizeof(uint32_t));
+  uint8_t *sel = core_malloc(ctx, (size_t)pp->nsegs + 1);
+  if (!box || !sbox || !sid || !sel) {
+    core_free(ctx, box);
+    core_free(ctx, sbox);
+    core_free(ctx, sid);
+    core_free(ctx, sel);
+    return CDT3_ELIMIT;
+  }
   for (uint32_t t = 0; t < ntri; t++) box_of(xyz, tri + 3 * (size_t)t, 3, box + 6 * (size_t)t);
   /* The grid holds the triangles that can be hit: all of them (validity), the
    * merged groups' (safety: tg[j] is the triangle of grid item j, tbox its
-   * box); points, segments and all triangles query it. */
+   * box); points, segments and all triangles are searched against it. */
   uint32_t nt = ntri, *tg = NULL;
+  uint32_t *vs_start = NULL, *vs = NULL; /* the segments at each point */
   double *tbox = box;
   cdt3_status st = CDT3_OK;
   if (safety) {
@@ -342,140 +441,115 @@ static cdt3_status facet_pass(fc_pass *r) {
         tg[j++] = t;
       }
   }
-#define TRI_OF(j) (tg ? tg[j] : (j))
   plc_grid g;
   memset(&g, 0, sizeof g);
-  uint32_t *ilo = NULL;
   char w[300], sn[64], ln[32];
   if (!st && !nt) goto done;
   if (!st) st = plc_grid_build(ctx, tbox, nt, 8.0, &g);
-  if (!st && !(ilo = item_lows(ctx, &g, tbox, nt))) st = CDT3_ELIMIT;
-  /* A vertex on a facet triangle it is not a vertex of. */
-  for (uint32_t p = 0; !st && p < pp->npoints; p++) {
-    if (pp->rep[p] != p) continue;
-    const double *x = xyz + 3 * (size_t)p;
-    double pb[6] = {x[0], x[1], x[2], x[0], x[1], x[2]};
-    uint32_t lo[3], hi[3];
-    plc_grid_range(&g, pb, lo, hi);
-    uint32_t c = plc_grid_cell(&g, lo[0], lo[1], lo[2]);
-    for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
-      uint32_t t = TRI_OF(g.item[k]);
-      const uint32_t *v = tri + 3 * (size_t)t;
-      if (v[0] == p || v[1] == p || v[2] == p || !box_overlap(pb, box + 6 * (size_t)t)) continue;
-      const double *a = xyz + 3 * (size_t)v[0], *b = xyz + 3 * (size_t)v[1], *cc = xyz + 3 * (size_t)v[2];
-      if (pred_orient3d(a, b, cc, x) != 0 || !point_in_tri_2d(x, a, b, cc, tri_axis(a, b, cc)) ||
-          (!safety && vertex_of_facet(pp, tri_fct[t], p)))
-        continue;
-      if (safety) {
-        mark_group(r, tri_fct[t]), r->nunsafe++;
-        continue;
+  fc_visit v = {r, tg, NULL, UINT32_MAX, 0};
+  if (!st) st = plc_grid_pairs(&g, tbox, xyz, pp->npoints, 1, 0, visit_point, &v);
+  if (!st && v.best != UINT32_MAX) {
+    uint32_t p = v.best, f = tri_name[v.best_t];
+    st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u%s but is not one of its vertices",
+                    plc_where(plc, plc->point_line[p], w, sizeof w), p + base, f + base,
+                    line_note(plc->facet_line[f], 1, ln, sizeof ln));
+  }
+  /* Segments. A segment s that is an edge of a triangle T1 of a facet it lies
+   * on needs no search of its own: if s meets a triangle T2 of another facet
+   * it does not lie on, then T1 and T2 meet outside their common vertices and
+   * edges (found by the triangle search below), except when s is an edge of
+   * T2 itself, which the edge lookup here finds. The other segments are
+   * searched. In validity mode a hit anywhere is then reported as the full
+   * search in query order would meet it first. */
+  int edge_hit = 0;
+  uint32_t nsel = 0;
+  if (!st) {
+    vs_start = core_calloc(ctx, (size_t)pp->npoints + 2, sizeof(uint32_t));
+    vs = core_malloc(ctx, (2 * (size_t)pp->nsegs + 1) * sizeof(uint32_t));
+    if (!vs_start || !vs) st = CDT3_ELIMIT;
+  }
+  if (!st) {
+    const uint32_t *e = pp->seg;
+    for (size_t k = 0; k < 2 * (size_t)pp->nsegs; k++) vs_start[e[k] + 2]++;
+    for (uint32_t p = 0; p < pp->npoints; p++) vs_start[p + 2] += vs_start[p + 1];
+    for (size_t k = 0; k < 2 * (size_t)pp->nsegs; k++) vs[vs_start[e[k] + 1]++] = (uint32_t)(k / 2);
+  }
+  if (!st) {
+    memset(sel, 1, pp->nsegs);
+    for (uint32_t t = 0; t < ntri; t++) {
+      const uint32_t *e = tri + 3 * (size_t)t;
+      int in_grid = !safety || r->grouped[tri_fct[t]];
+      for (int i = 0; i < 3; i++) {
+        uint32_t a0 = e[i], a1 = e[(i + 1) % 3], sg = PLC_NONE;
+        for (uint32_t k = vs_start[a0]; k < vs_start[a0 + 1]; k++) {
+          const uint32_t *q = pp->seg + 2 * (size_t)vs[k];
+          if (q[0] == a1 || q[1] == a1) sg = vs[k];
+        }
+        if (sg == PLC_NONE) continue;
+        if (seg_on_facet(pp, sg, tri_fct[t])) {
+          sel[sg] = 0;
+        } else if (in_grid) {
+          edge_hit = 1;
+          if (safety) fc_hit(&v, sg, t, UINT32_MAX);
+        }
       }
-      uint32_t f = tri_name[t];
-      st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u%s but is not one of its vertices",
-                      plc_where(plc, plc->point_line[p], w, sizeof w), p + base, f + base,
+    }
+    for (uint32_t sg = 0; sg < pp->nsegs; sg++)
+      if (sel[sg]) {
+        box_of(xyz, pp->seg + 2 * (size_t)sg, 2, sbox + 6 * (size_t)nsel);
+        sid[nsel++] = sg;
+      }
+    v.sid = sid;
+    st = plc_grid_pairs(&g, tbox, sbox, nsel, 0, 0, visit_segment, &v);
+    v.sid = NULL;
+  }
+  fc_visit vt = {r, tg, NULL, UINT32_MAX, 0};
+  if (!st && !safety && !edge_hit && v.best == UINT32_MAX)
+    st = plc_grid_pairs(&g, tbox, box, ntri, 0, 1, visit_triangle, &vt);
+  if (!st && !safety && (edge_hit || v.best != UINT32_MAX || vt.best != UINT32_MAX)) {
+    /* invalid: the first segment hit of the full search, if any */
+    for (uint32_t sg = 0; sg < pp->nsegs; sg++) box_of(xyz, pp->seg + 2 * (size_t)sg, 2, sbox + 6 * (size_t)sg);
+    v.best = UINT32_MAX;
+    st = plc_grid_pairs(&g, tbox, sbox, pp->nsegs, 0, 0, visit_segment, &v);
+  }
+  if (!st && v.best != UINT32_MAX) {
+    uint32_t s = v.best, f = tri_name[v.best_t];
+    seg_name(pp, s, sn, sizeof sn);
+    plc_where(plc, pp->seg_line[s], w, sizeof w);
+    if (pp->seg_fct_start[s + 1] > pp->seg_fct_start[s]) {
+      /* A facet's boundary meets another facet: the facets intersect. */
+      uint32_t f0 = facet_id(pp, pp->seg_fct[pp->seg_fct_start[s]]);
+      st = core_error(ctx, CDT3_EINPUT,
+                      "%s: facets %u and %u intersect (segment %s of facet %u crosses facet %u%s)", w,
+                      f0 + base, f + base, sn, f0 + base, f + base,
+                      line_note(plc->facet_line[f], 0, ln, sizeof ln));
+    } else {
+      st = core_error(ctx, CDT3_EINPUT, "%s: segment %s crosses facet %u%s", w, sn, f + base,
                       line_note(plc->facet_line[f], 1, ln, sizeof ln));
-      break;
     }
   }
-  /* A segment meeting a facet it does not lie on. */
-  for (uint32_t s = 0; !st && s < pp->nsegs; s++) {
-    const uint32_t *e = pp->seg + 2 * (size_t)s;
-    double bs[6];
-    box_of(xyz, e, 2, bs);
-    uint32_t lo[3], hi[3];
-    plc_grid_range(&g, bs, lo, hi);
-    for (uint32_t z = lo[2]; !st && z <= hi[2]; z++)
-      for (uint32_t y = lo[1]; !st && y <= hi[1]; y++)
-        for (uint32_t x = lo[0]; !st && x <= hi[0]; x++) {
-          uint32_t c = plc_grid_cell(&g, x, y, z);
-          for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
-            uint32_t j = g.item[k], t = TRI_OF(j);
-            const double *bt = box + 6 * (size_t)t;
-            if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)j, x, y, z) ||
-                seg_on_facet(pp, s, tri_fct[t]))
-              continue;
-            const uint32_t *v = tri + 3 * (size_t)t;
-            int ia = -1, ib = -1;
-            for (int i = 0; i < 3; i++) {
-              if (v[i] == e[0]) ia = i;
-              if (v[i] == e[1]) ib = i;
-            }
-            const double *P = xyz + 3 * (size_t)e[0], *Q = xyz + 3 * (size_t)e[1];
-#define X(i) (xyz + 3 * (size_t)v[i])
-            int hit;
-            if (ia >= 0 && ib >= 0)
-              hit = 1; /* the segment is an edge of the facet's triangulation: inside the facet */
-            else if (ia >= 0)
-              hit = sector(P, Q, X((ia + 1) % 3), X((ia + 2) % 3));
-            else if (ib >= 0)
-              hit = sector(Q, P, X((ib + 1) % 3), X((ib + 2) % 3));
-            else
-              hit = seg_tri(P, Q, X(0), X(1), X(2));
-#undef X
-            if (!hit) continue;
-            if (safety) {
-              mark_group(r, tri_fct[t]), r->nunsafe++;
-              continue;
-            }
-            uint32_t f = tri_name[t];
-            seg_name(pp, s, sn, sizeof sn);
-            plc_where(plc, pp->seg_line[s], w, sizeof w);
-            if (pp->seg_fct_start[s + 1] > pp->seg_fct_start[s]) {
-              /* A facet's boundary meets another facet: the facets intersect. */
-              uint32_t f0 = facet_id(pp, pp->seg_fct[pp->seg_fct_start[s]]);
-              st = core_error(ctx, CDT3_EINPUT,
-                              "%s: facets %u and %u intersect (segment %s of facet %u crosses facet %u%s)",
-                              w, f0 + base, f + base, sn, f0 + base, f + base,
-                              line_note(plc->facet_line[f], 0, ln, sizeof ln));
-            } else {
-              st = core_error(ctx, CDT3_EINPUT, "%s: segment %s crosses facet %u%s", w, sn,
-                              f + base, line_note(plc->facet_line[f], 1, ln, sizeof ln));
-            }
-            break;
-          }
-        }
+  if (!st && safety) st = plc_grid_pairs(&g, tbox, box, ntri, 0, 0, visit_triangle, &vt);
+  v = vt;
+  if (!st && v.best != UINT32_MAX) {
+    uint32_t f1 = tri_name[v.best], f2 = tri_name[v.best_t];
+    if (f1 > f2) {
+      uint32_t tmp = f1;
+      f1 = f2, f2 = tmp;
+    }
+    st = core_error(ctx, CDT3_EINPUT, "%s: facets %u and %u intersect%s",
+                    plc_where(plc, plc->facet_line[f1], w, sizeof w), f1 + base, f2 + base,
+                    line_note(plc->facet_line[f2], 1, ln, sizeof ln));
   }
-  /* Two facets intersecting: each pair once (a pair of two grid triangles
-   * from its lower one). */
-  for (uint32_t t = 0; !st && t < ntri; t++) {
-    const double *bt = box + 6 * (size_t)t;
-    int t_in = !safety || r->grouped[tri_fct[t]];
-    uint32_t lo[3], hi[3];
-    plc_grid_range(&g, bt, lo, hi);
-    for (uint32_t z = lo[2]; !st && z <= hi[2]; z++)
-      for (uint32_t y = lo[1]; !st && y <= hi[1]; y++)
-        for (uint32_t x = lo[0]; !st && x <= hi[0]; x++) {
-          uint32_t c = plc_grid_cell(&g, x, y, z);
-          for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
-            uint32_t j = g.item[k], u = TRI_OF(j);
-            const double *bu = box + 6 * (size_t)u;
-            if ((t_in && u <= t) || tri_fct[u] == tri_fct[t] || !box_overlap(bt, bu) ||
-                !first_cell(lo, ilo + 3 * (size_t)j, x, y, z))
-              continue;
-            if (!tri_tri(xyz, tri + 3 * (size_t)t, tri + 3 * (size_t)u)) continue;
-            if (safety) {
-              mark_group(r, tri_fct[t]), mark_group(r, tri_fct[u]), r->nunsafe++;
-              continue;
-            }
-            uint32_t f1 = tri_name[t], f2 = tri_name[u];
-            if (f1 > f2) {
-              uint32_t tmp = f1;
-              f1 = f2, f2 = tmp;
-            }
-            st = core_error(ctx, CDT3_EINPUT, "%s: facets %u and %u intersect%s",
-                            plc_where(plc, plc->facet_line[f1], w, sizeof w), f1 + base, f2 + base,
-                            line_note(plc->facet_line[f2], 1, ln, sizeof ln));
-            break;
-          }
-        }
-  }
-#undef TRI_OF
 done:
   plc_grid_free(&g);
   if (tbox != box) core_free(ctx, tbox);
   core_free(ctx, box);
+  core_free(ctx, sbox);
+  core_free(ctx, sid);
+  core_free(ctx, sel);
+  core_free(ctx, vs_start);
+  core_free(ctx, vs);
   core_free(ctx, tg);
-  core_free(ctx, ilo);
   return st;
 }
 

@@ -284,6 +284,9 @@ typedef struct plc_grid {
   uint32_t n[3];
   uint32_t *cell_start; /* ncells + 1 */
   uint32_t *item;       /* items per cell */
+  uint32_t nbox;
+  float *fbox;          /* plc_grid_pairs: float boxes of the items (6 each) */
+  uint32_t *flo;        /* plc_grid_pairs: lowest cell of each item (3 each) */
 } plc_grid;
 /* Builds a grid over nbox boxes (box[6i..6i+5] = min xyz, max xyz) with about
  * cells_per_item cells per item. */
@@ -296,5 +299,18 @@ void plc_grid_range(const plc_grid *g, const double *box, uint32_t lo[3], uint32
 static inline uint32_t plc_grid_cell(const plc_grid *g, uint32_t i, uint32_t j, uint32_t k) {
   return (k * g->n[1] + j) * g->n[0] + i;
 }
+/* Called for a pair of boxes that overlap (a: an item of the grid, b: one of
+ * the other set) in cell c, the lowest cell of the overlap of their ranges; a
+ * nonzero return stops the search. */
+typedef int (*plc_pair_fn)(void *arg, uint32_t a, uint32_t b, uint32_t c);
+/* Every pair of an item a of the grid g (built over the boxes abox) and one b
+ * of the nb boxes bbox (6 doubles each, or 3 when bpoints: points) whose
+ * boxes may overlap (a float test rounded outwards: a superset of the pairs
+ * whose boxes overlap), each once: cells in increasing index, in a cell b
+ * ascending, then a ascending. self: bbox is abox, and only pairs a > b are
+ * wanted. abox must be the boxes g was built over: their float copies are
+ * kept in g from the first call. */
+cdt3_status plc_grid_pairs(plc_grid *g, const double *abox, const double *bbox, uint32_t nb,
+                           int bpoints, int self, plc_pair_fn visit, void *arg);
 
 #endif

@@ -11,6 +11,7 @@
 #include "test.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define TEST_PI 3.14159265358979323846
@@ -163,6 +164,79 @@ static void test_tiebreak_rank(void) {
   cdt3_plc_free(plc);
 }
 
+/* plc_grid_pairs against all pairs: random boxes (flat ones, points, boxes
+ * sharing coordinates so that they touch on cell boundaries), each pair whose
+ * boxes overlap handed over exactly once, in its lowest common cell, in
+ * increasing cell order, and with self only a > b. */
+typedef struct pair_log {
+  const plc_grid *g;
+  uint32_t nb;
+  uint8_t *seen; /* na * nb */
+  uint32_t last_c, twice, bad_cell;
+  int self, order;
+} pair_log;
+
+static int log_pair(void *arg, uint32_t a, uint32_t b, uint32_t c) {
+  pair_log *L = arg;
+  if (L->seen[(size_t)a * L->nb + b]++) L->twice++;
+  if (c < L->last_c) L->order = 0;
+  if (L->self && a <= b) L->order = 0;
+  L->last_c = c;
+  return 0;
+}
+
+static int box_meet(const double *a, const double *b) {
+  for (int d = 0; d < 3; d++)
+    if (a[3 + d] < b[d] || b[3 + d] < a[d]) return 0;
+  return 1;
+}
+
+static void test_grid_pairs(void) {
+  uint64_t rng = 12345;
+#define RND() ((rng = rng * 6364136223846793005ull + 1442695040888963407ull) >> 11) * (1.0 / 9007199254740992.0)
+  for (int round = 0; round < 20; round++) {
+    uint32_t na = 50 + 17 * (uint32_t)round, nb = 40 + 13 * (uint32_t)round;
+    double *ab = malloc(6 * sizeof(double) * na), *bb = malloc(6 * sizeof(double) * nb);
+    double *pts = malloc(3 * sizeof(double) * nb);
+    REQUIRE(ab && bb && pts);
+    for (uint32_t i = 0; i < na + nb; i++) {
+      double *x = i < na ? ab + 6 * (size_t)i : bb + 6 * (size_t)(i - na);
+      for (int d = 0; d < 3; d++) {
+        /* coordinates on a coarse lattice: equal ends, touching boxes */
+        double lo = floor(RND() * 16) / 4, len = RND() < 0.2 ? 0 : floor(RND() * 4) / 4;
+        if (round % 3 == 1) lo *= 1e-7, len *= 1e-7; /* tiny and not float-representable */
+        x[d] = lo + 1.0 / 3.0 * (round % 2), x[3 + d] = x[d] + len;
+      }
+    }
+    for (uint32_t i = 0; i < nb; i++) memcpy(pts + 3 * (size_t)i, bb + 6 * (size_t)i, 3 * sizeof(double));
+    plc_grid g;
+    REQUIRE(plc_grid_build(ctx, ab, na, 8.0, &g) == CDT3_OK);
+    for (int kind = 0; kind < 3; kind++) { /* boxes, points, self */
+      uint32_t n = kind == 2 ? na : nb;
+      const double *B = kind == 0 ? bb : kind == 1 ? pts : ab;
+      pair_log L = {&g, n, calloc((size_t)na * n, 1), 0, 0, 0, kind == 2, 1};
+      REQUIRE(L.seen);
+      REQUIRE(plc_grid_pairs(&g, ab, B, n, kind == 1, kind == 2, log_pair, &L) == CDT3_OK);
+      uint32_t missed = 0;
+      for (uint32_t a = 0; a < na; a++)
+        for (uint32_t b = 0; b < n; b++) {
+          double q[6];
+          const double *bx = B + (kind == 1 ? 3 : 6) * (size_t)b;
+          if (kind == 1)
+            q[0] = q[3] = bx[0], q[1] = q[4] = bx[1], q[2] = q[5] = bx[2], bx = q;
+          if (box_meet(ab + 6 * (size_t)a, bx) && (kind != 2 || a > b) && !L.seen[(size_t)a * n + b])
+            missed++;
+        }
+      CHECKF(missed == 0 && L.twice == 0 && L.order, "round %d kind %d: %u missed, %u twice, order %d",
+             round, kind, missed, L.twice, L.order);
+      free(L.seen);
+    }
+    plc_grid_free(&g);
+    free(ab), free(bb), free(pts);
+  }
+#undef RND
+}
+
 int main(void) {
   ctx = cdt3_ctx_new(NULL, NULL);
   REQUIRE(ctx);
@@ -307,6 +381,19 @@ int main(void) {
     cdt3_plc *plc = cube();
     REQUIRE(plc_add_segment_line(plc, 0, 3, 0, 61) == CDT3_OK); /* a diagonal of facet 0 */
     expect_invalid(plc, "t.poly:61: segment 0-3 crosses facet 0", NULL);
+  }
+  for (int diag = 0; diag < 2; diag++) { /* a facet's boundary segment lying inside another facet:
+                                            along either diagonal of facet 0, so that one of them is
+                                            an edge of facet 0's triangulation */
+    cdt3_plc *plc = cube();
+    uint32_t a = pt(plc, 0.5, 0.5, -1);
+    if (diag)
+      tri(plc, 2, 1, 2, a);
+    else
+      tri(plc, 2, 0, 3, a);
+    expect_invalid(plc, diag ? "t.poly:206: facets 6 and 0 intersect (segment 1-2 of facet 6 crosses facet 0"
+                             : "t.poly:206: facets 6 and 0 intersect (segment 0-3 of facet 6 crosses facet 0",
+                   NULL);
   }
   { /* a vertex on a facet it is not a vertex of */
     cdt3_plc *plc = cube();
@@ -625,6 +712,7 @@ int main(void) {
     cdt3_plc_free(plc);
   }
   test_tiebreak_rank();
+  test_grid_pairs();
   CHECK(cdt3_ctx_bytes(ctx) == 0);
   cdt3_ctx_free(ctx);
   return test_done("test_prep");
