@@ -426,7 +426,7 @@ static cdt3_status facet_pass(fc_pass *r) {
    * merged groups' (safety: tg[j] is the triangle of grid item j, tbox its
    * box); points, segments and all triangles are searched against it. */
   uint32_t nt = ntri, *tg = NULL;
-  uint32_t *vs_start = NULL, *vs = NULL; /* the segments at each point */
+  uint32_t *vs_start = NULL; /* the segments at each point */
   double *tbox = box;
   cdt3_status st = CDT3_OK;
   if (safety) {
@@ -463,16 +463,15 @@ static cdt3_status facet_pass(fc_pass *r) {
    * search in query order would meet it first. */
   int edge_hit = 0;
   uint32_t nsel = 0;
-  if (!st) {
-    vs_start = core_calloc(ctx, (size_t)pp->npoints + 2, sizeof(uint32_t));
-    vs = core_malloc(ctx, (2 * (size_t)pp->nsegs + 1) * sizeof(uint32_t));
-    if (!vs_start || !vs) st = CDT3_ELIMIT;
+  if (!st) { /* pp->seg is sorted: the segments whose lower end is p are vs_start[p] .. [p + 1] */
+    vs_start = core_malloc(ctx, ((size_t)pp->npoints + 2) * sizeof(uint32_t));
+    if (!vs_start) st = CDT3_ELIMIT;
   }
   if (!st) {
-    const uint32_t *e = pp->seg;
-    for (size_t k = 0; k < 2 * (size_t)pp->nsegs; k++) vs_start[e[k] + 2]++;
-    for (uint32_t p = 0; p < pp->npoints; p++) vs_start[p + 2] += vs_start[p + 1];
-    for (size_t k = 0; k < 2 * (size_t)pp->nsegs; k++) vs[vs_start[e[k] + 1]++] = (uint32_t)(k / 2);
+    for (uint32_t p = 0, k = 0; p <= pp->npoints; p++) {
+      while (k < pp->nsegs && pp->seg[2 * (size_t)k] < p) k++;
+      vs_start[p] = k;
+    }
   }
   if (!st) {
     memset(sel, 1, pp->nsegs);
@@ -481,10 +480,9 @@ static cdt3_status facet_pass(fc_pass *r) {
       int in_grid = !safety || r->grouped[tri_fct[t]];
       for (int i = 0; i < 3; i++) {
         uint32_t a0 = e[i], a1 = e[(i + 1) % 3], sg = PLC_NONE;
-        for (uint32_t k = vs_start[a0]; k < vs_start[a0 + 1]; k++) {
-          const uint32_t *q = pp->seg + 2 * (size_t)vs[k];
-          if (q[0] == a1 || q[1] == a1) sg = vs[k];
-        }
+        if (a0 > a1) a0 = a1, a1 = e[i];
+        for (uint32_t k = vs_start[a0]; k < vs_start[a0 + 1]; k++)
+          if (pp->seg[2 * (size_t)k + 1] == a1) sg = k;
         if (sg == PLC_NONE) continue;
         if (seg_on_facet(pp, sg, tri_fct[t])) {
           sel[sg] = 0;
@@ -548,7 +546,6 @@ done:
   core_free(ctx, sid);
   core_free(ctx, sel);
   core_free(ctx, vs_start);
-  core_free(ctx, vs);
   core_free(ctx, tg);
   return st;
 }
