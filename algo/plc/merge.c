@@ -77,13 +77,6 @@ typedef struct cand {
   uint32_t f, g, s;
 } cand;
 
-static int cand_cmp(const void *pa, const void *pb) {
-  const cand *a = pa, *b = pb;
-  if (a->f != b->f) return a->f < b->f ? -1 : 1;
-  if (a->g != b->g) return a->g < b->g ? -1 : 1;
-  return a->s < b->s ? -1 : a->s > b->s;
-}
-
 static uint32_t uf_find(uint32_t *parent, uint32_t x) {
   while (parent[x] != x) {
     parent[x] = parent[parent[x]];
@@ -324,14 +317,6 @@ typedef struct mpair {
   int by_angle; /* passes only by the angle rule */
 } mpair;
 
-static int mpair_cmp(const void *pa, const void *pb) {
-  const mpair *a = pa, *b = pb; /* flattest first, then by facets: deterministic */
-  double ka = a->rel < a->ang ? a->rel : a->ang, kb = b->rel < b->ang ? b->rel : b->ang;
-  if (ka != kb) return ka < kb ? -1 : 1;
-  if (a->f != b->f) return a->f < b->f ? -1 : 1;
-  return a->g < b->g ? -1 : a->g > b->g;
-}
-
 /* sin (the decision's parameter list names the segment-facet lists sin). */
 static double sine(double x) { return sin(x); }
 
@@ -386,7 +371,18 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     c[nc].f = sin[sin_start[s]], c[nc].g = sin[sin_start[s] + 1], c[nc].s = s;
     nc++;
   }
-  qsort(c, nc, sizeof *c, cand_cmp);
+  /* by (f, g), ties in s order (built ascending; the sort is stable) */
+  {
+    uint64_t *key = core_malloc(ctx, nc * sizeof(uint64_t));
+    if (!key) {
+      st = CDT3_ELIMIT;
+      goto done;
+    }
+    for (size_t i = 0; i < nc; i++) key[i] = (uint64_t)c[i].f << 32 | c[i].g;
+    st = core_sort_records(ctx, c, sizeof *c, nc, key, NULL);
+    core_free(ctx, key);
+    if (st) goto done;
+  }
   /* The pairs that pass a pair rule: the coplanarity test, or (both facets
    * triangles) the dihedral angle within merge_angle of flat. */
   size_t np = 0;
@@ -463,7 +459,23 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     /* dev: from the facet's own plane (exact for a triangle up to rounding) */
     q->dev = len > 0 ? group_dev(plc, pp->rep, G, f, q->plane_c, q->plane_n) : INFINITY;
   }
-  qsort(mp, np, sizeof *mp, mpair_cmp);
+  /* flattest first, then by facets (deterministic): the bits of a
+   * non-negative double order like its value */
+  if (np > 1) {
+    uint64_t *key = core_malloc(ctx, 2 * np * sizeof(uint64_t));
+    if (!key) {
+      st = CDT3_ELIMIT;
+      goto done;
+    }
+    for (size_t i = 0; i < np; i++) {
+      double k = (mp[i].rel < mp[i].ang ? mp[i].rel : mp[i].ang) + 0.0; /* -0 -> +0 */
+      memcpy(key + i, &k, sizeof k);
+      key[np + i] = (uint64_t)mp[i].f << 32 | mp[i].g;
+    }
+    st = core_sort_records(ctx, mp, sizeof *mp, np, key, key + np);
+    core_free(ctx, key);
+    if (st) goto done;
+  }
   for (size_t i = 0; i < np; i++) {
     uint32_t rf = uf_find(group, mp[i].f), rg = uf_find(group, mp[i].g);
     if (rf != rg && !group_join(plc, pp->rep, G, group, rf, rg, D)) {
