@@ -109,9 +109,58 @@ void io_show(const char *s, size_t n, char *buf, size_t cap) {
   buf[k] = '\0';
 }
 
+/* Clinger's fast path: a plain decimal [+-]digits[.digits][(e|E)[+-]digits]
+ * whose significant digits w < 2^53 and whose decimal exponent e has
+ * |e| <= 22 is w * 10^e or w / 10^-e, one correctly rounded operation on two
+ * exact doubles: what strtod returns. 1 when it applies (*out set), else 0
+ * (strtod decides, also what is no number). */
+static int parse_fast(const char *s, size_t n, double *out) {
+  static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                 1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  size_t i = 0;
+  int neg = 0, nd = 0, digits = 0;
+  long e = 0;
+  uint64_t w = 0;
+  if (i < n && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
+  for (int frac = 0; frac < 2; frac++) {
+    if (frac) {
+      if (i >= n || s[i] != '.') break;
+      i++;
+    }
+    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, digits++) {
+      if (w == 0 && s[i] == '0') {
+        e -= frac; /* a leading zero: no significant digit */
+        continue;
+      }
+      if (++nd > 19) return 0;
+      w = 10 * w + (uint64_t)(s[i] - '0');
+      e -= frac;
+    }
+  }
+  if (!digits) return 0;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    i++;
+    int eneg = 0, ed = 0;
+    long x = 0;
+    if (i < n && (s[i] == '+' || s[i] == '-')) eneg = s[i++] == '-';
+    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, ed++)
+      if (ed < 6) x = 10 * x + (s[i] - '0');
+    if (!ed || ed >= 6) return 0;
+    e += eneg ? -x : x;
+  }
+  if (i != n || w >> 53) return 0;
+  double v = (double)w; /* exact */
+  if (w && (e < -22 || e > 22)) return 0;
+  if (w) v = e >= 0 ? v * p10[e] : v / p10[-e];
+  *out = neg ? -v : v;
+  return 1;
+}
+
 int io_parse_double(const char *s, size_t n, double *out) {
   char buf[IO_NUMLEN + 1];
   if (n == 0 || n > IO_NUMLEN) return 1;
+  if (parse_fast(s, n, out)) return 0;
   memcpy(buf, s, n);
   buf[n] = '\0';
   /* strtod would skip leading blanks and stop at a NUL; neither may hide junk. */

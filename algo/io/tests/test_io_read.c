@@ -5,6 +5,7 @@
  * nothing big; out-of-memory at every allocation is reported and leak-free. */
 #include "core/core.h"
 #include "test_io_util.h"
+#include "io/io_text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -505,9 +506,55 @@ static void test_oom(void) {
   CHECK(ok && limits > 5);
 }
 
+/* io_parse_double gives strtod's value and verdict: numbers written at every
+ * precision and in every style from random doubles, short decimals, both
+ * ends of the fast path (2^53, 10^22), signs, zeros, and non-numbers. */
+static int parse_same(const char *txt) {
+  char *e;
+  double want = strtod(txt, &e), got = 0;
+  int want_ok = *txt && *e == 0 && txt[0] != ' ';
+  int got_ok = io_parse_double(txt, strlen(txt), &got) == 0;
+  if (want_ok == got_ok && (!want_ok || memcmp(&want, &got, sizeof got) == 0)) return 1;
+  fprintf(stderr, "  '%s': strtod %a (%s), io_parse_double %a (%s)\n", txt, want, want_ok ? "ok" : "no",
+          got, got_ok ? "ok" : "no");
+  return 0;
+}
+
+static void test_parse_double(void) {
+  uint64_t s = 0x243f6a8885a308d3ull;
+  int bad = 0;
+  char buf[512];
+  for (long i = 0; i < 60000 && bad < 5; i++) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    double x;
+    uint64_t u = (s & 0x800fffffffffffffull) | ((uint64_t)(1023 - 80 + (s >> 52) % 160) << 52);
+    memcpy(&x, &u, sizeof x);
+#define TRY(F) (snprintf(buf, sizeof buf, F, x), bad += !parse_same(buf))
+    TRY("%.1g"), TRY("%.3g"), TRY("%.6g"), TRY("%.9g"), TRY("%.12g"), TRY("%.15g"), TRY("%.16g");
+    TRY("%.17g"), TRY("%.3e"), TRY("%.10e"), TRY("%.4f"), TRY("%.8f"), TRY("%.12f"), TRY("%.20f");
+    TRY("%.1f"), TRY("%a");
+#undef TRY
+    snprintf(buf, sizeof buf, "%lld.%03llde%d", (long long)(s % 100000) - 50000, (long long)(s >> 20) % 1000,
+             (int)(s >> 40) % 50 - 25);
+    bad += !parse_same(buf);
+    snprintf(buf, sizeof buf, "%llu", (unsigned long long)(s >> (s % 64)));
+    bad += !parse_same(buf);
+  }
+  static const char *sp[] = {"0", "-0", "+0", "0.", ".0", "-.5", "1.", "1e22", "1e23", "9007199254740991",
+                             "9007199254740992", "9007199254740993", "900719925474099.3e1", "1e-22",
+                             "1e-23", "123456789012345678e-5", "0000000000000000000000123.5",
+                             "0.000000000000000000000000001", "1.5000000000000000000000000000",
+                             "4.9e-324", "1.7976931348623157e308", "1e400", "-1e400", "0e999999",
+                             "1E5", "1e+5", "1e-05", "inf", "nan", "0x1p3", "1e", "1e+", ".", "-", "+",
+                             "e5", "1.2.3", "1,5", "1e5x", "--1", "3.14159265358979323846264338327950288"};
+  for (size_t i = 0; i < sizeof sp / sizeof *sp; i++) bad += !parse_same(sp[i]);
+  CHECKF(bad == 0, "%d numbers parsed unlike strtod", bad);
+}
+
 int main(void) {
   ctx = cdt3_ctx_new(NULL, NULL);
   REQUIRE(ctx);
+  test_parse_double();
   test_tetgen();
   test_off_obj();
   test_medit();
