@@ -18,30 +18,33 @@ static size_t slot(uint32_t a, uint32_t b, uint32_t c, size_t cap) {
 
 static size_t next_slot(size_t j, size_t cap) { return j + 1 == cap ? 0 : j + 1; }
 
+/* A slot is 4 words: the key's three, then the value (CT_NONE empty, CT_TOMB
+ * deleted), so that a probe reads one cache line. */
+#define SLOT(h, j) ((h)->slot + 4 * (j))
+
 static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
-  uint32_t *k = core_malloc(ctx, ncap * 3 * sizeof(uint32_t));
-  uint32_t *v = core_malloc(ctx, ncap * sizeof(uint32_t));
-  if (!k || !v) {
-    core_free(ctx, k);
-    core_free(ctx, v);
-    return CDT3_ENOMEM;
-  }
-  for (size_t i = 0; i < ncap; i++) v[i] = CT_NONE;
+  uint32_t *k = core_malloc(ctx, ncap * 4 * sizeof(uint32_t));
+  if (!k) return CDT3_ENOMEM;
+  for (size_t i = 0; i < ncap; i++) k[4 * i + 3] = CT_NONE;
   for (size_t i = 0; i < h->cap; i++) {
-    if (h->val[i] >= CT_TOMB) continue;
-    const uint32_t *q = h->key + 3 * i;
+    const uint32_t *q = SLOT(h, i);
+    if (q[3] >= CT_TOMB) continue;
     size_t j = slot(q[0], q[1], q[2], ncap);
-    while (v[j] != CT_NONE) j = next_slot(j, ncap);
-    memcpy(k + 3 * j, q, 3 * sizeof(uint32_t));
-    v[j] = h->val[i];
+    while (k[4 * j + 3] != CT_NONE) j = next_slot(j, ncap);
+    memcpy(k + 4 * j, q, 4 * sizeof(uint32_t));
   }
-  core_free(ctx, h->key);
-  core_free(ctx, h->val);
-  h->key = k;
-  h->val = v;
+  core_free(ctx, h->slot);
+  h->slot = k;
   h->cap = ncap;
   h->used = h->n;
   return CDT3_OK;
+}
+
+cdt3_status ct_hash_reserve(cdt3_ctx *ctx, ct_hash *h, size_t n) {
+  if (10 * (h->used + n) <= 7 * h->cap) return CDT3_OK;
+  if (h->n + n > ((size_t)1 << 31)) return core_error(ctx, CDT3_ELIMIT, "too many hash keys");
+  size_t ncap = 2 * (h->n + n);
+  return rehash(ctx, h, ncap < 64 ? 64 : ncap);
 }
 
 cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint32_t c, uint32_t val) {
@@ -56,24 +59,21 @@ cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint3
   }
   size_t j = slot(a, b, c, h->cap), tomb = SIZE_MAX;
   for (;; j = next_slot(j, h->cap)) {
-    uint32_t x = h->val[j];
-    if (x == CT_NONE) break;
-    if (x == CT_TOMB) {
+    uint32_t *q = SLOT(h, j);
+    if (q[3] == CT_NONE) break;
+    if (q[3] == CT_TOMB) {
       if (tomb == SIZE_MAX) tomb = j;
       continue;
     }
-    const uint32_t *q = h->key + 3 * j;
     if (q[0] == a && q[1] == b && q[2] == c) {
-      h->val[j] = val;
+      q[3] = val;
       return CDT3_OK;
     }
   }
   if (tomb != SIZE_MAX) j = tomb;
   else h->used++;
-  h->key[3 * j] = a;
-  h->key[3 * j + 1] = b;
-  h->key[3 * j + 2] = c;
-  h->val[j] = val;
+  uint32_t *q = SLOT(h, j);
+  q[0] = a, q[1] = b, q[2] = c, q[3] = val;
   h->n++;
   return CDT3_OK;
 }
@@ -81,23 +81,21 @@ cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint3
 uint32_t ct_hash_get(const ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
   if (!h->cap) return CT_NONE;
   for (size_t j = slot(a, b, c, h->cap);; j = next_slot(j, h->cap)) {
-    uint32_t x = h->val[j];
-    if (x == CT_NONE) return CT_NONE;
-    if (x == CT_TOMB) continue;
-    const uint32_t *q = h->key + 3 * j;
-    if (q[0] == a && q[1] == b && q[2] == c) return x;
+    const uint32_t *q = SLOT(h, j);
+    if (q[3] == CT_NONE) return CT_NONE;
+    if (q[3] == CT_TOMB) continue;
+    if (q[0] == a && q[1] == b && q[2] == c) return q[3];
   }
 }
 
 void ct_hash_del(ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
   if (!h->cap) return;
   for (size_t j = slot(a, b, c, h->cap);; j = next_slot(j, h->cap)) {
-    uint32_t x = h->val[j];
-    if (x == CT_NONE) return;
-    if (x == CT_TOMB) continue;
-    const uint32_t *q = h->key + 3 * j;
+    uint32_t *q = SLOT(h, j);
+    if (q[3] == CT_NONE) return;
+    if (q[3] == CT_TOMB) continue;
     if (q[0] == a && q[1] == b && q[2] == c) {
-      h->val[j] = CT_TOMB;
+      q[3] = CT_TOMB;
       h->n--;
       return;
     }
@@ -105,8 +103,7 @@ void ct_hash_del(ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
 }
 
 void ct_hash_free(cdt3_ctx *ctx, ct_hash *h) {
-  core_free(ctx, h->key);
-  core_free(ctx, h->val);
+  core_free(ctx, h->slot);
   memset(h, 0, sizeof *h);
 }
 
@@ -115,7 +112,7 @@ void ct_hash_clear(cdt3_ctx *ctx, ct_hash *h) {
     ct_hash_free(ctx, h);
     return;
   }
-  for (size_t i = 0; i < h->cap; i++) h->val[i] = CT_NONE;
+  for (size_t i = 0; i < h->cap; i++) SLOT(h, i)[3] = CT_NONE;
   h->n = h->used = 0;
 }
 
@@ -129,8 +126,7 @@ static void *dup(cdt3_ctx *ctx, const void *src, size_t n, cdt3_status *st) {
 cdt3_status ct_hash_copy(cdt3_ctx *ctx, const ct_hash *src, ct_hash *dst) {
   cdt3_status st = CDT3_OK;
   *dst = *src;
-  dst->key = dup(ctx, src->key, src->cap * 3 * sizeof(uint32_t), &st);
-  dst->val = dup(ctx, src->val, src->cap * sizeof(uint32_t), &st);
+  dst->slot = dup(ctx, src->slot, src->cap * 4 * sizeof(uint32_t), &st);
   if (st) ct_hash_free(ctx, dst);
   return st;
 }
@@ -255,6 +251,14 @@ void ct_surf_set_proj(ct *c, uint32_t f, int ku, int kv) {
 
 cdt3_status ct_surf_add_vertex(ct *c, uint32_t f, uint32_t v) {
   return ct_hash_put(c->ctx, &c->surf.cof, f, v, 0, 1);
+}
+
+cdt3_status ct_surf_reserve(ct *c, size_t n) {
+  ct_surf *S = &c->surf;
+  cdt3_status r = ct_hash_reserve(c->ctx, &S->edge, 3 * n);
+  if (!r) r = ct_hash_reserve(c->ctx, &S->face, n);
+  if (!r) r = ct_hash_reserve(c->ctx, &S->cof, 3 * n);
+  return r;
 }
 
 cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, uint32_t *id) {
@@ -522,6 +526,7 @@ cdt3_status ct_delaunay(ct *c, const uint32_t *rank, int threads) {
   if (!st) st = dt_build(&c->T, &bo);
   if (!st) st = dt_vmap_build(&c->T);
   const plc_prep *pp = c->pp;
+  if (!st) st = ct_hash_reserve(c->ctx, &c->segs.h, pp->nsegs);
   for (uint32_t i = 0; !st && i < pp->nsegs; i++)
     st = ct_seg_add(c->ctx, &c->segs, pp->seg[2 * (size_t)i], pp->seg[2 * (size_t)i + 1], i, NULL);
   return st;

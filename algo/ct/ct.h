@@ -42,12 +42,13 @@
  * (< CT_TOMB): linear probing, tombstones, any capacity; rebuilt when 7/10
  * of the slots are used, to twice the live keys. */
 typedef struct ct_hash {
-  uint32_t *key; /* 3 per slot */
-  uint32_t *val; /* per slot: CT_NONE empty, CT_TOMB deleted */
+  uint32_t *slot; /* 4 per slot: the key's 3 words, the value (CT_NONE empty, CT_TOMB deleted) */
   size_t cap, n, used;
 } ct_hash;
 
 cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint32_t c, uint32_t val);
+/* Room for n more keys without a rebuild. */
+cdt3_status ct_hash_reserve(cdt3_ctx *ctx, ct_hash *h, size_t n);
 /* The value of key (a, b, c), or CT_NONE. */
 uint32_t ct_hash_get(const ct_hash *h, uint32_t a, uint32_t b, uint32_t c);
 void ct_hash_del(ct_hash *h, uint32_t a, uint32_t b, uint32_t c);
@@ -182,6 +183,9 @@ void ct_surf_set_proj(ct *c, uint32_t f, int ku, int kv);
  * twice (once per orientation) and be no valid surface, so it is refused
  * (the message says so) the moment the second copy would be made. */
 cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, uint32_t *id);
+/* Room in the subface tables for n more subfaces of triangles (their
+ * edges, faces and facet vertices) without a rebuild. */
+cdt3_status ct_surf_reserve(ct *c, size_t n);
 /* Subface s dies; a recovered one's constraint bit in T is cleared. */
 void ct_surf_kill(ct *c, uint32_t s);
 /* The live subface with vertices {a, b, c}, or CT_NONE. */

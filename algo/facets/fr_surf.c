@@ -347,7 +347,8 @@ cdt3_status fr_surf_init(fr_state *st) {
   uint32_t *tri = NULL;
   uint8_t *keep = NULL;
   size_t cap = 0, capk = 0;
-  cdt3_status r = CDT3_OK;
+  /* at least one subface per facet: on a triangle surface, exactly */
+  cdt3_status r = ct_surf_reserve(st->c, nf);
   for (uint32_t f = 0; !r && f < nf; f++) {
     /* a deferred CDT (a plain triangle) with splits recorded is built now,
      * one without is its own triangle, and each CDT is freed once its
