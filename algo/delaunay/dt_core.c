@@ -197,7 +197,7 @@ cdt3_status dt_reserve_tets(dt_tess *T, size_t more) {
   if (need >= DT_NONE / 4)
     return core_error(T->ctx, CDT3_ELIMIT, "more than %u tetrahedra: 32-bit ids exhausted",
                       DT_NONE / 4);
-  size_t cap = T->cap_tets + T->cap_tets / 8;
+  size_t cap = T->cap_tets + T->cap_tets / 2;
   if (cap < need || more > 1024) cap = need; /* explicit reservations are taken as given */
   if (cap < 64) cap = 64;
   if (cap >= DT_NONE / 4) cap = DT_NONE / 4 - 1;
