@@ -3,7 +3,7 @@
 # coordinates are one point, what collapses then is dropped with one warning,
 # and the rest is meshed and certified:
 #   the unit cube whose vertex 6 is repeated (two faces use the copy)   0 Steiner points, one warning
-#   a UV sphere whose poles are repeated per meridian                    the collapsed triangles counted
+#   UV spheres (16 x 8, 64 x 32) whose poles are repeated per meridian   the collapsed triangles counted, 0 Steiner
 #   a face naming one vertex twice (OFF "3 4 4 5")                       exit 3 (a malformed record)
 #   a pinched .poly polygon (it passes twice through one point)          its loops, the spike a segment
 #   a triangle with three distinct collinear corners                     exit 3, the point on the segment named
@@ -43,6 +43,11 @@ set -- $(e2e_steiner "$work/cube_dup")
 /usr/bin/python3 "$S" uv 16 8 "$work/uv.off" || exit 1
 certified "$work/uv.off" uv "uv.off:[0-9]+: facet 1 collapses and is dropped \\(its points 0 and 1 coincide\\); in all 32 facets dropped"
 [ "$(grep -c warning "$work/uv.log")" = 2 ] || { echo "FAILED: uv: want two warnings (duplicates, collapsed)"; fail=1; }
+# finer (64 x 32): thinner triangles at the poles, 128 of them collapsed
+/usr/bin/python3 "$S" uv 64 32 "$work/uv64.off" || exit 1
+certified "$work/uv64.off" uv64 "uv64.off:[0-9]+: facet 1 collapses and is dropped \\(its points 0 and 1 coincide\\); in all 128 facets dropped"
+set -- $(e2e_steiner "$work/uv64")
+[ "${1:-x}" = 0 ] || { echo "FAILED: uv64: $1 Steiner points (want 0)"; fail=1; }
 # refused IN NAME RE: exit 3 and the message matching grep RE
 refused() {
   local rc=0
