@@ -39,6 +39,11 @@ static const char usage[] =
     "  --vs LIST           peers: tetgen (default) or none\n"
     "  --timeout S         wall-clock limit per run in seconds (default 60)\n"
     "  --threads N         cdt3 mesh --threads N (default 1; TetGen has one thread)\n"
+    "  --repeat N          N timed runs of each system per input, the systems in\n"
+    "                      turn (A B A B ...); the median wall time (and own\n"
+    "                      total) and the largest peak are kept, the last run's\n"
+    "                      output is verified; a run that is not ok ends the\n"
+    "                      system's repetitions and is the record (default 1)\n"
     "  --verify-jobs N     verifications run at once, after an input's timed runs, each\n"
     "                      cdt3-verify with --threads (processors / N) (default: the\n"
     "                      number of processors)\n"
@@ -187,6 +192,7 @@ static int link_input(const char *in, const char *dir, char **linked) {
   char *abs = bn_realpath(in);
   if (!abs) return -1;
   char *dst = bn_join(dir, bn_basename(in));
+  if (dst) unlink(dst); /* a repetition: the link of the last run (scratch folder) */
   int rc = dst && !symlink(abs, dst) ? 0 : -1;
   char ext[16];
   bn_extension(in, ext, sizeof ext);
@@ -197,6 +203,7 @@ static int link_input(const char *in, const char *dir, char **linked) {
       memcpy(node, abs, n);
       memcpy(node + n, ".node", 6);
       ndst = bn_is_file(node) ? bn_join(dir, bn_basename(node)) : NULL;
+      if (ndst) unlink(ndst);
       if (ndst && symlink(node, ndst)) rc = -1;
     }
     free(node);
@@ -575,6 +582,7 @@ static void write_json_body(const mesh_run *m, FILE *f) {
   bn_jw_str(&w, "cdt3", m->cdt3);
   bn_jw_str(&w, "verifier", m->verify);
   bn_jw_u64(&w, "cdt3_threads", (uint64_t)m->threads);
+  bn_jw_u64(&w, "repeat", (uint64_t)m->repeat);
   bn_jw_u64(&w, "verify_jobs", (uint64_t)m->verify_jobs);
   bn_jw_str(&w, "tetgen", m->tetgen);
   bn_jw_str(&w, "tetgen_switches", "-pO0");
@@ -712,6 +720,7 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
   m->timeout = 60;
   m->progress_fd = 2;
   m->threads = 1;
+  m->repeat = 1;
   m->verify_jobs = bn_ncpu();
   m->sys[0] = cdt3_systems[0];
   m->sys[1] = cdt3_systems[1];
@@ -760,6 +769,11 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
       uint64_t t;
       if (bn_parse_u64(v, &t) || t < 1 || t > 64) return bn_fail(2, "%s takes an integer from 1 to 64", a);
       *(a[2] == 't' ? &m->threads : &m->verify_jobs) = (int)t, i++;
+    } else if (!strcmp(a, "--repeat")) {
+      uint64_t n;
+      if (bn_parse_u64(v, &n) || n < 1 || n > BN_MESH_MAXREP)
+        return bn_fail(2, "--repeat takes an integer from 1 to %d", BN_MESH_MAXREP);
+      m->repeat = (int)n, i++;
     } else if (!strcmp(a, "--progress-fd")) {
       uint64_t fd;
       if (bn_parse_u64(v, &fd) || fd > 1024) return bn_fail(2, "--progress-fd takes a file descriptor");
@@ -834,6 +848,7 @@ static void jsonl_header(const mesh_run *m, FILE *f) {
   bn_jw_str(&w, "cdt3", m->cdt3);
   bn_jw_str(&w, "verifier", m->verify);
   bn_jw_u64(&w, "cdt3_threads", (uint64_t)m->threads);
+  bn_jw_u64(&w, "repeat", (uint64_t)m->repeat);
   bn_jw_u64(&w, "verify_jobs", (uint64_t)m->verify_jobs);
   bn_jw_str(&w, "tetgen", m->tetgen);
   bn_jw_str(&w, "tetgen_switches", "-pO0");
@@ -880,30 +895,47 @@ static void run_all(mesh_run *m, FILE *jf) {
     char *idir = bn_join(m->work, sub);
     if (idir) bn_mkdir(idir);
     char *dirs[BN_MESH_MAXSYS] = {NULL}, *prefixes[BN_MESH_MAXSYS] = {NULL};
-    for (int s = 0; s < m->nsys; s++) {
-      run_rec *r = &m->rec[i * (size_t)m->nsys + (size_t)s];
-      memset(r, 0, sizeof *r);
-      r->status = "failed";
-      r->verified = "-";
-      r->exit_code = -1;
-      r->internal_s = -1;
-      char *dir = idir ? bn_join(idir, m->sys[s].name) : NULL;
-      char what[160];
-      snprintf(what, sizeof what, "%s %s", bn_basename(in->path), m->sys[s].name);
-      bn_bar_show(&bar, i * (size_t)m->nsys + (size_t)s, what);
-      if (!dir || bn_mkdir(dir)) {
-        snprintf(r->msg, sizeof r->msg, "bench: cannot create a scratch folder");
-      } else if (!bn_is_file(in->path)) {
-        snprintf(r->msg, sizeof r->msg, "%s: no such input file", in->path);
-      } else if (m->sys[s].algo) {
-        run_cdt3(m, in, &m->sys[s], dir, r, &prefixes[s]);
-      } else if (!m->tetgen) {
-        snprintf(r->msg, sizeof r->msg, "tetgen not found");
-      } else {
-        run_tetgen(m, in, dir, r, &prefixes[s]);
+    double walls[BN_MESH_MAXSYS][BN_MESH_MAXREP], owns[BN_MESH_MAXSYS][BN_MESH_MAXREP];
+    int nrun[BN_MESH_MAXSYS] = {0}, done[BN_MESH_MAXSYS] = {0};
+    for (int rep = 0; rep < m->repeat; rep++)
+      for (int s = 0; s < m->nsys; s++) {
+        run_rec *r = &m->rec[i * (size_t)m->nsys + (size_t)s];
+        if (done[s]) continue;
+        uint64_t peak = rep ? r->peak_rss : 0;
+        memset(r, 0, sizeof *r);
+        r->status = "failed";
+        r->verified = "-";
+        r->exit_code = -1;
+        r->internal_s = -1;
+        if (!dirs[s]) dirs[s] = idir ? bn_join(idir, m->sys[s].name) : NULL;
+        char *dir = dirs[s];
+        char what[160];
+        snprintf(what, sizeof what, "%s %s", bn_basename(in->path), m->sys[s].name);
+        bn_bar_show(&bar, i * (size_t)m->nsys + (size_t)s, what);
+        free(prefixes[s]);
+        prefixes[s] = NULL;
+        if (!dir || bn_mkdir(dir)) {
+          snprintf(r->msg, sizeof r->msg, "bench: cannot create a scratch folder");
+        } else if (!bn_is_file(in->path)) {
+          snprintf(r->msg, sizeof r->msg, "%s: no such input file", in->path);
+        } else if (m->sys[s].algo) {
+          run_cdt3(m, in, &m->sys[s], dir, r, &prefixes[s]);
+        } else if (!m->tetgen) {
+          snprintf(r->msg, sizeof r->msg, "tetgen not found");
+        } else {
+          run_tetgen(m, in, dir, r, &prefixes[s]);
+        }
+        if (strcmp(r->status, "ok")) {
+          done[s] = 1; /* this run is the record */
+          continue;
+        }
+        if (r->peak_rss < peak) r->peak_rss = peak;
+        walls[s][nrun[s]] = r->wall_s, owns[s][nrun[s]] = r->internal_s, nrun[s]++;
+        if (rep == m->repeat - 1) {
+          r->wall_s = bn_median(walls[s], (size_t)nrun[s]);
+          if (r->internal_s >= 0) r->internal_s = bn_median(owns[s], (size_t)nrun[s]);
+        }
       }
-      dirs[s] = dir;
-    }
     int nout = 0;
     for (int s = 0; s < m->nsys; s++) nout += prefixes[s] != NULL;
     int jobs = nout < m->verify_jobs ? nout : m->verify_jobs;

@@ -24,7 +24,7 @@
 
 #define BN_SHARD_FORMAT "cdt3-bench-mesh-jsonl-1"
 
-enum { BN_MESH_MAXSYS = 5 };
+enum { BN_MESH_MAXSYS = 5, BN_MESH_MAXREP = 100 };
 
 typedef struct sysdef {
   const char *name;  /* "cdt3-new", "cdt3-classic", "cdt3-new-nomerge", ..., "tetgen" */
@@ -60,6 +60,7 @@ typedef struct mesh_run {
   run_rec *rec; /* inputs.n * nsys */
   int progress_fd; /* the progress bar's terminal (bn_bar) */
   int threads;     /* cdt3 mesh --threads */
+  int repeat;      /* timed runs per input and system, the systems in turn */
   int verify_jobs; /* verifications run at once (after an input's timed runs) */
   /* shards */
   unsigned shard_k, shard_n; /* 0 0: not sharded */

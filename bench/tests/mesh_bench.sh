@@ -33,6 +33,12 @@ random.seed(5)
 print(60, 3, 0, 0)
 for i in range(60): print(i + 1, random.random(), random.random(), random.random())" > "$tmp/cloud.node"
 B --inputs "$tmp/cloud.node" --algos new --vs tetgen --timeout 60 --json "$tmp/cloud.json"
+# --repeat: three timed runs per system in turn, the median kept; a run that is
+# not ok is the record
+B --inputs "$cube" --algos new --vs tetgen --repeat 3 --json "$tmp/rep.json"
+B --inputs "$cube" --algos new --vs none --cdt3 "$fake/crash.sh" --repeat 2 --json "$tmp/repcrash.json"
+r=0; "$bin/cdt3-bench" mesh --inputs "$cube" --repeat 0 >/dev/null 2>&1 || r=$?
+[ $r -eq 2 ] || { echo "FAIL: --repeat 0 exited $r, expected 2"; exit 1; }
 printf 'category\tfile\nsolids\t%s\n' "$cube" > "$tmp/M.tsv"
 B --manifest "$tmp/M.tsv" --algos classic --vs none --json "$tmp/man.json"
 r=0; "$bin/cdt3-bench" mesh --algos new >/dev/null 2>&1 || r=$?
@@ -74,6 +80,12 @@ for i in range(2):
             check(r["verified"] == "-", name + " failed but verified")
         else:
             fails.append("%s on %s: %s %s" % (name, d["inputs"][i]["name"], r["status"], r["message"]))
+rep = load("rep.json")
+check(rep["repeat"] == 3 and load("real.json")["repeat"] == 1, "repeat in the JSON")
+for name, r in runs(rep, 0).items():
+    check(r["status"] == "ok" and r["wall_s"] > 0 and r["peak_rss_bytes"] > 0, "--repeat 3: " + name)
+    check(r["verified"] == ("yes" if has_verifier else "unverified"), "--repeat 3: %s verified" % name)
+check(runs(load("repcrash.json"), 0)["cdt3-new"]["status"] == "crash", "--repeat 2: the crash is the record")
 cube_tg = runs(d, 0)["tetgen"]
 check(cube_tg["steiner"]["total"] == 0 and cube_tg["points_out"] == 8, "TetGen 1.5 meshes the cube without Steiner points")
 check(os.path.exists(os.path.join(tmp, "work", "0000", "tetgen", "cube.1.ele")), "--work keeps the outputs")

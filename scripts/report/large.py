@@ -172,8 +172,12 @@ def section(out, plotdir, figure_links, load_note=lambda d: ""):
              "20,000 triangles or more (`corpora/manifest`; self-intersecting ones are invalid-input cases), "
              "through cdt3 (defaults) and `tetgen -pO0` in one `cdt3-bench mesh` run, with a {} s timeout; "
              "every output through `cdt3-verify` (TetGen's with `--merge-angle 0.1`). Times are whole-process "
-             "wall times, peak memory the process's peak RSS (`wait4`), both from one run on a shared machine"
-             "{}.".format(_f(d.get("timeout_s"), "%g"), (": " + load_note(d).lstrip("; ")) if load_note(d) else ""),
+             "wall times, {}, peak memory the process's largest peak RSS (`wait4`) over those runs, on a "
+             "shared machine{}.".format(
+                 _f(d.get("timeout_s"), "%g"),
+                 "the median of {} runs per system, cdt3 and TetGen in turn".format(d.get("repeat", 1))
+                 if d.get("repeat", 1) > 1 else "from one run",
+                 (": " + load_note(d).lstrip("; ")) if load_note(d) else ""),
              ""]
     lines += ["- cdt3 finished {} of {} inputs, {} certified; both systems finished {}.".format(
                   s["cdt3_ok"], s["inputs"], s["cdt3_verified"], s["both_ok"]),
