@@ -216,7 +216,6 @@ cdt3_status plc_grid_pairs(plc_grid *g, const double *abox, const double *bbox, 
           }
     }
   }
-#undef BBOX
   core_free(ctx, fill);
   /* Cell by cell, in increasing index; in a cell B items ascending, and for
    * each the A items ascending. A pair is handed over in the lowest cell of
@@ -258,10 +257,16 @@ cdt3_status plc_grid_pairs(plc_grid *g, const double *abox, const double *bbox, 
             if ((l[0] > lo[0] ? l[0] : lo[0]) != x || (l[1] > lo[1] ? l[1] : lo[1]) != y ||
                 (l[2] > lo[2] ? l[2] : lo[2]) != z)
               continue;
+            /* the exact test on the doubles: the pairs are those whose boxes overlap */
+            const double *da = abox + 6 * (size_t)aid[hit[h]], *db = BBOX(b);
+            if (da[3] < db[0] || db[3] < da[0] || da[4] < db[1] || db[4] < da[1] || da[5] < db[2] ||
+                db[5] < da[2])
+              continue;
             if ((stop = visit(arg, aid[hit[h]], b, c)) != 0) break;
           }
         }
       }
+#undef BBOX
   core_free(ctx, bs);
   core_free(ctx, bitem);
   core_free(ctx, bf);

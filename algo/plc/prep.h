@@ -305,8 +305,8 @@ static inline uint32_t plc_grid_cell(const plc_grid *g, uint32_t i, uint32_t j, 
 typedef int (*plc_pair_fn)(void *arg, uint32_t a, uint32_t b, uint32_t c);
 /* Every pair of an item a of the grid g (built over the boxes abox) and one b
  * of the nb boxes bbox (6 doubles each, or 3 when bpoints: points) whose
- * boxes may overlap (a float test rounded outwards: a superset of the pairs
- * whose boxes overlap), each once: cells in increasing index, in a cell b
+ * boxes overlap (closed boxes; a float test rounded outwards first, then the
+ * doubles), each once: cells in increasing index, in a cell b
  * ascending, then a ascending. self: bbox is abox, and only pairs a > b are
  * wanted. abox must be the boxes g was built over: their float copies are
  * kept in g from the first call. */
