@@ -33,6 +33,7 @@ typedef struct shard_head {
   double timeout;
   char *cdt3, *verify, *tetgen;
   int threads, verify_jobs; /* cdt3's --threads; verifications at once */
+  int repeat;               /* timed runs per system and input */
 } shard_head;
 
 static const char *literal(const char *const *set, const char *s) {
@@ -82,6 +83,7 @@ static int read_head(const bn_jv *o, shard_head *h, char *err, size_t n) {
   h->tetgen = dup_or_null(bn_json_get(o, "tetgen"));
   h->threads = (int)bn_json_num(bn_json_get(o, "cdt3_threads"), 1);
   h->verify_jobs = (int)bn_json_num(bn_json_get(o, "verify_jobs"), 1);
+  h->repeat = (int)bn_json_num(bn_json_get(o, "repeat"), 1);
   return 0;
 }
 
@@ -92,6 +94,7 @@ static const char *head_differs(const shard_head *a, const shard_head *b) {
   if (strcmp(a->systems, b->systems)) return "the systems";
   if (!(a->timeout == b->timeout)) return "the timeout";
   if (a->threads != b->threads) return "cdt3's threads";
+  if (a->repeat != b->repeat) return "the repetitions (--repeat)";
   if (!same_str(a->cdt3, b->cdt3) || !same_str(a->verify, b->verify) || !same_str(a->tetgen, b->tetgen))
     return "the programs run";
   return NULL;
@@ -263,7 +266,7 @@ int bn_merge_main(int argc, char **argv) {
       t = c ? c + 1 : NULL;
     }
     m.timeout = first.timeout;
-    m.threads = first.threads, m.verify_jobs = first.verify_jobs;
+    m.threads = first.threads, m.verify_jobs = first.verify_jobs, m.repeat = first.repeat;
     m.cdt3 = first.cdt3, m.verify = first.verify, m.tetgen = first.tetgen;
     m.load_start = load_start, m.load_end = load_end;
     m.total = first.total;
