@@ -51,12 +51,8 @@ cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint3
   /* at most 7/10 of the slots used (live or tombstones); a rebuild leaves
    * the live keys at half the slots: probes stay short while the table
    * takes 1.4 to 2 slots per key */
-  if (10 * (h->used + 1) > 7 * h->cap) {
-    if (h->n + 1 > ((size_t)1 << 31)) return core_error(ctx, CDT3_ELIMIT, "too many hash keys");
-    size_t ncap = 2 * (h->n + 1);
-    if (ncap < 64) ncap = 64;
-    if (rehash(ctx, h, ncap)) return CDT3_ENOMEM;
-  }
+  cdt3_status r = ct_hash_reserve(ctx, h, 1);
+  if (r) return r;
   size_t j = slot(a, b, c, h->cap), tomb = SIZE_MAX;
   for (;; j = next_slot(j, h->cap)) {
     uint32_t *q = SLOT(h, j);
