@@ -9,18 +9,6 @@
 
 #define GRID_MAXDIM 1024u
 
-void plc_grid_range(const plc_grid *g, const double *box, uint32_t lo[3], uint32_t hi[3]) {
-  for (int d = 0; d < 3; d++) {
-    double a = (box[d] - g->lo[d]) * g->scale[d], b = (box[3 + d] - g->lo[d]) * g->scale[d];
-    double top = (double)(g->n[d] - 1);
-    /* non-negative after the clamp: the conversion truncates, i.e. floors */
-    a = a < 0 ? 0 : (a > top ? top : a);
-    b = b < 0 ? 0 : (b > top ? top : b);
-    lo[d] = (uint32_t)a;
-    hi[d] = (uint32_t)b;
-  }
-}
-
 cdt3_status plc_grid_build(cdt3_ctx *ctx, const double *box, uint32_t nbox, double cells_per_item,
                            plc_grid *g) {
   memset(g, 0, sizeof *g);

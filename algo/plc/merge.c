@@ -27,9 +27,20 @@ static void newell(const cdt3_plc *plc, const uint32_t *rep, const uint32_t *v, 
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+static int one_poly(const cdt3_plc *plc, uint32_t f) { return plc->facet_poly[f + 1] - plc->facet_poly[f] == 1; }
+
 /* Facet normal: sum of its polygons' Newell normals, each signed to agree
- * with the first polygon of largest norm. */
-static void facet_normal(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, double out[3]) {
+ * with the first polygon of largest norm. poly: the Newell normal of f's
+ * polygon when f has exactly one (what edge_side needs), else untouched. */
+static void facet_normal(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, double out[3],
+                         double poly[3]) {
+  if (one_poly(plc, f)) {
+    /* the sum below for one polygon: its normal n with the sign s = 1 */
+    uint32_t p = plc->facet_poly[f];
+    newell(plc, rep, plc_poly_verts(plc, p), plc_poly_nverts(plc, p), poly);
+    for (int d = 0; d < 3; d++) out[d] = 0.0 + poly[d];
+    return;
+  }
   double best = -1, ref[3] = {0, 0, 0};
   for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++) {
     double n[3];
@@ -50,9 +61,11 @@ static void facet_normal(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, d
 
 /* The side of facet f at its edge {a, b} (representatives): n x d for the
  * first polygon of f holding the edge, n its Newell normal and d the edge as
- * the polygon runs. Zero when no polygon of >= 3 vertices holds it. */
+ * the polygon runs. Zero when no polygon of >= 3 vertices holds it. poly:
+ * the Newell normal of f's polygon when f has exactly one (facet_normal),
+ * else NULL. */
 static void edge_side(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, uint32_t a, uint32_t b,
-                      double out[3]) {
+                      const double *poly, double out[3]) {
   out[0] = out[1] = out[2] = 0;
   for (uint32_t p = plc->facet_poly[f]; p < plc->facet_poly[f + 1]; p++) {
     uint32_t n = plc_poly_nverts(plc, p);
@@ -62,7 +75,10 @@ static void edge_side(const cdt3_plc *plc, const uint32_t *rep, uint32_t f, uint
       uint32_t x = rep[v[i]], y = rep[v[(i + 1) % n]];
       if (!((x == a && y == b) || (x == b && y == a))) continue;
       double nn[3];
-      newell(plc, rep, v, n, nn);
+      if (poly)
+        memcpy(nn, poly, sizeof nn);
+      else
+        newell(plc, rep, v, n, nn);
       const double *px = plc->xyz + 3 * (size_t)x, *py = plc->xyz + 3 * (size_t)y;
       double d[3] = {py[0] - px[0], py[1] - px[1], py[2] - px[2]};
       out[0] = nn[1] * d[2] - nn[2] * d[1];
@@ -350,6 +366,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
   cand *c = core_malloc(ctx, nc * sizeof *c);
   mpair *mp = core_malloc(ctx, nc * sizeof *mp);
   double *normals = core_malloc(ctx, (size_t)nf * 3 * sizeof(double));
+  double *pnormals = core_malloc(ctx, (size_t)nf * 3 * sizeof(double)); /* facet_normal's poly */
   uint32_t *stamp = core_calloc(ctx, pp->npoints ? pp->npoints : 1, sizeof(uint32_t));
   uint8_t *have_normal = core_calloc(ctx, nf, 1); /* bit 0 normal, bit 1 line deviation known, bit 2 thin */
   double *ldev = core_malloc(ctx, (size_t)nf * sizeof(double));
@@ -361,7 +378,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
   }
   uint32_t *vs = core_malloc(ctx, (2 * (size_t)maxv + 1) * sizeof(uint32_t));
   cdt3_status st = CDT3_OK;
-  if (!c || !mp || !normals || !stamp || !have_normal || !ldev || !G || !vs) {
+  if (!c || !mp || !normals || !pnormals || !stamp || !have_normal || !ldev || !G || !vs) {
     st = CDT3_ELIMIT;
     goto done;
   }
@@ -394,7 +411,10 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
     uint32_t fg[2] = {f, g};
     for (int k = 0; k < 2; k++) {
       uint32_t h = fg[k];
-      if (!(have_normal[h] & 1)) facet_normal(plc, pp->rep, h, normals + 3 * (size_t)h), have_normal[h] |= 1;
+      if (!(have_normal[h] & 1)) {
+        facet_normal(plc, pp->rep, h, normals + 3 * (size_t)h, pnormals + 3 * (size_t)h);
+        have_normal[h] |= 1;
+      }
       if (!(have_normal[h] & 2)) ldev[h] = line_dev(plc, pp->rep, h), have_normal[h] |= 2;
     }
     double rel = INFINITY, sf[3], sg[3];
@@ -403,8 +423,8 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
      * two on the same side overlap (a doubled or folded-back triangle), and
      * left apart, the facet checks report them. */
     const uint32_t *sab = ab + 2 * (size_t)c[i].s;
-    edge_side(plc, pp->rep, f, sab[0], sab[1], sf);
-    edge_side(plc, pp->rep, g, sab[0], sab[1], sg);
+    edge_side(plc, pp->rep, f, sab[0], sab[1], one_poly(plc, f) ? pnormals + 3 * (size_t)f : NULL, sf);
+    edge_side(plc, pp->rep, g, sab[0], sab[1], one_poly(plc, g) ? pnormals + 3 * (size_t)g : NULL, sg);
     int opposite = dot3(sf, sg) < 0;
     int by_tol = opposite && coplanar_pair(plc, pp->rep, normals, f, g, ldev[f], ldev[g], opt->merge_tol,
                                            stamp, ++mark, vs, &rel, &thin);
@@ -508,6 +528,7 @@ done:
   core_free(ctx, have_normal);
   core_free(ctx, stamp);
   core_free(ctx, normals);
+  core_free(ctx, pnormals);
   core_free(ctx, mp);
   core_free(ctx, c);
   return st;

@@ -295,7 +295,17 @@ cdt3_status plc_grid_build(cdt3_ctx *ctx, const double *box, uint32_t nbox, doub
 void plc_grid_free(plc_grid *g);
 /* Cell range of a box (inclusive), as 3 lo and 3 hi indices. Monotone in the
  * coordinates, so boxes that overlap have overlapping ranges. */
-void plc_grid_range(const plc_grid *g, const double *box, uint32_t lo[3], uint32_t hi[3]);
+static inline void plc_grid_range(const plc_grid *g, const double *box, uint32_t lo[3], uint32_t hi[3]) {
+  for (int d = 0; d < 3; d++) {
+    double a = (box[d] - g->lo[d]) * g->scale[d], b = (box[3 + d] - g->lo[d]) * g->scale[d];
+    double top = (double)(g->n[d] - 1);
+    /* non-negative after the clamp: the conversion truncates, i.e. floors */
+    a = a < 0 ? 0 : (a > top ? top : a);
+    b = b < 0 ? 0 : (b > top ? top : b);
+    lo[d] = (uint32_t)a;
+    hi[d] = (uint32_t)b;
+  }
+}
 static inline uint32_t plc_grid_cell(const plc_grid *g, uint32_t i, uint32_t j, uint32_t k) {
   return (k * g->n[1] + j) * g->n[0] + i;
 }
