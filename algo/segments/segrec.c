@@ -49,6 +49,8 @@ void seg_state_free(seg_state *st) {
   core_free(ctx, st->tstamp);
   core_free(ctx, st->vstamp);
   core_free(ctx, st->tmask);
+  core_free(ctx, st->circ);
+  core_free(ctx, st->tcirc);
   memset(st, 0, sizeof *st);
 }
 
@@ -377,8 +379,48 @@ static cdt3_status cav_push(seg_state *st, uint32_t t) {
 /* The candidates of one split (recover_one): at most SEG_NCAND points. */
 #define SEG_NCAND 15
 
+/* The candidates' coordinates one array per axis, so that the arithmetic of
+ * conflict_mask runs over consecutive memory for all of them at once. */
+typedef struct cand_xyz {
+  double x[SEG_NCAND], y[SEG_NCAND], z[SEG_NCAND];
+} cand_xyz;
+
+/* What conflict_mask needs of finite tet t, found once per split: the
+ * circumcentre o relative to the first vertex A, its norm lo and the factor
+ * cc = 1e-10 times the condition; filter = 0 for ghosts and slivers, whose
+ * candidates all go to in_conflict. */
+struct seg_circ {
+  uint32_t t;
+  int filter;
+  double o[3], lo, cc;
+};
+
+static void circ_of(const segdt *d, uint32_t t, struct seg_circ *r) {
+  const uint32_t *tv = segdt_tet(d, t);
+  r->t = t, r->filter = 0;
+  if (tv[3] == segdt_inf(d)) return;
+  const double *A = XYZ(tv[0]), *B = XYZ(tv[1]), *C = XYZ(tv[2]), *D = XYZ(tv[3]);
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; k++) u[k] = B[k] - A[k], v[k] = C[k] - A[k], w[k] = D[k] - A[k];
+  double vw[3] = {v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2], v[0] * w[1] - v[1] * w[0]};
+  double wu[3] = {w[1] * u[2] - w[2] * u[1], w[2] * u[0] - w[0] * u[2], w[0] * u[1] - w[1] * u[0]};
+  double uv[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  double det = u[0] * vw[0] + u[1] * vw[1] + u[2] * vw[2];
+  double lu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], lv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2],
+         lw = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+  double K = sqrt(lu * lv * lw);
+  if (!(fabs(det) > 1e-6 * K)) return;
+  double cond = K / fabs(det);
+  for (int k = 0; k < 3; k++) r->o[k] = (lu * vw[k] + lv * wu[k] + lw * uv[k]) / (2 * det);
+  r->lo = sqrt(r->o[0] * r->o[0] + r->o[1] * r->o[1] + r->o[2] * r->o[2]);
+  r->cc = 1e-10 * cond;
+  r->filter = 1;
+}
+
 /* Bit c set when candidate cand[c], c in [from, to), (to be vertex pid) is
- * (perturbed-)inside the circumsphere of tet t, as in_conflict decides it.
+ * (perturbed-)inside the circumsphere of tet t, as in_conflict decides it
+ * (cx: the same candidates by axis; from = 0 starts a split's cache of
+ * circumspheres, st->circ, which a later call with from > 0 reads).
  * Finite tets: the circumcentre o of t in floating point, relative to its
  * first vertex A, and for each candidate q = p - A,
  *     delta = |q|^2 - 2 q.(o - A)  =  |p - o|^2 - r^2;
@@ -388,41 +430,47 @@ static cdt3_status cav_push(seg_state *st, uint32_t t) {
  * 1e-6 of that product) go to in_conflict whole. Ghost tets: in_conflict.
  * The answers are in_conflict's wherever the bound holds; they only steer the
  * choice of a split point. */
-static uint32_t conflict_mask(const segdt *d, uint32_t t, const double (*cand)[3], int from, int to,
-                              uint32_t pid) {
+static cdt3_status conflict_mask(seg_state *st, uint32_t t, const double (*cand)[3], const cand_xyz *cx,
+                                 int from, int to, uint32_t pid, uint32_t *out) {
+  const segdt *d = st->dt;
   const uint32_t *tv = segdt_tet(d, t);
-  uint32_t mask = 0;
-  if (tv[3] != segdt_inf(d)) {
-    const double *A = XYZ(tv[0]), *B = XYZ(tv[1]), *C = XYZ(tv[2]), *D = XYZ(tv[3]);
-    double u[3], v[3], w[3];
-    for (int k = 0; k < 3; k++) u[k] = B[k] - A[k], v[k] = C[k] - A[k], w[k] = D[k] - A[k];
-    double vw[3] = {v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2], v[0] * w[1] - v[1] * w[0]};
-    double wu[3] = {w[1] * u[2] - w[2] * u[1], w[2] * u[0] - w[0] * u[2], w[0] * u[1] - w[1] * u[0]};
-    double uv[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    double det = u[0] * vw[0] + u[1] * vw[1] + u[2] * vw[2];
-    double lu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], lv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2],
-           lw = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    double K = sqrt(lu * lv * lw);
-    if (fabs(det) > 1e-6 * K) {
-      double o[3], cond = K / fabs(det);
-      for (int k = 0; k < 3; k++) o[k] = (lu * vw[k] + lv * wu[k] + lw * uv[k]) / (2 * det);
-      double lo = sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
-      for (int c = from; c < to; c++) {
-        double q[3] = {cand[c][0] - A[0], cand[c][1] - A[1], cand[c][2] - A[2]};
-        double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
-        double delta = qq - 2 * (q[0] * o[0] + q[1] * o[1] + q[2] * o[2]);
-        double tol = 1e-10 * cond * (qq + 2 * sqrt(qq) * lo);
-        if (delta < -tol)
-          mask |= 1u << c;
-        else if (!(delta > tol) && in_conflict(d, tv, cand[c], pid))
-          mask |= 1u << c;
-      }
-      return mask;
-    }
+  struct seg_circ here, *r = &here;
+  uint32_t j = st->tcirc[t];
+  if (j < st->ncirc && st->circ[j].t == t) {
+    r = st->circ + j;
+  } else if (from == 0) {
+    if (st->ncirc == st->cap_circ &&
+        core_grow(st->ctx, (void **)&st->circ, &st->cap_circ, st->ncirc + 1, sizeof *st->circ))
+      return CDT3_ELIMIT;
+    st->tcirc[t] = (uint32_t)st->ncirc;
+    r = st->circ + st->ncirc++;
+    circ_of(d, t, r);
+  } else {
+    circ_of(d, t, r);
   }
-  for (int c = from; c < to; c++)
-    if (in_conflict(d, tv, cand[c], pid)) mask |= 1u << c;
-  return mask;
+  uint32_t mask = 0;
+  if (r->filter) {
+    const double *A = XYZ(tv[0]);
+    double delta[SEG_NCAND], tol[SEG_NCAND], a0 = A[0], a1 = A[1], a2 = A[2];
+    double o0 = r->o[0], o1 = r->o[1], o2 = r->o[2], cc = r->cc, lo = r->lo;
+    for (int c = from; c < to; c++) { /* no branch: vectorizes */
+      double q0 = cx->x[c] - a0, q1 = cx->y[c] - a1, q2 = cx->z[c] - a2;
+      double qq = q0 * q0 + q1 * q1 + q2 * q2;
+      delta[c] = qq - 2 * (q0 * o0 + q1 * o1 + q2 * o2);
+      tol[c] = cc * (qq + 2 * sqrt(qq) * lo);
+    }
+    for (int c = from; c < to; c++) {
+      if (delta[c] < -tol[c])
+        mask |= 1u << c;
+      else if (!(delta[c] > tol[c]) && in_conflict(d, tv, cand[c], pid))
+        mask |= 1u << c;
+    }
+  } else {
+    for (int c = from; c < to; c++)
+      if (in_conflict(d, tv, cand[c], pid)) mask |= 1u << c;
+  }
+  *out = mask;
+  return CDT3_OK;
 }
 
 /* The candidate masks of the tets around the edge (corners ia, ib of tet t),
@@ -474,11 +522,22 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
   if (!s && st->cap_tmask < st->cap_tstamp &&
       core_grow(st->ctx, (void **)&st->tmask, &st->cap_tmask, st->cap_tstamp, sizeof(uint16_t)))
     s = CDT3_ELIMIT;
+  if (!s && st->cap_tcirc < st->cap_tstamp) {
+    size_t old = st->cap_tcirc;
+    if (core_grow(st->ctx, (void **)&st->tcirc, &st->cap_tcirc, st->cap_tstamp, sizeof(uint32_t)))
+      s = CDT3_ELIMIT;
+    else
+      memset(st->tcirc + old, 0, (st->cap_tcirc - old) * sizeof(uint32_t));
+  }
   if (s) return s;
+  if (from == 0) st->ncirc = 0;
+  cand_xyz cx;
+  for (int c = from; c < to; c++) cx.x[c] = cand[c][0], cx.y[c] = cand[c][1], cx.z[c] = cand[c][2];
   st->ncav = 0;
   for (size_t k = 0; !s && k < st->ntets; k++) {
     uint32_t t = st->tets[k];
-    uint32_t mk = conflict_mask(d, t, cand, from, to, pid);
+    uint32_t mk;
+    if ((s = conflict_mask(st, t, cand, &cx, from, to, pid, &mk))) break;
     st->tstamp[t] = st->epoch, st->tmask[t] = (uint16_t)mk;
     if (mk) s = cav_push(st, t);
   }
@@ -486,7 +545,8 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     for (int f = 0; !s && f < 4; f++) {
       uint32_t n = segdt_adj(d, st->cav[k], f);
       if (st->tstamp[n] == st->epoch) continue;
-      uint32_t mk = conflict_mask(d, n, cand, from, to, pid);
+      uint32_t mk;
+      if ((s = conflict_mask(st, n, cand, &cx, from, to, pid, &mk))) break;
       st->tstamp[n] = st->epoch, st->tmask[n] = (uint16_t)mk;
       if (mk) s = cav_push(st, n);
     }
