@@ -15,6 +15,14 @@
  * crossing: each is a contact of two triangles beyond what they share); the
  * other ("loose") segments and points are tested directly.
  *
+ * Nearly coplanar facets that the merge rule (--merge-tol, --merge-angle)
+ * would join are tested as they are: a merge excuses no contact. Two members
+ * of a group meet along the segment they share, a valid contact anyway; any
+ * other contact -- a fold of the group onto itself, a wall standing on it
+ * whose edge runs through members -- is one the mesher's merge audit refuses
+ * too (it keeps such members apart, then finds the contact), so P decides it
+ * on the exact coordinates, as for any two facets.
+ *
  * Candidates come from a bounding-volume hierarchy over the boxes of the
  * triangles and loose elements (Morton order, halves), joined with itself:
  * every pair whose closed boxes meet is tested, exactly (vf_num's filtered
@@ -28,8 +36,6 @@
 #include "vf_util.h"
 #include "vf_verify.h"
 
-#include <gmp.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,7 +43,7 @@
 enum { IT_TRI = 0, IT_SEG = 1, IT_PT = 2 };
 /* violation kinds */
 enum { V_TT_SAME = 1, V_TT_EDGE, V_TT_OVERLAP, V_TT_MEET, V_TT_VERTEX, V_PT_FACET, V_SEG_FACET, V_SEG_SEG,
-       V_PT_SEG, V_FT_FOLD, V_FT_FLAT, V_FT_ONSEG, V_FT_CROSS, V_FT_HOLE };
+       V_PT_SEG, V_FT_FOLD, V_FT_FLAT, V_FT_ONSEG, V_FT_CROSS, V_FT_HOLE, V_FT_ZERO, V_FT_TWICE };
 
 typedef struct pbox {
   double lo[3], hi[3];
@@ -68,11 +74,6 @@ typedef struct pctx {
   uint8_t *fpoly;   /* per facet: 1 when triangulated (a polygon facet) */
   uint32_t *toff;   /* per facet: its triangles toff[f] .. toff[f+1]-1 */
   uint32_t *soff, *sadj; /* per point: the segments at it */
-  uint32_t *gid;    /* per facet: its merge group (a facet id), when groups are formed */
-  uint8_t *merged;  /* per segment: the merge rule joins its two facets across it */
-  uint64_t *gcon;   /* group << 32 | segment: in-facet constraints of merged groups, sorted */
-  size_t ngcon;
-  uint32_t ngroups2; /* merge groups of two or more facets */
   uint32_t nitems;
   uint32_t *ik;     /* per item: kind << 30 | index (in Morton order) */
   pbox *ib;
@@ -217,320 +218,6 @@ static int seg_tri(vf_num *nm, const double *p, const double *q, int ep, int eq,
   return seg_tri_o(nm, p, q, ep, eq, t, op, oq, &pl);
 }
 
-/* ---------------------------------------------------------------- merge groups */
-
-/* Facets the merge rule joins are one facet for P: a segment whose two ends
- * are vertices of a merged group (of different members) and whose interior
- * lies in the group, crossing only the segments merged away inside it, is an
- * in-facet constraint of the group, as F holds it. Here: the groups (union of
- * the facet pairs across mergeable segments: exactly two facets, not explicit,
- * --merge-tol's criterion (vf_merge_ok) or --merge-angle's), and those
- * constraints, found by walking the segment through the members' triangles in
- * the group's projection (exact orient2d). */
-
-/* The direction into facet f at its segment a-b, +-N_f x (b - a) signed
- * toward the third corner x of f's triangle at a-b (u: 3 initialized mpq). */
-static void into_dir(const vf_plc *p, uint32_t f, const double *a, const double *b,
-                     const double *x, mpq_t u[3]) {
-  mpq_t n[3], e[3], w[3], t;
-  for (int d = 0; d < 3; d++) mpq_init(n[d]), mpq_init(e[d]), mpq_init(w[d]);
-  mpq_init(t);
-  vf_facet_newell(p, f, n);
-  for (int d = 0; d < 3; d++) {
-    mpq_set_d(e[d], b[d]);
-    mpq_set_d(t, a[d]);
-    mpq_sub(e[d], e[d], t);
-    mpq_set_d(w[d], x[d]);
-    mpq_sub(w[d], w[d], t);
-  }
-  for (int d = 0; d < 3; d++) {
-    int i = (d + 1) % 3, j = (d + 2) % 3;
-    mpq_mul(u[d], n[i], e[j]);
-    mpq_mul(t, n[j], e[i]);
-    mpq_sub(u[d], u[d], t);
-  }
-  mpq_set_ui(t, 0, 1);
-  for (int d = 0; d < 3; d++) { /* t = u . (x - a) */
-    mpq_mul(e[d], u[d], w[d]);
-    mpq_add(t, t, e[d]);
-  }
-  if (mpq_sgn(t) < 0)
-    for (int d = 0; d < 3; d++) mpq_neg(u[d], u[d]);
-  for (int d = 0; d < 3; d++) mpq_clear(n[d]), mpq_clear(e[d]), mpq_clear(w[d]);
-  mpq_clear(t);
-}
-
-/* The third corner of facet f's triangle at edge a-b, VF_NONE when none. */
-static uint32_t third_corner(const pctx *c, uint32_t f, uint32_t a, uint32_t b) {
-  for (uint32_t t = c->toff[f]; t < c->toff[f + 1]; t++) {
-    const uint32_t *v = c->tv + 3 * (size_t)t;
-    int ia = v[0] == a ? 0 : v[1] == a ? 1 : v[2] == a ? 2 : -1;
-    int ib = v[0] == b ? 0 : v[1] == b ? 1 : v[2] == b ? 2 : -1;
-    if (ia >= 0 && ib >= 0) return v[3 - ia - ib];
-  }
-  return VF_NONE;
-}
-
-/* --merge-angle's criterion for segment s between facets f and g (vf_angle.h's
- * definition, the sides taken from P's triangles). */
-static int angle_ok(const pctx *c, uint32_t s, uint32_t f, uint32_t g, double deg) {
-  const vf_plc *p = c->p;
-  uint32_t a = p->seg[2 * (size_t)s], b = p->seg[2 * (size_t)s + 1];
-  uint32_t xf = third_corner(c, f, a, b), xg = third_corner(c, g, a, b);
-  if (xf == VF_NONE || xg == VF_NONE) return 0;
-  mpq_t u[3], v[3], uv, uu, vv, c2, t;
-  for (int d = 0; d < 3; d++) mpq_init(u[d]), mpq_init(v[d]);
-  mpq_inits(uv, uu, vv, c2, t, NULL);
-  into_dir(p, f, P(c, a), P(c, b), P(c, xf), u);
-  into_dir(p, g, P(c, a), P(c, b), P(c, xg), v);
-  mpq_set_ui(uv, 0, 1), mpq_set_ui(uu, 0, 1), mpq_set_ui(vv, 0, 1);
-  for (int d = 0; d < 3; d++) {
-    mpq_mul(t, u[d], v[d]), mpq_add(uv, uv, t);
-    mpq_mul(t, u[d], u[d]), mpq_add(uu, uu, t);
-    mpq_mul(t, v[d], v[d]), mpq_add(vv, vv, t);
-  }
-  int ok = 0;
-  if (mpq_sgn(uv) < 0 && mpq_sgn(uu) > 0 && mpq_sgn(vv) > 0) {
-    mpq_set_d(c2, cos(deg * (3.14159265358979323846 / 180.0)));
-    mpq_mul(c2, c2, c2);
-    mpq_mul(c2, c2, uu);
-    mpq_mul(c2, c2, vv);
-    mpq_mul(uv, uv, uv);
-    ok = mpq_cmp(uv, c2) >= 0;
-  }
-  for (int d = 0; d < 3; d++) mpq_clear(u[d]), mpq_clear(v[d]);
-  mpq_clears(uv, uu, vv, c2, t, NULL);
-  return ok;
-}
-
-static int cmp_u64(const void *x, const void *y) {
-  uint64_t a = *(const uint64_t *)x, b = *(const uint64_t *)y;
-  return (a > b) - (a < b);
-}
-
-static int has_gcon(const pctx *c, uint32_t g, uint32_t s) {
-  uint64_t k = (uint64_t)g << 32 | s;
-  size_t lo = 0, hi = c->ngcon;
-  while (lo < hi) {
-    size_t m = (lo + hi) / 2;
-    if (c->gcon[m] < k) lo = m + 1;
-    else hi = m;
-  }
-  return lo < c->ngcon && c->gcon[lo] == k;
-}
-
-/* Walks segment a-b through the triangles gt[0..ng) of one group in the
- * projection (ax, ay): 1 when it reaches b crossing only edges shared by two
- * of them that are no segment or a merged-away one, through no vertex. */
-static int walk_group(const pctx *c, vf_num *nm, const uint32_t *gt, uint32_t ng, const uint64_t *ek,
-                      const uint32_t *et, uint32_t ne, uint32_t a, uint32_t b, int ax, int ay) {
-  const double *pa = P(c, a), *pb = P(c, b);
-  uint32_t cur = VF_NONE, l = 0, r = 0;
-  for (uint32_t q = 0; q < ng && cur == VF_NONE; q++) {
-    const uint32_t *v = c->tv + 3 * (size_t)gt[q];
-    int k = v[0] == a ? 0 : v[1] == a ? 1 : v[2] == a ? 2 : -1;
-    if (k < 0) continue;
-    uint32_t u = v[(k + 1) % 3], w = v[(k + 2) % 3];
-    int st = vf_orient2d(nm, P(c, v[0]), P(c, v[1]), P(c, v[2]), ax, ay);
-    if (st == 0) return 0;
-    if (st < 0) {
-      uint32_t x = u;
-      u = w, w = x;
-    }
-    int o1 = vf_orient2d(nm, pa, P(c, u), pb, ax, ay), o2 = vf_orient2d(nm, pa, P(c, w), pb, ax, ay);
-    if ((o1 == 0 && within(pa, pb, P(c, u), ax, ay)) || (o2 == 0 && within(pa, pb, P(c, w), ax, ay)))
-      return 0; /* through a vertex */
-    if (o1 > 0 && o2 < 0) cur = q, r = u, l = w;
-  }
-  for (uint32_t steps = 0; cur != VF_NONE && steps <= ng; steps++) {
-    uint64_t key = l < r ? (uint64_t)l << 32 | r : (uint64_t)r << 32 | l;
-    uint32_t lo = 0, hi = ne;
-    while (lo < hi) {
-      uint32_t m = (lo + hi) / 2;
-      if (ek[m] < key) lo = m + 1;
-      else hi = m;
-    }
-    if (lo + 1 >= ne || ek[lo] != key || ek[lo + 1] != key || (lo + 2 < ne && ek[lo + 2] == key))
-      return 0; /* the group's boundary, or a non-manifold edge */
-    uint32_t s = vf_plc_find_seg(c->p, l, r);
-    if (s != VF_NONE && !c->merged[s]) return 0; /* a segment that stays */
-    uint32_t nxt = et[lo] == cur ? et[lo + 1] : et[lo];
-    const uint32_t *v = c->tv + 3 * (size_t)gt[nxt];
-    uint32_t x = v[0] ^ v[1] ^ v[2] ^ l ^ r;
-    if (x == b) return 1;
-    int o = vf_orient2d(nm, pa, pb, P(c, x), ax, ay);
-    if (o == 0) return 0;
-    if (o > 0) l = x;
-    else r = x;
-    cur = nxt;
-  }
-  return 0;
-}
-
-static int merge_groups(pctx *c, vf_num *nm) {
-  const vf_plc *p = c->p;
-  const vf_opts *o = c->st->opt;
-  uint32_t nf = p->nfacets;
-  vf_uf uf;
-  if (vf_uf_init(&uf, nf + 1)) return -1;
-  c->merged = vf_zalloc((size_t)p->nsegs + 1, 1);
-  c->gid = vf_alloc((size_t)nf + 1, sizeof(uint32_t));
-  uint32_t *stamp = vf_alloc((size_t)p->npoints + 1, sizeof(uint32_t)), *gt = NULL, *et = NULL;
-  uint32_t *mem = NULL, *moff = NULL;
-  uint64_t *ek = NULL;
-  size_t capg = 0, ncap = 0;
-  int rc = -1;
-  if (!c->merged || !c->gid || !stamp) goto out;
-  for (uint32_t s = 0; s < p->nsegs; s++) {
-    if (p->seg_explicit[s] || p->sfoff[s + 1] - p->sfoff[s] != 2) continue;
-    uint32_t f = p->sf[p->sfoff[s]], g = p->sf[p->sfoff[s] + 1];
-    double dev;
-    int ok = vf_merge_maybe(p, f, g, o->merge_tol, &dev);
-    if (ok) {
-      mpq_t nF[3], nG[3];
-      vf_q3_init(nF);
-      vf_q3_init(nG);
-      int bad = vf_facet_normal(c->st, f, nF) || vf_facet_normal(c->st, g, nG);
-      ok = !bad && vf_merge_ok(p, f, g, nF, nG, o->merge_tol, &dev);
-      vf_q3_clear(nF);
-      vf_q3_clear(nG);
-      if (bad) goto out;
-    }
-    if (!ok && o->merge_angle > 0) ok = angle_ok(c, s, f, g, o->merge_angle);
-    if (ok) {
-      c->merged[s] = 1;
-      vf_uf_union(&uf, f, g);
-    }
-  }
-  /* members of each group, by root */
-  moff = vf_zalloc((size_t)nf + 2, sizeof(uint32_t));
-  mem = vf_alloc((size_t)nf + 1, sizeof(uint32_t));
-  if (!moff || !mem) goto out;
-  for (uint32_t f = 0; f < nf; f++) {
-    c->gid[f] = vf_uf_find(&uf, f);
-    moff[c->gid[f] + 1]++;
-  }
-  for (uint32_t f = 0; f < nf; f++) moff[f + 1] += moff[f];
-  {
-    uint32_t *fill = vf_alloc((size_t)nf + 1, sizeof(uint32_t));
-    if (!fill) goto out;
-    memcpy(fill, moff, (size_t)nf * sizeof(uint32_t));
-    for (uint32_t f = 0; f < nf; f++) mem[fill[c->gid[f]]++] = f;
-    free(fill);
-  }
-  for (uint32_t i = 0; i < p->npoints; i++) stamp[i] = VF_NONE;
-  for (uint32_t g = 0; g < nf; g++) {
-    uint32_t m0 = moff[g], m1 = moff[g + 1];
-    if (m1 - m0 < 2) continue;
-    c->ngroups2++;
-    /* the group's triangles, their edges (sorted, with the triangle), its vertices */
-    size_t ng = 0;
-    for (uint32_t i = m0; i < m1; i++) ng += c->toff[mem[i] + 1] - c->toff[mem[i]];
-    if (ng + 1 > capg) {
-      size_t nc = 2 * (ng + 1);
-      uint32_t *x = vf_realloc(gt, nc, sizeof(uint32_t)), *y = vf_realloc(et, 3 * nc, sizeof(uint32_t));
-      if (x) gt = x;
-      if (y) et = y;
-      uint64_t *z = vf_realloc(ek, 3 * nc, sizeof(uint64_t));
-      if (z) ek = z;
-      if (!x || !y || !z) goto out;
-      capg = nc;
-    }
-    ng = 0;
-    double nsum[3] = {0, 0, 0};
-    for (uint32_t i = m0; i < m1; i++) {
-      uint32_t f = mem[i];
-      for (uint32_t j = p->fvoff[f]; j < p->fvoff[f + 1]; j++) stamp[p->fv[j]] = g;
-      for (uint32_t t = c->toff[f]; t < c->toff[f + 1]; t++) gt[ng++] = t;
-    }
-    /* projection: the largest component of the members' summed normals */
-    for (size_t q = 0; q < ng; q++) {
-      const uint32_t *v = c->tv + 3 * (size_t)gt[q];
-      const double *x = P(c, v[0]), *y = P(c, v[1]), *z = P(c, v[2]);
-      double nn[3];
-      for (int d = 0; d < 3; d++) {
-        int i = (d + 1) % 3, j = (d + 2) % 3;
-        nn[d] = (y[i] - x[i]) * (z[j] - x[j]) - (y[j] - x[j]) * (z[i] - x[i]);
-      }
-      double sg = nn[0] * nsum[0] + nn[1] * nsum[1] + nn[2] * nsum[2] < 0 ? -1 : 1;
-      for (int d = 0; d < 3; d++) nsum[d] += sg * nn[d];
-    }
-    int kz = fabs(nsum[1]) > fabs(nsum[0]) ? 1 : 0;
-    if (fabs(nsum[2]) > fabs(nsum[kz])) kz = 2;
-    uint32_t ne = 0;
-    { /* edges with their triangle (index into gt), by key */
-      uint64_t *key = ek;
-      for (uint32_t q = 0; q < ng; q++)
-        for (int k = 0; k < 3; k++) {
-          uint32_t x = c->tv[3 * (size_t)gt[q] + k], y = c->tv[3 * (size_t)gt[q] + (k + 1) % 3];
-          key[ne] = (x < y ? (uint64_t)x << 32 | y : (uint64_t)y << 32 | x);
-          et[ne++] = q;
-        }
-      /* sort (key, triangle) pairs: insertion of small groups, radix else */
-      uint64_t *tk = vf_alloc((size_t)ne + 1, sizeof(uint64_t));
-      uint32_t *tt = vf_alloc((size_t)ne + 1, sizeof(uint32_t));
-      if (!tk || !tt) {
-        free(tk);
-        free(tt);
-        goto out;
-      }
-      vf_sort_kv(key, et, ne, UINT64_MAX >> 1, tk, tt);
-      free(tk);
-      free(tt);
-    }
-    /* candidates: segments between two vertices of the group, not its members' edges */
-    for (uint32_t i = m0; i < m1; i++) {
-      uint32_t f = mem[i];
-      for (uint32_t j = p->fvoff[f]; j < p->fvoff[f + 1]; j++) {
-        uint32_t a = p->fv[j];
-        for (uint32_t k = c->soff[a]; k < c->soff[a + 1]; k++) {
-          uint32_t s = c->sadj[k], b = p->seg[2 * s] == a ? p->seg[2 * s + 1] : p->seg[2 * s];
-          if (b <= a || stamp[b] != g || c->merged[s]) continue;
-          int own = 0;
-          for (uint32_t q = p->sfoff[s]; q < p->sfoff[s + 1] && !own; q++) own = c->gid[p->sf[q]] == g;
-          if (own) continue;
-          if (walk_group(c, nm, gt, (uint32_t)ng, ek, et, ne, a, b, (kz + 1) % 3, (kz + 2) % 3) ||
-              walk_group(c, nm, gt, (uint32_t)ng, ek, et, ne, b, a, (kz + 1) % 3, (kz + 2) % 3)) {
-            if (c->ngcon + 1 > ncap) {
-              size_t nc2 = ncap ? 2 * ncap : 64;
-              uint64_t *x = vf_realloc(c->gcon, nc2, sizeof(uint64_t));
-              if (!x) goto out;
-              c->gcon = x;
-              ncap = nc2;
-            }
-            c->gcon[c->ngcon++] = (uint64_t)g << 32 | s;
-          }
-        }
-      }
-    }
-  }
-  if (c->ngcon) qsort(c->gcon, c->ngcon, sizeof(uint64_t), cmp_u64);
-  rc = 0;
-out:
-  vf_uf_free(&uf);
-  free(stamp);
-  free(gt);
-  free(et);
-  free(ek);
-  free(mem);
-  free(moff);
-  return rc;
-}
-
-/* A triangle w (of another facet) along an in-facet constraint of t's merged
- * group: the contact along that segment is the group's own; allowed when w's
- * third corner is off t's plane (w stands on the group there). */
-static int along_group_constraint(const pctx *c, vf_num *nm, uint32_t t, uint32_t w) {
-  const uint32_t *A = c->tv + 3 * (size_t)t, *W = c->tv + 3 * (size_t)w;
-  uint32_t g = c->gid[c->tf[t]];
-  for (int k = 0; k < 3; k++) {
-    uint32_t s = vf_plc_find_seg(c->p, W[k], W[(k + 1) % 3]);
-    if (s == VF_NONE || !has_gcon(c, g, s)) continue;
-    if (vf_orient3d(nm, P(c, A[0]), P(c, A[1]), P(c, A[2]), P(c, W[(k + 2) % 3])) != 0) return 1;
-  }
-  return 0;
-}
-
 /* ---------------------------------------------------------------- pair tests */
 
 static int is_con(const pctx *c, uint32_t f, uint32_t a, uint32_t b) {
@@ -575,7 +262,6 @@ static int corner_on(const pctx *c, vf_num *nm, const uint32_t *A, const uint32_
 static void tri_tri(const pctx *c, vf_num *nm, uint32_t t, uint32_t u, pviol *v) {
   uint32_t f = c->tf[t], g = c->tf[u];
   if (f == g) return;
-  if (c->ngcon && (along_group_constraint(c, nm, t, u) || along_group_constraint(c, nm, u, t))) return;
   const uint32_t *A = c->tv + 3 * (size_t)t, *B = c->tv + 3 * (size_t)u;
   int ia[3] = {-1, -1, -1}, ib[3] = {-1, -1, -1}, ns = 0; /* ia[k]: index in B of A[k] */
   for (int k = 0; k < 3; k++)
@@ -645,7 +331,6 @@ static void seg_vs_tri(const pctx *c, vf_num *nm, uint32_t s, uint32_t t, pviol 
   const vf_plc *p = c->p;
   uint32_t f = c->tf[t], sa = p->seg[2 * (size_t)s], sb = p->seg[2 * (size_t)s + 1];
   if (is_con(c, f, sa, sb)) return;
-  if (c->ngcon && has_gcon(c, c->gid[f], s)) return;
   const uint32_t *A = c->tv + 3 * (size_t)t;
   int ea = -1, eb = -1;
   for (int k = 0; k < 3; k++) {
@@ -1151,6 +836,8 @@ static void report(const pctx *c, const pviol *v, vf_result *r) {
   case V_FT_FLAT: vf_fail(r, "INVALID PLC: %s has no area in its projection", e1); break;
   case V_FT_ONSEG: vf_fail(r, "INVALID PLC: in %s, point %s lies on its segment %s - %s (in the facet's projection)", e1, x0, x1, x2); break;
   case V_FT_CROSS: vf_fail(r, "INVALID PLC: in %s, segments %s - %s and %s - %s cross (in the facet's projection)", e1, x0, x1, x2, x3); break;
+  case V_FT_TWICE: vf_fail(r, "INVALID PLC: %s passes through point %s twice: it is a corner of it and lies on its edge %s - %s (exactly or within the rounding of its coordinates)", e1, x0, x1, x2); break;
+  case V_FT_ZERO: vf_fail(r, "INVALID PLC: %s has no area: its corners lie on one line", e1); break;
   default: vf_fail(r, "INVALID PLC: hole point %u of %s lies on one of its segments", v->x[0], e1); break;
   }
 }
@@ -1165,26 +852,22 @@ int vf_check_p(vf_state *st) {
   pviol bad = {UINT64_MAX, 0, 0, 0, {VF_NONE, VF_NONE, VF_NONE, VF_NONE}, 0};
   int rc = -1;
   if (facet_triangles(&c, &st->num, &bad)) goto out;
+  if (p->nflat) { /* facets of the input with no area (vf_plc.h), not dropped by P */
+    record(&bad, V_FT_ZERO, el_facet(&c, p->first_flat), el_facet(&c, p->first_flat), NULL, 0);
+    bad.count += p->nflat - 1;
+  }
+  if (p->ntwice) { /* a polygon through one point twice (vf_plc.h) */
+    uint32_t e = el_facet(&c, p->twice[0]);
+    record(&bad, V_FT_TWICE, e, e, p->twice + 1, 3);
+    bad.count += p->ntwice - 1;
+  }
   if (make_items(&c)) goto out;
   /* the join: top pairs as tasks, one private state per chunk */
   vf_u32v tp = {0};
   if (c.nitems && top_pairs(&c, &tp, 256)) goto out;
   uint64_t ntest = 0;
   pviol best = bad;
-  /* The merge groups can only excuse a contact (in-facet constraints of a
-   * merged group): they are formed, and the pairs tested again with them, only
-   * when the first pass found one. */
-  for (int pass = 0; pass < 2; pass++) {
-    if (pass == 1) {
-      if (best.key == UINT64_MAX) break;
-      if (merge_groups(&c, &st->num)) {
-        vf_u32v_free(&tp);
-        goto out;
-      }
-      if (!c.ngcon) break; /* nothing to excuse: the first pass's verdict stands */
-      best = bad;
-      ntest = 0;
-    }
+  {
     ptask T;
     memset(&T, 0, sizeof T);
     T.c = &c;
@@ -1215,8 +898,6 @@ int vf_check_p(vf_state *st) {
              "pairs_tested=%llu",
           p->nfacets, c.ntri, p->nsegs, p->npoints - p->ndup, (unsigned long long)c.nloose_seg,
           (unsigned long long)c.nloose_pt, (unsigned long long)ntest);
-  if (c.gid) vf_info(r, "merge_groups=%u group_constraints=%zu", c.ngroups2, c.ngcon);
-  else vf_info(r, "merge_groups=not_needed");
   vf_info(r, "merged_points=%u collapsed_polygons=%u zero_area_facets=%u empty_facets=%u split_segments=%u",
           p->ndup, p->ncollapsed, p->nzero, p->nempty, p->nsplit);
   rc = 0;
@@ -1229,9 +910,6 @@ out:
   free(c.toff);
   free(c.soff);
   free(c.sadj);
-  free(c.gid);
-  free(c.merged);
-  free(c.gcon);
   free(c.ik);
   free(c.ib);
   free(c.node);

@@ -320,7 +320,9 @@ static int sp_apply_polygons(vf_plc *p, const sp_split *s) {
   uint32_t *npv = vf_alloc((size_t)nq + 1, sizeof(uint32_t));
   if (!npv) return -1;
   npv[0] = 0;
+  uint32_t f = 0;
   for (uint32_t q = 0; q < nq; q++) {
+    while (f + 1 < nf && p->fpoly[f + 1] <= q) f++;
     uint32_t k = p->pvert[q + 1] - p->pvert[q];
     const uint32_t *v = p->vert + p->pvert[q];
     for (uint32_t j = 0; j < k; j++) {
@@ -330,7 +332,11 @@ static int sp_apply_polygons(vf_plc *p, const sp_split *s) {
       if (sp_between(s, v[j], v[(j + 1) % k], &tmp)) goto oom;
       int own = 0; /* a corner of this polygon inside its own edge: left whole */
       for (size_t i = 0; i < tmp.n && !own; i++)
-        for (uint32_t jj = 0; jj < k && !own; jj++) own = v[jj] == tmp.v[i];
+        for (uint32_t jj = 0; jj < k && !own; jj++) {
+          own = v[jj] == tmp.v[i];
+          if (own && p->ntwice++ == 0)
+            p->twice[0] = f, p->twice[1] = tmp.v[i], p->twice[2] = v[j], p->twice[3] = v[(j + 1) % k];
+        }
       for (size_t i = 0; i < tmp.n && !own; i++)
         if (vf_u32v_push(&nv, tmp.v[i])) goto oom;
     }
@@ -340,7 +346,7 @@ static int sp_apply_polygons(vf_plc *p, const sp_split *s) {
   uint32_t *nfv = vf_alloc(nv.n + 1, sizeof(uint32_t));
   if (!nfv) goto oom;
   uint32_t w = 0;
-  for (uint32_t f = 0; f < nf; f++) {
+  for (f = 0; f < nf; f++) {
     uint32_t s0 = w;
     for (uint32_t j = npv[p->fpoly[f]]; j < npv[p->fpoly[f + 1]]; j++) nfv[w++] = nv.v[j];
     qsort(nfv + s0, w - s0, sizeof(uint32_t), cmp_u32);
@@ -371,7 +377,7 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
   p->file = *pf;
   memset(pf, 0, sizeof *pf);
   p->path = path;
-  p->first_collapsed = p->first_empty = p->first_zero = VF_NONE;
+  p->first_collapsed = p->first_empty = p->first_zero = p->first_flat = VF_NONE;
   const vf_plcfile *src = &p->file;
   uint32_t n = src->npoints;
   p->npoints = n;
@@ -436,6 +442,7 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
     p->fpoly[f] = ip;
     p->fvoff[f] = ifv;
     p->fmarker[f] = src->fmarker[f];
+    int lost = 0; /* a polygon of f lost a corner to a repeated point */
     for (uint32_t q = src->fpoly[f]; q < src->fpoly[f + 1]; q++) {
       uint32_t k = src->pvert[q + 1] - src->pvert[q], first = iv;
       const uint32_t *v = src->vert + src->pvert[q];
@@ -446,6 +453,7 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
       }
       while (iv - first >= 2 && p->vert[iv - 1] == p->vert[first]) iv--; /* cyclic */
       uint32_t kept = iv - first;
+      lost |= kept < k;
       if (kept < k && ((k >= 3 && kept < 3) || (k == 2 && kept < 2))) {
         iv = first; /* collapsed */
         p->ncollapsed++;
@@ -463,6 +471,10 @@ int vf_plc_from_file(vf_plc *p, vf_plcfile *pf, const char *path, char *err, siz
       ifv = p->fvoff[f];
       p->nzero++;
       if (p->first_zero == VF_NONE) p->first_zero = f;
+      if (!lost) {
+        p->nflat++;
+        if (p->first_flat == VF_NONE) p->first_flat = f;
+      }
     }
     if (ip == p->fpoly[f]) {
       p->nempty++;

@@ -12,11 +12,16 @@
  * facet all of whose polygons collapsed keeps its id with no polygons (it
  * constrains nothing). Counted in ncollapsed / nempty, the first of each
  * kept for messages. A facet whose corners (3 or more points) all lie on one
- * line has no area and is dropped the same way (nzero; exact test). A point
+ * line has no area and is dropped the same way (nzero; exact test); when
+ * none of its polygons lost a corner that way, the input itself has a facet
+ * with no area (nflat), which check P refuses, as cdt3 does. A point
  * that lies exactly on a polygon edge or explicit segment, strictly between
  * its ends, is a vertex of it (a corner of each polygon of 3 or more corners
  * with that edge, unless the polygon has it as a corner already; the pieces
  * of a 2-corner polygon or explicit segment); nsplit counts the edges split.
+ * A polygon whose own corner lies inside one of its edges keeps that edge
+ * whole and passes through the point twice (ntwice, the first in twice[]):
+ * check P refuses it, as cdt3 does.
  * Segments are derived as TetGen derives them: every edge of every polygon with >= 2 vertices, plus the explicit
  * segments, each with the facets it bounds. */
 #ifndef VF_PLC_H
@@ -35,7 +40,8 @@ typedef struct vf_plc {
   uint32_t ncollapsed;  /* polygons dropped because they collapsed */
   uint32_t nempty;      /* facets left with no polygon */
   uint32_t nzero;       /* facets dropped because all their corners lie on one line */
-  uint32_t first_collapsed, first_empty, first_zero; /* facet ids, VF_NONE when none */
+  uint32_t nflat;       /* of those, facets that lost no corner to a repeated point */
+  uint32_t first_collapsed, first_empty, first_zero, first_flat; /* facet ids, VF_NONE when none */
 
   uint32_t nfacets;
   uint32_t *fpoly;      /* nfacets+1: polygons fpoly[f] .. fpoly[f+1]-1 */
@@ -57,6 +63,8 @@ typedef struct vf_plc {
   uint32_t *sf;
   uint32_t ndegenerate; /* polygon edges / explicit segments with equal endpoints */
   uint32_t nsplit;      /* polygon edges / explicit segments split at points inside them */
+  uint32_t ntwice;      /* polygon edges left whole: a corner of their polygon lies inside them */
+  uint32_t twice[4];    /* the first: facet, point, edge ends */
 
   uint32_t nvholes;     /* volume holes */
   double *vhole_xyz;

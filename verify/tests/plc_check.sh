@@ -232,20 +232,42 @@ case_ wall_not_in_facet.poly "${floor}1
 0
 " 3 "INVALID PLC: facet 1 \(${F}wall_not_in_facet.poly:13\) and facet 0 \(${F}wall_not_in_facet.poly:11\) intersect: point 5 \(1, 2, 0\)"
 
-# a floor of two coplanar triangles (the merge rule joins them across their
-# diagonal 1-3) and a wall standing on the other diagonal 2-4, across 1-3: an
-# in-facet constraint of the merged floor, valid; the same with 1-3 also a
-# facet of its own (a 2-corner polygon: then it is on three facets and stays),
-# the wall crosses it: invalid
+# a floor of two coplanar triangles (the merge rule would join them across
+# their diagonal 1-3) and a wall standing on the other diagonal 2-4, across
+# 1-3: a merge excuses no contact (cdt3's merge audit keeps the floor apart
+# and finds the segments crossing), invalid; likewise with 1-3 also a facet of
+# its own (a 2-corner polygon)
 merged_floor() { # extra facets
   printf '6 3 0 0\n1 0 0 0\n2 4 0 0\n3 4 4 0\n4 0 4 0\n5 4 0 1\n6 0 4 1\n%s\n1\n3 1 2 3\n1\n3 1 3 4\n1\n4 2 4 6 5\n%s0\n' "$1" "$2"
 }
-case_ wall_on_merged.poly "$(merged_floor 3 '')" 0 "^VALID PLC" "merge_groups=1 group_constraints=1"
+case_ wall_on_merged.poly "$(merged_floor 3 '')" 3 "INVALID PLC: facet [01] .* and facet 2 .* intersect"
 case_ wall_on_kept_diagonal.poly "$(merged_floor 4 '1
 2 1 3
-')" 3 "INVALID PLC: facet [01] .* and facet 2 .* intersect" "merge_groups=0"
+')" 3 "INVALID PLC: facet [01] .* and facet 2 .* intersect"
 
-# a cube with one quad warped by 1e-9 (not coplanar): valid
+# a prism whose bottom edge collapsed (points 0 and 1 coincide): its side
+# triangles 0 2 4 and 0 2 5 are nearly coplanar and fold onto each other,
+# and the edge 4-5 of the top passes through them; no merge makes that one
+# planar facet, facets 3 and 4 intersect
+case_ folded_merge.off "OFF
+6 9 0
+-0.5000000000000004 -0.8660254037844384 0.0
+-0.5000000000000004 -0.8660254037844384 0.0
+-0.4999999999999998 0.8660254037844387 0.0
+0.9998476951563913 0.01745240643728351 1.0
+-0.5150380749100538 0.8571673007021126 1.0
+-0.5147572528847343 -0.8746197071393955 0.999549645257005
+3 0 1 2
+3 3 4 5
+3 0 2 4
+3 0 4 3
+3 2 1 5
+3 2 5 4
+3 1 0 3
+3 1 3 5
+3 1 0 3
+" 3 "INVALID PLC: facet 3 \(${F}folded_merge.off:12\) and facet 4 \(${F}folded_merge.off:13\) intersect"
+
 case_ warped_cube.poly "8 3 0 0
 1 0 0 0
 2 1 0 0
@@ -323,9 +345,10 @@ case_ collapsed.off "OFF
 3 3 4 1
 " 0 "^VALID PLC" "merged_points=1 collapsed_polygons=1 zero_area_facets=0 empty_facets=1"
 
-# a zero-area triangle is dropped: between two closed halves of a split edge
-# (its long edge then is no segment) valid; with its middle corner on another
-# facet's edge it leaves a T-junction
+# a triangle whose corners lie on one line is no facet: invalid, as cdt3
+# refuses it ("facet 7 has zero area"); one that lost its area to a repeated
+# point (a quad whose corners 2 and 5 coincide) is dropped, as cdt3 drops it,
+# and the long edge 0-1 then is no segment: valid
 case_ zero_area.off "OFF
 5 7 0
 0 0 0
@@ -340,7 +363,23 @@ case_ zero_area.off "OFF
 3 0 3 4
 3 1 4 3
 3 0 1 2
-" 0 "^VALID PLC" "zero_area_facets=1"
+" 3 "INVALID PLC: facet 6 \(${F}zero_area.off:14\) has no area: its corners lie on one line" "zero_area_facets=1"
+case_ zero_area_collapsed.off "OFF
+6 7 0
+0 0 0
+2 0 0
+1 0 0
+1 2 0
+1 1 2
+1 0 0
+3 0 2 3
+3 2 1 3
+3 0 4 2
+3 2 4 1
+3 0 3 4
+3 1 4 3
+4 0 2 5 1
+" 0 "^VALID PLC" "merged_points=1 collapsed_polygons=0 zero_area_facets=1"
 case_ zero_area_t_junction.off "OFF
 5 5 0
 0 0 0
@@ -353,7 +392,31 @@ case_ zero_area_t_junction.off "OFF
 3 1 2 3
 3 2 0 3
 3 0 4 1
-" 0 "^VALID PLC" "zero_area_facets=1" "split_segments=1"
+" 3 "INVALID PLC: facet 4 \(${F}zero_area_t_junction.off:12\) has no area"
+
+# a sliver triangle 6 4 0 whose corner 6 lies, within the rounding of its
+# coordinates, on its own edge 4-0 (points 0 and 2 coincide): 6 becomes a
+# vertex of that edge elsewhere, and the sliver passes through it twice
+case_ twice_within_rounding.off "OFF
+7 10 0
+-0.4999999999999998 0.8660254037844387 0.0
+-0.5000000000000004 -0.8660254037844384 0.0
+-0.4999999999999998 0.8660254037844387 0.0
+0.9998476951563913 0.01745240643728351 1.0
+-0.5150380749100538 0.8571673007021126 1.0
+-0.4848096202463376 -0.8746197071393955 1.0
+-0.5071911171400559 0.8617895120705923 0.47819399644354693
+3 0 1 2
+3 3 4 5
+3 2 6 0
+3 0 4 3
+3 2 1 5
+3 4 6 5
+3 1 0 3
+3 1 3 5
+3 6 4 0
+3 6 2 5
+" 3 "INVALID PLC: facet 8 \(${F}twice_within_rounding.off:18\) passes through point 6 .* twice"
 
 # many violations: the one reported and the counts do not depend on --threads
 {

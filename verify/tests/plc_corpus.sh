@@ -19,7 +19,7 @@ nvalid=0
 ninvalid=0
 # file -> why P's verdict differs from tetgen -d's
 declare -A EXPLAINED=(
-  [openscad/issue1580-back-to-back.stl]="its two zero-area triangles (0,0,0) (0,4,0) (0,2,0) are dropped (verify/README.md, repeated points); tetgen -d reports those"
+  [geomview/hook.off]="8 of its points lie on edges of other polygons, strictly inside: they are vertices of those edges (verify/README.md, points inside segments; cdt3 splits them too); tetgen -d reports the contacts"
 )
 # one_ FILE WANT(valid|invalid|any) LABEL
 one_() {
