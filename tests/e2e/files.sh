@@ -86,10 +86,11 @@ mkdir od
 
 # SIGINT: while meshing (after 0.5 s), and while writing (once a temporary exists)
 /usr/bin/python3 "$CDT3_SRC/corpora/gen/surfaces.py" bumpy 5 b5.off || exit 1
-interrupt() { # NAME WHEN: WHEN = sleep | tmp
+# one run of cdt3, interrupted: sets pid, rc and seen (1 when the moment came)
+interrupt_once() { # NAME WHEN: WHEN = sleep | tmp
   local name=$1 when=$2
   "$C" mesh b5.off -o "$name" --stats "$name.json" --format tetgen,vtu,mesh -q &
-  local pid=$! rc=0 seen=0
+  pid=$! rc=0 seen=0
   if [ "$when" = sleep ]; then
     sleep 0.5
     seen=1
@@ -103,6 +104,19 @@ interrupt() { # NAME WHEN: WHEN = sleep | tmp
   fi
   kill -INT $pid 2>/dev/null
   wait $pid || rc=$?
+}
+interrupt() { # NAME WHEN
+  local name=$1 when=$2 try pid rc seen
+  # a run that finished between the sight of its temporary and the signal
+  # (exit 0, its files in place) was not interrupted: run it again
+  for try in 1 2 3 4 5; do
+    interrupt_once "$name" "$when"
+    if [ "$when" = tmp ] && [ $seen = 1 ] && [ $rc = 0 ]; then
+      rm -f "$name".*
+      continue
+    fi
+    break
+  done
   if [ $seen = 0 ]; then
     bad "$name: never saw a temporary file"
   elif [ $rc = 130 ] && ! ls "$name".*tmp* >/dev/null 2>&1 && ! ls "$name".*.tmp-* >/dev/null 2>&1 \
@@ -110,7 +124,7 @@ interrupt() { # NAME WHEN: WHEN = sleep | tmp
     && /usr/bin/python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$name.json"; then
     ok "$name: SIGINT ($when): exit 130, no temporary left, stats say interrupted"
   else
-    bad "$name: SIGINT ($when): exit $rc, left: $(ls "$name".* 2>/dev/null | tr '\n' ' ')"
+    bad "$name: SIGINT ($when): exit $rc (try $try), left: $(ls "$name".* 2>/dev/null | tr '\n' ' ')"
   fi
 }
 interrupt int_meshing sleep
