@@ -22,12 +22,24 @@ typedef struct wr_arg {
 /* Rows are formatted into a line buffer without printf for the integers
  * (a mesh has millions of them); coordinates keep %.17g. */
 static char *put_u(char *p, uint64_t v) {
-  char d[20];
-  int n = 0;
-  do d[n++] = (char)('0' + v % 10);
-  while (v /= 10);
-  while (n) *p++ = d[--n];
-  return p;
+  /* the digit pairs 00..99 */
+  static const char d2[] =
+      "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546474849"
+      "5051525354555657585960616263646566676869707172737475767778798081828384858687888990919293949596979899";
+  int len = 1; /* decimal digits of v */
+  for (uint64_t t = 10; v >= t; t *= 10)
+    if (++len == 20) break; /* 10^19 <= v: t would overflow */
+  char *e = p + len, *q = e;
+  while (v >= 100) { /* two digits at a time, from the last */
+    unsigned r = (unsigned)(v % 100);
+    v /= 100;
+    q -= 2, q[0] = d2[2 * r], q[1] = d2[2 * r + 1];
+  }
+  if (v >= 10)
+    q -= 2, q[0] = d2[2 * v], q[1] = d2[2 * v + 1];
+  else
+    *--q = (char)('0' + v);
+  return e;
 }
 static char *put_i(char *p, int64_t v) {
   if (v < 0) {
