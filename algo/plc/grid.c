@@ -42,6 +42,10 @@ cdt3_status plc_grid_build(cdt3_ctx *ctx, const double *box, uint32_t nbox, doub
   mean = nbox ? mean / nbox : 0;
   double h = k ? pow(measure / (nbox ? nbox : 1), 1.0 / k) : 1;
   if (k && mean > 0 && mean < h) h = mean;
+  /* the items' cell ranges (lo, hi: 6 each) on the size that is kept, found
+   * while the size is tried */
+  uint32_t *rng = core_malloc(ctx, ((size_t)nbox + 1) * 6 * sizeof(uint32_t));
+  if (!rng) return CDT3_ELIMIT;
   for (;;) {
     double cells = 1, entries = 0;
     for (int d = 0; d < 3; d++) {
@@ -55,7 +59,7 @@ cdt3_status plc_grid_build(cdt3_ctx *ctx, const double *box, uint32_t nbox, doub
     }
     if (cells <= cap)
       for (uint32_t i = 0; i < nbox && entries <= cap; i++) {
-        uint32_t a[3], b[3];
+        uint32_t *a = rng + 6 * (size_t)i, *b = a + 3;
         plc_grid_range(g, box + 6 * (size_t)i, a, b);
         entries += (double)(b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1);
       }
@@ -64,18 +68,21 @@ cdt3_status plc_grid_build(cdt3_ctx *ctx, const double *box, uint32_t nbox, doub
   }
   size_t ncells = (size_t)g->n[0] * g->n[1] * g->n[2];
   g->cell_start = core_calloc(ctx, ncells + 1, sizeof(uint32_t));
-  if (!g->cell_start) return CDT3_ELIMIT;
+  if (!g->cell_start) {
+    core_free(ctx, rng);
+    return CDT3_ELIMIT;
+  }
   /* Two passes: count the entries of each cell, then fill. */
   uint64_t total = 0;
   for (uint32_t i = 0; i < nbox; i++) {
-    uint32_t a[3], b[3];
-    plc_grid_range(g, box + 6 * (size_t)i, a, b);
+    const uint32_t *a = rng + 6 * (size_t)i, *b = a + 3;
     for (uint32_t z = a[2]; z <= b[2]; z++)
       for (uint32_t y = a[1]; y <= b[1]; y++)
         for (uint32_t x = a[0]; x <= b[0]; x++) g->cell_start[plc_grid_cell(g, x, y, z) + 1]++;
     total += (uint64_t)(b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1);
   }
   if (total >= UINT32_MAX) {
+    core_free(ctx, rng);
     plc_grid_free(g);
     return core_error(ctx, CDT3_ELIMIT, "spatial grid too large (%llu entries)",
                       (unsigned long long)total);
@@ -85,18 +92,19 @@ cdt3_status plc_grid_build(cdt3_ctx *ctx, const double *box, uint32_t nbox, doub
   uint32_t *fill = core_malloc(ctx, (ncells ? ncells : 1) * sizeof(uint32_t));
   if (!g->item || !fill) {
     core_free(ctx, fill);
+    core_free(ctx, rng);
     plc_grid_free(g);
     return CDT3_ELIMIT;
   }
   memcpy(fill, g->cell_start, ncells * sizeof(uint32_t));
   for (uint32_t i = 0; i < nbox; i++) {
-    uint32_t a[3], b[3];
-    plc_grid_range(g, box + 6 * (size_t)i, a, b);
+    const uint32_t *a = rng + 6 * (size_t)i, *b = a + 3;
     for (uint32_t z = a[2]; z <= b[2]; z++)
       for (uint32_t y = a[1]; y <= b[1]; y++)
         for (uint32_t x = a[0]; x <= b[0]; x++) g->item[fill[plc_grid_cell(g, x, y, z)]++] = i;
   }
   core_free(ctx, fill);
+  core_free(ctx, rng);
   return CDT3_OK;
 }
 
