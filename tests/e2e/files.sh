@@ -87,12 +87,12 @@ mkdir od
 # SIGINT: while meshing (after 0.5 s), and while writing (once a temporary exists)
 /usr/bin/python3 "$CDT3_SRC/corpora/gen/surfaces.py" bumpy 5 b5.off || exit 1
 # one run of cdt3, interrupted: sets pid, rc and seen (1 when the moment came)
-interrupt_once() { # NAME WHEN: WHEN = sleep | tmp
-  local name=$1 when=$2
+interrupt_once() { # NAME WHEN DELAY: WHEN = sleep (DELAY s) | tmp
+  local name=$1 when=$2 delay=$3
   "$C" mesh b5.off -o "$name" --stats "$name.json" --format tetgen,vtu,mesh -q &
   pid=$! rc=0 seen=0
   if [ "$when" = sleep ]; then
-    sleep 0.5
+    sleep "$delay"
     seen=1
   else
     # until the run ends (a sanitizer build that checks its invariants after
@@ -106,16 +106,16 @@ interrupt_once() { # NAME WHEN: WHEN = sleep | tmp
   wait $pid || rc=$?
 }
 interrupt() { # NAME WHEN
-  local name=$1 when=$2 try pid rc seen
-  # a run that finished between the sight of its temporary and the signal
-  # (exit 0, its files in place) was not interrupted: run it again
+  local name=$1 when=$2 try pid rc seen delay=0.5
+  # exit 0: the run had finished before the signal came (a fast machine, or
+  # the last file renamed between the sight of its temporary and the signal),
+  # it was not interrupted: run it again, sooner; a cdt3 that ignored the
+  # signal fails every time
   for try in 1 2 3 4 5; do
-    interrupt_once "$name" "$when"
-    if [ "$when" = tmp ] && [ $seen = 1 ] && [ $rc = 0 ]; then
-      rm -f "$name".*
-      continue
-    fi
-    break
+    interrupt_once "$name" "$when" $delay
+    [ $seen = 1 ] && [ $rc = 0 ] || break
+    rm -f "$name".*
+    delay=$(awk -v d=$delay 'BEGIN { print d / 2 }')
   done
   if [ $seen = 0 ]; then
     bad "$name: never saw a temporary file"
