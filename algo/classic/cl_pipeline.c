@@ -119,7 +119,9 @@ cdt3_status cl_tetrahedralize(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_opt
   memset(&cs, 0, sizeof cs);
   *out = NULL;
   cdt3_status status = core_phase(ctx, "prepare");
+  double t0 = core_now();
   if (!status) status = fct_prepare(ctx, plc, &o, 0, &pp, &fs);
+  st->time_prepare = core_now() - t0;
   if (pp) st->facets_merged = pp->nfacets + pp->nline_facets;
   if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {

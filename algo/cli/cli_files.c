@@ -250,7 +250,7 @@ void cli_interrupt_stats(const char *stats_path, const char *input, const char *
     n = put_u(intr.head, n, sizeof intr.head, (unsigned long)facets_in);
     n = put(intr.head, n, sizeof intr.head,
             ",\n  \"facets_merged\": 0,\n  \"steiner\": {\"total\": 0, \"segment\": 0, \"facet\": 0, "
-            "\"interior\": 0},\n  \"time_s\": {\"read\": 0, \"delaunay\": 0, \"segments\": 0, "
+            "\"interior\": 0},\n  \"time_s\": {\"read\": 0, \"prepare\": 0, \"delaunay\": 0, \"segments\": 0, "
             "\"facets\": 0, \"carve\": 0, \"write\": 0, \"total\": ");
     intr.nhead = n;
   }

@@ -65,10 +65,10 @@ static int stats_body(FILE *f, void *arg) {
           (unsigned long long)s->steiner_total, (unsigned long long)s->steiner_segment,
           (unsigned long long)s->steiner_facet, (unsigned long long)s->steiner_interior);
   fprintf(f,
-          "  \"time_s\": {\"read\": %.6f, \"delaunay\": %.6f, \"segments\": %.6f, \"facets\": "
-          "%.6f, \"carve\": %.6f, \"write\": %.6f, \"total\": %.6f},\n",
-          s->time_read, s->time_delaunay, s->time_segments, s->time_facets, s->time_carve,
-          s->time_write, s->time_total);
+          "  \"time_s\": {\"read\": %.6f, \"prepare\": %.6f, \"delaunay\": %.6f, \"segments\": "
+          "%.6f, \"facets\": %.6f, \"carve\": %.6f, \"write\": %.6f, \"total\": %.6f},\n",
+          s->time_read, s->time_prepare, s->time_delaunay, s->time_segments, s->time_facets,
+          s->time_carve, s->time_write, s->time_total);
   fprintf(f, "  \"peak_bytes\": %llu,\n  \"events\": {", (unsigned long long)s->peak_bytes);
   for (size_t i = 0; i < s->nevents; i++) {
     fputs(i ? ",\n    " : "\n    ", f);

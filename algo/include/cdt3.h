@@ -179,8 +179,8 @@ typedef struct cdt3_event {
 typedef struct cdt3_stats {
   uint64_t points_in, points_out, tets;
   uint64_t steiner_total, steiner_segment, steiner_facet, steiner_interior;
-  double time_read, time_delaunay, time_segments, time_facets, time_carve, time_write,
-      time_total;
+  double time_read, time_prepare, time_delaunay, time_segments, time_facets, time_carve,
+      time_write, time_total; /* prepare: validity checks, merging, the facets' 2D CDTs */
   uint64_t peak_bytes;
   uint64_t facets_in, facets_merged; /* facets before merging, and after */
   size_t nevents;                    /* counters, sorted by name */

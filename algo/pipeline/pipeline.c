@@ -128,7 +128,9 @@ static cdt3_status plc_path(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_optio
   /* segment-aware tie-break: cocircular quads of triangular facets resolve
    * to their segment diagonal where possible (fewer phase-2 Steiner points);
    * the facet CDTs and phase 1 break ties by it alike */
+  double t0 = core_now();
   if (!status) status = fct_prepare(ctx, plc, opt, 1, &pp, &fs);
+  st->time_prepare = core_now() - t0;
   if (pp) st->facets_merged = pp->nfacets + pp->nline_facets; /* line facets stay (as segments) */
   if (!status) status = core_phase(ctx, "delaunay");
   if (!status) {

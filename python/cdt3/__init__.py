@@ -366,7 +366,7 @@ def _stats_dict(st):
         "facets_in": st.facets_in, "facets_merged": st.facets_merged,
         "steiner": {"total": st.steiner_total, "segment": st.steiner_segment,
                     "facet": st.steiner_facet, "interior": st.steiner_interior},
-        "time_s": {"delaunay": st.time_delaunay, "segments": st.time_segments,
+        "time_s": {"prepare": st.time_prepare, "delaunay": st.time_delaunay, "segments": st.time_segments,
                    "facets": st.time_facets, "carve": st.time_carve, "total": st.time_total},
         "peak_bytes": st.peak_bytes, "events": events,
     }

@@ -63,7 +63,7 @@ class Stats(ctypes.Structure):
                 ("tets", ctypes.c_uint64), ("steiner_total", ctypes.c_uint64),
                 ("steiner_segment", ctypes.c_uint64), ("steiner_facet", ctypes.c_uint64),
                 ("steiner_interior", ctypes.c_uint64), ("time_read", ctypes.c_double),
-                ("time_delaunay", ctypes.c_double), ("time_segments", ctypes.c_double),
+                ("time_prepare", ctypes.c_double), ("time_delaunay", ctypes.c_double), ("time_segments", ctypes.c_double),
                 ("time_facets", ctypes.c_double), ("time_carve", ctypes.c_double),
                 ("time_write", ctypes.c_double), ("time_total", ctypes.c_double),
                 ("peak_bytes", ctypes.c_uint64), ("facets_in", ctypes.c_uint64),

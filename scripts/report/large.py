@@ -20,10 +20,10 @@ try:
 except ImportError:  # imported from elsewhere
     from . import plots
 
-PHASES = ["read", "delaunay", "segments", "facets", "carve", "write"]
-# the rest of cdt3's total: preparation (validity checks, facet merging, the
-# facets' 2D CDTs) and the stats
-OTHER = "prep & other"
+PHASES = ["read", "prepare", "delaunay", "segments", "facets", "carve", "write"]
+# prepare: validity checks, facet merging, the facets' 2D CDTs; other: the
+# rest of cdt3's total (argument parsing, the stats, freeing)
+OTHER = "other"
 MIN_TIMED_S = 0.1
 TARGET_TRIANGLES = 50000
 
@@ -230,8 +230,8 @@ def section(out, plotdir, figure_links, load_note=lambda d: ""):
         lines.append("")
     ph = [x for x in res if _ok(x["cdt3"]) and x["phases"].get("total")]
     if ph:
-        lines += ["cdt3's own phase times (share of its total, from its stats; {}: preparation -- validity "
-                  "checks, facet merging, the facets' 2D CDTs -- and the rest):".format(OTHER), "",
+        lines += ["cdt3's own phase times (share of its total, from its stats; prepare: validity checks, "
+                  "facet merging, the facets' 2D CDTs; {}: the rest):".format(OTHER), "",
                   "| input | triangles | total s | " + " | ".join(PHASES + [OTHER]) + " |",
                   "|---|---|---|" + "---|" * (len(PHASES) + 1)]
         for x in sorted(ph, key=lambda x: x["triangles"] or 0):

@@ -4,7 +4,7 @@
 # (a faster one is named, not counted), Steiner points as totals and the
 # geometric mean of (s+1)/(s_TetGen+1) over inputs where either is > 0 (an
 # input with 0 and 0 is left out), the triangles come from large.tsv, the
-# phase shares from the stats (the rest as "prep & other"), the targets line
+# phase shares from the stats (prepare among them, the rest as "other"), the targets line
 # for inputs above 50k triangles, and the three figures when matplotlib is there.
 set -euo pipefail
 PY=/usr/bin/python3
@@ -34,8 +34,8 @@ with open(os.path.join(tmp, "large.tsv"), "w") as f:
                             "runs": [run("cdt3-new", *c), run("tetgen", *g)]})
         sd = os.path.join(tmp, "large.work", "%04d" % i, "cdt3-new")
         os.makedirs(sd)
-        json.dump({"time_s": {"read": 0.1, "delaunay": 0.2, "segments": 0.5, "facets": 0.1, "carve": 0.05,
-                              "write": 0.05, "total": 1.25}}, open(os.path.join(sd, "stats.json"), "w"))
+        json.dump({"time_s": {"read": 0.1, "prepare": 0.5, "delaunay": 0.2, "segments": 0.5, "facets": 0.1,
+                              "carve": 0.06, "write": 0.04, "total": 2.0}}, open(os.path.join(sd, "stats.json"), "w"))
 json.dump(d, open(os.path.join(tmp, "large.json"), "w"))
 _, rows = large.rows(tmp)
 assert [r["triangles"] for r in rows] == [60000, 20000, 30000], rows
@@ -53,7 +53,7 @@ assert "| a.off | generated:x | 60000 | 2.00 | 4.00 | 0.50 |" in text, text
 assert "(2.50, < 0.1 s)" in text, text
 assert "- a.off: time 0.50 (met), Steiner 10 / 20 (met), RSS 0.50 (met), certified" in text, text
 assert "b.off: time" not in text, text                  # 20k triangles: no target line
-assert "| 40% | 8% | 4% | 4% | 20% |" in text, text       # segments .. write, prep & other
+assert "| 5% | 25% | 10% | 25% | 5% | 3% | 2% | 25% |" in text, text  # read .. write, other
 if plots.HAVE_MPL:
     for f in ("large_time.png", "large_memory.png", "large_phases.png"):
         assert os.path.getsize(os.path.join(tmp, "plots", f)) > 1000, f
