@@ -97,9 +97,11 @@ interrupt_once() { # NAME WHEN DELAY: WHEN = sleep (DELAY s) | tmp
   else
     # until the run ends (a sanitizer build that checks its invariants after
     # every step may take a minute to reach the writing on a loaded machine)
+    # (a shell builtin glob every 5 ms: a temporary lives only while its
+    # file is written)
     while kill -0 $pid 2>/dev/null; do
-      if ls "$name".*tmp-* >/dev/null 2>&1; then seen=1; break; fi
-      sleep 0.025
+      if compgen -G "$name.*tmp-*" >/dev/null; then seen=1; break; fi
+      sleep 0.005
     done
   fi
   kill -INT $pid 2>/dev/null
@@ -109,11 +111,12 @@ interrupt() { # NAME WHEN
   local name=$1 when=$2 try pid rc seen delay=0.5
   # exit 0: the run had finished before the signal came (a fast machine, or
   # the last file renamed between the sight of its temporary and the signal),
-  # it was not interrupted: run it again, sooner; a cdt3 that ignored the
-  # signal fails every time
+  # it was not interrupted; no temporary seen: a loaded machine did not run
+  # the poll while one existed. Either way run it again (sooner); a cdt3 that
+  # ignored the signal or wrote no temporary fails every time
   for try in 1 2 3 4 5; do
     interrupt_once "$name" "$when" $delay
-    [ $seen = 1 ] && [ $rc = 0 ] || break
+    { [ $seen = 1 ] && [ $rc = 0 ]; } || [ $seen = 0 ] || break
     rm -f "$name".*
     delay=$(awk -v d=$delay 'BEGIN { print d / 2 }')
   done
