@@ -185,24 +185,39 @@ done:
   free(err);
 }
 
-/* TetGen writes its output beside its input: the input is linked into dir (with
- * the .node a .poly or .smesh may take its points from) and run there. */
+/* 1 when the name without its extension ends in '.' and digits, which TetGen
+ * reads as an iteration number (schoenhardt_0.001.poly: output
+ * schoenhardt_0.2.*, not schoenhardt_0.001.1.*). */
+static int numbered(const char *base, size_t n) {
+  size_t k = n;
+  while (k > 0 && base[k - 1] >= '0' && base[k - 1] <= '9') k--;
+  return k < n && k > 0 && base[k - 1] == '.';
+}
+
+/* TetGen writes its output beside its input: the input is linked into dir
+ * under its own name, or as in.EXT when that name is numbered() (with the
+ * .node a .poly or .smesh may take its points from, named alike), and run
+ * there. */
 static int link_input(const char *in, const char *dir, char **linked) {
   *linked = NULL;
   char *abs = bn_realpath(in);
   if (!abs) return -1;
-  char *dst = bn_join(dir, bn_basename(in));
-  if (dst) unlink(dst); /* a repetition: the link of the last run (scratch folder) */
-  int rc = dst && !symlink(abs, dst) ? 0 : -1;
   char ext[16];
   bn_extension(in, ext, sizeof ext);
+  const char *base = bn_basename(in);
+  int renamed = numbered(base, strlen(base) - strlen(ext));
+  char name[32];
+  snprintf(name, sizeof name, "in%s", ext);
+  char *dst = bn_join(dir, renamed ? name : base);
+  if (dst) unlink(dst); /* a repetition: the link of the last run (scratch folder) */
+  int rc = dst && !symlink(abs, dst) ? 0 : -1;
   if (!rc && (!strcmp(ext, ".poly") || !strcmp(ext, ".smesh"))) {
     size_t n = strlen(abs) - strlen(ext);
     char *node = malloc(n + 6), *ndst = NULL;
     if (node) {
       memcpy(node, abs, n);
       memcpy(node + n, ".node", 6);
-      ndst = bn_is_file(node) ? bn_join(dir, bn_basename(node)) : NULL;
+      ndst = bn_is_file(node) ? bn_join(dir, renamed ? "in.node" : bn_basename(node)) : NULL;
       if (ndst) unlink(ndst);
       if (ndst && symlink(node, ndst)) rc = -1;
     }

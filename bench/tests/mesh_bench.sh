@@ -33,6 +33,9 @@ random.seed(5)
 print(60, 3, 0, 0)
 for i in range(60): print(i + 1, random.random(), random.random(), random.random())" > "$tmp/cloud.node"
 B --inputs "$tmp/cloud.node" --algos new --vs tetgen --timeout 60 --json "$tmp/cloud.json"
+# a name TetGen would read as numbered (its output then is cube.2.*)
+cp "$cube" "$tmp/cube.001.poly"
+B --inputs "$tmp/cube.001.poly" --algos new --vs tetgen --timeout 60 --json "$tmp/numbered.json"
 # --repeat: three timed runs per system in turn, the median kept; a run that is
 # not ok is the record
 B --inputs "$cube" --algos new --vs tetgen --repeat 3 --json "$tmp/rep.json"
@@ -89,6 +92,7 @@ check(runs(load("repcrash.json"), 0)["cdt3-new"]["status"] == "crash", "--repeat
 cube_tg = runs(d, 0)["tetgen"]
 check(cube_tg["steiner"]["total"] == 0 and cube_tg["points_out"] == 8, "TetGen 1.5 meshes the cube without Steiner points")
 check(os.path.exists(os.path.join(tmp, "work", "0000", "tetgen", "cube.1.ele")), "--work keeps the outputs")
+check(runs(load("numbered.json"), 0)["tetgen"]["verified"] == "yes", "TetGen's mesh of cube.001.poly verified")
 for name, s in d["summary"].items():
     check(s["runs"] == 2, name + " runs")
     check(s["ok"] == sum(runs(d, i)[name]["status"] == "ok" for i in range(2)), name + " ok count")

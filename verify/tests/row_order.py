@@ -3,8 +3,8 @@
 rows, nor on whether the mesher's claims are used.
 
 For at least --count meshes (cdt3's and TetGen 1.5 -pO0 outputs of the valid
-generated PLCs of corpora/generate, then of the team corpora when
-$CDT3_CORPORA is set): the verifier's per-check results (PASS/FAIL/SKIP of
+generated PLCs of corpora/generate, of examples/ and two generated surfaces,
+then of the team corpora when $CDT3_CORPORA is set): the verifier's per-check results (PASS/FAIL/SKIP of
 V T S F D N R) on the mesh as written must equal those on the same mesh with
 its .ele and .face rows shuffled (and each row's vertices rotated by an even
 permutation), for two seeds; for cdt3's meshes also with --ignore-claims (the
@@ -62,6 +62,18 @@ def main():
         for r in csv.DictReader(fh, delimiter="\t"):
             if r["expected"] == "valid":
                 inputs.append(os.path.join(gen, r["file"]))
+    # the repository's own examples and two generated surfaces (a bumpy
+    # icosphere; a UV sphere repeating its poles), there without the team
+    # corpora too
+    ex = os.path.join(REPO, "examples")
+    for f in sorted(os.listdir(ex)) if os.path.isdir(ex) else []:
+        if f.endswith((".poly", ".smesh", ".off", ".stl")):
+            inputs.append(os.path.join(ex, f))
+    for name, args in (("bumpy_2.off", ["bumpy", "2"]), ("uv_16x8.off", ["uv", "16", "8"])):
+        f = os.path.join(work, name)
+        subprocess.run(["/usr/bin/python3", os.path.join(REPO, "corpora", "gen", "surfaces.py")] + args + [f],
+                       stdout=subprocess.DEVNULL, check=True)
+        inputs.append(f)
     corp = os.environ.get("CDT3_CORPORA", "")
     if corp and os.path.isfile(os.path.join(corp, "MANIFEST.tsv")):
         with open(os.path.join(corp, "MANIFEST.tsv"), newline="") as fh:

@@ -335,18 +335,16 @@ def interior_faces(m):
 
 
 def steiner_model(R):
-    """A PLC whose cdt3 mesh has segment and facet Steiner points: a box with
-    a thin diagonal slot, from the corpus generator when present."""
+    """A PLC whose cdt3 mesh has segment Steiner points, for runs without the
+    team corpora: Schoenhardt's twisted prism (corpora/gen/classic.py), which
+    no tetrahedralization meshes without them."""
     plc = R.path("steiner.poly")
-    # two boxes stacked with a rotated square on the shared facet: the square's
-    # edges cross the lower box's top diagonals, so cdt3 adds points
-    pts = tg.box((0, 0, 0), (4, 4, 1)) + tg.box((0, 0, 1), (4, 4, 2))[4:]
-    pts += [(2, 0.5, 1), (3.5, 2, 1), (2, 3.5, 1), (0.5, 2, 1)]
-    f = [[list(tg.BOX_FACES[0])], [[0, 1, 5, 4]], [[1, 2, 6, 5]], [[2, 3, 7, 6]], [[3, 0, 4, 7]]]
-    f.append([[4, 5, 6, 7], [12, 13, 14, 15]])
-    f += [[[8, 9, 10, 11]], [[4, 5, 9, 8]], [[5, 6, 10, 9]], [[6, 7, 11, 10]], [[7, 4, 8, 11]]]
-    f.append([[12, 13, 14, 15]])
-    tg.write_poly(plc, pts, f)
+    gen = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                       "corpora", "gen")
+    sys.path.insert(0, gen)
+    import classic  # noqa: E402
+    import plc as plcmod  # noqa: E402
+    plcmod.write_poly(classic.schoenhardt(30), plc)
     return plc
 
 
