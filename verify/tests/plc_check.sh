@@ -349,36 +349,28 @@ case_ collapsed.off "OFF
 # refuses it ("facet 7 has zero area"); one that lost its area to a repeated
 # point (a quad whose corners 2 and 5 coincide) is dropped, as cdt3 drops it,
 # and the long edge 0-1 then is no segment: valid
-case_ zero_area.off "OFF
-5 7 0
-0 0 0
+# the two cases share five points and the six facets around point 2 (1, 0, 0)
+za_pts='0 0 0
 2 0 0
 1 0 0
 1 2 0
 1 1 2
-3 0 2 3
+'
+za_fan='3 0 2 3
 3 2 1 3
 3 0 4 2
 3 2 4 1
 3 0 3 4
 3 1 4 3
-3 0 1 2
+'
+case_ zero_area.off "OFF
+5 7 0
+${za_pts}${za_fan}3 0 1 2
 " 3 "INVALID PLC: facet 6 \(${F}zero_area.off:14\) has no area: its corners lie on one line" "zero_area_facets=1"
 case_ zero_area_collapsed.off "OFF
 6 7 0
-0 0 0
-2 0 0
-1 0 0
-1 2 0
-1 1 2
-1 0 0
-3 0 2 3
-3 2 1 3
-3 0 4 2
-3 2 4 1
-3 0 3 4
-3 1 4 3
-4 0 2 5 1
+${za_pts}1 0 0
+${za_fan}4 0 2 5 1
 " 0 "^VALID PLC" "merged_points=1 collapsed_polygons=0 zero_area_facets=1"
 case_ zero_area_t_junction.off "OFF
 5 5 0
