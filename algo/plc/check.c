@@ -6,6 +6,7 @@
 #include "prep.h"
 #include "predicates.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -199,7 +200,28 @@ static void seg_name(const plc_prep *pp, uint32_t s, char *buf, size_t n) {
 
 /* ------------------------------------------------------------ segments */
 
-cdt3_status plc_check_segments(const plc_prep *pp) {
+int plc_near_crossing(const double *A, const double *B, const double *C, const double *D, double *s, double *t) {
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; k++) u[k] = B[k] - A[k], v[k] = D[k] - C[k], w[k] = A[k] - C[k];
+  double a = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], b = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  double c = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], d = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+  double e = v[0] * w[0] + v[1] * w[1] + v[2] * w[2], den = a * c - b * b;
+  /* sin^2 of their angle below 2^-30: no well-defined crossing point */
+  if (!(den > a * c * (1.0 / 1073741824))) return 0;
+  double ps = (b * e - c * d) / den, pt = (a * e - b * d) / den;
+  if (!(ps > 0 && ps < 1 && pt > 0 && pt < 1)) return 0;
+  double g = 0;
+  for (int k = 0; k < 3; k++) {
+    double x = (A[k] + ps * u[k]) - (C[k] + pt * v[k]);
+    g += x * x;
+  }
+  double ns = sqrt(a) * (ps < 0.5 ? ps : 1 - ps), nt = sqrt(c) * (pt < 0.5 ? pt : 1 - pt);
+  if (!(sqrt(g) < PLC_NEAR_RATIO * (ns < nt ? ns : nt))) return 0;
+  *s = ps, *t = pt;
+  return 1;
+}
+
+cdt3_status plc_check_segments(plc_prep *pp) {
   cdt3_ctx *ctx = pp->ctx;
   double t0 = core_now();
   const cdt3_plc *plc = pp->plc;
@@ -208,9 +230,19 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
   if (!pp->nsegs) return CDT3_OK;
   double *box = core_malloc(ctx, (size_t)pp->nsegs * 6 * sizeof(double));
   if (!box) return CDT3_ELIMIT;
-  for (uint32_t s = 0; s < pp->nsegs; s++) box_of(xyz, pp->seg + 2 * (size_t)s, 2, box + 6 * (size_t)s);
+  /* each box grown by PLC_NEAR_RATIO of half its segment's length (and a
+   * rounding's worth), so that nearly crossing pairs are visited too */
+  for (uint32_t s = 0; s < pp->nsegs; s++) {
+    double *b = box + 6 * (size_t)s, l = 0;
+    box_of(xyz, pp->seg + 2 * (size_t)s, 2, b);
+    for (int d = 0; d < 3; d++) l += (b[3 + d] - b[d]) * (b[3 + d] - b[d]);
+    double r = PLC_NEAR_RATIO * sqrt(l);
+    for (int d = 0; d < 3; d++) b[d] -= r + fabs(b[d]) * DBL_EPSILON, b[3 + d] += r + fabs(b[3 + d]) * DBL_EPSILON;
+  }
   plc_grid g;
   cdt3_status st = plc_grid_build(ctx, box, pp->nsegs, 8.0, &g);
+  core_u32v near = {0};
+  int near_oom = 0;
   uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, pp->nsegs);
   if (!st && !ilo) st = CDT3_ELIMIT;
   char w[300], sn[64], sn2[64], ln[32];
@@ -252,8 +284,10 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
             if (t <= s || e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1]) continue;
             const double *bt = box + 6 * (size_t)t;
             if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)t, x, y, z)) continue;
-            if (seg_seg(xyz + 3 * (size_t)e[0], xyz + 3 * (size_t)e[1], xyz + 3 * (size_t)f[0],
-                        xyz + 3 * (size_t)f[1])) {
+            const double *A = xyz + 3 * (size_t)e[0], *B = xyz + 3 * (size_t)e[1];
+            const double *C = xyz + 3 * (size_t)f[0], *D = xyz + 3 * (size_t)f[1];
+            double ps, pt;
+            if (seg_seg(A, B, C, D)) {
               seg_name(pp, s, sn, sizeof sn);
               seg_name(pp, t, sn2, sizeof sn2);
               st = core_error(ctx, CDT3_EINPUT, "%s: segments %s and %s cross%s",
@@ -261,9 +295,19 @@ cdt3_status plc_check_segments(const plc_prep *pp) {
                               line_note(pp->seg_line[t], 1, ln, sizeof ln));
               break;
             }
+            if (plc_near_crossing(A, B, C, D, &ps, &pt) &&
+                (core_u32v_push(ctx, &near, s < t ? s : t) || core_u32v_push(ctx, &near, s < t ? t : s)))
+              near_oom = 1;
           }
         }
   }
+  if (!st && near_oom) st = CDT3_ELIMIT;
+  if (!st) {
+    core_free(ctx, pp->near);
+    pp->near = near.a, pp->nnear = (uint32_t)(near.n / 2);
+    near.a = NULL;
+  }
+  core_free(ctx, near.a);
   plc_grid_free(&g);
   core_free(ctx, box);
   core_free(ctx, ilo);

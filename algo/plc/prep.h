@@ -150,6 +150,9 @@ typedef struct plc_prep {
                               (or a merged facet's triangulation) found unsafe; written
                               through a const pp by those checks, read by the caller */
   uint32_t merge_thin;     /* merge candidates never merged because they are thin */
+  uint32_t nnear;          /* pairs of segments that nearly cross (plc_near_crossing) */
+  uint32_t *near;          /* 2 per pair (lower segment id first, in search order):
+                              plc_check_segments' output */
 } plc_prep;
 
 /* Builds the prepared PLC of plc with opt's merge settings (opt NULL = the
@@ -182,8 +185,18 @@ uint32_t plc_prep_find_segment(const plc_prep *pp, uint32_t a, uint32_t b);
 /* Exact checks of the segments (run after plc_prep_build, before the facet
  * triangulations): a vertex in the open interior of a segment, two segments
  * crossing or overlapping. CDT3_EINPUT naming both elements with source lines.
- * Uses a uniform grid: near-linear on real inputs. */
-cdt3_status plc_check_segments(const plc_prep *pp);
+ * Uses a uniform grid: near-linear on real inputs. On success also lists
+ * the pairs of segments that nearly cross (pp->near, pp->nnear). */
+cdt3_status plc_check_segments(plc_prep *pp);
+
+/* Segments AB and CD (no common endpoint) nearly cross: their closest points
+ * A + s (B - A) and C + t (D - C) are interior to both and closer to each
+ * other than PLC_NEAR_RATIO times the distance of either to the nearer end
+ * of its segment (nearly parallel segments never qualify). Floating point:
+ * it chooses Steiner points (phase 2 splits such pairs there), it decides
+ * nothing about the PLC. */
+#define PLC_NEAR_RATIO (1.0 / 1048576)
+int plc_near_crossing(const double *A, const double *B, const double *C, const double *D, double *s, double *t);
 
 /* Exact checks against the facets, given a triangulation of each merged facet
  * (ntri triangles tri[3t..3t+2] over representatives, tri_fct[t] its facet,

@@ -14,6 +14,7 @@
 #include "segrec.h"
 #include "predicates.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -144,15 +145,6 @@ cdt3_status seg_state_init(seg_state *st, ct *c, const seg_policy *pol) {
   }
   if (!s) s = order_by_length(st);
   if (s) seg_state_free(st);
-  return s;
-}
-
-cdt3_status seg_recover(ct *c, const seg_policy *pol) {
-  seg_state st;
-  cdt3_status s = seg_state_init(&st, c, pol);
-  if (s) return s;
-  s = seg_run(&st);
-  seg_state_free(&st);
   return s;
 }
 
@@ -861,7 +853,82 @@ cdt3_status seg_run(seg_state *st) {
   core_event_set(ctx, "segments.steiner_projection", st->rule[SEG_RULE_PROJECTION]);
   core_event_set(ctx, "segments.steiner_midpoint", st->rule[SEG_RULE_MIDPOINT]);
   core_event_set(ctx, "segments.steiner_shifted", st->rule[SEG_RULE_SHIFTED]);
+  core_event_set(ctx, "segments.steiner_near", st->rule[SEG_RULE_NEAR]);
   core_event_set(ctx, "segments.rechecked", st->rechecked);
   core_event_set(ctx, "segments.split_alternative", st->alternative);
+  return s;
+}
+
+/* ------------------------------------------------------------ near crossings */
+
+/* Two segments that pass much closer to each other than to their own ends
+ * (plc_near_crossing; the pairs come from plc_check_segments) bound a wedge
+ * between the facets through them that is that thin where they pass: two
+ * facets folded onto each other, or parts that nearly touch. Both are split
+ * at their closest points before the recovery starts, so that the thin place
+ * has vertices of its own on both sides; without them the facet recovery's
+ * Steiner points on one side keep landing in the circumspheres of the
+ * other's. */
+typedef struct near_split {
+  uint32_t seg;
+  double t, p[3]; /* parameter from the segment's lower end, the point */
+} near_split;
+
+static int near_cmp(const void *x, const void *y) {
+  const near_split *a = x, *b = y;
+  if (a->seg != b->seg) return a->seg < b->seg ? -1 : 1;
+  return a->t < b->t ? -1 : a->t > b->t;
+}
+
+cdt3_status seg_split_near(seg_state *st) {
+  const plc_prep *pp = st->pp;
+  cdt3_ctx *ctx = st->ctx;
+  const double *xyz = pp->plc->xyz;
+  if (!pp->nnear) return CDT3_OK;
+  near_split *sp = core_malloc(ctx, 2 * (size_t)pp->nnear * sizeof *sp);
+  if (!sp) return CDT3_ELIMIT;
+  size_t n = 0;
+  for (uint32_t k = 0; k < pp->nnear; k++) {
+    uint32_t s0 = pp->near[2 * (size_t)k], s1 = pp->near[2 * (size_t)k + 1];
+    const uint32_t *e = pp->seg + 2 * (size_t)s0, *f = pp->seg + 2 * (size_t)s1;
+    const double *A = xyz + 3 * (size_t)e[0], *B = xyz + 3 * (size_t)e[1];
+    const double *C = xyz + 3 * (size_t)f[0], *D = xyz + 3 * (size_t)f[1];
+    double s, t;
+    if (!plc_near_crossing(A, B, C, D, &s, &t)) continue; /* cannot happen: the same test */
+    near_split *x = sp + n, *y = sp + n + 1;
+    x->seg = s0, x->t = s, y->seg = s1, y->t = t;
+    for (int c = 0; c < 3; c++) x->p[c] = A[c] + s * (B[c] - A[c]), y->p[c] = C[c] + t * (D[c] - C[c]);
+    if (same_point(x->p, A) || same_point(x->p, B) || same_point(y->p, C) || same_point(y->p, D)) continue;
+    n += 2;
+  }
+  qsort(sp, n, sizeof *sp, near_cmp);
+  cdt3_status s = CDT3_OK;
+  uint32_t last = NONE;
+  for (size_t k = 0; !s && k < n; k++) {
+    const near_split *x = sp + k;
+    int again = k && x->seg == x[-1].seg;
+    if (again && same_point(x->p, x[-1].p)) continue;
+    /* the subsegment holding the point: from the last point put on this
+     * segment (they go in by increasing parameter) to its upper end */
+    uint32_t a = again ? last : pp->seg[2 * (size_t)x->seg], b = pp->seg[2 * (size_t)x->seg + 1];
+    uint32_t i = ct_seg_find(st->sub, a, b);
+    if (i == NONE) continue; /* cannot happen: the chain ends at b */
+    st->rule[SEG_RULE_NEAR]++;
+    s = split_at(st, i, x->p, segdt_vertex_tet(st->dt, a), &last);
+  }
+  core_free(ctx, sp);
+  if (!s)
+    core_log(ctx, 2, "segments: %u pairs of nearly crossing segments split at their closest points (%llu points)",
+             pp->nnear, (unsigned long long)st->rule[SEG_RULE_NEAR]);
+  return s;
+}
+
+cdt3_status seg_recover(ct *c, const seg_policy *pol) {
+  seg_state st;
+  cdt3_status s = seg_state_init(&st, c, pol);
+  if (s) return s;
+  s = seg_split_near(&st);
+  if (!s) s = seg_run(&st);
+  seg_state_free(&st);
   return s;
 }

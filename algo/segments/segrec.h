@@ -22,8 +22,9 @@
 
 /* How each Steiner point was placed (events segments.steiner_*): the three
  * rules, or shifted along the subsegment because the rules' points would
- * leave more subsegments missing. */
-enum { SEG_RULE_SPHERE, SEG_RULE_PROJECTION, SEG_RULE_MIDPOINT, SEG_RULE_SHIFTED, SEG_NRULES };
+ * leave more subsegments missing, or at the closest point to a segment that
+ * nearly crosses it (seg_recover, before the recovery). */
+enum { SEG_RULE_SPHERE, SEG_RULE_PROJECTION, SEG_RULE_MIDPOINT, SEG_RULE_SHIFTED, SEG_RULE_NEAR, SEG_NRULES };
 
 /* What phase 2 may do. */
 typedef struct seg_policy {
@@ -73,8 +74,14 @@ typedef struct seg_state {
 cdt3_status seg_state_init(seg_state *st, ct *c, const seg_policy *pol);
 void seg_state_free(seg_state *st);
 
-/* Phase 2 on c: seg_state_init, seg_run, seg_state_free. */
+/* Phase 2 on c: seg_state_init, seg_split_near, seg_run, seg_state_free. */
 cdt3_status seg_recover(ct *c, const seg_policy *pol);
+
+/* Splits both segments of every pair that nearly crosses (pp->near,
+ * plc_near_crossing) at their closest points, the points of a segment in
+ * the order of their parameters (counted in rule[SEG_RULE_NEAR]). Once, after
+ * seg_state_init and before seg_run. */
+cdt3_status seg_split_near(seg_state *st);
 
 /* Recovers every queued subsegment (initially all, in an order
  * shuffled by the seeded generator). Errors: CDT3_ELIMIT beyond max_steiner;

@@ -17,6 +17,10 @@
 #   the mesh without the pieces (edge 0-1 whole)                         not certified
 #   the midpoint 1e-12 off the edge, into or below the neighbour         exit 3, named
 #   the midpoint 1e-12 off the edge, outward (an open gap)               the hull kept, certified
+# folds (a vertex moved to 1e-14 .. 1e-9 of the diagonal off a neighbouring
+# face's plane, so two side triangles of a twisted prism fold onto each other;
+# valid, P agrees): certified, the two segments that nearly cross split at
+# their closest points first (segments.steiner_near >= 2)
 #   a file with no points                                                exit 3
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -163,6 +167,17 @@ wrong_mesh tjunction_rounded_wrong "$work/rtj_plain.off" "$work/rtj.off" 0.39999
 # the base at 3 would make the sliver pass through its apex twice: exit 3
 printf 'OFF\n4 2 0\n-2.8421709430404007e-14 2.4868995751603507e-14 9.9999999999999964\n2.8421709430404007e-14 10.000000000000011 -1.7763568394002505e-14\n-7.1054273576010019e-15 1.0658141036401503e-14 -2.6645352591003757e-15\n-1.7763568394002505e-14 1.7763568394002505e-14 4.9999999999999973\n3 2 3 0\n3 0 1 2\n' >"$work/sliver_round.off"
 refused "$work/sliver_round.off" sliver_rounded "sliver_round.off:7: facet 0 passes through point 3 twice: the point is a corner of it and, within the rounding of its coordinates, lies on its edge 0-2"
+for vfg in "0 5 -1e-13" "3 4 -1e-12" "4 6 -1e-10" "5 2 -1e-14" "2 7 -1e-9"; do
+  set -- $vfg
+  name=fold_$1_$2_$3
+  /usr/bin/python3 "$S" fold "$1" "$2" "$3" "$work/$name.off" || exit 1
+  prc=0
+  "$CDT3_BIN/cdt3-verify" --plc "$work/$name.off" --plc-only -q >"$work/$name.plog" 2>&1 || prc=$?
+  [ $prc = 0 ] || { echo "FAILED: $name: check P exit $prc: $(cat "$work/$name.plog")"; fail=1; continue; }
+  certified "$work/$name.off" "$name"
+  near=$(sed -n 's/.*"segments.steiner_near": \([0-9]*\).*/\1/p' "$work/$name.json")
+  [ "${near:-0}" -ge 2 ] || { echo "FAILED: $name: segments.steiner_near = ${near:-none} (want >= 2)"; fail=1; }
+done
 # a file with no points is bad input: exit 3 naming the file
 printf 'OFF\n0 0 0\n' >"$work/empty.off"
 refused "$work/empty.off" empty "empty.off: no points (an empty PLC)"

@@ -26,7 +26,7 @@ static const char *write_prefix;
 static const double PI_ = 3.14159265358979323846;
 
 typedef struct result {
-  uint64_t steiner, missing;
+  uint64_t steiner, missing, near;
   uint64_t missing_d0; /* segments that are not edges of D0: each needs a Steiner point */
   uint32_t nverts;
   double *xyz; /* malloc'd copy of all vertex coordinates */
@@ -56,6 +56,7 @@ static cdt3_status run(const cdt3_plc *plc, const cdt3_options *opt, const char 
     int ia, ib;
     missing_d0 += !dt_find_edge(dt, pp->seg[2 * k], pp->seg[2 * k + 1], &t, &ia, &ib);
   }
+  if (!s) s = seg_split_near(&st);
   if (!s) s = seg_run(&st);
   if (!s) {
     CHECKF(dt_check(dt, &st, name) == 0, "%s", name);
@@ -85,16 +86,18 @@ static cdt3_status run(const cdt3_plc *plc, const cdt3_options *opt, const char 
       cdt3_mesh_free(m);
     }
     res->steiner = st.nsteiner;
+    res->near = st.rule[SEG_RULE_NEAR];
     res->missing = st.missing_initially;
     res->missing_d0 = missing_d0;
     res->nverts = segdt_nverts(dt);
     res->xyz = malloc(3 * sizeof(double) * res->nverts);
     for (uint32_t v = 0; v < res->nverts; v++) memcpy(res->xyz + 3 * v, segdt_xyz(dt, v), 3 * sizeof(double));
-    printf("%-28s points %5u segments %5u missing %4llu steiner %4llu (sphere %llu projection %llu midpoint %llu shifted %llu) rechecked %llu\n",
+    printf("%-28s points %5u segments %5u missing %4llu steiner %4llu (sphere %llu projection %llu midpoint %llu shifted %llu near %llu) rechecked %llu\n",
            name, plc->npoints, pp->nsegs, (unsigned long long)st.missing_initially,
            (unsigned long long)st.nsteiner, (unsigned long long)st.rule[SEG_RULE_SPHERE],
            (unsigned long long)st.rule[SEG_RULE_PROJECTION], (unsigned long long)st.rule[SEG_RULE_MIDPOINT],
-           (unsigned long long)st.rule[SEG_RULE_SHIFTED], (unsigned long long)st.rechecked);
+           (unsigned long long)st.rule[SEG_RULE_SHIFTED], (unsigned long long)st.rule[SEG_RULE_NEAR],
+           (unsigned long long)st.rechecked);
   } else {
     printf("%-28s status %d: %s\n", name, s, cdt3_ctx_error(ctx));
   }
@@ -148,6 +151,43 @@ static cdt3_plc *gen_schoenhardt(void) {
     F(plc, 3, t1), F(plc, 3, t2);
   }
   return plc;
+}
+
+/* Two free segments crossing in projection, the second g above the first:
+ * (0,0,0)-(1,0,0) and (0.5,-0.5,g)-(0.5,0.5,g). */
+static cdt3_plc *gen_skew_pair(double g) {
+  cdt3_plc *plc;
+  REQUIRE(cdt3_plc_new(ctx, &plc) == CDT3_OK);
+  P3(plc, 0, 0, 0), P3(plc, 1, 0, 0), P3(plc, 0.5, -0.5, g), P3(plc, 0.5, 0.5, g);
+  REQUIRE(cdt3_plc_add_segment(plc, 0, 1, 0) == CDT3_OK);
+  REQUIRE(cdt3_plc_add_segment(plc, 2, 3, 0) == CDT3_OK);
+  return plc;
+}
+
+/* Nearly crossing segments are split at their closest points before the
+ * recovery (both, exactly there); a pair 1e-3 apart is left alone. */
+static void test_near_crossing(void) {
+  static const double gap[3] = {1e-9, 1e-13, 1e-3};
+  for (int k = 0; k < 3; k++) {
+    cdt3_plc *plc = gen_skew_pair(gap[k]);
+    cdt3_options opt;
+    cdt3_options_default(&opt);
+    char name[64];
+    snprintf(name, sizeof name, "skew-pair-%g", gap[k]);
+    result r;
+    memset(&r, 0, sizeof r);
+    CHECKF(run(plc, &opt, name, &r) == CDT3_OK, "%s", name);
+    uint64_t want = k < 2 ? 2 : 0;
+    CHECKF(r.near == want && r.steiner == want, "%s: %llu near points, %llu Steiner points (want %llu)", name,
+           (unsigned long long)r.near, (unsigned long long)r.steiner, (unsigned long long)want);
+    if (want && r.nverts == 6) {
+      const double *p = r.xyz + 12, *q = r.xyz + 15; /* the lower segment's point first */
+      CHECKF(p[0] == 0.5 && p[1] == 0 && p[2] == 0, "%s: point %.17g %.17g %.17g", name, p[0], p[1], p[2]);
+      CHECKF(q[0] == 0.5 && q[1] == 0 && q[2] == gap[k], "%s: point %.17g %.17g %.17g", name, q[0], q[1], q[2]);
+    }
+    free(r.xyz);
+    cdt3_plc_free(plc);
+  }
 }
 
 /* A tee: the T-shaped octagon extruded (octagonal top and bottom facets). */
@@ -438,6 +478,7 @@ int main(int argc, char **argv) {
     cdt3_plc *p;
     test_tilted_grid(1);
     test_tilted_grid(0);
+    test_near_crossing();
     p = gen_cube(), run_plc(p, "cube", 1), cdt3_plc_free(p);
     p = gen_schoenhardt(), run_plc(p, "schoenhardt", 0), cdt3_plc_free(p);
     p = gen_tee(), run_plc(p, "tee", 0), cdt3_plc_free(p);
