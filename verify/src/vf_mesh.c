@@ -159,7 +159,18 @@ static int read_ele(vf_mesh *m, const char *path, char *err, size_t errlen) {
   }
   for (uint32_t i = 0; i < m->ntets; i++) {
     if (next_row(&t, i, m->ntets, "tetrahedra")) goto out;
-    long long id, v;
+    long long id, v, row[5];
+    if (h[1] == 4 && !m->ntetattr && vf_text_uints(&t, row, 5)) { /* the plain row */
+      for (int k = 0; k < 4; k++) {
+        uint32_t id0 = map_id(row[k + 1], m->base, m->npoints);
+        m->tet[4 * (size_t)i + k] = id0;
+        if (id0 == VF_BADID && !m->nbad_raw++) {
+          m->bad_raw = row[k + 1];
+          m->bad_tet = i;
+        }
+      }
+      continue;
+    }
     if (vf_text_int(&t, &id, "tetrahedron index")) goto out;
     for (int k = 0; k < 4; k++) {
       int r = vf_text_int(&t, &v, "node index");

@@ -29,7 +29,11 @@ void vf_rd_init(vf_rd *r, const char *name, const char *data, size_t size, char 
   r->errlen = errlen;
 }
 
-static int blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+/* 1: a blank (' ', '\t', '\r', '\v', '\f'); 2: the line end '\n'. */
+static const unsigned char CLS[256] = {[' '] = 1,  ['\t'] = 1, ['\r'] = 1,
+                                       ['\v'] = 1, ['\f'] = 1, ['\n'] = 2};
+
+static int blank(char c) { return CLS[(unsigned char)c] == 1; }
 
 int vf_rd_inline(vf_rd *r) {
   const char *p = r->p, *e = r->end;
@@ -64,7 +68,10 @@ void vf_rd_eol(vf_rd *r) {
 int vf_rd_tok(vf_rd *r, const char **t, size_t *n) {
   if (!(r->cross ? vf_rd_more(r) : vf_rd_inline(r))) return 0;
   const char *b = r->p, *p = b, *e = r->end;
-  while (p < e && !blank(*p) && *p != '\n' && !(r->comment && *p == r->comment)) p++;
+  /* a token ends at a blank, a line end or the comment character (none: no
+   * byte value matches cm) */
+  const int cm = r->comment ? (unsigned char)r->comment : 256;
+  while (p < e && !CLS[(unsigned char)*p] && (unsigned char)*p != cm) p++;
   r->p = p;
   *t = b;
   *n = (size_t)(p - b);

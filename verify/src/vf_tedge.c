@@ -67,25 +67,43 @@ static uint32_t other_apex(const vf_tedge_chunk *c, uint32_t j, uint32_t a) {
   return a == c->e->x[j] ? c->e->y[j] : c->e->x[j];
 }
 
+/* Room for n elements in a (its contents kept). 0 ok, -1 out of memory. */
+static int room(vf_u32v *a, size_t n) {
+  if (n <= a->cap) return 0;
+  uint32_t *v = vf_realloc(a->v, 2 * n, sizeof *v);
+  if (!v) return -1;
+  a->v = v;
+  a->cap = 2 * n;
+  return 0;
+}
+
 /* Forward from edge tet j (apexes x, y): pushes x, y, then one apex per
  * further tet, and every edge tet visited. 1 when it came back to j (the first
  * apex is then pushed again), 0 at a boundary or after lim tets, -1 oom. */
 static int walk_fwd(vf_tedge_chunk *c, uint32_t j, uint32_t x, uint32_t y, uint32_t lim) {
-  uint32_t js = j;
-  c->apex.n = c->tets.n = 0;
-  if (vf_u32v_push(&c->apex, x) || vf_u32v_push(&c->apex, y)) return -1;
+  /* at most lim + 1 tets and lim + 3 apexes */
+  if (room(&c->apex, (size_t)lim + 3) || room(&c->tets, (size_t)lim + 1)) return -1;
+  uint32_t js = j, *av = c->apex.v, *tv = c->tets.v;
+  size_t na = 2, nt = 0;
+  int rc = 0;
+  av[0] = x;
+  av[1] = y;
   for (uint32_t steps = 0; steps <= lim; steps++) {
-    if (vf_u32v_push(&c->tets, j)) return -1;
+    tv[nt++] = j;
     uint32_t j2 = across(c, j, y);
-    if (j2 == VF_NONE || j2 == VF_MULTI) return 0;
-    if (j2 == js) return 1;
+    if (j2 == VF_NONE || j2 == VF_MULTI) break;
+    if (j2 == js) {
+      rc = 1;
+      break;
+    }
     uint32_t w = other_apex(c, j2, y);
-    x = y;
     y = w;
     j = j2;
-    if (vf_u32v_push(&c->apex, w)) return -1;
+    av[na++] = w;
   }
-  return 0;
+  c->apex.n = na;
+  c->tets.n = nt;
+  return rc;
 }
 
 /* Backward from edge tet j (apexes *x, *y) to the first tet of its fan. */

@@ -16,6 +16,9 @@
 #include <string.h>
 
 #define VF_TEXT_CHUNK (1u << 20)
+/* Zero bytes kept after the data's NUL: 8-byte loads at any data position
+ * stay inside the buffer and read defined bytes. */
+#define VF_TEXT_PAD 8
 
 static int fill(vf_text *t) {
   if (t->pos > 0) {
@@ -25,7 +28,7 @@ static int fill(vf_text *t) {
   }
   if (t->len == t->cap) {
     size_t nc = t->cap * 2;
-    char *nb = nc > t->cap ? realloc(t->buf, nc + 1) : NULL;
+    char *nb = nc > t->cap ? realloc(t->buf, nc + 1 + VF_TEXT_PAD) : NULL;
     if (!nb) {
       snprintf(t->err, t->errlen, "%s:%llu: out of memory for a line", t->path,
                (unsigned long long)t->line + 1);
@@ -36,7 +39,7 @@ static int fill(vf_text *t) {
   }
   size_t r = fread(t->buf + t->len, 1, t->cap - t->len, t->f);
   t->len += r;
-  t->buf[t->len] = '\0';
+  memset(t->buf + t->len, 0, 1 + VF_TEXT_PAD);
   if (r == 0) {
     if (ferror(t->f)) {
       snprintf(t->err, t->errlen, "%s: read error", t->path);
@@ -59,13 +62,13 @@ int vf_text_open(vf_text *t, const char *path, char *err, size_t errlen) {
     return -1;
   }
   t->cap = VF_TEXT_CHUNK;
-  t->buf = malloc(t->cap + 1);
+  t->buf = malloc(t->cap + 1 + VF_TEXT_PAD);
   if (!t->buf) {
     snprintf(err, errlen, "%s: cannot read (out of memory)", path);
     vf_text_close(t);
     return -1;
   }
-  t->buf[0] = '\0';
+  memset(t->buf, 0, 1 + VF_TEXT_PAD);
   if (fill(t)) {
     vf_text_close(t);
     return -1;
@@ -83,9 +86,11 @@ void vf_text_close(vf_text *t) {
   t->buf = NULL;
 }
 
-static int is_sep(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == ',';
-}
+/* The separators: ' ', '\t', '\r', '\v', '\f' and ','. */
+static const unsigned char SEP[256] = {[' '] = 1, ['\t'] = 1, ['\r'] = 1,
+                                       ['\v'] = 1, ['\f'] = 1, [','] = 1};
+
+static int is_sep(char c) { return SEP[(unsigned char)c]; }
 
 int vf_text_next(vf_text *t) {
   for (;;) {
@@ -136,7 +141,16 @@ int vf_text_int(vf_text *t, long long *out, const char *what) {
   int neg = 0;
   if (*e == '-' || *e == '+') neg = *e++ == '-';
   if (e >= le || *e < '0' || *e > '9') return vf_text_fail(t, "%s: expected an integer", what);
+  /* The line's end (le) holds '\n', '#' or the NUL after the data: no digit,
+   * so the digit loops stop at le by themselves. The first 18 digits keep v
+   * below 10^17 before each step: the bound is only looked at after them. */
   unsigned long long v = 0;
+  const char *d0 = e;
+  unsigned d;
+  while ((d = (unsigned)(unsigned char)*e - '0') <= 9 && e - d0 < 18) {
+    v = v * 10 + d;
+    e++;
+  }
   while (e < le && *e >= '0' && *e <= '9') {
     if (v > 900000000000000000ULL) return vf_text_fail(t, "%s: integer too large", what);
     v = v * 10 + (unsigned long long)(*e++ - '0');
@@ -151,6 +165,58 @@ int vf_text_int(vf_text *t, long long *out, const char *what) {
   *out = neg ? -(long long)v : (long long)v;
   t->p = e;
   return 0;
+}
+
+/* The leading decimal digits of the 8 bytes at s (readable): how many
+ * (0 .. 8), and their value in *v. Byte k of x is s[k]; a = x - '0' per byte
+ * is exact below the first non-digit (no borrow reaches it), and a byte is a
+ * non-digit exactly when its a is >= 10 (a + 0x76 sets bit 7, no carry out
+ * for a < 0x80) or >= 0x80 (its own bit 7). */
+static unsigned digits8(const char *s, uint64_t *v) {
+  uint64_t x;
+  memcpy(&x, s, 8);
+  uint64_t a = x - 0x3030303030303030ULL;
+  uint64_t bad = (a | (a + 0x7676767676767676ULL)) & 0x8080808080808080ULL;
+  unsigned nd = bad ? (unsigned)__builtin_ctzll(bad) / 8 : 8;
+  if (nd == 0) {
+    *v = 0;
+    return 0;
+  }
+  /* the nd digits to the top bytes, zeros below: an 8-digit number with
+   * leading zeros, first character most significant */
+  a <<= 8 * (8 - nd);
+  a = (a * 10 + (a >> 8)) & 0x00FF00FF00FF00FFULL;
+  a = (a * 100 + (a >> 16)) & 0x0000FFFF0000FFFFULL;
+  a = (a * 10000 + (a >> 32)) & 0xFFFFFFFFULL;
+  *v = a;
+  return nd;
+}
+
+int vf_text_uints(vf_text *t, long long *out, int n) {
+  /* le holds '\n', '#' or the NUL after the data: neither a digit nor a
+   * separator, so the scans stop there by themselves; the buffer's padding
+   * makes the 8-byte loads safe */
+  const char *s = t->p, *le = t->le;
+  for (int i = 0; i < n; i++) {
+    while (is_sep(*s)) s++;
+    static const uint64_t p10[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+    uint64_t v, w;
+    unsigned nd = digits8(s, &v);
+    if (nd == 0) return 0;
+    s += nd;
+    if (nd == 8) { /* up to 7 more digits; longer numbers go the general way */
+      unsigned nw = digits8(s, &w);
+      if (nw == 8) return 0;
+      v = v * p10[nw] + w;
+      s += nw;
+    }
+    if (s < le && !is_sep(*s)) return 0;
+    out[i] = (long long)v;
+  }
+  while (is_sep(*s)) s++;
+  if (s < le) return 0;
+  t->p = (char *)(uintptr_t)s;
+  return 1;
 }
 
 int vf_text_row_end(vf_text *t, const char *what) {

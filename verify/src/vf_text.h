@@ -34,6 +34,12 @@ int vf_text_next(vf_text *t);
  * rounded). 0 ok, 1 no more tokens on the line, -1 malformed (message set). */
 int vf_text_int(vf_text *t, long long *out, const char *what);
 int vf_text_double(vf_text *t, double *out, const char *what);
+/* The whole rest of the current line as exactly n plain unsigned decimals of
+ * at most 15 digits each (no sign, no '.'), separated and followed by
+ * separators only: then 1, the values in out[0..n) and the line consumed --
+ * what n calls of vf_text_int and vf_text_row_end would give. Otherwise 0
+ * and nothing consumed (the general getters then decide). */
+int vf_text_uints(vf_text *t, long long *out, int n);
 /* 0 when the current line has no token left; else -1 with "PATH:LINE: what:
  * unexpected data after ..." (a row longer than its header declares). */
 int vf_text_row_end(vf_text *t, const char *what);

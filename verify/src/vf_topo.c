@@ -5,14 +5,16 @@
  * range, scanning the whole list (sequential reads, writes in its range).
  *
  * Per vertex u, one pass over its star lists its distinct neighbours (in order
- * of discovery, each with a slot) and buckets the star's tets by neighbour:
- * the bucket of w > u holds the tets around edge uw. For each such edge the
- * apex pairs and the local adjacency (two tets are neighbours across face uwa
- * exactly when both hold a and no third one does) are found among those few
- * tets, and every face uwa with a > w -- uw is its smallest edge, so it is
- * met exactly once -- is matched there: tets around it, .face rows equal to
- * it. Every face of a tet in some star is written (VF_NONE on the boundary),
- * so adj needs no initial fill. The loops over star entries are branch-free
+ * of discovery, each with a slot) and buckets the star's entries (tet, local
+ * index) of neighbours w > u by neighbour: the bucket of w holds the tets
+ * around edge uw, with the local indices of u and w in them. For each such
+ * edge the apex pairs and the local adjacency (two tets are neighbours across
+ * face uwa exactly when both hold a and no third one does) come from a count
+ * of the tets holding each apex, kept per neighbour slot (every apex is a
+ * neighbour of u); every face uwa with a > w -- uw is its smallest edge, so
+ * it is met exactly once -- is matched there: tets around it, .face rows
+ * equal to it. Every face of a tet in some star is written (VF_NONE on the
+ * boundary), so adj needs no initial fill. The loops over star entries are branch-free
  * where a branch would depend on the data (mispredictions cost more than the
  * work); the rest is a few compares among the ~5 tets of an edge. */
 #include "vf_topo.h"
@@ -97,8 +99,11 @@ typedef struct chunk {
   uint32_t *vnf;        /* triangles per vertex (range 0 writes tp->vnf) */
   uint32_t *stamp, *loc;/* per point: seen in the current star; its slot */
   uint32_t *nb, *slot, *cnt, *off, *lt, *big;
+  uint32_t *ent, *eslot;/* star entries of neighbours w > u (4 i + q) and their slots */
+  uint32_t *hc, *h0, *h1;/* per slot, in the current edge: tets holding it, the first two */
+  uint8_t *ul;          /* per star tet: the local index of u */
   size_t scap;          /* capacity of the per-star arrays, in star entries */
-  uint32_t *et, *ex, *ey, *ox, *oy, *tfs, *fa, *fj;
+  uint32_t *et, *ex, *ey, *ox, *oy, *tfs, *fa, *fj, *es, *sx, *sy;
   uint8_t *lx, *ly;     /* local indices of the apexes in their tets */
   size_t ecap;          /* capacity of the per-edge arrays */
   rowrec *rows;
@@ -130,8 +135,18 @@ static int reserve_star(chunk *c, size_t ns) {
   if (ns <= c->scap && c->nb) return 0; /* allocated even for an empty star */
   size_t cap = 2 * ns + 16;
   if (grow(&c->nb, 4 * cap + 1) || grow(&c->slot, 4 * cap) || grow(&c->cnt, 4 * cap + 2) ||
-      grow(&c->off, 4 * cap + 2) || grow(&c->lt, 5 * cap + 1) || grow(&c->big, 4 * cap + 1))
+      grow(&c->off, 4 * cap + 2) || grow(&c->lt, 4 * cap + 1) || grow(&c->big, 4 * cap + 1) ||
+      grow(&c->ent, 4 * cap + 1) || grow(&c->eslot, 4 * cap + 1) || grow(&c->h0, 4 * cap + 1) ||
+      grow(&c->h1, 4 * cap + 1))
     return -1;
+  /* hc is all zero between edges: grown zeroed */
+  uint32_t *hc = vf_zalloc(4 * cap + 1, sizeof *hc);
+  uint8_t *ul = vf_realloc(c->ul, cap + 1, 1);
+  if (!hc) return -1;
+  free(c->hc);
+  c->hc = hc;
+  if (!ul) return -1;
+  c->ul = ul;
   c->scap = cap;
   return 0;
 }
@@ -140,7 +155,8 @@ static int reserve_edge(chunk *c, size_t k) {
   if (k <= c->ecap) return 0;
   size_t cap = 2 * k + 8;
   if (grow(&c->et, cap) || grow(&c->ex, cap) || grow(&c->ey, cap) || grow(&c->ox, cap) ||
-      grow(&c->oy, cap) || grow(&c->tfs, cap) || grow(&c->fa, 2 * cap) || grow(&c->fj, 2 * cap))
+      grow(&c->oy, cap) || grow(&c->tfs, cap) || grow(&c->fa, 2 * cap) || grow(&c->fj, 2 * cap) ||
+      grow(&c->es, cap) || grow(&c->sx, cap) || grow(&c->sy, cap))
     return -1;
   uint8_t *a = vf_realloc(c->lx, cap, 1), *b;
   if (!a) return -1;
@@ -152,14 +168,10 @@ static int reserve_edge(chunk *c, size_t k) {
   return 0;
 }
 
-static void face_verts(const uint32_t *t, int i, uint32_t out[3]) {
-  for (int k = 0; k < 3; k++) out[k] = t[VF_FACE_OUT[i][k]];
-}
-
 /* Face {u < w < a} in nt tets (tet faces tfs, ascending) and the .face rows
- * rows[r0 .. r1). */
-static void face_group(vf_topo *tp, const vf_mesh *m, chunk *c, uint32_t u, uint32_t w, uint32_t a,
-                       const uint32_t *tfs, uint32_t nt, size_t r0, size_t r1) {
+ * rows[r0 .. r1); same: for nt == 2, the two tets induce one orientation on it. */
+static void face_group(vf_topo *tp, chunk *c, uint32_t u, uint32_t w, uint32_t a,
+                       const uint32_t *tfs, uint32_t nt, int same, size_t r0, size_t r1) {
   c->vnf[u]++;
   c->vnf[w]++;
   c->vnf[a]++;
@@ -172,10 +184,7 @@ static void face_group(vf_topo *tp, const vf_mesh *m, chunk *c, uint32_t u, uint
     c->n_multi++;
     for (uint32_t i = 0; i < nt; i++) tp->adj[tfs[i]] = VF_MULTI;
   } else if (nt == 2) {
-    uint32_t f0[3], f1[3];
-    face_verts(m->tet + 4 * (size_t)(tfs[0] / 4), (int)(tfs[0] % 4), f0);
-    face_verts(m->tet + 4 * (size_t)(tfs[1] / 4), (int)(tfs[1] % 4), f1);
-    if (vf_parity3(f0) == vf_parity3(f1)) {
+    if (same) {
       if (c->n_same == 0) {
         c->ex_same[0] = tfs[0];
         c->ex_same[1] = tfs[1];
@@ -194,87 +203,86 @@ static void face_group(vf_topo *tp, const vf_mesh *m, chunk *c, uint32_t u, uint
   }
 }
 
-/* The index of the one set bit of x (x a power of two). */
-static uint32_t bit_index(uint32_t x) {
-#if defined(__GNUC__)
-  return (uint32_t)__builtin_ctz(x);
-#else
-  uint32_t i = 0;
-  while (!(x & 1)) x >>= 1, i++;
-  return i;
-#endif
-}
-
-/* Edge uw (u < w) with its k tets (ascending) in c->et. */
+/* Edge uw (u < w) with its k tets (ascending) in c->et, their star indices
+ * in c->es and the local indices of w in c->lx (overwritten). */
 static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_t k) {
   vf_topo *tp = cx->tp;
   const vf_mesh *m = cx->m;
+  /* the arrays in locals: the byte stores below could alias c's fields */
+  uint32_t *et = c->et, *es = c->es, *ex = c->ex, *ey = c->ey, *sxv = c->sx, *syv = c->sy;
+  uint32_t *hc = c->hc, *h0 = c->h0, *h1 = c->h1, *ox = c->ox, *oy = c->oy;
+  uint32_t *fa = c->fa, *fj = c->fj, *tfs = c->tfs;
+  const uint32_t *slot = c->slot;
+  const uint8_t *ul = c->ul, *tp_p = c->tab.p, *tp_q = c->tab.q, *tp_par = c->tab.par;
+  uint8_t *lxv = c->lx, *lyv = c->ly;
+  /* apex pairs; per apex slot, the tets holding it (a tet holds a vertex at
+   * most once, so hc counts tets), the first two in ascending order */
   for (uint32_t j = 0; j < k; j++) {
-    const uint32_t *T = m->tet + 4 * (size_t)c->et[j];
-    unsigned i = 4 * loc4(T, u) + loc4(T, w), lp = c->tab.p[i], lq = c->tab.q[i];
-    unsigned par = c->tab.par[i];
-    c->lx[j] = (uint8_t)(par ? lq : lp);
-    c->ly[j] = (uint8_t)(par ? lp : lq);
-    c->ex[j] = T[c->lx[j]];
-    c->ey[j] = T[c->ly[j]];
+    const uint32_t *T = m->tet + 4 * (size_t)et[j];
+    uint32_t si = es[j];
+    unsigned i = 4u * ul[si] + lxv[j], lp = tp_p[i], lq = tp_q[i];
+    unsigned par = tp_par[i];
+    unsigned lx = par ? lq : lp, ly = par ? lp : lq;
+    lxv[j] = (uint8_t)lx;
+    lyv[j] = (uint8_t)ly;
+    ex[j] = T[lx];
+    ey[j] = T[ly];
+    uint32_t sx = slot[4 * si + lx], sy = slot[4 * si + ly];
+    sxv[j] = sx;
+    syv[j] = sy;
+    uint32_t nx = hc[sx]++;
+    h0[sx] = nx ? h0[sx] : j;
+    h1[sx] = nx > 1 ? h1[sx] : j;
+    uint32_t ny = hc[sy]++;
+    h0[sy] = ny ? h0[sy] : j;
+    h1[sy] = ny > 1 ? h1[sy] : j;
   }
-  if (k <= 32) {
-    /* the tets i != j holding apex xj (resp. yj) as bit masks: none, one (its
-     * index) or several (VF_MULTI) -- the same as the general loop below */
-    for (uint32_t j = 0; j < k; j++) {
-      uint32_t mx = 0, my = 0, xj = c->ex[j], yj = c->ey[j];
-      for (uint32_t i = 0; i < k; i++) {
-        uint32_t xi = c->ex[i], yi = c->ey[i];
-        mx |= (uint32_t)((xi == xj) | (yi == xj)) << i;
-        my |= (uint32_t)((xi == yj) | (yi == yj)) << i;
-      }
-      mx &= ~((uint32_t)1 << j);
-      my &= ~((uint32_t)1 << j);
-      c->ox[j] = !mx ? VF_NONE : (mx & (mx - 1)) ? VF_MULTI : bit_index(mx);
-      c->oy[j] = !my ? VF_NONE : (my & (my - 1)) ? VF_MULTI : bit_index(my);
-    }
+  /* the tets i != j holding apex xj (resp. yj): none, one (its index) or
+   * several (VF_MULTI) */
+  for (uint32_t j = 0; j < k; j++) {
+    uint32_t sx = sxv[j], sy = syv[j], nx = hc[sx], ny = hc[sy];
+    /* with two holders, j is one of them: the other is h0 ^ h1 ^ j */
+    uint32_t px = h0[sx] ^ h1[sx] ^ j, py = h0[sy] ^ h1[sy] ^ j;
+    ox[j] = nx == 2 ? px : nx == 1 ? VF_NONE : VF_MULTI;
+    oy[j] = ny == 2 ? py : ny == 1 ? VF_NONE : VF_MULTI;
   }
-  for (uint32_t j = 0; j < k && k > 32; j++) {
-    uint32_t nx = VF_NONE, ny = VF_NONE, xj = c->ex[j], yj = c->ey[j];
-    for (uint32_t i = 0; i < k; i++) {
-      uint32_t xi = c->ex[i], yi = c->ey[i];
-      int hx = (i != j) & ((xi == xj) | (yi == xj));
-      int hy = (i != j) & ((xi == yj) | (yi == yj));
-      uint32_t cx2 = nx == VF_NONE ? i : VF_MULTI, cy2 = ny == VF_NONE ? i : VF_MULTI;
-      nx = hx ? cx2 : nx;
-      ny = hy ? cy2 : ny;
-    }
-    c->ox[j] = nx;
-    c->oy[j] = ny;
-  }
-  /* faces uwa with a > w, each at its first tet (the other holder, when
-   * there is exactly one, is known; with several, look), in order of a */
+  /* faces uwa with a > w, each at its first tet (the smallest holder), in
+   * order of a */
   uint32_t nf = 0;
   for (uint32_t j = 0; j < k; j++)
     for (int h = 0; h < 2; h++) {
-      uint32_t a = h ? c->ey[j] : c->ex[j], o = h ? c->oy[j] : c->ox[j];
+      uint32_t a = h ? ey[j] : ex[j];
       if (a <= w) continue;
-      int first = o == VF_NONE || (o != VF_MULTI && o > j);
-      if (o == VF_MULTI) {
-        first = 1;
-        for (uint32_t i = 0; i < j && first; i++) first = c->ex[i] != a && c->ey[i] != a;
-      }
-      if (!first) continue;
+      if (h0[h ? syv[j] : sxv[j]] != j) continue;
       uint32_t f = nf++;
-      while (f > 0 && c->fa[f - 1] > a) {
-        c->fa[f] = c->fa[f - 1];
-        c->fj[f] = c->fj[f - 1];
+      while (f > 0 && fa[f - 1] > a) {
+        fa[f] = fa[f - 1];
+        fj[f] = fj[f - 1];
         f--;
       }
-      c->fa[f] = a;
-      c->fj[f] = j;
+      fa[f] = a;
+      fj[f] = j;
     }
   for (uint32_t f = 0; f < nf; f++) {
-    uint32_t a = c->fa[f], nt = 0;
-    for (uint32_t i = c->fj[f]; i < k; i++) {
-      if (c->ex[i] != a && c->ey[i] != a) continue;
-      /* the face is opposite the tet's other apex */
-      c->tfs[nt++] = 4 * c->et[i] + (c->ex[i] == a ? c->ly[i] : c->lx[i]);
+    uint32_t a = fa[f], nt = 0, j = fj[f];
+    uint32_t sa = ex[j] == a ? sxv[j] : syv[j];
+    /* the face is opposite the tet's other apex. (u, w, x, y) is an even
+     * permutation of the row, so the outward face opposite y is (u, x, w)
+     * and the one opposite x is (u, w, y) (VF_FACE_OUT[3] and, for the row
+     * (w, u, y, x), VF_FACE_OUT[3] again): two tets induce one orientation
+     * on face uwa exactly when a is the x apex of both or the y apex of both */
+    int same = 0;
+    if (hc[sa] <= 2) {
+      for (uint32_t q = 0; q < hc[sa]; q++) {
+        uint32_t i = q ? h1[sa] : h0[sa];
+        tfs[nt++] = 4 * et[i] + (ex[i] == a ? lyv[i] : lxv[i]);
+      }
+      same = nt == 2 && (ex[h0[sa]] == a) == (ex[h1[sa]] == a);
+    } else {
+      for (uint32_t i = j; i < k; i++) {
+        if (ex[i] != a && ey[i] != a) continue;
+        tfs[nt++] = 4 * et[i] + (ex[i] == a ? lyv[i] : lxv[i]);
+      }
     }
     size_t r0 = 0, r1 = 0;
     if (c->nrows) {
@@ -290,7 +298,11 @@ static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_
       r0 = r1 = l;
       while (r1 < c->nrows && c->rows[r1].key == key) r1++;
     }
-    face_group(tp, m, c, u, w, a, c->tfs, nt, r0, r1);
+    face_group(tp, c, u, w, a, tfs, nt, same, r0, r1);
+  }
+  for (uint32_t j = 0; j < k; j++) {
+    hc[sxv[j]] = 0;
+    hc[syv[j]] = 0;
   }
   if (cx->visit) {
     vf_edge_ring e = {k, c->et, c->ex, c->ey, c->ox, c->oy};
@@ -345,34 +357,38 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
       c->oom = 1;
       return;
     }
-    /* neighbours in order of discovery, and the slot of every star entry */
-    uint32_t mark = u + 1, trash = 4 * ns, nn = 0;
+    /* neighbours in order of discovery, the slot of every star entry, the
+     * local index of u in every star tet, and the entries of neighbours > u */
+    uint32_t mark = u + 1, nn = 0, ne = 0;
     c->stamp[u] = mark;
-    c->loc[u] = trash;
+    c->loc[u] = VF_NONE;
     for (uint32_t i = 0; i < ns; i++) {
       const uint32_t *T = m->tet + 4 * (size_t)st[i];
+      c->ul[i] = (uint8_t)loc4(T, u);
       for (int q = 0; q < 4; q++) {
         uint32_t w = T[q], isnew = c->stamp[w] != mark;
         c->loc[w] = isnew ? nn : c->loc[w];
         c->nb[nn] = w;
         nn += isnew;
         c->stamp[w] = mark;
-        c->slot[4 * i + (uint32_t)q] = c->loc[w];
+        uint32_t sl = c->loc[w];
+        c->slot[4 * i + (uint32_t)q] = sl;
+        c->ent[ne] = 4 * i + (uint32_t)q;
+        c->eslot[ne] = sl;
+        ne += w > u;
       }
     }
     tp->deg[u] = nn;
     c->nadj += nn;
-    /* bucket the star by neighbour: stable, so every bucket is ascending */
+    /* bucket those entries by neighbour: stable, so every bucket is ascending */
     for (uint32_t s = 0; s < nn; s++) c->cnt[s] = 0;
-    c->cnt[trash] = 0;
-    for (uint32_t e = 0; e < 4 * ns; e++) c->cnt[c->slot[e]]++;
+    for (uint32_t e = 0; e < ne; e++) c->cnt[c->eslot[e]]++;
     uint32_t sum = 0;
     for (uint32_t s = 0; s < nn; s++) {
       c->off[s] = sum;
       sum += c->cnt[s];
     }
-    c->off[trash] = sum; /* u's own entries land past the buckets */
-    for (uint32_t e = 0; e < 4 * ns; e++) c->lt[c->off[c->slot[e]]++] = st[e >> 2];
+    for (uint32_t e = 0; e < ne; e++) c->lt[c->off[c->eslot[e]]++] = c->ent[e];
     /* the edges uw, w > u, in order of w */
     uint32_t nbig = 0, kmax = 0;
     for (uint32_t s = 0; s < nn; s++) {
@@ -391,7 +407,12 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
     }
     for (uint32_t b = 0; b < nbig && !c->oom; b++) {
       uint32_t s = c->big[b], k = c->cnt[s];
-      memcpy(c->et, c->lt + c->off[s] - k, (size_t)k * sizeof(uint32_t));
+      const uint32_t *lt = c->lt + c->off[s] - k;
+      for (uint32_t j = 0; j < k; j++) {
+        c->es[j] = lt[j] >> 2;
+        c->et[j] = st[lt[j] >> 2];
+        c->lx[j] = (uint8_t)(lt[j] & 3);
+      }
       edge(cx, c, kc, u, c->nb[s], k);
     }
   }
@@ -402,7 +423,8 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
 typedef struct csr {
   vf_topo *tp;
   const vf_mesh *m;
-  int pass; /* 0 count, 1 fill */
+  const uint8_t *ok; /* per tet: tet_ok */
+  int pass;          /* 0 count, 1 fill */
 } csr;
 
 static void csr_range(void *arg, size_t lo, size_t hi, int k) {
@@ -413,7 +435,7 @@ static void csr_range(void *arg, size_t lo, size_t hi, int k) {
   (void)k;
   for (uint32_t t = 0; t < m->ntets; t++) {
     const uint32_t *v = m->tet + 4 * (size_t)t;
-    if (!tet_ok(v)) continue;
+    if (!cs->ok[t]) continue;
     for (int q = 0; q < 4; q++) {
       uint32_t x = v[q];
       if (x < vlo || x >= vhi) continue;
@@ -425,11 +447,11 @@ static void csr_range(void *arg, size_t lo, size_t hi, int k) {
   }
 }
 
-static int build_csr_tets(vf_topo *tp, const vf_mesh *m, int nch) {
+static int build_csr_tets(vf_topo *tp, const vf_mesh *m, const uint8_t *ok, int nch) {
   uint32_t n = m->npoints;
   tp->vtoff = vf_zalloc((size_t)n + 2, sizeof(uint32_t));
   if (!tp->vtoff) return -1;
-  csr cs = {tp, m, 0};
+  csr cs = {tp, m, ok, 0};
   vf_par_for(nch, n, csr_range, &cs);
   /* vtoff[v + 2] holds counts; prefix sums make vtoff[v + 1] the start of v,
    * which the fill advances to its end = the start of v + 1 */
@@ -457,12 +479,18 @@ int vf_topo_build(vf_topo *tp, const vf_mesh *m, int threads, vf_edge_visit visi
   tp->vnf = vf_zalloc((size_t)n + 1, sizeof(uint32_t));
   tp->deg = vf_zalloc((size_t)n + 1, sizeof(uint32_t));
   if (!tp->adj || !tp->sub || !tp->face_tf || !tp->vnf || !tp->deg) return -1;
-  for (uint32_t t = 0; t < m->ntets; t++) /* tets in no star: adjacency none */
-    if (!tet_ok(m->tet + 4 * (size_t)t))
+  uint8_t *ok = vf_alloc((size_t)m->ntets + 1, 1);
+  if (!ok) return -1;
+  for (uint32_t t = 0; t < m->ntets; t++) { /* tets in no star: adjacency none */
+    ok[t] = (uint8_t)tet_ok(m->tet + 4 * (size_t)t);
+    if (!ok[t])
       for (int i = 0; i < 4; i++) tp->adj[4 * (size_t)t + (size_t)i] = VF_NONE;
+  }
   for (uint32_t f = 0; f < m->nfaces; f++) tp->face_tf[f] = VF_NONE;
   int nch = vf_par_chunks(threads, n, 4096);
-  if (build_csr_tets(tp, m, nch)) return -1;
+  int crc = build_csr_tets(tp, m, ok, nch);
+  free(ok);
+  if (crc) return -1;
 
   ctx cx;
   memset(&cx, 0, sizeof cx);
@@ -551,6 +579,15 @@ out:
     free(c->off);
     free(c->lt);
     free(c->big);
+    free(c->ent);
+    free(c->eslot);
+    free(c->hc);
+    free(c->h0);
+    free(c->h1);
+    free(c->ul);
+    free(c->es);
+    free(c->sx);
+    free(c->sy);
     free(c->et);
     free(c->ex);
     free(c->ey);

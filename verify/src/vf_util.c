@@ -295,28 +295,36 @@ double vf_strtod(const char *s, char **end) {
   const char *p = s;
   int neg = 0;
   if (*p == '+' || *p == '-') neg = *p++ == '-';
+  /* m: the significant digits (those from the first nonzero one on, nd of
+   * them; more than 19 may not fit: strtod's business), any: a digit seen,
+   * e: the decimal exponent of m's last digit. m wraps harmlessly while nd
+   * passes 19. */
   uint64_t m = 0;
-  int nd = 0, any = 0, e = 0; /* significant digits, digits seen, exponent */
-  while (*p >= '0' && *p <= '9') {
-    any = 1;
-    if (m || *p != '0') {
-      if (++nd > 19) return strtod(s, end);
-      m = 10 * m + (uint64_t)(*p - '0');
-    }
+  const char *q0 = p;
+  unsigned d;
+  while (*p == '0') p++;
+  const char *q1 = p;
+  while ((d = (unsigned)(unsigned char)*p - '0') <= 9) {
+    m = 10 * m + d;
     p++;
   }
+  long nd = p - q1, e = 0;
+  int any = p > q0;
   if (*p == '.') {
     p++;
-    while (*p >= '0' && *p <= '9') {
-      any = 1;
-      if (m || *p != '0') {
-        if (++nd > 19) return strtod(s, end);
-        m = 10 * m + (uint64_t)(*p - '0');
-      }
-      e--;
+    q0 = p;
+    if (m == 0)
+      while (*p == '0') p++;
+    q1 = p;
+    while ((d = (unsigned)(unsigned char)*p - '0') <= 9) {
+      m = 10 * m + d;
       p++;
     }
+    nd += p - q1;
+    e = -(long)(p - q0);
+    any |= p > q0;
   }
+  if (nd > 19) return strtod(s, end);
   if (!any) return strtod(s, end);
   if (*p == 'e' || *p == 'E') {
     const char *q = p + 1;
@@ -339,7 +347,7 @@ double vf_strtod(const char *s, char **end) {
   double v;
   if (m == 0)
     v = 0.0;
-  else if (!fast_decimal(m, e, &v))
+  else if (e < -30 || e > 30 || !fast_decimal(m, (int)e, &v))
     return strtod(s, end);
   if (end) *end = (char *)(uintptr_t)p; /* strtod's signature drops const too */
   return neg ? -v : v;
