@@ -217,6 +217,14 @@ int plc_near_crossing(const double *A, const double *B, const double *C, const d
   }
   double ns = sqrt(a) * (ps < 0.5 ? ps : 1 - ps), nt = sqrt(c) * (pt < 0.5 ? pt : 1 - pt);
   if (!(sqrt(g) < PLC_NEAR_RATIO * (ns < nt ? ns : nt))) return 0;
+  /* a gap within a few ulps of the coordinates: points put there
+   * round to either side of the other segment and separate nothing */
+  double m = 0;
+  for (int k = 0; k < 3; k++) {
+    const double x[4] = {fabs(A[k]), fabs(B[k]), fabs(C[k]), fabs(D[k])};
+    for (int j = 0; j < 4; j++) m = x[j] > m ? x[j] : m;
+  }
+  if (!(sqrt(g) > m * PLC_NEAR_ULPS * DBL_EPSILON)) return 0;
   *s = ps, *t = pt;
   return 1;
 }

@@ -192,10 +192,13 @@ cdt3_status plc_check_segments(plc_prep *pp);
 /* Segments AB and CD (no common endpoint) nearly cross: their closest points
  * A + s (B - A) and C + t (D - C) are interior to both and closer to each
  * other than PLC_NEAR_RATIO times the distance of either to the nearer end
- * of its segment (nearly parallel segments never qualify). Floating point:
- * it chooses Steiner points (phase 2 splits such pairs there), it decides
+ * of its segment, yet farther apart than PLC_NEAR_ULPS ulps of the largest
+ * coordinate (nearer, points there could not be told apart from the other
+ * segment; nearly parallel segments never qualify). Floating point: it
+ * chooses Steiner points (phase 2 splits such pairs there), it decides
  * nothing about the PLC. */
 #define PLC_NEAR_RATIO (1.0 / 1048576)
+#define PLC_NEAR_ULPS 8.0
 int plc_near_crossing(const double *A, const double *B, const double *C, const double *D, double *s, double *t);
 
 /* Exact checks against the facets, given a triangulation of each merged facet

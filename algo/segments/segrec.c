@@ -903,18 +903,23 @@ cdt3_status seg_split_near(seg_state *st) {
   }
   qsort(sp, n, sizeof *sp, near_cmp);
   cdt3_status s = CDT3_OK;
-  uint32_t last = NONE;
+  uint32_t last = NONE, last_seg = NONE;
   for (size_t k = 0; !s && k < n; k++) {
     const near_split *x = sp + k;
-    int again = k && x->seg == x[-1].seg;
-    if (again && same_point(x->p, x[-1].p)) continue;
+    /* a point that rounds onto a vertex (the other segment's point, when
+     * the two pass within the rounding of each other) is left out: it
+     * would separate nothing */
+    uint32_t t;
+    int i1, i2;
+    if (dt_locate(st->dt, x->p, DT_NONE, &t, &i1, &i2) == DT_LOC_VERTEX) continue;
     /* the subsegment holding the point: from the last point put on this
      * segment (they go in by increasing parameter) to its upper end */
-    uint32_t a = again ? last : pp->seg[2 * (size_t)x->seg], b = pp->seg[2 * (size_t)x->seg + 1];
+    uint32_t a = last_seg == x->seg ? last : pp->seg[2 * (size_t)x->seg], b = pp->seg[2 * (size_t)x->seg + 1];
     uint32_t i = ct_seg_find(st->sub, a, b);
     if (i == NONE) continue; /* cannot happen: the chain ends at b */
     st->rule[SEG_RULE_NEAR]++;
-    s = split_at(st, i, x->p, segdt_vertex_tet(st->dt, a), &last);
+    s = split_at(st, i, x->p, t, &last);
+    last_seg = x->seg;
   }
   core_free(ctx, sp);
   if (!s)

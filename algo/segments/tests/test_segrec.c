@@ -165,10 +165,11 @@ static cdt3_plc *gen_skew_pair(double g) {
 }
 
 /* Nearly crossing segments are split at their closest points before the
- * recovery (both, exactly there); a pair 1e-3 apart is left alone. */
+ * recovery (both, exactly there); a pair 1e-3 apart is left alone, and so
+ * is one a single ulp apart (no point could separate them). */
 static void test_near_crossing(void) {
-  static const double gap[3] = {1e-9, 1e-13, 1e-3};
-  for (int k = 0; k < 3; k++) {
+  static const double gap[4] = {1e-9, 1e-13, 1e-3, 2.220446049250313e-16};
+  for (int k = 0; k < 4; k++) {
     cdt3_plc *plc = gen_skew_pair(gap[k]);
     cdt3_options opt;
     cdt3_options_default(&opt);
