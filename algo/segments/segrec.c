@@ -270,33 +270,19 @@ static cdt3_status sub_is_edge(seg_state *st, uint32_t j, int *yes) {
 
 #define XYZ(v) segdt_xyz(d, v)
 
-/* The closed tet t (not ghost) meets the open segment ab, t not containing
- * both a and b. */
-static int tet_meets(const segdt *d, const uint32_t *t, uint32_t a, uint32_t b) {
-  int ca = corner_of(t, a), cb = corner_of(t, b);
-  if (ca >= 0 || cb >= 0) {
-    /* Cone test at the shared endpoint: the other end is on the closed inner
-     * side of the three faces through it (the tet with that face's apex
-     * replaced by it keeps a non-negative orientation). */
-    int c = ca >= 0 ? ca : cb;
-    uint32_t other = ca >= 0 ? b : a;
-    for (int j = 0; j < 4; j++) {
-      if (j == c) continue;
-      const double *p[4] = {XYZ(t[0]), XYZ(t[1]), XYZ(t[2]), XYZ(t[3])};
-      p[j] = XYZ(other);
-      if (pred_orient3d(p[0], p[1], p[2], p[3]) < 0) return 0;
-    }
-    return 1;
+/* The closed tet t (not ghost) of a's star, b not a vertex of it, meets the
+ * open segment ab: b is on the closed inner side of the three faces through
+ * a (the tet with that face's apex replaced by b keeps a non-negative
+ * orientation). */
+static int star_tet_meets(const segdt *d, const uint32_t *t, uint32_t a, uint32_t b) {
+  int c = corner_of(t, a);
+  for (int j = 0; j < 4; j++) {
+    if (j == c) continue;
+    const double *p[4] = {XYZ(t[0]), XYZ(t[1]), XYZ(t[2]), XYZ(t[3])};
+    p[j] = XYZ(b);
+    if (pred_orient3d(p[0], p[1], p[2], p[3]) < 0) return 0;
   }
-  static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  for (int i = 0; i < 4; i++) {
-    pred_st r;
-    if (pred_segment_triangle(XYZ(a), XYZ(b), XYZ(t[face[i][0]]), XYZ(t[face[i][1]]),
-                              XYZ(t[face[i][2]]), &r) == PRED_ST_MEET &&
-        r.seg == PRED_SEG_INTERIOR)
-      return 1;
-  }
-  return 0;
+  return 1;
 }
 
 /* Open segments ab and cd (four distinct points) cross or overlap. */
@@ -319,7 +305,29 @@ static int open_segments_meet(const double *a, const double *b, const double *c,
   return 0;
 }
 
-/* The tets meeting the open segment ab (ab not an edge), into st->tets. */
+/* The open segment ab meets the closed face of tet t opposite corner i. A
+ * face through a or b meets it only in that end, or along a line in its
+ * plane, which the face's edges (shared with other faces of both tets) meet
+ * too: it is taken as not met without a test. */
+static int face_met(const segdt *d, const uint32_t *t, int i, uint32_t a, uint32_t b) {
+  static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  for (int c = 0; c < 3; c++)
+    if (t[face[i][c]] == a || t[face[i][c]] == b) return 0;
+  pred_st r;
+  return pred_segment_triangle(XYZ(a), XYZ(b), XYZ(t[face[i][0]]), XYZ(t[face[i][1]]), XYZ(t[face[i][2]]), &r) ==
+             PRED_ST_MEET &&
+         r.seg == PRED_SEG_INTERIOR;
+}
+
+/* The tets meeting the open segment ab (ab not an edge), into st->tets: the
+ * tets of a's star that it enters, then every tet across a face that it
+ * meets from a tet found. That finds them all: a finite tet m outside a's
+ * star that the segment meets is first touched at a point x of its boundary
+ * (a is not in m); the finite tets holding x are connected through faces
+ * holding x, which the segment meets, and one of them holds points of the
+ * segment before x; by induction on that first touch, m is reached. So a
+ * face is tested only from a tet found, once (its other side is then found
+ * or never visited). */
 static cdt3_status crossing_tets(seg_state *st, uint32_t a, uint32_t b) {
   segdt *d = st->dt;
   uint32_t inf = segdt_inf(d);
@@ -331,17 +339,15 @@ static cdt3_status crossing_tets(seg_state *st, uint32_t a, uint32_t b) {
   size_t n = 0;
   for (size_t k = 0; k < st->ntets; k++) {
     const uint32_t *t = segdt_tet(d, st->tets[k]);
-    if (corner_of(t, inf) < 0 && tet_meets(d, t, a, b)) st->tets[n++] = st->tets[k];
+    if (corner_of(t, inf) < 0 && star_tet_meets(d, t, a, b)) st->tets[n++] = st->tets[k];
   }
   st->ntets = n;
   for (size_t k = 0; k < st->ntets; k++) {
     uint32_t t = st->tets[k];
+    const uint32_t *tv = segdt_tet(d, t);
     for (int i = 0; i < 4; i++) {
       uint32_t nb = segdt_adj(d, t, i);
-      if (st->tstamp[nb] == st->epoch) continue;
-      st->tstamp[nb] = st->epoch;
-      const uint32_t *tv = segdt_tet(d, nb);
-      if (corner_of(tv, inf) >= 0 || !tet_meets(d, tv, a, b)) continue;
+      if (st->tstamp[nb] == st->epoch || corner_of(segdt_tet(d, nb), inf) >= 0 || !face_met(d, tv, i, a, b)) continue;
       if (tets_push(st, nb)) return CDT3_ELIMIT;
     }
   }
