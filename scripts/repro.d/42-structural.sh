@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
-# The structural fuzzer (scripts/fuzz --structural) on a fixed seed: 1000
-# broken and nearly broken triangle surfaces (scripts/repro --full: 10000),
+# The structural fuzzer (scripts/fuzz --structural) on a fixed seed: 10000
+# broken and nearly broken triangle surfaces (scripts/repro --full: 50000),
 # each decided by cdt3 (a certified mesh, or exit 3) and by the oracle
 # cgal-selfx (CGAL's exact self-intersection test after merging duplicate
 # points); every disagreement and bad case minimized under OUT/structural/cases/.
-# When build-asan/ holds an ASan+UBSan build, a further share of 200 cases
-# (--full: 1000) runs there. Writes OUT/42-structural.section.md.
+# When build-asan/ holds an ASan+UBSan build, a further share of 1000 cases
+# (--full: 5000) runs there. Writes OUT/42-structural.section.md.
 set -uo pipefail
 out=$1
-budget=1000 asan_budget=200
-[ "${CDT3_REPRO_FULL:-0}" = 1 ] && budget=10000 asan_budget=1000
+budget=10000 asan_budget=1000
+[ "${CDT3_REPRO_FULL:-0}" = 1 ] && budget=50000 asan_budget=5000
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
 bin=${CDT3_BIN:-build/bin}
 if [ ! -x "$bin/cgal-selfx" ]; then
