@@ -182,6 +182,10 @@ cdt3_status fr_refine_region(fr_state *st, uint32_t s0) {
   r = fr_surf_cavity(st, f, seeds, 2, p, &K, &ks);
   uint32_t hint = T->vtet[centroid ? S->v[3 * (size_t)s0] : a], q = CT_NONE;
   if (!r) r = fr_insert_point(st, p, hint, CDT3_POINT_FACET, f, &q);
+  if (r == CDT3_EFAIL) { /* name the facet, as the other messages of this phase do */
+    char nm[400];
+    r = core_error_prefix(st->ctx, r, ct_facet_name(st->c, f, nm, sizeof nm));
+  }
   if (!r) st->n.steiner_facet++;
   if (!r) r = fr_surf_fill(st, f, &K, ks, q, CT_NONE, CT_NONE);
   ct_vec_free(st->ctx, &K);

@@ -132,6 +132,10 @@ cdt3_status fr_split_subseg(fr_state *st, uint32_t i, const double *ref, uint32_
   }
   uint32_t q = CT_NONE;
   if (!r) r = fr_insert_point(st, p, st->T->vtet[a], CDT3_POINT_SEGMENT, sg, &q);
+  if (r == CDT3_EFAIL) { /* name the facet, as the other messages of this phase do */
+    char nm[400];
+    r = core_error_prefix(st->ctx, r, ct_facet_name(st->c, f0, nm, sizeof nm));
+  }
   if (!r) {
     st->n.steiner_segment++;
     ct_seg_kill(G, i);
