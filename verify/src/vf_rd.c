@@ -175,6 +175,25 @@ static int token_for(vf_rd *r, const char *what, const char **t, size_t *n) {
 /* The next token as a number of the given kind: a finite double, an int64,
  * an int32, or a count (0 .. 2^32-2; above: VF_RD_LIMIT). */
 static int number(vf_rd *r, int kind, const char *what, double *x, int64_t *v) {
+  /* A real read in place: strtod only takes signs, digits, letters, '.',
+   * '(', ')' and '_', never a blank, a line end or the comment character
+   * ('#' or none), so when it stops at one of those (or at the data's end)
+   * the token is exactly what it read, as vf_rd_parse_double requires. */
+  if (kind == NUM_REAL && (r->comment == 0 || r->comment == '#') &&
+      (r->cross ? vf_rd_more(r) : vf_rd_inline(r))) {
+    const char *b = r->p;
+    char *stop;
+    double y = vf_strtod(b, &stop);
+    const int cm = r->comment ? (unsigned char)r->comment : 256;
+    if (stop > b && stop - b <= RD_NUMLEN &&
+        (stop == r->end || CLS[(unsigned char)*stop] || (unsigned char)*stop == cm) &&
+        isfinite(y)) {
+      r->p = stop;
+      r->tline = r->line;
+      *x = y;
+      return 0;
+    }
+  }
   const char *t;
   size_t n;
   int missing = token_for(r, what, &t, &n);
