@@ -97,7 +97,7 @@ typedef struct rowrec {
 typedef struct chunk {
   apex_tab tab;
   uint32_t *vnf;        /* triangles per vertex (range 0 writes tp->vnf) */
-  uint32_t *stamp, *loc;/* per point: seen in the current star; its slot */
+  uint32_t *sl;         /* per point v: sl[2v] = u + 1 when seen in u's star, sl[2v+1] its slot */
   uint32_t *nb, *slot, *cnt, *off, *lt, *big;
   uint32_t *ent, *eslot;/* star entries of neighbours w > u (4 i + q) and their slots */
   uint32_t *hc, *h0, *h1;/* per slot, in the current edge: tets holding it, the first two */
@@ -359,22 +359,24 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
     }
     /* neighbours in order of discovery, the slot of every star entry, the
      * local index of u in every star tet, and the entries of neighbours > u */
+    static const uint8_t other[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
     uint32_t mark = u + 1, nn = 0, ne = 0;
-    c->stamp[u] = mark;
-    c->loc[u] = VF_NONE;
+    uint32_t *sl = c->sl, *nb = c->nb, *slot = c->slot, *ent = c->ent, *eslot = c->eslot;
+    uint8_t *ulv = c->ul;
     for (uint32_t i = 0; i < ns; i++) {
       const uint32_t *T = m->tet + 4 * (size_t)st[i];
-      c->ul[i] = (uint8_t)loc4(T, u);
-      for (int q = 0; q < 4; q++) {
-        uint32_t w = T[q], isnew = c->stamp[w] != mark;
-        c->loc[w] = isnew ? nn : c->loc[w];
-        c->nb[nn] = w;
+      unsigned iu = loc4(T, u);
+      ulv[i] = (uint8_t)iu;
+      for (int h = 0; h < 3; h++) { /* u's own entry is never looked up */
+        uint32_t q = other[iu][h], w = T[q], isnew = sl[2 * (size_t)w] != mark;
+        uint32_t s2 = isnew ? nn : sl[2 * (size_t)w + 1];
+        sl[2 * (size_t)w] = mark;
+        sl[2 * (size_t)w + 1] = s2;
+        nb[nn] = w;
         nn += isnew;
-        c->stamp[w] = mark;
-        uint32_t sl = c->loc[w];
-        c->slot[4 * i + (uint32_t)q] = sl;
-        c->ent[ne] = 4 * i + (uint32_t)q;
-        c->eslot[ne] = sl;
+        slot[4 * i + q] = s2;
+        ent[ne] = 4 * i + q;
+        eslot[ne] = s2;
         ne += w > u;
       }
     }
@@ -519,9 +521,8 @@ int vf_topo_build(vf_topo *tp, const vf_mesh *m, int threads, vf_edge_visit visi
     chunk *c = &cx.ch[k];
     apex_tab_init(&c->tab);
     c->vnf = k == 0 ? tp->vnf : vf_zalloc((size_t)n + 1, sizeof(uint32_t));
-    c->stamp = vf_zalloc((size_t)n + 1, sizeof(uint32_t));
-    c->loc = vf_zalloc((size_t)n + 1, sizeof(uint32_t));
-    if (!c->vnf || !c->stamp || !c->loc) goto out;
+    c->sl = vf_zalloc(2 * ((size_t)n + 1), sizeof(uint32_t));
+    if (!c->vnf || !c->sl) goto out;
   }
   vf_par_for(nch, n, star_range, &cx);
   for (int k = 0; k < nch; k++)
@@ -571,8 +572,7 @@ out:
   for (int k = 0; k < VF_MAXTHREADS; k++) {
     chunk *c = &cx.ch[k];
     if (k > 0) free(c->vnf);
-    free(c->stamp);
-    free(c->loc);
+    free(c->sl);
     free(c->nb);
     free(c->slot);
     free(c->cnt);
