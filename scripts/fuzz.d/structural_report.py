@@ -17,6 +17,34 @@ EXPLAIN = {
     "invalid": "cdt3 wrote a mesh that cdt3-verify does not certify",
 }
 
+# Why cdt3 fails on a valid surface, for the messages that state the mechanism:
+# each is a limit of Steiner points in double precision on a surface that is
+# valid but closer to touching itself than the rounding of a point. Any other
+# message (and every crash, timeout, invalid mesh or wrong verdict) is listed
+# as unexplained.
+CAUSES = (
+    (r"too short to split in double precision", "too-short",
+     "the split point computed for a subsegment or edge rounds onto one of its endpoints: no "
+     "double lies far enough inside it (a vertex moved within about 1e-15 of another, or a "
+     "collapse or T-junction leaving an edge that short, makes one)"),
+    (r"segment recovery: .*: its split point coincides with", "split-rounds-onto-vertex",
+     "the split point of a subsegment rounds exactly onto another vertex, which lies closer to "
+     "the subsegment than the rounding of a coordinate"),
+    (r"closer than the rounding of their Steiner points", "facets-within-rounding",
+     "two facets that do not touch come closer than the rounding of a Steiner point: the rounded "
+     "point lands so that a subface of one facet is also one of the other"),
+)
+
+
+def cause(cls, msg):
+    """(label, explanation) of a disagreement of class cls with cdt3's message msg, or None."""
+    if cls != "failed-valid":
+        return None
+    for rx, label, text in CAUSES:
+        if re.search(rx, msg or ""):
+            return label, text
+    return None
+
 
 def main(paths):
     runs = []
@@ -93,10 +121,34 @@ def main(paths):
     if pats:
         print("cdt3's messages on the cases it did not mesh as the oracle says (numbers as #):")
         print()
-        print("| class | cases | cdt3's message |")
-        print("|---|---|---|")
+        print("| class | cases | cause | cdt3's message |")
+        print("|---|---|---|---|")
         for (cls, msg), n in sorted(pats.items(), key=lambda kv: -kv[1]):
-            print("| %s | %d | %s |" % (cls, n, msg.replace("|", "/")))
+            ca = cause(cls, msg)
+            print("| %s | %d | %s | %s |" % (cls, n, ca[0] if ca else "unexplained", msg.replace("|", "/")))
+        print()
+    used, unexplained, total = {}, 0, 0
+    for p, d in runs:
+        for c in d.get("disagreements", []):
+            total += 1
+            ca = cause(c["class"], (c.get("cdt3") or "").split(" | ")[-1])
+            if ca:
+                used[ca[0]] = used.get(ca[0], 0) + 1
+            else:
+                unexplained += 1
+    if total:
+        print("Causes (cdt3 failing on a valid surface: each a limit of double-precision Steiner "
+              "points, not an input error cdt3 should have reported):")
+        print()
+        for _, label, text in CAUSES:
+            if label in used:
+                print("- %s (%d): %s." % (label, used[label], text))
+        print()
+        print("%d of %d disagreements and bad cases explained by a cause above; %d unexplained%s." % (
+            total - unexplained, total, unexplained,
+            " (a failure whose message states no such limit stays unexplained, and so does every crash, "
+            "timeout, invalid mesh or wrong verdict)"
+            if unexplained else ""))
         print()
     listed = 0
     for p, d in runs:
@@ -109,10 +161,12 @@ def main(paths):
             mi = c.get("minimized")
             small = (" minimized to %d triangles%s" % (mi["faces"], "" if mi["confirmed"] else " (not confirmed)")
                      if mi else "")
-            msg = (c.get("cdt3") or "").split(" | ")[-1][:180].replace("|", "/")
-            print("- case %d (%s) %s, %d triangles%s: %s; cdt3: %s; oracle: %s"
-                  % (c["id"], c["base"], c["class"], c["faces"], small, "; ".join(c["mutations"])[:200],
-                     msg or "-", c["oracle"][:100]))
+            full = (c.get("cdt3") or "").split(" | ")[-1]
+            msg = full[:180].replace("|", "/")
+            ca = cause(c["class"], full)
+            print("- case %d (%s) %s [%s], %d triangles%s: %s; cdt3: %s; oracle: %s"
+                  % (c["id"], c["base"], c["class"], ca[0] if ca else "unexplained", c["faces"], small,
+                     "; ".join(c["mutations"])[:200], msg or "-", c["oracle"][:100]))
     if not listed:
         print("No disagreement and no bad case.")
     return 0

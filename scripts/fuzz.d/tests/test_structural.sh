@@ -39,4 +39,27 @@ else
   echo "FAILED: a lying oracle went unnoticed (exit $rc): $(tail -2 "$tmp/neg.log")"
   fail=1
 fi
+# the report names a cause only for a message that states one; anything else,
+# crashes included, counts as unexplained
+/usr/bin/python3 - "$tmp/syn.json" <<'PY'
+import json, sys
+def case(i, cls, msg):
+    return {"id": i, "base": "b.off", "class": cls, "faces": 12, "mutations": ["push: x"],
+            "cdt3": msg, "oracle": "no intersection"}
+json.dump({"counts": {"failed-valid": 2, "crash": 1}, "cases": 3, "config": {"seed": 1}, "seconds": 1,
+           "agreement": 0.0,
+           "disagreements": [case(0, "failed-valid", "a.off:3: facet 1: facet recovery: subsegment 1-2 is too short to split in double precision"),
+                             case(1, "failed-valid", "a.off:3: facet 1: facet recovery: Steiner point 9 turns a subface over in projection"),
+                             case(2, "crash", "signal 11")],
+           "all_cases": []}, open(sys.argv[1], "w"))
+PY
+rep=$(/usr/bin/python3 scripts/fuzz.d/structural_report.py "$tmp/syn.json")
+if grep -q '^- case 0 (b.off) failed-valid \[too-short\]' <<<"$rep" && grep -q '^- case 1 (b.off) failed-valid \[unexplained\]' <<<"$rep" \
+  && grep -q '^- case 2 (b.off) crash \[unexplained\]' <<<"$rep" && grep -q '^1 of 3 disagreements and bad cases explained' <<<"$rep" \
+  && grep -q '^- too-short (1): ' <<<"$rep"; then
+  echo "ok: the report explains only what a message states"
+else
+  echo "FAILED: the report's causes:"; printf '%s\n' "$rep" | tail -12
+  fail=1
+fi
 exit $fail
