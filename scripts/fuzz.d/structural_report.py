@@ -27,9 +27,11 @@ CAUSES = (
      "the split point computed for a subsegment or edge rounds onto one of its endpoints: no "
      "double lies far enough inside it (a vertex moved within about 1e-15 of another, or a "
      "collapse or T-junction leaving an edge that short, makes one)"),
-    (r"segment recovery: .*: its split point coincides with", "split-rounds-onto-vertex",
-     "the split point of a subsegment rounds exactly onto another vertex, which lies closer to "
-     "the subsegment than the rounding of a coordinate"),
+    (r"segment recovery: .*: its split point coincides with|facet recovery: a Steiner point \(.*\) "
+     r"coincides with point", "split-rounds-onto-vertex",
+     "a split point rounds exactly onto another vertex: two segments (or a segment and a vertex) "
+     "that do not meet pass closer than the rounding of a coordinate, e.g. the midpoint of one "
+     "edge 1.6e-17 from another edge after a collapse on a symmetric polyhedron"),
     (r"closer than the rounding of their Steiner points", "facets-within-rounding",
      "two facets that do not touch come closer than the rounding of a Steiner point: the rounded "
      "point lands so that a subface of one facet is also one of the other"),
