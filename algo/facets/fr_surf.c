@@ -6,6 +6,7 @@
 #include "fr_internal.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 static void uv(const fr_state *st, uint32_t f, uint32_t v, double o[2]) {
@@ -117,11 +118,33 @@ cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int 
   return r;
 }
 
-static cdt3_status fold_error(fr_state *st, uint32_t f, uint32_t q) {
-  char nm[400];
+/* Steiner point q of facet f is not strictly left of edge u-v of a subface
+ * it splits. The message says how far beyond the edge q lies in the
+ * projection, in units of one ulp of the largest coordinate involved (2^-52
+ * of it): below one, the subface is thinner there than the rounding of a
+ * point. A floating-point estimate, for the message only; the exact
+ * orientation made the decision. */
+static cdt3_status fold_error(fr_state *st, uint32_t f, uint32_t q, uint32_t u, uint32_t v) {
+  char nm[400], why[200];
+  uint32_t base = (uint32_t)st->pp->plc->firstnumber;
+  int ku = st->c->surf.ku[f], kv = st->c->surf.kv[f];
+  const double *U = dt_point(st->T, u), *V = dt_point(st->T, v), *Q = dt_point(st->T, q);
+  double ex = V[ku] - U[ku], ey = V[kv] - U[kv], qx = Q[ku] - U[ku], qy = Q[kv] - U[kv];
+  double len = sqrt(ex * ex + ey * ey), d = len > 0 ? fabs(ex * qy - ey * qx) / len : 0;
+  double mag = 0;
+  for (int i = 0; i < 3; i++) {
+    const double *P = i == 0 ? U : i == 1 ? V : Q;
+    mag = fmax(mag, fmax(fabs(P[ku]), fabs(P[kv])));
+  }
+  double ulps = mag > 0 ? d / ldexp(mag, -52) : 0;
+  if (ulps < 1)
+    snprintf(why, sizeof why, "%.2g ulp beyond edge %u-%u of a subface it splits: the subface is thinner there "
+             "than the rounding of a point", ulps, u + base, v + base);
+  else
+    snprintf(why, sizeof why, "%.3g beyond edge %u-%u of a subface it splits", d, u + base, v + base);
   return core_error(st->ctx, CDT3_EFAIL,
-                    "%s: facet recovery: Steiner point %u turns a subface over in projection",
-                    ct_facet_name(st->c, f, nm, sizeof nm), q + (uint32_t)st->pp->plc->firstnumber);
+                    "%s: facet recovery: Steiner point %u turns a subface over in projection (it lies %s)",
+                    ct_facet_name(st->c, f, nm, sizeof nm), q + base, why);
 }
 
 cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b) {
@@ -142,7 +165,7 @@ cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32
         if (n != CT_NONE && in_cav(st, n) && ct_seg_find(&st->c->segs, u, v) == CT_NONE) continue;
         if ((u == a && v == b) || (u == b && v == a)) continue;
         if (ct_orient2d(st->c, f, u, v, q) > 0) continue;
-        if (k < (size_t)nseeds) return fold_error(st, f, q);
+        if (k < (size_t)nseeds) return fold_error(st, f, q, u, v);
         K->a[k] = K->a[--K->n]; /* drop it; it stays a subface and is queued */
         changed = 1;
       }

@@ -32,6 +32,13 @@ CAUSES = (
      "a split point rounds exactly onto another vertex: two segments (or a segment and a vertex) "
      "that do not meet pass closer than the rounding of a coordinate, e.g. the midpoint of one "
      "edge 1.6e-17 from another edge after a collapse on a symmetric polyhedron"),
+    (r"turns a subface over in projection \(it lies \S+ ulp beyond", "subface-thinner-than-rounding",
+     "a facet Steiner point lies less than one ulp (the message gives it) beyond an edge of the "
+     "subface it splits, in the facet's projection: the subface is thinner there than the rounding "
+     "of a point"),
+    (r"crosses subsegment .*closer than the rounding of a point", "subsegments-within-rounding",
+     "a vertex of one subsegment lies less than one ulp (the message gives it) from the line of "
+     "another in their common plane: after rounding, the two subsegments cross"),
     (r"closer than the rounding of their Steiner points", "facets-within-rounding",
      "two facets that do not touch come closer than the rounding of a Steiner point: the rounded "
      "point lands so that a subface of one facet is also one of the other"),
