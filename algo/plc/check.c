@@ -342,6 +342,18 @@ static int vertex_of_facet(const plc_prep *pp, uint32_t m, uint32_t p) {
   return 0;
 }
 
+/* A merged group whose members are all triangles (one polygon of 3 corners). */
+static int triangle_group(const plc_prep *pp, uint32_t m) {
+  const cdt3_plc *plc = pp->plc;
+  uint32_t k0 = pp->fct_in_start[m], k1 = pp->fct_in_start[m + 1];
+  if (k1 - k0 < 2) return 0;
+  for (uint32_t k = k0; k < k1; k++) {
+    uint32_t f = pp->fct_in[k];
+    if (plc_facet_npolys(plc, f) != 1 || plc_poly_nverts(plc, plc->facet_poly[f]) != 3) return 0;
+  }
+  return 1;
+}
+
 /* One pass of the facet checks over triangles tri[3t..] of merged facets
  * tri_fct[t], named in messages by input facet tri_name[t]. Validity mode
  * (unsafe NULL): the first hit is the error; a point of merged facet m on a
@@ -362,6 +374,31 @@ static void mark_group(fc_pass *r, uint32_t m) {
   const plc_prep *pp = r->pp;
   if (!r->grouped[m]) return;
   for (uint32_t k = pp->fct_in_start[m]; k < pp->fct_in_start[m + 1]; k++) r->unsafe[pp->fct_in[k]] = 1;
+}
+
+/* Validity mode: triangle t stands for no input facet when it is one of a
+ * merged group's own triangulation (a group with a member that is no
+ * triangle); a hit on it says nothing about the members, which may miss
+ * what it meets. */
+static int derived_tri(const fc_pass *r, uint32_t t) {
+  uint32_t m = r->tri_fct[t];
+  return !r->unsafe && r->grouped[m] && !triangle_group(r->pp, m);
+}
+
+/* A validity hit on derived triangles t (and u, or UINT32_MAX): their groups'
+ * facets go to pp->unsafe and the caller merges again without them, so the
+ * verdict is always the input facets' own. 1 when so; 0: a real hit. */
+static int hit_derived(const fc_pass *r, uint32_t t, uint32_t u) {
+  const plc_prep *pp = r->pp;
+  int n = 0;
+  for (int i = 0; i < 2; i++) {
+    uint32_t x = i ? u : t;
+    if (x == UINT32_MAX || !derived_tri(r, x)) continue;
+    uint32_t m = r->tri_fct[x];
+    for (uint32_t k = pp->fct_in_start[m]; k < pp->fct_in_start[m + 1]; k++) pp->unsafe[pp->fct_in[k]] = 1;
+    n++;
+  }
+  return n > 0;
 }
 
 /* The search state of one kind of query (points, segments or triangles, the
@@ -500,6 +537,7 @@ static cdt3_status facet_pass(fc_pass *r) {
   if (!st) st = plc_grid_build(ctx, tbox, nt, 8.0, &g);
   fc_visit v = {r, tg, NULL, UINT32_MAX, 0};
   if (!st) st = plc_grid_pairs(&g, tbox, xyz, pp->npoints, 1, 0, visit_point, &v);
+  if (!st && v.best != UINT32_MAX && hit_derived(r, v.best_t, UINT32_MAX)) st = PLC_MERGE_UNSAFE;
   if (!st && v.best != UINT32_MAX) {
     uint32_t p = v.best, f = tri_name[v.best_t];
     st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u%s but is not one of its vertices",
@@ -562,6 +600,7 @@ static cdt3_status facet_pass(fc_pass *r) {
     v.best = UINT32_MAX;
     st = plc_grid_pairs(&g, tbox, sbox, pp->nsegs, 0, 0, visit_segment, &v);
   }
+  if (!st && !safety && v.best != UINT32_MAX && hit_derived(r, v.best_t, UINT32_MAX)) st = PLC_MERGE_UNSAFE;
   if (!st && v.best != UINT32_MAX) {
     uint32_t s = v.best, f = tri_name[v.best_t];
     seg_name(pp, s, sn, sizeof sn);
@@ -580,6 +619,7 @@ static cdt3_status facet_pass(fc_pass *r) {
   }
   if (!st && safety) st = plc_grid_pairs(&g, tbox, box, ntri, 0, 0, visit_triangle, &vt);
   v = vt;
+  if (!st && !safety && v.best != UINT32_MAX && hit_derived(r, v.best, v.best_t)) st = PLC_MERGE_UNSAFE;
   if (!st && v.best != UINT32_MAX) {
     uint32_t f1 = tri_name[v.best], f2 = tri_name[v.best_t];
     if (f1 > f2) {
@@ -600,18 +640,6 @@ done:
   core_free(ctx, vs_start);
   core_free(ctx, tg);
   return st;
-}
-
-/* A merged group whose members are all triangles (one polygon of 3 corners). */
-static int triangle_group(const plc_prep *pp, uint32_t m) {
-  const cdt3_plc *plc = pp->plc;
-  uint32_t k0 = pp->fct_in_start[m], k1 = pp->fct_in_start[m + 1];
-  if (k1 - k0 < 2) return 0;
-  for (uint32_t k = k0; k < k1; k++) {
-    uint32_t f = pp->fct_in[k];
-    if (plc_facet_npolys(plc, f) != 1 || plc_poly_nverts(plc, plc->facet_poly[f]) != 3) return 0;
-  }
-  return 1;
 }
 
 cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *tri,

@@ -209,10 +209,13 @@ int plc_near_crossing(const double *A, const double *B, const double *C, const d
  * outside their common vertices/edges. Validity is decided on the input
  * facets (a group of triangle members by its members; the merge rule makes a
  * group one facet: its own points, segments and members are exempt), so
- * merging never changes the verdict: CDT3_EINPUT naming the input facets.
- * Then the merged facets' triangulations are audited the same way: a hit on
- * one marks its group's input facets in pp->unsafe and the result is
- * PLC_MERGE_UNSAFE. */
+ * merging never changes the verdict: CDT3_EINPUT naming the input facets. A
+ * group with a member that is no triangle is checked by its own
+ * triangulation, which stands for no input facet: a hit on it marks the
+ * group's input facets in pp->unsafe (PLC_MERGE_UNSAFE), and the next round
+ * checks them apart. Then the merged facets' triangulations are audited the
+ * same way: a hit on one marks its group's input facets in pp->unsafe and
+ * the result is PLC_MERGE_UNSAFE. */
 cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *tri,
                              const uint32_t *tri_fct);
 

@@ -683,6 +683,41 @@ int main(void) {
     plc_prep_free(pp);
     cdt3_plc_free(plc);
   }
+  { /* a group with a member that is no triangle (the square 0 1 2 3 and the
+       triangle 1 4 2, coplanar) is checked by its own triangulation, which
+       stands for no input facet: a hit on it (point 5 of facet 2 inside the
+       square) makes the group unsafe (PLC_MERGE_UNSAFE, its two facets
+       marked), and the next round, the two apart, names the square itself */
+    cdt3_plc *plc = new_plc();
+    pt(plc, 0, 0, 0);
+    pt(plc, 1, 0, 0);
+    pt(plc, 1, 1, 0);
+    pt(plc, 0, 1, 0);
+    pt(plc, 1.5, 0.5, 0);
+    pt(plc, 0.2, 0.2, 0);
+    pt(plc, 0.2, 0.3, 1);
+    pt(plc, 0.3, 0.2, 1);
+    quad(plc, 1, 0, 1, 2, 3);
+    tri(plc, 1, 1, 4, 2);
+    tri(plc, 1, 5, 6, 7);
+    REQUIRE(plc_prep_build(ctx, plc, NULL, &pp) == CDT3_OK);
+    CHECK(pp->nfacets == 2 && pp->in_fct[0] == pp->in_fct[1] && pp->in_fct[2] != pp->in_fct[0]);
+    REQUIRE(plc_check_segments(pp) == CDT3_OK);
+    fct_set *fs = NULL;
+    cdt3_status st = fct_set_build(pp, 1, &fs);
+    CHECKF(st == PLC_MERGE_UNSAFE && fs == NULL, "status %d", st);
+    CHECK(pp->unsafe[0] && pp->unsafe[1] && !pp->unsafe[2]);
+    plc_prep_free(pp);
+    cdt3_options opt;
+    cdt3_options_default(&opt);
+    pp = NULL;
+    st = fct_prepare(ctx, plc, &opt, 0, &pp, &fs);
+    CHECKF(st == CDT3_EINPUT && strstr(cdt3_ctx_error(ctx), "point 5 lies on facet 0"), "status %d: %s", st,
+           cdt3_ctx_error(ctx));
+    CHECK(fs == NULL);
+    plc_prep_free(pp);
+    cdt3_plc_free(plc);
+  }
   { /* issue 7 (issue945f rotated): a sliver 0 1 4 of relative height 1e-12
        (< the tolerance) under a square tiled by three triangles at 4 is
        thin: it stays apart, the three others merge (4 stays a vertex of
