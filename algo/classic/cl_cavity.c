@@ -181,7 +181,7 @@ static cdt3_status build_half(cl_state *st, half *H) {
   core_free(ctx, saved);
   core_free(ctx, xyz);
   st->n_half_dts++;
-  if (r == CDT3_EFAIL) return fail(st, ONEPLANE "a half of the cavity is flat");
+  if (r == CDT3_EINPUT) return fail(st, ONEPLANE "a half of the cavity is flat"); /* its points span no volume */
   return r;
 }
 

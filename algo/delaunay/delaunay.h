@@ -177,9 +177,10 @@ typedef struct dt_build_opt {
  * in that order, warned through core_log, event dt.duplicate_points). The
  * tets end as opt->layout says; with DT_LAYOUT_INSERTION or
  * DT_LAYOUT_CANONICAL every array of T is a function of the points, ranks,
- * skipped points and seed only, whatever the thread count. CDT3_EFAIL with a
+ * skipped points and seed only, whatever the thread count. CDT3_EINPUT with a
  * clear message when fewer than 4 distinct points or all coplanar /
- * collinear; CDT3_ECANCEL when the progress callback asks to stop;
+ * collinear (the input bounds no volume); CDT3_ECANCEL when the progress
+ * callback asks to stop;
  * CDT3_ELIMIT when out of memory. Reports its events (dt.*, pred.*; the
  * counters of the walks and predicates depend on the threads) to the
  * context. opt may be NULL (one thread, DT_LAYOUT_INSERTION). */

@@ -43,7 +43,7 @@ static void link_small(dt_tess *T, const uint32_t *ids, int n) {
     }
 }
 
-/* Moves the first simplex's points to order[0..3]; CDT3_EFAIL when the points
+/* Moves the first simplex's points to order[0..3]; CDT3_EINPUT when the points
  * do not span 3D. */
 static cdt3_status first_simplex(dt_tess *T, const double *xyz, uint32_t *order, uint32_t n) {
   const double *p0 = xyz + 3 * (size_t)order[0];
@@ -59,17 +59,17 @@ static cdt3_status first_simplex(dt_tess *T, const double *xyz, uint32_t *order,
   for (i = 1; i < n && same_point(PT(i), p0); i++) {
   }
   const char *what = T->skip ? "distinct points" : "points"; /* skip: duplicates were merged */
-  if (i == n) return core_error(T->ctx, CDT3_EFAIL, "all %u %s coincide: no tetrahedralization", n, what);
+  if (i == n) return core_error(T->ctx, CDT3_EINPUT, "all %u %s coincide: no tetrahedralization", n, what);
   SWAP(1, i);
   for (i = 2; i < n && pred_collinear3d(p0, PT(1), PT(i)); i++) {
   }
   if (i == n)
-    return core_error(T->ctx, CDT3_EFAIL, "all %u %s are collinear: no tetrahedralization", n, what);
+    return core_error(T->ctx, CDT3_EINPUT, "all %u %s are collinear: no tetrahedralization", n, what);
   SWAP(2, i);
   for (i = 3; i < n && pred_orient3d_st(pst, p0, PT(1), PT(2), PT(i)) == 0; i++) {
   }
   if (i == n)
-    return core_error(T->ctx, CDT3_EFAIL, "all %u %s are coplanar: no tetrahedralization", n, what);
+    return core_error(T->ctx, CDT3_EINPUT, "all %u %s are coplanar: no tetrahedralization", n, what);
   SWAP(3, i);
   if (pred_orient3d_st(pst, p0, PT(1), PT(2), PT(3)) < 0) SWAP(1, 2);
 #undef PT
@@ -278,7 +278,7 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
     for (uint32_t v = 0; v < n; v++) nact += !T->skip[v];
   }
   if (nact < 4)
-    return core_error(ctx, CDT3_EFAIL,
+    return core_error(ctx, CDT3_EINPUT,
                       "%u %spoints: a tetrahedralization needs at least 4 points not in one plane",
                       nact, T->skip ? "distinct " : "");
   cdt3_status st = dt_scratch_init(T);

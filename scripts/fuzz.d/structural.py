@@ -32,7 +32,8 @@ with both (counted, its disagreements listed; cases are classed by the first). T
   rigid          a random rotation and translation of every point (rounded to
                  doubles)
 
-Classes: agree-invalid (oracle: intersection; cdt3: exit 3), agree-valid
+Classes: agree-invalid (oracle: intersection, or points that span no volume,
+decided exactly; cdt3: exit 3), agree-valid
 (oracle: none; cdt3: a mesh cdt3-verify certifies), and the disagreements
 accepted-invalid (oracle: intersection; cdt3: exit 0), rejected-valid (oracle:
 none; cdt3: exit 3), not-rejected (oracle: intersection; cdt3: exit 1 or 4),
@@ -363,10 +364,36 @@ def classify(orc, res):
     return "rejected-valid" if res["rc"] == 3 else "failed-valid"
 
 
+def no_volume(off):
+    """Whether the points of the OFF file off (as written by write_off) admit
+    no tetrahedralization: fewer than four distinct points, or all of them on
+    one line or plane (exact rationals). Then refusing the input (exit 3) is
+    the right answer whatever the oracle says of the triangles."""
+    from fractions import Fraction
+    with open(off) as fh:
+        fh.readline()
+        n = int(fh.readline().split()[0])
+        pts = sorted({tuple(float(x) for x in fh.readline().split()[:3]) for _ in range(n)})
+    if len(pts) < 4:
+        return True
+    q = [tuple(Fraction(x) for x in p) for p in pts]
+    a = q[0]
+    d = [tuple(p[i] - a[i] for i in range(3)) for p in q[1:]]
+
+    def cross(u, v):
+        return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+    n1 = next((cross(d[0], v) for v in d[1:] if any(cross(d[0], v))), None)
+    if n1 is None:
+        return True  # collinear
+    return all(n1[0] * v[0] + n1[1] * v[1] + n1[2] * v[2] == 0 for v in d)
+
+
 def run_one(o, off, work):
     """(class, oracle line, cdt3 result) of the OFF file off; res["p"] holds
     the second oracle's verdict ("valid", "invalid", or "error ...") when
-    cdt3-verify has --plc-only."""
+    cdt3-verify has --plc-only. Points that admit no tetrahedralization make
+    cdt3's refusal (exit 3) an agreement (agree-invalid) even when the oracle
+    finds no intersection among the triangles."""
     cdt3 = meshers.Mesher("cdt3", "cdt3", os.path.join(o["bin"], "cdt3"))
     orc, oline, _ = run_oracle(o["oracle"], off, o["timeout"])
     res = meshers.run_case(cdt3, off, work, o["verifier"], o["timeout"])
@@ -374,7 +401,10 @@ def run_one(o, off, work):
         prc, pout, _ = meshers.run_limited([o["verifier"], "--plc", off, "--plc-only"], os.path.dirname(off),
                                            o["timeout"])
         res["p"] = {0: "valid", 3: "invalid"}.get(prc, "error %s: %s" % (prc, meshers.tail(pout, 1)))
-    return classify(orc, res), oline, res
+    cls = classify(orc, res)
+    if cls == "rejected-valid" and no_volume(off):
+        cls = "agree-invalid"
+    return cls, oline, res
 
 
 def p_verdicts(case, orc_invalid, res):

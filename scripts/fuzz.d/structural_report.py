@@ -77,7 +77,8 @@ def main(paths):
           "self-intersection test with an exact kernel, after merging points with identical "
           "coordinates and dropping the triangles that collapse. Agreement: cdt3 refuses (exit 3) "
           "exactly the surfaces the oracle finds self-intersecting and meshes the others into a "
-          "certified mesh.")
+          "certified mesh; points that span no volume (fewer than four distinct, or all in one "
+          "plane, decided exactly) admit no mesh, and refusing them counts as agree-invalid.")
     print()
     print("| build | cases | seed | " + " | ".join(COLS) + " | agreement | s |")
     print("|---|---|---|" + "---|" * (len(COLS) + 2))

@@ -4,7 +4,7 @@
 #   a malformed .poly                    exit 3, "FILE:LINE: what"
 #   --max-steiner below what phase 2 needs   exit 4, naming --max-steiner
 #   --max-steiner below what phase 3 needs   exit 4, "facet recovery ... facet N"
-#   all vertices coplanar                exit 1, "... coplanar ..."
+#   all vertices coplanar                exit 3, "... coplanar ..." (no volume)
 set -u
 source "$(dirname "$0")/lib.sh"
 e2e_need_tools
@@ -39,5 +39,5 @@ expect limit_segments "$work/gen/chazelle_4.poly" 4 "max-steiner" --max-steiner 
 # phase 2 needs no point here, phase 3 two (checked: a mesh with 1 allowed must fail in phase 3)
 expect limit_facets "$work/star.poly" 4 "facet recovery needs more than 1 Steiner points.*max-steiner|facet [0-9]+: facet recovery needs more than 1" --max-steiner 1
 printf '4 3 0 0\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n1 0\n1 0\n4 1 2 3 4\n0\n0\n' >"$work/flat.poly"
-expect coplanar "$work/flat.poly" 1 "coplanar"
+expect coplanar "$work/flat.poly" 3 "coplanar"
 exit $fail

@@ -221,7 +221,7 @@ static void expect_fail(const double *p, uint32_t n, const char *msg) {
   dt_tess T;
   REQUIRE(dt_init(&T, ctx, p, n, 1) == CDT3_OK);
   cdt3_status st = dt_build(&T, NULL);
-  CHECKF(st == CDT3_EFAIL && strstr(cdt3_ctx_error(ctx), msg), "want '%s', got %d '%s'", msg, st,
+  CHECKF(st == CDT3_EINPUT && strstr(cdt3_ctx_error(ctx), msg), "want '%s', got %d '%s'", msg, st,
          cdt3_ctx_error(ctx));
   dt_free(&T);
 }

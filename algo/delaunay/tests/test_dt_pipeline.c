@@ -105,7 +105,7 @@ int main(void) {
   for (uint32_t i = 0; i < 200; i++) p[3 * i + 2] = 0.5;
   plc = make_plc(ctx, p, 200);
   m = (cdt3_mesh *)p; /* must be reset to NULL */
-  CHECK(cdt3_tetrahedralize(ctx, plc, NULL, &m, &st) == CDT3_EFAIL && m == NULL);
+  CHECK(cdt3_tetrahedralize(ctx, plc, NULL, &m, &st) == CDT3_EINPUT && m == NULL);
   CHECKF(strstr(cdt3_ctx_error(ctx), "all 199 distinct points are coplanar: no tetrahedralization") != NULL,
          "%s", cdt3_ctx_error(ctx));
   CHECK(st.points_in == 200 && st.tets == 0);

@@ -62,4 +62,23 @@ else
   echo "FAILED: the report's causes:"; printf '%s\n' "$rep" | tail -12
   fail=1
 fi
+# points that span no volume (decided exactly) make a refusal an agreement
+/usr/bin/python3 - "$tmp" <<'PY' || fail=1
+import os, sys
+sys.path[:0] = [os.path.join("scripts", "fuzz.d"), os.path.join("corpora", "gen")]
+import structural as s
+d = sys.argv[1]
+cases = {"two": ([(0, 0, 0), (1, 0, 0), (0, 0, 0), (1, 0, 0)], False),
+         "line": ([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)], False),
+         "plane": ([(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0), (0.5, 0.25, 0)], False),
+         "tet": ([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1e-300)], True)}
+bad = []
+for name, (pts, spans) in cases.items():
+    f = os.path.join(d, name + ".off")
+    s.write_off(f, pts, [[0, 1, 2]])
+    if s.no_volume(f) == spans:
+        bad.append(name)
+print("ok: no_volume" if not bad else "FAILED: no_volume wrong on %s" % bad)
+sys.exit(1 if bad else 0)
+PY
 exit $fail
