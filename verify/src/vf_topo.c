@@ -60,10 +60,11 @@ static unsigned loc4(const uint32_t *T, uint32_t x) {
   return (unsigned)((T[1] == x) | ((T[2] == x) << 1) | ((T[3] == x) * 3));
 }
 
-/* For local indices (iu, iv) of an edge: the other two, p < q, and the parity
- * of the permutation (iu, iv, p, q) of (0, 1, 2, 3). */
+/* For local indices (iu, iv) of an edge: its apexes' local indices (lx, ly),
+ * ordered so that (iu, iv, lx, ly) is an even permutation of (0, 1, 2, 3),
+ * packed as 4 lx + ly. */
 typedef struct apex_tab {
-  unsigned char p[16], q[16], par[16];
+  unsigned char xy[16];
 } apex_tab;
 
 static void apex_tab_init(apex_tab *tb) {
@@ -77,13 +78,13 @@ static void apex_tab_init(apex_tab *tb) {
           else
             q = k;
         }
+      if (p < 0) p = 0;
+      if (q < 0) q = 0;
       int perm[4] = {iu, iv, p, q}, par = 0;
       for (int a = 0; a < 4; a++)
         for (int b = a + 1; b < 4; b++)
           if (perm[a] > perm[b]) par ^= 1;
-      tb->p[4 * iu + iv] = (unsigned char)(p < 0 ? 0 : p);
-      tb->q[4 * iu + iv] = (unsigned char)(q < 0 ? 0 : q);
-      tb->par[4 * iu + iv] = (unsigned char)par;
+      tb->xy[4 * iu + iv] = (unsigned char)(par ? 4 * q + p : 4 * p + q);
     }
 }
 
@@ -100,10 +101,11 @@ typedef struct chunk {
   uint32_t *sl;         /* per point v: sl[2v] = u + 1 when seen in u's star, sl[2v+1] its slot */
   uint32_t *nb, *slot, *cnt, *off, *lt, *big;
   uint32_t *ent, *eslot;/* star entries of neighbours w > u (4 i + q) and their slots */
-  uint32_t *hc, *h0, *h1;/* per slot, in the current edge: tets holding it, the first two */
+  uint64_t *acc;        /* per slot, in the current edge: (sum << 32) + count of the tets holding it */
+  uint32_t *h0;         /* per slot, in the current edge: the first tet holding it */
   uint8_t *ul;          /* per star tet: the local index of u */
   size_t scap;          /* capacity of the per-star arrays, in star entries */
-  uint32_t *et, *ex, *ey, *ox, *oy, *tfs, *fa, *fj, *es, *sx, *sy;
+  uint32_t *et, *ex, *ey, *ox, *oy, *tfs, *fa, *fj, *sx, *sy;
   uint8_t *lx, *ly;     /* local indices of the apexes in their tets */
   size_t ecap;          /* capacity of the per-edge arrays */
   rowrec *rows;
@@ -136,15 +138,14 @@ static int reserve_star(chunk *c, size_t ns) {
   size_t cap = 2 * ns + 16;
   if (grow(&c->nb, 4 * cap + 1) || grow(&c->slot, 4 * cap) || grow(&c->cnt, 4 * cap + 2) ||
       grow(&c->off, 4 * cap + 2) || grow(&c->lt, 4 * cap + 1) || grow(&c->big, 4 * cap + 1) ||
-      grow(&c->ent, 4 * cap + 1) || grow(&c->eslot, 4 * cap + 1) || grow(&c->h0, 4 * cap + 1) ||
-      grow(&c->h1, 4 * cap + 1))
+      grow(&c->ent, 4 * cap + 1) || grow(&c->eslot, 4 * cap + 1) || grow(&c->h0, 4 * cap + 1))
     return -1;
-  /* hc is all zero between edges: grown zeroed */
-  uint32_t *hc = vf_zalloc(4 * cap + 1, sizeof *hc);
+  /* acc is all zero between edges: grown zeroed */
+  uint64_t *acc = vf_zalloc(4 * cap + 1, sizeof *acc);
   uint8_t *ul = vf_realloc(c->ul, cap + 1, 1);
-  if (!hc) return -1;
-  free(c->hc);
-  c->hc = hc;
+  if (!acc) return -1;
+  free(c->acc);
+  c->acc = acc;
   if (!ul) return -1;
   c->ul = ul;
   c->scap = cap;
@@ -156,7 +157,7 @@ static int reserve_edge(chunk *c, size_t k) {
   size_t cap = 2 * k + 8;
   if (grow(&c->et, cap) || grow(&c->ex, cap) || grow(&c->ey, cap) || grow(&c->ox, cap) ||
       grow(&c->oy, cap) || grow(&c->tfs, cap) || grow(&c->fa, 2 * cap) || grow(&c->fj, 2 * cap) ||
-      grow(&c->es, cap) || grow(&c->sx, cap) || grow(&c->sy, cap))
+      grow(&c->sx, cap) || grow(&c->sy, cap))
     return -1;
   uint8_t *a = vf_realloc(c->lx, cap, 1), *b;
   if (!a) return -1;
@@ -203,26 +204,29 @@ static void face_group(vf_topo *tp, chunk *c, uint32_t u, uint32_t w, uint32_t a
   }
 }
 
-/* Edge uw (u < w) with its k tets (ascending) in c->et, their star indices
- * in c->es and the local indices of w in c->lx (overwritten). */
-static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_t k) {
+/* Edge uw (u < w) with its k tets, ascending: lt[j] = 4 i + q for the star
+ * entry i of u (the tet st[i]) holding w at local index q; u has nn
+ * neighbour slots. */
+static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_t k,
+                 const uint32_t *lt, const uint32_t *st, uint32_t nn) {
   vf_topo *tp = cx->tp;
   const vf_mesh *m = cx->m;
   /* the arrays in locals: the byte stores below could alias c's fields */
-  uint32_t *et = c->et, *es = c->es, *ex = c->ex, *ey = c->ey, *sxv = c->sx, *syv = c->sy;
-  uint32_t *hc = c->hc, *h0 = c->h0, *h1 = c->h1, *ox = c->ox, *oy = c->oy;
+  uint32_t *et = c->et, *ex = c->ex, *ey = c->ey, *sxv = c->sx, *syv = c->sy;
+  uint32_t *h0 = c->h0, *ox = c->ox, *oy = c->oy;
+  uint64_t *acc = c->acc;
   uint32_t *fa = c->fa, *fj = c->fj, *tfs = c->tfs;
   const uint32_t *slot = c->slot;
-  const uint8_t *ul = c->ul, *tp_p = c->tab.p, *tp_q = c->tab.q, *tp_par = c->tab.par;
+  const uint8_t *ul = c->ul, *xy = c->tab.xy;
   uint8_t *lxv = c->lx, *lyv = c->ly;
   /* apex pairs; per apex slot, the tets holding it (a tet holds a vertex at
-   * most once, so hc counts tets), the first two in ascending order */
-  for (uint32_t j = 0; j < k; j++) {
-    const uint32_t *T = m->tet + 4 * (size_t)et[j];
-    uint32_t si = es[j];
-    unsigned i = 4u * ul[si] + lxv[j], lp = tp_p[i], lq = tp_q[i];
-    unsigned par = tp_par[i];
-    unsigned lx = par ? lq : lp, ly = par ? lp : lq;
+   * most once): their count and the sum of their indices in acc, the first
+   * one in h0 (the loop runs backwards, so the last store is the smallest) */
+  for (uint32_t j = k; j-- > 0;) {
+    uint32_t si = lt[j] >> 2, t = st[si];
+    const uint32_t *T = m->tet + 4 * (size_t)t;
+    unsigned pk = xy[4u * ul[si] + (lt[j] & 3)], lx = pk >> 2, ly = pk & 3;
+    et[j] = t;
     lxv[j] = (uint8_t)lx;
     lyv[j] = (uint8_t)ly;
     ex[j] = T[lx];
@@ -230,30 +234,27 @@ static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_
     uint32_t sx = slot[4 * si + lx], sy = slot[4 * si + ly];
     sxv[j] = sx;
     syv[j] = sy;
-    uint32_t nx = hc[sx]++;
-    h0[sx] = nx ? h0[sx] : j;
-    h1[sx] = nx > 1 ? h1[sx] : j;
-    uint32_t ny = hc[sy]++;
-    h0[sy] = ny ? h0[sy] : j;
-    h1[sy] = ny > 1 ? h1[sy] : j;
+    uint64_t inc = (uint64_t)j << 32 | 1;
+    acc[sx] += inc;
+    acc[sy] += inc;
+    h0[sx] = j;
+    h0[sy] = j;
   }
-  /* the tets i != j holding apex xj (resp. yj): none, one (its index) or
-   * several (VF_MULTI) */
+  /* the tets i != j holding apex xj (resp. yj): none, one (with two holders
+   * the sum minus j, exact modulo 2^32) or several (VF_MULTI); and the faces
+   * uwa with a > w, each at its first tet (the smallest holder), in order of a */
+  uint32_t nf = 0;
   for (uint32_t j = 0; j < k; j++) {
-    uint32_t sx = sxv[j], sy = syv[j], nx = hc[sx], ny = hc[sy];
-    /* with two holders, j is one of them: the other is h0 ^ h1 ^ j */
-    uint32_t px = h0[sx] ^ h1[sx] ^ j, py = h0[sy] ^ h1[sy] ^ j;
+    uint32_t sx = sxv[j], sy = syv[j];
+    uint64_t ax = acc[sx], ay = acc[sy];
+    uint32_t nx = (uint32_t)ax, ny = (uint32_t)ay;
+    uint32_t px = (uint32_t)(ax >> 32) - j, py = (uint32_t)(ay >> 32) - j;
     ox[j] = nx == 2 ? px : nx == 1 ? VF_NONE : VF_MULTI;
     oy[j] = ny == 2 ? py : ny == 1 ? VF_NONE : VF_MULTI;
-  }
-  /* faces uwa with a > w, each at its first tet (the smallest holder), in
-   * order of a */
-  uint32_t nf = 0;
-  for (uint32_t j = 0; j < k; j++)
     for (int h = 0; h < 2; h++) {
       uint32_t a = h ? ey[j] : ex[j];
       if (a <= w) continue;
-      if (h0[h ? syv[j] : sxv[j]] != j) continue;
+      if (h0[h ? sy : sx] != j) continue;
       uint32_t f = nf++;
       while (f > 0 && fa[f - 1] > a) {
         fa[f] = fa[f - 1];
@@ -263,6 +264,7 @@ static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_
       fa[f] = a;
       fj[f] = j;
     }
+  }
   for (uint32_t f = 0; f < nf; f++) {
     uint32_t a = fa[f], nt = 0, j = fj[f];
     uint32_t sa = ex[j] == a ? sxv[j] : syv[j];
@@ -272,12 +274,14 @@ static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_
      * (w, u, y, x), VF_FACE_OUT[3] again): two tets induce one orientation
      * on face uwa exactly when a is the x apex of both or the y apex of both */
     int same = 0;
-    if (hc[sa] <= 2) {
-      for (uint32_t q = 0; q < hc[sa]; q++) {
-        uint32_t i = q ? h1[sa] : h0[sa];
-        tfs[nt++] = 4 * et[i] + (ex[i] == a ? lyv[i] : lxv[i]);
+    uint32_t na = (uint32_t)acc[sa];
+    if (na <= 2) { /* j is the first holder; the second is the sum minus j */
+      uint32_t i2 = (uint32_t)(acc[sa] >> 32) - j;
+      tfs[nt++] = 4 * et[j] + (ex[j] == a ? lyv[j] : lxv[j]);
+      if (na == 2) {
+        tfs[nt++] = 4 * et[i2] + (ex[i2] == a ? lyv[i2] : lxv[i2]);
+        same = (ex[j] == a) == (ex[i2] == a);
       }
-      same = nt == 2 && (ex[h0[sa]] == a) == (ex[h1[sa]] == a);
     } else {
       for (uint32_t i = j; i < k; i++) {
         if (ex[i] != a && ey[i] != a) continue;
@@ -300,10 +304,7 @@ static void edge(ctx *cx, chunk *c, int k_chunk, uint32_t u, uint32_t w, uint32_
     }
     face_group(tp, c, u, w, a, tfs, nt, same, r0, r1);
   }
-  for (uint32_t j = 0; j < k; j++) {
-    hc[sxv[j]] = 0;
-    hc[syv[j]] = 0;
-  }
+  for (uint32_t s = 0; s < nn; s++) acc[s] = 0; /* every apex has a slot below nn */
   if (cx->visit) {
     vf_edge_ring e = {k, c->et, c->ex, c->ey, c->ox, c->oy};
     cx->visit(cx->varg, k_chunk, u, w, &e);
@@ -409,13 +410,7 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
     }
     for (uint32_t b = 0; b < nbig && !c->oom; b++) {
       uint32_t s = c->big[b], k = c->cnt[s];
-      const uint32_t *lt = c->lt + c->off[s] - k;
-      for (uint32_t j = 0; j < k; j++) {
-        c->es[j] = lt[j] >> 2;
-        c->et[j] = st[lt[j] >> 2];
-        c->lx[j] = (uint8_t)(lt[j] & 3);
-      }
-      edge(cx, c, kc, u, c->nb[s], k);
+      edge(cx, c, kc, u, c->nb[s], k, c->lt + c->off[s] - k, st, nn);
     }
   }
 }
@@ -433,18 +428,23 @@ static void csr_range(void *arg, size_t lo, size_t hi, int k) {
   csr *cs = arg;
   vf_topo *tp = cs->tp;
   const vf_mesh *m = cs->m;
-  uint32_t vlo = (uint32_t)lo, vhi = (uint32_t)hi, *off = tp->vtoff;
+  /* x in [vlo, vhi) exactly when x - vlo < span (unsigned) */
+  uint32_t vlo = (uint32_t)lo, span = (uint32_t)(hi - lo), *off = tp->vtoff, *vtet = tp->vtet;
+  const uint8_t *ok = cs->ok;
   (void)k;
-  for (uint32_t t = 0; t < m->ntets; t++) {
-    const uint32_t *v = m->tet + 4 * (size_t)t;
-    if (!cs->ok[t]) continue;
-    for (int q = 0; q < 4; q++) {
-      uint32_t x = v[q];
-      if (x < vlo || x >= vhi) continue;
-      if (cs->pass == 0)
-        off[x + 2]++;
-      else
-        tp->vtet[off[x + 1]++] = t;
+  if (cs->pass == 0) {
+    for (uint32_t t = 0; t < m->ntets; t++) {
+      const uint32_t *v = m->tet + 4 * (size_t)t;
+      if (!ok[t]) continue;
+      for (int q = 0; q < 4; q++)
+        if (v[q] - vlo < span) off[v[q] + 2]++;
+    }
+  } else {
+    for (uint32_t t = 0; t < m->ntets; t++) {
+      const uint32_t *v = m->tet + 4 * (size_t)t;
+      if (!ok[t]) continue;
+      for (int q = 0; q < 4; q++)
+        if (v[q] - vlo < span) vtet[off[v[q] + 1]++] = t;
     }
   }
 }
@@ -581,11 +581,9 @@ out:
     free(c->big);
     free(c->ent);
     free(c->eslot);
-    free(c->hc);
+    free(c->acc);
     free(c->h0);
-    free(c->h1);
     free(c->ul);
-    free(c->es);
     free(c->sx);
     free(c->sy);
     free(c->et);
