@@ -74,19 +74,20 @@ static void tet_range(void *arg, size_t lo, size_t hi, int k) {
   for (size_t t = lo; t < hi; t++) {
     const uint32_t *v = m->tet + 4 * t;
     if (v[0] == VF_BADID || v[1] == VF_BADID || v[2] == VF_BADID || v[3] == VF_BADID) continue;
+    /* the box axis by axis, left at the first axis missing the grid's box */
     double b[6];
-    for (int a = 0; a < 3; a++) {
-      double x = m->xyz[3 * (size_t)v[0] + a];
-      b[a] = b[3 + a] = x;
+    int ax = 0;
+    for (; ax < 3; ax++) {
+      double x = m->xyz[3 * (size_t)v[0] + ax];
+      b[ax] = b[3 + ax] = x;
       for (int i = 1; i < 4; i++) {
-        x = m->xyz[3 * (size_t)v[i] + a];
-        if (x < b[a]) b[a] = x;
-        if (x > b[3 + a]) b[3 + a] = x;
+        x = m->xyz[3 * (size_t)v[i] + ax];
+        if (x < b[ax]) b[ax] = x;
+        if (x > b[3 + ax]) b[3 + ax] = x;
       }
+      if (b[3 + ax] < gr->lo[ax] || b[ax] > gr->hi[ax]) break;
     }
-    if (b[3] < gr->lo[0] || b[0] > gr->hi[0] || b[4] < gr->lo[1] || b[1] > gr->hi[1] ||
-        b[5] < gr->lo[2] || b[2] > gr->hi[2])
-      continue;
+    if (ax < 3) continue;
     int c0[3], c1[3];
     for (int a = 0; a < 3; a++) {
       c0[a] = cell_of(gr, a, b[a]);

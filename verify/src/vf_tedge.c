@@ -79,8 +79,10 @@ static int room(vf_u32v *a, size_t n) {
 
 /* Forward from edge tet j (apexes x, y): pushes x, y, then one apex per
  * further tet, and every edge tet visited. 1 when it came back to j (the first
- * apex is then pushed again), 0 at a boundary or after lim tets, -1 oom. */
-static int walk_fwd(vf_tedge_chunk *c, uint32_t j, uint32_t x, uint32_t y, uint32_t lim) {
+ * apex is then pushed again), 0 at a boundary or after lim tets, -1 oom.
+ * Inline: it runs once or twice per mesh edge, over about five tets, and its
+ * call costs about as much as its loop. */
+static inline int walk_fwd(vf_tedge_chunk *c, uint32_t j, uint32_t x, uint32_t y, uint32_t lim) {
   /* at most lim + 1 tets and lim + 3 apexes */
   if (room(&c->apex, (size_t)lim + 3) || room(&c->tets, (size_t)lim + 1)) return -1;
   uint32_t js = j, *av = c->apex.v, *tv = c->tets.v;
