@@ -2,7 +2,8 @@
 # Speed of cdt3-verify against the build it checks (verify/scripts/speed.py):
 # random points (160000, about 1.07M tets; --full: 1000000), Delaunay
 # tetrahedralization by cdt3 and by TetGen, each verified in --hull mode with 1
-# and 2 threads; the ratio verify time / cdt3 build time (target: at most 3).
+# and 2 threads; the ratio verify time / the mesher's build time (targets: at
+# most 1.0 for cdt3's mesh, which carries its claims, and 3 for TetGen's).
 # Writes OUT/25-verify-speed.section.md.
 set -uo pipefail
 out=$1
@@ -19,12 +20,11 @@ echo "-- verifier speed: exit $rc, $((SECONDS - t0)) s"
 {
   echo "## Verifier speed (\`verify/scripts/speed.py\`)"
   echo
-  echo "cdt3-verify against the mesher that built the mesh, $points random points, best of 3"
-  echo "runs, exit $rc. Target: verification at most 3 x cdt3's build time."
+  echo "cdt3-verify in --hull mode against the mesher that built the mesh, $points random points,"
+  echo "best of 3 runs, exit $rc; the ratios are verify time / that mesher's build time. Targets:"
+  echo "at most 1.0 for cdt3's mesh (it carries cdt3's claims), at most 3 for a foreign one (TetGen's)."
   echo
-  echo '```'
   cat "$out/verify-speed.txt"
-  echo '```'
 } > "$out/25-verify-speed.section.md"
 tail -4 "$out/verify-speed.txt"
 exit 0

@@ -6,7 +6,8 @@ about 1.07M tets), builds their Delaunay tetrahedralization with cdt3
 (`cdt3 mesh`, when its Delaunay phase works) and with TetGen (`tetgen -Q`),
 verifies each output in --hull mode, and prints the times and the ratios
 verify time / build time (wall clock, and CPU = user + sys), best of --repeat
-runs. The target: verification within 3 x cdt3's build time. Times are noisy
+runs. The targets: within 1.0 x cdt3's build time for cdt3's mesh (it carries
+cdt3's claims), within 3 x for TetGen's. Times are noisy
 on a shared machine: the ratios of one run are what counts.
 
 usage: speed.py --verify BIN [--cdt3 BIN] [--points N] [--repeat K] [--work DIR]
@@ -95,6 +96,7 @@ def main():
                 continue
             rows.append((name, vname, ntets, bw, bc, vw, vc))
     print("points=%d repeat=%d (best of)" % (n, k))
+    print()
     print("| mesher | verifier | tets | build wall s | build cpu s | verify wall s | verify cpu s | ratio wall | ratio cpu |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, vname, ntets, bw, bc, vw, vc in rows:
