@@ -29,6 +29,7 @@ struct fct_ws {
   core_u32v cav, bnd_u, bnd_v, bnd_out, bnd_flag, newt, left, right, stack;
   half *h;
   size_t nh, caph;
+  uint32_t fail_u, fail_v; /* bw_insert's CDT3_EFAIL: the boundary edge q does not see strictly */
 };
 
 fct_ws *fct_ws_new(cdt3_ctx *ctx) {
@@ -82,7 +83,7 @@ static cdt3_status fold(fct_cdt *c, const char *fmt, ...)
 #endif
     ;
 static cdt3_status fold(fct_cdt *c, const char *fmt, ...) {
-  char nm[400], what[300];
+  char nm[400], what[480];
   va_list ap;
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
@@ -403,6 +404,7 @@ static cdt3_status bw_insert(fct_cdt *c, uint32_t q, const uint32_t *seeds, int 
   for (size_t k = 0; k < w->bnd_u.n; k++)
     if (pred_orient2d(UV(c, w->bnd_u.a[k]), UV(c, w->bnd_v.a[k]), Q) <= 0) {
       for (size_t j = 0; j < w->cav.n; j++) c->tf[w->cav.a[j]] &= (uint8_t)~FCT_MARK;
+      w->fail_u = w->bnd_u.a[k], w->fail_v = w->bnd_v.a[k];
       return CDT3_EFAIL; /* the caller words the message */
     }
   for (size_t k = 0; k < w->cav.n; k++) tri_free(c, w->cav.a[k]);
@@ -977,8 +979,26 @@ cdt3_status fct_cdt_split_edge(fct_cdt *c, uint32_t ga, uint32_t gb, uint32_t gq
   char n1[64], n2[64], n3[64];
   if (st == CDT3_EFAIL) {
     if (con) set_constrained(c, k);
-    return fold(c, "%s cannot split %s-%s", vname(c, lq, n1, sizeof n1), vname(c, a, n2, sizeof n2),
-                vname(c, b, n3, sizeof n3));
+    /* how far beyond the edge it does not see q lies, in ulps of the largest
+     * coordinate (2^-52 of it): below one, the triangle is thinner there than
+     * the rounding of a point. For the message only. */
+    fct_ws *w = ws_of(c);
+    const double *U = UV(c, w->fail_u), *V = UV(c, w->fail_v), *Q = UV(c, lq);
+    double ex = V[0] - U[0], ey = V[1] - U[1], len = sqrt(ex * ex + ey * ey);
+    double d = len > 0 ? fabs(ex * (Q[1] - U[1]) - ey * (Q[0] - U[0])) / len : 0, mag = 0;
+    for (int i = 0; i < 2; i++) mag = fmax(mag, fmax(fmax(fabs(U[i]), fabs(V[i])), fabs(Q[i])));
+    double ulps = mag > 0 ? d / ldexp(mag, -52) : 0;
+    char n4[64], n5[64], why[320];
+    if (c->glob[w->fail_u] == PLC_NONE || c->glob[w->fail_v] == PLC_NONE)
+      why[0] = 0; /* an edge of the frame */
+    else if (ulps < 1)
+      snprintf(why, sizeof why, " (it lies %.2g ulp beyond edge %s-%s: the triangle is thinner there than the "
+               "rounding of a point)", ulps, vname(c, w->fail_u, n4, sizeof n4), vname(c, w->fail_v, n5, sizeof n5));
+    else
+      snprintf(why, sizeof why, " (it lies %.3g beyond edge %s-%s)", d, vname(c, w->fail_u, n4, sizeof n4),
+               vname(c, w->fail_v, n5, sizeof n5));
+    return fold(c, "%s cannot split %s-%s%s", vname(c, lq, n1, sizeof n1), vname(c, a, n2, sizeof n2),
+                vname(c, b, n3, sizeof n3), why);
   }
   if (st) return st;
   if (con && find_edge_local(c, a, b, &k)) {
