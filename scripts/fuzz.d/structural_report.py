@@ -27,15 +27,16 @@ CAUSES = (
      "the split point computed for a subsegment or edge rounds onto one of its endpoints: no "
      "double lies far enough inside it (a vertex moved within about 1e-15 of another, or a "
      "collapse or T-junction leaving an edge that short, makes one)"),
-    (r"segment recovery: .*: its split point coincides with|facet recovery: a Steiner point \(.*\) "
-     r"coincides with point", "split-rounds-onto-vertex",
+    (r"segment recovery: .*: its split point coincides with|"
+     r"facet recovery: a Steiner point \(.*\) coincides with point", "split-rounds-onto-vertex",
      "a split point rounds exactly onto another vertex: two segments (or a segment and a vertex) "
      "that do not meet pass closer than the rounding of a coordinate, e.g. the midpoint of one "
      "edge 1.6e-17 from another edge after a collapse on a symmetric polyhedron"),
-    (r"turns a subface over in projection \(it lies \S+ ulp beyond", "subface-thinner-than-rounding",
-     "a facet Steiner point lies less than one ulp (the message gives it) beyond an edge of the "
-     "subface it splits, in the facet's projection: the subface is thinner there than the rounding "
-     "of a point"),
+    (r"(turns a subface over in projection|folds when projected on its plane: .*cannot split .*) "
+     r"\(it lies \S+ ulp beyond", "subface-thinner-than-rounding",
+     "a Steiner point lies less than one ulp (the message gives it) beyond an edge of the subface "
+     "or facet triangle it splits, in the facet's projection: the triangle is thinner there than "
+     "the rounding of a point"),
     (r"crosses subsegment .*closer than the rounding of a point", "subsegments-within-rounding",
      "a vertex of one subsegment lies less than one ulp (the message gives it) from the line of "
      "another in their common plane: after rounding, the two subsegments cross"),
@@ -126,16 +127,17 @@ def main(paths):
             if c["class"] in ("failed-valid", "not-rejected", "rejected-valid"):
                 msg = (c.get("cdt3") or "").split(" | ")[-1]
                 msg = re.sub(r"^\S+?(:\d+)?: ", "", msg)
+                ca = cause(c["class"], msg)  # on the whole message, before it is cut
                 msg = re.sub(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", "#", msg)[:110]
-                pats[(c["class"], msg)] = pats.get((c["class"], msg), 0) + 1
+                key = (c["class"], ca[0] if ca else "unexplained", msg)
+                pats[key] = pats.get(key, 0) + 1
     if pats:
         print("cdt3's messages on the cases it did not mesh as the oracle says (numbers as #):")
         print()
         print("| class | cases | cause | cdt3's message |")
         print("|---|---|---|---|")
-        for (cls, msg), n in sorted(pats.items(), key=lambda kv: -kv[1]):
-            ca = cause(cls, msg)
-            print("| %s | %d | %s | %s |" % (cls, n, ca[0] if ca else "unexplained", msg.replace("|", "/")))
+        for (cls, label, msg), n in sorted(pats.items(), key=lambda kv: -kv[1]):
+            print("| %s | %d | %s | %s |" % (cls, n, label, msg.replace("|", "/")))
         print()
     used, unexplained, total = {}, 0, 0
     for p, d in runs:

@@ -6,15 +6,16 @@ about 1.07M tets), builds their Delaunay tetrahedralization with cdt3
 (`cdt3 mesh`, when its Delaunay phase works) and with TetGen (`tetgen -Q`),
 verifies each output in --hull mode, and prints the times and the ratios
 verify time / build time (wall clock, and CPU = user + sys), best of --repeat
-runs. The targets: within 1.0 x cdt3's build time for cdt3's mesh (it carries
-cdt3's claims), within 3 x for TetGen's. Times are noisy
-on a shared machine: the ratios of one run are what counts.
+runs, in rounds (one build, then every verifier once, so that a change of load
+touches all alike). The targets: within 1.0 x cdt3's build time for cdt3's
+mesh (it carries cdt3's claims), within 3 x TetGen's for TetGen's mesh. Times
+are noisy on a shared machine: the ratios of one run are what counts.
 
 usage: speed.py --verify BIN [--cdt3 BIN] [--points N] [--repeat K] [--work DIR]
                 [--threads LIST] [--baseline BIN]
 --threads: the verifier's thread counts to time (default "1,2"; its output does
-not depend on them). --baseline: another cdt3-verify to time the same way (for
-before/after figures in one run).
+not depend on them). --baseline: another cdt3-verify timed the same way, with
+the same thread counts, in the same rounds (before/after figures in one run).
 exit 0 when every run worked (whatever the ratio), 1 when a run failed.
 """
 import os
@@ -35,16 +36,6 @@ def timed(cmd, cwd):
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
     return p.returncode, wall, cpu, p.stdout.decode("utf-8", "replace")
-
-
-def best(cmd, cwd, k):
-    runs = []
-    for _ in range(k):
-        rc, wall, cpu, out = timed(cmd, cwd)
-        if rc != 0:
-            return rc, None, None, out
-        runs.append((wall, cpu))
-    return 0, min(w for w, _ in runs), min(c for _, c in runs), out
 
 
 def main():
@@ -79,21 +70,40 @@ def main():
     if shutil.which("tetgen"):
         builders.append(("tetgen", ["tetgen", "-Q", "pts.node"], "pts.1"))
     verifiers = [("verify -t%s" % t, [verify, "--threads", t]) for t in opt["--threads"].split(",")]
-    if opt["--baseline"]:
-        verifiers.append(("baseline", [os.path.abspath(opt["--baseline"])]))
+    if opt["--baseline"]:  # timed with the same thread counts
+        verifiers += [("baseline -t%s" % t, [os.path.abspath(opt["--baseline"]), "--threads", t])
+                      for t in opt["--threads"].split(",")]
     for name, cmd, prefix in builders:
-        rc, bw, bc, out = best(cmd, work, k)
-        if rc != 0:
-            print("%s: build failed (exit %d): %s" % (name, rc, out.strip()[-200:]))
+        # rounds: one build, then every verifier once, so that a change of
+        # the machine's load touches all of them alike; best of k per command
+        bt, vt, failed, bfail = [], {v: [] for v, _ in verifiers}, {}, None
+        for _ in range(k):
+            rc, w, c, out = timed(cmd, work)
+            if rc != 0:
+                bfail = (rc, out)
+                break
+            bt.append((w, c))
+            for vname, vcmd in verifiers:
+                if vname in failed:
+                    continue
+                rc, w, c, out = timed(vcmd + ["--hull", "-q", "--plc", "pts.node", prefix], work)
+                if rc != 0:
+                    failed[vname] = (rc, out)
+                else:
+                    vt[vname].append((w, c))
+        if bfail:
+            print("%s: build failed (exit %d): %s" % (name, bfail[0], bfail[1].strip()[-200:]))
             continue
         with open(os.path.join(work, prefix + ".ele")) as f:
             ntets = int(f.readline().split()[0])
-        for vname, vcmd in verifiers:
-            rc, vw, vc, out = best(vcmd + ["--hull", "-q", "--plc", "pts.node", prefix], work, k)
-            if rc != 0:
+        bw, bc = min(w for w, _ in bt), min(c for _, c in bt)
+        for vname, _ in verifiers:
+            if vname in failed:
+                rc, out = failed[vname]
                 print("%s, %s: verification failed (exit %d): %s" % (name, vname, rc, out.strip()[-400:]))
                 ok = False
                 continue
+            vw, vc = min(w for w, _ in vt[vname]), min(c for _, c in vt[vname])
             rows.append((name, vname, ntets, bw, bc, vw, vc))
     print("points=%d repeat=%d (best of)" % (n, k))
     print()
