@@ -979,24 +979,16 @@ cdt3_status fct_cdt_split_edge(fct_cdt *c, uint32_t ga, uint32_t gb, uint32_t gq
   char n1[64], n2[64], n3[64];
   if (st == CDT3_EFAIL) {
     if (con) set_constrained(c, k);
-    /* how far beyond the edge it does not see q lies, in ulps of the largest
-     * coordinate (2^-52 of it): below one, the triangle is thinner there than
-     * the rounding of a point. For the message only. */
+    /* how far beyond the edge it does not see q lies (core_line_ulps) */
     fct_ws *w = ws_of(c);
-    const double *U = UV(c, w->fail_u), *V = UV(c, w->fail_v), *Q = UV(c, lq);
-    double ex = V[0] - U[0], ey = V[1] - U[1], len = sqrt(ex * ex + ey * ey);
-    double d = len > 0 ? fabs(ex * (Q[1] - U[1]) - ey * (Q[0] - U[0])) / len : 0, mag = 0;
-    for (int i = 0; i < 2; i++) mag = fmax(mag, fmax(fmax(fabs(U[i]), fabs(V[i])), fabs(Q[i])));
-    double ulps = mag > 0 ? d / ldexp(mag, -52) : 0;
+    double ulps = core_line_ulps(UV(c, w->fail_u), UV(c, w->fail_v), UV(c, lq), 2);
     char n4[64], n5[64], why[320];
     if (c->glob[w->fail_u] == PLC_NONE || c->glob[w->fail_v] == PLC_NONE)
       why[0] = 0; /* an edge of the frame */
-    else if (ulps < 1)
-      snprintf(why, sizeof why, " (it lies %.2g ulp beyond edge %s-%s: the triangle is thinner there than the "
-               "rounding of a point)", ulps, vname(c, w->fail_u, n4, sizeof n4), vname(c, w->fail_v, n5, sizeof n5));
     else
-      snprintf(why, sizeof why, " (it lies %.3g beyond edge %s-%s)", d, vname(c, w->fail_u, n4, sizeof n4),
-               vname(c, w->fail_v, n5, sizeof n5));
+      snprintf(why, sizeof why, " (it lies %.2g ulp beyond edge %s-%s%s)", ulps,
+               vname(c, w->fail_u, n4, sizeof n4), vname(c, w->fail_v, n5, sizeof n5),
+               ulps < 1 ? ": the triangle is thinner there than the rounding of a point" : "");
     return fold(c, "%s cannot split %s-%s%s", vname(c, lq, n1, sizeof n1), vname(c, a, n2, sizeof n2),
                 vname(c, b, n3, sizeof n3), why);
   }

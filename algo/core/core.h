@@ -140,6 +140,13 @@ static inline uint32_t core_point_hash(const double *p) {
 /* ---- time: monotonic seconds. */
 double core_now(void);
 
+/* ---- for error messages only (decisions are exact elsewhere): the distance
+ * of point p from the line through a and b, in dim (2 or 3) coordinates, in
+ * units of one ulp of the largest |coordinate| of the three (2^-52 of it);
+ * below one, the three are collinear within the rounding of a point. 0 when
+ * a = b or all coordinates are 0. */
+double core_line_ulps(const double *a, const double *b, const double *p, int dim);
+
 /* ---- deterministic random numbers (splitmix64 seeded, xoshiro256**). */
 typedef struct core_rng {
   uint64_t s[4];

@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "core.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -294,4 +295,16 @@ uint64_t core_rng_below(core_rng *r, uint64_t n) {
   do x = core_rng_next(r);
   while (x >= lim);
   return x % n;
+}
+
+double core_line_ulps(const double *a, const double *b, const double *p, int dim) {
+  double e[3] = {0, 0, 0}, r[3] = {0, 0, 0}, mag = 0;
+  for (int k = 0; k < dim; k++) {
+    e[k] = b[k] - a[k], r[k] = p[k] - a[k];
+    mag = fmax(mag, fmax(fmax(fabs(a[k]), fabs(b[k])), fabs(p[k])));
+  }
+  double c[3] = {r[1] * e[2] - r[2] * e[1], r[2] * e[0] - r[0] * e[2], r[0] * e[1] - r[1] * e[0]};
+  double len = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  if (!(len > 0) || !(mag > 0)) return 0;
+  return sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / len / ldexp(mag, -52);
 }

@@ -6,7 +6,6 @@
 #include "fr_internal.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <string.h>
 
 static void uv(const fr_state *st, uint32_t f, uint32_t v, double o[2]) {
@@ -119,32 +118,21 @@ cdt3_status fr_surf_cavity(fr_state *st, uint32_t f, const uint32_t *seeds, int 
 }
 
 /* Steiner point q of facet f is not strictly left of edge u-v of a subface
- * it splits. The message says how far beyond the edge q lies in the
- * projection, in units of one ulp of the largest coordinate involved (2^-52
- * of it): below one, the subface is thinner there than the rounding of a
- * point. A floating-point estimate, for the message only; the exact
- * orientation made the decision. */
+ * it splits (the exact orientation decided); the message says how far
+ * beyond the edge q lies in the projection (core_line_ulps). */
 static cdt3_status fold_error(fr_state *st, uint32_t f, uint32_t q, uint32_t u, uint32_t v) {
-  char nm[400], why[200];
+  char nm[400];
   uint32_t base = (uint32_t)st->pp->plc->firstnumber;
-  int ku = st->c->surf.ku[f], kv = st->c->surf.kv[f];
-  const double *U = dt_point(st->T, u), *V = dt_point(st->T, v), *Q = dt_point(st->T, q);
-  double ex = V[ku] - U[ku], ey = V[kv] - U[kv], qx = Q[ku] - U[ku], qy = Q[kv] - U[kv];
-  double len = sqrt(ex * ex + ey * ey), d = len > 0 ? fabs(ex * qy - ey * qx) / len : 0;
-  double mag = 0;
-  for (int i = 0; i < 3; i++) {
-    const double *P = i == 0 ? U : i == 1 ? V : Q;
-    mag = fmax(mag, fmax(fabs(P[ku]), fabs(P[kv])));
-  }
-  double ulps = mag > 0 ? d / ldexp(mag, -52) : 0;
-  if (ulps < 1)
-    snprintf(why, sizeof why, "%.2g ulp beyond edge %u-%u of a subface it splits: the subface is thinner there "
-             "than the rounding of a point", ulps, u + base, v + base);
-  else
-    snprintf(why, sizeof why, "%.3g beyond edge %u-%u of a subface it splits", d, u + base, v + base);
+  double U[2], V[2], Q[2];
+  uv(st, f, u, U);
+  uv(st, f, v, V);
+  uv(st, f, q, Q);
+  double ulps = core_line_ulps(U, V, Q, 2);
   return core_error(st->ctx, CDT3_EFAIL,
-                    "%s: facet recovery: Steiner point %u turns a subface over in projection (it lies %s)",
-                    ct_facet_name(st->c, f, nm, sizeof nm), q + base, why);
+                    "%s: facet recovery: Steiner point %u turns a subface over in projection (it lies %.2g ulp "
+                    "beyond edge %u-%u of a subface it splits%s)",
+                    ct_facet_name(st->c, f, nm, sizeof nm), q + base, ulps, u + base, v + base,
+                    ulps < 1 ? ": the subface is thinner there than the rounding of a point" : "");
 }
 
 cdt3_status fr_surf_fill(fr_state *st, uint32_t f, ct_vec *K, int nseeds, uint32_t q, uint32_t a, uint32_t b) {

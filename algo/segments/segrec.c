@@ -628,27 +628,6 @@ static cdt3_status seg_fail(const seg_state *st, uint32_t i, const char *what, u
                     v != NONE ? " " : "", v != NONE ? vname(st, v, n3, sizeof n3) : "");
 }
 
-/* For the message of a crossing of subsegments ab and uw: the distance of
- * the end of uw nearer the line ab, in units of one ulp of the largest
- * coordinate involved (2^-52 of it), and that end in *x. A floating-point
- * estimate for the message only; exact predicates made the decision. */
-static double nearer_end_ulps(const double *A, const double *B, const double *U, const double *W, uint32_t u,
-                              uint32_t w, uint32_t *x) {
-  double e[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]}, len = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-  double d[2], mag = 0;
-  for (int k = 0; k < 2; k++) {
-    const double *P = k ? W : U;
-    double r[3] = {P[0] - A[0], P[1] - A[1], P[2] - A[2]};
-    double c[3] = {r[1] * e[2] - r[2] * e[1], r[2] * e[0] - r[0] * e[2], r[0] * e[1] - r[1] * e[0]};
-    d[k] = len > 0 ? sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / len : 0;
-  }
-  for (int k = 0; k < 3; k++)
-    mag = fmax(mag, fmax(fmax(fabs(A[k]), fabs(B[k])), fmax(fabs(U[k]), fabs(W[k]))));
-  *x = d[1] < d[0] ? w : u;
-  double dm = fmin(d[0], d[1]);
-  return mag > 0 ? dm / ldexp(mag, -52) : 0;
-}
-
 static int same_point(const double *p, const double *q) {
   return p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
 }
@@ -767,8 +746,10 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
       if (u == inf || w == inf || u == a || u == b || w == a || w == b) continue;
       if (ct_seg_find(st->sub, u, w) != NONE && open_segments_meet(A, B, XYZ(u), XYZ(w))) {
         char n1[64], n2[64], n3[64], what[400];
-        uint32_t x;
-        double ulps = nearer_end_ulps(A, B, XYZ(u), XYZ(w), u, w, &x);
+        /* for the message: the end of uw nearer the line ab (core_line_ulps) */
+        double du = core_line_ulps(A, B, XYZ(u), 3), dw = core_line_ulps(A, B, XYZ(w), 3);
+        uint32_t x = dw < du ? w : u;
+        double ulps = fmin(du, dw);
         if (ulps < 1)
           snprintf(what, sizeof what, "crosses subsegment %s-%s (%s lies %.2g ulp from this subsegment's line: "
                    "the two are closer than the rounding of a point)", vname(st, u, n1, sizeof n1),

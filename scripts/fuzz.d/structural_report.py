@@ -33,7 +33,7 @@ CAUSES = (
      "that do not meet pass closer than the rounding of a coordinate, e.g. the midpoint of one "
      "edge 1.6e-17 from another edge after a collapse on a symmetric polyhedron"),
     (r"(turns a subface over in projection|folds when projected on its plane: .*cannot split .*) "
-     r"\(it lies \S+ ulp beyond", "subface-thinner-than-rounding",
+     r"\(it lies \S+ ulp beyond .*thinner there than the rounding", "subface-thinner-than-rounding",
      "a Steiner point lies less than one ulp (the message gives it) beyond an edge of the subface "
      "or facet triangle it splits, in the facet's projection: the triangle is thinner there than "
      "the rounding of a point"),

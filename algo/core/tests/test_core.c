@@ -4,6 +4,7 @@
 #include "core/fileio.h"
 #include "test.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,9 +77,23 @@ static void test_sort(cdt3_ctx *ctx) {
   CHECK(cdt3_ctx_bytes(ctx) == 0);
 }
 
+/* core_line_ulps: a point 2^-53 off the unit segment is half an ulp of 1
+ * away; in 3D the same; scaled by 2^10 with the offset, still half; a
+ * degenerate line gives 0. */
+static void test_line_ulps(void) {
+  double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, p[3] = {0.5, ldexp(1, -53), 0};
+  CHECKF(core_line_ulps(a, b, p, 2) == 0.5, "%g", core_line_ulps(a, b, p, 2));
+  double p3[3] = {0.5, 0, ldexp(1, -53)};
+  CHECKF(fabs(core_line_ulps(a, b, p3, 3) - 0.5) < 1e-12, "%g", core_line_ulps(a, b, p3, 3));
+  double B[3] = {1024, 0, 0}, P[3] = {512, ldexp(1, -43), 0};
+  CHECKF(fabs(core_line_ulps(a, B, P, 3) - 0.5) < 1e-12, "%g", core_line_ulps(a, B, P, 3));
+  CHECK(core_line_ulps(a, a, p, 3) == 0);
+}
+
 int main(void) {
   cdt3_ctx *ctx = cdt3_ctx_new(NULL, NULL);
   test_sort(ctx);
+  test_line_ulps();
   REQUIRE(ctx);
   CHECK(cdt3_ctx_bytes(ctx) == 0);
   char *p = core_malloc(ctx, 1000);
