@@ -67,6 +67,8 @@ cdt3_script_test(verify_outside_segments verify/tests/outside_segments.sh)
 cdt3_script_test(verify_open_faces verify/tests/open_faces.sh)
 # An absent facet cell whose boundary touches itself at a vertex (a sliver gap).
 cdt3_script_test(verify_pinched_cells verify/tests/pinched_cells.sh)
+# A needle facet whose subfaces project flat on its first plane: tiled on its second.
+cdt3_script_test(verify_needle_plane verify/tests/needle_plane.sh)
 # Hand-made wrong meshes of every class once certified (cdt3 and TetGen meshes
 # of cubes): each rejected by its check.
 cdt3_script_test(verify_wrong_meshes verify/tests/wrong_meshes.sh LABELS nosan)

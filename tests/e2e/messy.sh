@@ -21,6 +21,7 @@
 # face's plane, so two side triangles of a twisted prism fold onto each other;
 # valid, P agrees): certified, the two segments that nearly cross split at
 # their closest points first (segments.steiner_near >= 2)
+#   a needle triangle thinner than an ulp on an open surface             the hull kept, certified
 #   a file with no points                                                exit 3
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -178,6 +179,13 @@ for vfg in "0 5 -1e-13" "3 4 -1e-12" "4 6 -1e-10" "5 2 -1e-14" "2 7 -1e-9"; do
   near=$(sed -n 's/.*"segments.steiner_near": \([0-9]*\).*/\1/p' "$work/$name.json")
   [ "${near:-0}" -ge 2 ] || { echo "FAILED: $name: segments.steiner_near = ${near:-none} (want >= 2)"; fail=1; }
 done
+# a needle triangle 3 4 1 (point 4 under an ulp from its edge 3-1) on an open
+# surface: the edge is split at a point one ulp from point 4, and the facet's
+# subfaces project flat on the plane of its largest normal component; meshed
+# and certified (the verifier tiles it on its second plane)
+cp "$CDT3_SRC/verify/tests/data/needle_plane.off" "$work/needle.off"
+certified "$work/needle.off" needle "the facets enclose no volume"
+grep -q "groups_tiled_on_their_second_plane=1" "$work/needle.vlog" || { echo "FAILED: needle: not tiled on its second plane"; fail=1; }
 # a file with no points is bad input: exit 3 naming the file
 printf 'OFF\n0 0 0\n' >"$work/empty.off"
 refused "$work/empty.off" empty "empty.off: no points (an empty PLC)"

@@ -1248,7 +1248,7 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     free(fill);
   }
 
-  uint64_t n_region = 0, n_subset = 0, n_uncov = 0, n_badmark = 0, n_line = 0;
+  uint64_t n_region = 0, n_subset = 0, n_uncov = 0, n_badmark = 0, n_line = 0, n_second_plane = 0;
   fcount k;
   memset(&k, 0, sizeof k);
   w.c = &c;
@@ -1272,6 +1272,26 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
     }
     int ax, ay;
     vf_fg_axes(&c, g, &ax, &ay);
+    /* a subface thinner than rounding (e.g. a segment's Steiner point within
+     * an ulp of a needle facet's vertex) may project flat on that plane and
+     * not on the next one: then the group is tiled on that one */
+    for (uint32_t i = t0; i < t1; i++) {
+      const uint32_t *v = m->face + 3 * (size_t)tlist[i];
+      if (vf_orient2d(&st->num, P(v[0]), P(v[1]), P(v[2]), ax, ay) != 0) continue;
+      int bx, by, flat = 0;
+      if (vf_fg_axes_alt(&c, g, &bx, &by) >= 0) {
+        for (uint32_t j = t0; j < t1 && !flat; j++) {
+          const uint32_t *u = m->face + 3 * (size_t)tlist[j];
+          flat = vf_orient2d(&st->num, P(u[0]), P(u[1]), P(u[2]), bx, by) == 0;
+        }
+        if (!flat) {
+          ax = bx;
+          ay = by;
+          n_second_plane++;
+        }
+      }
+      break;
+    }
     if (vf_fg_segments(&c, g, &gs)) goto out;
     /* the region */
     free(inl);
@@ -1450,6 +1470,8 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
             (unsigned long long)n_bymarker, (unsigned long long)n_bydist);
   if (n_subset)
     vf_info(r, "groups_tiled_by_part_of_their_hull_faces=%llu", (unsigned long long)n_subset);
+  if (n_second_plane)
+    vf_info(r, "groups_tiled_on_their_second_plane=%llu", (unsigned long long)n_second_plane);
   if (c.nkept_unsafe) vf_info(r, "mergeable_chains_kept_unsafe=%u", c.nkept_unsafe);
   if (c.nextra_tested || k.points)
     vf_info(r, "in_facet_segments=%llu in_facet_candidates=%llu facet_points=%llu",

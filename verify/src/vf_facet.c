@@ -47,9 +47,29 @@ static const uint32_t *tri_verts(const vf_plc *p, uint32_t f) {
   return p->pvert[q + 1] - p->pvert[q] == 3 ? p->vert + p->pvert[q] : NULL;
 }
 
+/* The sum of group g's facets' exact Newell normals (vf_facet_newell, as P
+ * projects a facet), each turned to agree with the sum so far, into n. */
+static void group_normal(const vf_fctx *c, uint32_t g, mpq_t n[3]) {
+  mpq_t nf[3], dot;
+  vf_q3_init(nf);
+  mpq_init(dot);
+  for (int d = 0; d < 3; d++) mpq_set_ui(n[d], 0, 1);
+  for (uint32_t k = c->goff[g]; k < c->goff[g + 1]; k++) {
+    vf_facet_newell(c->p, c->gfac[k], nf);
+    vf_q3_dot(dot, nf, n);
+    for (int d = 0; d < 3; d++) {
+      if (mpq_sgn(dot) < 0)
+        mpq_sub(n[d], n[d], nf[d]);
+      else
+        mpq_add(n[d], n[d], nf[d]);
+    }
+  }
+  vf_q3_clear(nf);
+  mpq_clear(dot);
+}
+
 /* Projection plane of group g: the one orthogonal to the largest component
- * of the sum of its facets' exact Newell normals (vf_facet_newell, as P
- * projects a facet), each turned to agree with the sum so far. Exact: a
+ * of group_normal. Exact: a
  * sliver's rounded normal may be zero or largest along a component that is
  * exactly zero, on whose plane it projects to a line. Only the choice of
  * plane depends on it; every test in it is exact. */
@@ -72,27 +92,43 @@ void vf_fg_axes(const vf_fctx *c, uint32_t g, int *ax, int *ay) {
       return;
     }
   }
-  mpq_t n[3], nf[3], dot;
+  mpq_t n[3];
   vf_q3_init(n);
-  vf_q3_init(nf);
-  mpq_init(dot);
-  for (uint32_t k = c->goff[g]; k < c->goff[g + 1]; k++) {
-    vf_facet_newell(c->p, c->gfac[k], nf);
-    vf_q3_dot(dot, nf, n);
-    for (int d = 0; d < 3; d++) {
-      if (mpq_sgn(dot) < 0)
-        mpq_sub(n[d], n[d], nf[d]);
-      else
-        mpq_add(n[d], n[d], nf[d]);
-    }
-  }
+  group_normal(c, g, n);
   int k = vf_major_axis(n);
   *ax = (k + 1) % 3;
   *ay = (k + 2) % 3;
   if (c->gaxis) c->gaxis[g] = (uint8_t)(k + 1);
   vf_q3_clear(n);
-  vf_q3_clear(nf);
-  mpq_clear(dot);
+}
+
+int vf_fg_axes_alt(const vf_fctx *c, uint32_t g, int *ax, int *ay) {
+  mpq_t n[3], a, b;
+  vf_q3_init(n);
+  mpq_inits(a, b, NULL);
+  group_normal(c, g, n);
+  int k = vf_major_axis(n), d = -1;
+  for (int e = 0; e < 3; e++) {
+    if (e == k) continue;
+    if (d < 0) {
+      d = e;
+      continue;
+    }
+    mpq_abs(a, n[e]);
+    mpq_abs(b, n[d]);
+    if (mpq_cmp(a, b) > 0) d = e;
+  }
+  mpq_abs(a, n[d]);
+  mpq_add(a, a, a);
+  mpq_abs(b, n[k]);
+  int ok = mpq_sgn(n[d]) != 0 && mpq_cmp(a, b) >= 0;
+  if (ok) {
+    *ax = (d + 1) % 3;
+    *ay = (d + 2) % 3;
+  }
+  vf_q3_clear(n);
+  mpq_clears(a, b, NULL);
+  return ok ? d : -1;
 }
 
 int vf_fg_segments(const vf_fctx *c, uint32_t g, vf_u32v *out) {

@@ -50,6 +50,13 @@ int vf_fg_vertex_groups(const vf_fctx *c, uint32_t v, uint32_t *out);
 /* Projection plane of group g (largest component of its exact Newell normal;
  * remembered in c->gaxis). */
 void vf_fg_axes(const vf_fctx *c, uint32_t g, int *ax, int *ay);
+/* F's second choice for group g: the plane of the second largest component of
+ * the same normal when that component is nonzero and at least half the
+ * largest (exact), so that the projection stays a bijection of the group's
+ * plane at most 65.9 degrees from the normal (the
+ * largest component's: 54.7); returns the axis it drops, or -1
+ * (no such plane; ax, ay untouched). */
+int vf_fg_axes_alt(const vf_fctx *c, uint32_t g, int *ax, int *ay);
 /* The segments constraining group g, ascending, into out: its own (not
  * merged away, nor mergeable chains with merge_present) and its in-facet
  * constraints. 0 ok, -1 out of memory. */
