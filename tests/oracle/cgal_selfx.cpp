@@ -8,8 +8,8 @@
 // (-0 == +0) into the first, drops the triangles that then repeat a point
 // (collapsed), splits every triangle that has a point inside one of its
 // edges, exactly or as the rounding of one of its points (a T-junction: the
-// edge then passes through that vertex, as cdt3 and cdt3-verify define it) into the fan from its exact centroid over
-// its corners and those points, and asks CGAL whether what is left
+// edge then passes through that vertex, as cdt3 and cdt3-verify define it) into a fan
+// over its corners and those points (split_tjunctions), and asks CGAL whether what is left
 // self-intersects: two
 // triangles meeting other than in a shared vertex or a shared edge, or a
 // triangle whose corners are collinear. Prints one line; exit 0: no
@@ -178,9 +178,13 @@ bool rounds_to(const std::array<double, 3> &A, const std::array<double, 3> &B, c
   return any && (L < U || (L == U && !lopen && !uopen));
 }
 
-// T-junctions: each triangle with points strictly inside its edges becomes
-// the fan from its exact centroid over its boundary (corners and those points
-// in order). Inside: strictly between the ends on every coordinate where they
+// T-junctions: each triangle with points strictly inside its edges becomes a
+// fan over its boundary (corners and those points in order): with points on
+// one edge only, the fan from the opposite corner, which is the polygon's one
+// triangulation whose triangles all have nonzero area when the points are on
+// the edge (the one a facet CDT of the split polygon, cdt3's and the
+// verifier's, makes); with points on two or three edges, the fan from its
+// exact centroid. Inside: strictly between the ends on every coordinate where they
 // differ (equal on the others), and on the edge exactly (collinear, CGAL's
 // predicate) or as the rounding of one of its points (rounds_to) -- the rule
 // cdt3 and cdt3-verify follow. Candidates: the points sorted by x, each edge
@@ -230,6 +234,22 @@ void split_tjunctions(Soup &s) {
       continue;
     }
     s.split++;
+    int edges = 0, ce = 0;
+    for (int c = 0; c < 3; c++) {
+      inside(v[c], v[(c + 1) % 3], on);
+      if (!on.empty()) edges++, ce = c;
+    }
+    if (edges == 1) { /* the fan from the opposite corner: the polygon's one triangulation */
+      inside(v[ce], v[(ce + 1) % 3], on);
+      size_t o = v[(ce + 2) % 3], prev = v[ce];
+      on.push_back(v[(ce + 1) % 3]);
+      for (size_t q : on) {
+        tri.push_back({prev, q, o});
+        orig.push_back(s.orig[t]);
+        prev = q;
+      }
+      continue;
+    }
     size_t g = s.xyz.size() + s.extra.size();
     s.extra.push_back(CGAL::centroid(pt(s, v[0]), pt(s, v[1]), pt(s, v[2])));
     for (size_t i = 0; i < ring.size(); i++) {

@@ -5,7 +5,8 @@
 #   a tetrahedron; the cube with a repeated vertex; three triangles on one
 #   edge; a T-junction                                                          none
 #   a triangle piercing a tetrahedron; a repeated face; a flipped repeated face;
-#   a T-junction folded onto its neighbour; a vertex 1e-12 off an edge, on the
+#   a T-junction folded onto its neighbour; a flipped copy of half a triangle
+#   split at a rounded T-junction; a vertex 1e-12 off an edge, on the
 #   face; a vertex on another face; two coplanar overlapping triangles;
 #   a triangle with collinear corners                                           intersect
 set -u
@@ -85,6 +86,18 @@ case_ tjunction_fold 1 "OFF
 3 0 1 2
 3 0 4 3
 3 4 1 3"
+# a triangle whose edge 1-2 passes through point 3 (its rounded midpoint, 9.8e-17
+# off the edge and 7e-17 off the plane) and a flipped copy of its half 3 2 0: the
+# split triangle is the fan 2 3 0 + 3 1 0 from the opposite corner, whose first
+# triangle the copy repeats (a fan from the centroid would tilt it away)
+case_ tjunction_half_copy 1 "OFF
+4 2 0
+-0.26984175552606193 3.0289703379322184 3.1469862164210634
+-0.6714218513129462 3.1954658771849713 2.2923479014417194
+-0.4649074794607042 2.2497642151928825 2.616639121162321
+-0.5681646653868253 2.722615046188927 2.45449351130202
+3 2 1 0
+3 3 2 0"
 # point 4 1e-12 inside triangle 0, off its edge: no T-junction, a vertex on a face
 case_ tjunction_near 1 "OFF
 5 3 0
