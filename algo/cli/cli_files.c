@@ -116,11 +116,29 @@ static void block(sigset_t *old) {
   sigprocmask(SIG_BLOCK, &s, old);
 }
 
+/* The signal mask from the announcement of a temporary (2) until it is
+ * listed (1) or known not to exist (3): a signal in between would find a
+ * file that is not on the list yet. */
+static sigset_t creating_mask;
+static int creating;
+
 static void tmp_hook(void *ud, const char *path, int created) {
   (void)ud;
-  if (strlen(path) >= INTR_PATH) return;
+  if (created == 2) {
+    if (!creating) block(&creating_mask);
+    creating = 1;
+    return;
+  }
   sigset_t old;
   block(&old);
+  if (created == 1 || created == 3) {
+    if (creating) old = creating_mask;
+    creating = 0;
+  }
+  if (created == 3 || strlen(path) >= INTR_PATH) {
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    return;
+  }
   if (created) {
     for (int i = 0; i < INTR_MAXTMP; i++)
       if (!intr.used[i]) {

@@ -104,9 +104,12 @@ static cdt3_status write_member(cdt3_ctx *ctx, const char *path, fileio_body_fn 
   if (!tmp) return CDT3_ELIMIT;
   memcpy(tmp, dest, n);
   memcpy(tmp + n, suffix, sizeof suffix);
+  tmp_event(ctx, tmp, 2);
   int fd = mkstemp(tmp);
   if (fd < 0) {
     int err = errno;
+    memcpy(tmp + n, suffix, sizeof suffix);
+    tmp_event(ctx, tmp, 3);
     core_free(ctx, tmp);
     return core_error(ctx, CDT3_EIO, "%s: cannot write: %s", path, strerror(err));
   }

@@ -70,9 +70,13 @@ void cdt3_ctx_reset_peak(cdt3_ctx *ctx);
 typedef void (*cdt3_log_fn)(void *ud, int level, const char *line);
 void cdt3_ctx_set_log(cdt3_ctx *ctx, cdt3_log_fn fn, void *ud);
 /* Optional observer of the temporary files the writers create next to their
- * targets: fn(ud, path, 1) once one exists, fn(ud, path, 0) once it has been
- * renamed into place or removed. A program that may be interrupted (a signal
- * handler) keeps the list and removes what is left; default: none. */
+ * targets: fn(ud, template, 2) just before one is created (its name will be
+ * template with the trailing XXXXXX replaced), then fn(ud, path, 1) once it
+ * exists or fn(ud, template, 3) when it could not be created; fn(ud, path, 0)
+ * once it has been renamed into place or removed. A program that may be
+ * interrupted (a signal handler) keeps the list and removes what is left,
+ * holding its signals from 2 until it has the name (1 or 3), so that no
+ * temporary exists unlisted; default: none. */
 typedef void (*cdt3_tmpfile_fn)(void *ud, const char *path, int created);
 void cdt3_ctx_set_tmpfile_hook(cdt3_ctx *ctx, cdt3_tmpfile_fn fn, void *ud);
 /* Monotonic clock in seconds (for timing phases around library calls). */
