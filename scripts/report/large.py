@@ -160,6 +160,46 @@ def _fig_phases(res, path):
     return plots._save(fig, path)
 
 
+def verify_lines(d, res):
+    """The verifier's time on each certified output against the time of the
+    mesher that made it (cdt3's outputs carry its claims): the targets are
+    at most 1.0 for cdt3's, at most 3 for TetGen's."""
+    rows_ = []
+    for x in sorted(res, key=lambda x: (x["category"], x["triangles"] or 0)):
+        cells, ratios = [], []
+        for sysname in ("cdt3", "tetgen"):
+            r = x[sysname]
+            if _ok(r) and r.get("verified") == "yes" and r.get("verify_s") and r["wall_s"] > 0:
+                ratios.append(r["verify_s"] / r["wall_s"])
+                cells += ["%.2f" % r["wall_s"], "%.2f" % r["verify_s"], "%.2f" % ratios[-1]]
+            else:
+                ratios.append(None)
+                cells += ["-", "-", "-"]
+        if ratios[0] is not None or ratios[1] is not None:
+            rows_.append((x, cells, ratios))
+    if not rows_:
+        return []
+    jobs = d.get("verify_jobs")
+    lines = ["The verifier's wall time on each certified output against the wall time of the mesher "
+             "that made it (`cdt3-verify` as the bench runs it: an input's outputs verified together, "
+             "up to {} at once, each with `--threads` processors / that number; cdt3's outputs with "
+             "their claims). Targets: verify / mesh at most 1.0 for cdt3's outputs, at most 3 for "
+             "TetGen's.".format(jobs if jobs else "-"),
+             "",
+             "| input | triangles | cdt3 s | verify s | verify / cdt3 | TetGen s | verify s | verify / TetGen |",
+             "|---|---|---|---|---|---|---|---|"]
+    for x, cells, _ in rows_:
+        lines.append("| {} | {} | {} |".format(x["name"], x["triangles"] or "-", " | ".join(cells)))
+    c = [r[0] for _, _, r in rows_ if r[0] is not None]
+    t = [r[1] for _, _, r in rows_ if r[1] is not None]
+    lines += ["",
+              "- cdt3's outputs: verify / mesh at most 1.0 on {} of {} (largest {}).".format(
+                  sum(1 for v in c if v <= 1.0), len(c), _f(max(c)) if c else "-"),
+              "- TetGen's outputs: verify / mesh at most 3 on {} of {} (largest {}).".format(
+                  sum(1 for v in t if v <= 3.0), len(t), _f(max(t)) if t else "-"), ""]
+    return lines
+
+
 def section(out, plotdir, figure_links, load_note=lambda d: ""):
     """The section's lines ([] without OUT/large.json)."""
     d, res = rows(out)
@@ -228,6 +268,7 @@ def section(out, plotdir, figure_links, load_note=lambda d: ""):
                 "met" if sc <= stg else "not met", _f(rr), "met" if rr is not None and rr <= 0.6 else "not met",
                 "certified" if c["verified"] == "yes" else "**not certified**"))
         lines.append("")
+    lines += verify_lines(d, res)
     ph = [x for x in res if _ok(x["cdt3"]) and x["phases"].get("total")]
     if ph:
         lines += ["cdt3's own phase times (share of its total, from its stats; prepare: validity checks, "

@@ -5,7 +5,8 @@
 # geometric mean of (s+1)/(s_TetGen+1) over inputs where either is > 0 (an
 # input with 0 and 0 is left out), the triangles come from large.tsv, the
 # phase shares from the stats (prepare among them, the rest as "other"), the targets line
-# for inputs above 50k triangles, and the three figures when matplotlib is there.
+# for inputs above 50k triangles, the verifier's time against each mesher's,
+# and the three figures when matplotlib is there.
 set -euo pipefail
 PY=/usr/bin/python3
 src=${CDT3_SRC:-$(pwd)}
@@ -19,13 +20,13 @@ sys.path.insert(0, os.path.join(src, "scripts", "report"))
 import large, results, plots
 def run(system, wall, steiner, rss, status="ok", verified="yes"):
     return {"system": system, "status": status, "wall_s": wall, "steiner": {"total": steiner},
-            "peak_rss_bytes": rss, "verified": verified, "message": ""}
+            "peak_rss_bytes": rss, "verified": verified, "message": "", "verify_s": 0.75 * wall}
 inputs = [  # name, triangles, cdt3 (wall, steiner, rss), tetgen (...)
     ("a.off", 60000, (2.0, 10, 100e6), (4.0, 20, 200e6)),
     ("b.off", 20000, (1.0, 0, 50e6), (0.5, 0, 40e6)),
     ("c.off", 30000, (0.05, 3, 10e6), (0.02, 1, 9e6)),    # too fast: listed, not timed
 ]
-d = {"timeout_s": 60, "inputs": []}
+d = {"timeout_s": 60, "verify_jobs": 2, "inputs": []}
 with open(os.path.join(tmp, "large.tsv"), "w") as f:
     f.write("file\tcategory\ttriangles\n")
     for i, (n, t, c, g) in enumerate(inputs):
@@ -54,6 +55,14 @@ assert "(2.50, < 0.1 s)" in text, text
 assert "- a.off: time 0.50 (met), Steiner 10 / 20 (met), RSS 0.50 (met), certified" in text, text
 assert "b.off: time" not in text, text                  # 20k triangles: no target line
 assert "| 5% | 25% | 10% | 25% | 5% | 3% | 2% | 25% |" in text, text  # read .. write, other
+# the verifier's time against each mesher's (verify_s = 0.75 x wall here; b.off's TetGen run
+# made 4 x slower to verify: over the target of 3)
+assert "| a.off | 60000 | 2.00 | 1.50 | 0.75 | 4.00 | 3.00 | 0.75 |" in text, text
+d["inputs"][1]["runs"][1]["verify_s"] = 2.0
+json.dump(d, open(os.path.join(tmp, "large.json"), "w"))
+text = "\n".join(large.section(tmp, os.path.join(tmp, "plots"), results.figure_links))
+assert "- cdt3's outputs: verify / mesh at most 1.0 on 3 of 3 (largest 0.75)." in text, text
+assert "- TetGen's outputs: verify / mesh at most 3 on 2 of 3 (largest 4.00)." in text, text
 if plots.HAVE_MPL:
     for f in ("large_time.png", "large_memory.png", "large_phases.png"):
         assert os.path.getsize(os.path.join(tmp, "plots", f)) > 1000, f
