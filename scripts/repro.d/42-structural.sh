@@ -3,7 +3,8 @@
 # broken and nearly broken triangle surfaces (scripts/repro --full: 50000),
 # each decided by cdt3 (a certified mesh, or exit 3) and by the oracle
 # cgal-selfx (CGAL's exact self-intersection test after merging duplicate
-# points); every disagreement and bad case minimized under OUT/structural/cases/.
+# points); every disagreement and bad case saved under OUT/structural/cases/ and
+# minimized (up to 100 of each class: --min-cases 100).
 # When build-asan/ holds an ASan+UBSan build, a further share of 1000 cases
 # (--full: 5000) runs there. Writes OUT/42-structural.section.md.
 set -uo pipefail
@@ -18,13 +19,13 @@ if [ ! -x "$bin/cgal-selfx" ]; then
 fi
 t0=$SECONDS
 "$PY" scripts/fuzz --structural --budget "$budget" --seed 2026 --timeout 60 --out "$out/structural" \
-  --bin "$bin" > "$out/structural.txt" 2>&1
+  --bin "$bin" --min-cases 100 > "$out/structural.txt" 2>&1
 echo "-- structural fuzzing: exit $?, $((SECONDS - t0)) s, $budget cases"
 runs=("$out/structural/summary.json")
 if [ -x build-asan/bin/cdt3 ] && [ -x build-asan/bin/cdt3-verify ]; then
   t1=$SECONDS
   ASAN_OPTIONS=detect_leaks=1 "$PY" scripts/fuzz --structural --budget "$asan_budget" --seed 2027 --timeout 120 \
-    --out "$out/structural-asan" --bin build-asan/bin --oracle "$bin/cgal-selfx" > "$out/structural-asan.txt" 2>&1
+    --min-cases 100 --out "$out/structural-asan" --bin build-asan/bin --oracle "$bin/cgal-selfx" > "$out/structural-asan.txt" 2>&1
   echo "-- structural fuzzing under ASan+UBSan: exit $?, $((SECONDS - t1)) s, $asan_budget cases"
   runs+=("$out/structural-asan/summary.json")
 fi
