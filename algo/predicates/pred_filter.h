@@ -58,6 +58,12 @@
 #define CDT3_PRED_FILTER_H
 
 #include <math.h>
+/* Two-lane SSE2 (part of every x86-64) for the insphere determinant; other
+ * targets, or CDT3_NO_SIMD, use the scalar code (the same values). */
+#if defined(__SSE2__) && !defined(CDT3_NO_SIMD)
+#define PRED_SSE2 1
+#include <emmintrin.h>
+#endif
 
 #define PRED_O2_C 8.8818e-16
 #define PRED_O3_C 5.3291e-15
@@ -199,8 +205,8 @@ static inline double pred_orient3d_det(const double *a, const double *b, const d
  * pred_insphere_filter (same operations, same order of each operation; only
  * the order of independent statements differs, which does not change any
  * rounding). Lifts before the minors keep fewer values live. */
-static inline double pred_insphere_det(const double *a, const double *b, const double *c,
-                                       const double *d, const double *e) {
+static inline double pred_insphere_det_scalar(const double *a, const double *b, const double *c,
+                                              const double *d, const double *e) {
   double aex = a[0] - e[0], aey = a[1] - e[1], aez = a[2] - e[2];
   double bex = b[0] - e[0], bey = b[1] - e[1], bez = b[2] - e[2];
   double cex = c[0] - e[0], cey = c[1] - e[1], cez = c[2] - e[2];
@@ -218,6 +224,57 @@ static inline double pred_insphere_det(const double *a, const double *b, const d
   double dab = dez * ab + aez * bd + bez * da;
   return (alift * bcd - blift * cda) + (clift * dab - dlift * abc);
 }
+
+#ifdef PRED_SSE2
+/* The same determinant with two lanes of SSE2: every lane operation is one of
+ * pred_insphere_det_scalar's operations on the same operands (IEEE double,
+ * the same rounding), only two of them at a time, so the result is
+ * bit-identical (test_predicates compares the two). Pairs: the xy differences
+ * of one point per register, lifts (a, c) and (b, d), minors (ab, bc),
+ * (cd, da), (ac, bd), 3x3 minors (abc, bcd) and (cda, dab). */
+static inline double pred_insphere_det(const double *a, const double *b, const double *c,
+                                       const double *d, const double *e) {
+  const __m128d exy = _mm_loadu_pd(e), ez = _mm_set1_pd(e[2]);
+  const __m128d A = _mm_sub_pd(_mm_loadu_pd(a), exy); /* aex aey */
+  const __m128d B = _mm_sub_pd(_mm_loadu_pd(b), exy);
+  const __m128d C = _mm_sub_pd(_mm_loadu_pd(c), exy);
+  const __m128d D = _mm_sub_pd(_mm_loadu_pd(d), exy);
+  const __m128d Zac = _mm_sub_pd(_mm_loadh_pd(_mm_load_sd(a + 2), c + 2), ez); /* aez cez */
+  const __m128d Zbd = _mm_sub_pd(_mm_loadh_pd(_mm_load_sd(b + 2), d + 2), ez); /* bez dez */
+  const __m128d A2 = _mm_mul_pd(A, A), B2 = _mm_mul_pd(B, B), C2 = _mm_mul_pd(C, C),
+                D2 = _mm_mul_pd(D, D);
+  const __m128d Lac = _mm_add_pd(_mm_add_pd(_mm_unpacklo_pd(A2, C2), _mm_unpackhi_pd(A2, C2)),
+                                 _mm_mul_pd(Zac, Zac)); /* alift clift */
+  const __m128d Lbd = _mm_add_pd(_mm_add_pd(_mm_unpacklo_pd(B2, D2), _mm_unpackhi_pd(B2, D2)),
+                                 _mm_mul_pd(Zbd, Zbd)); /* blift dlift */
+  const __m128d Xab = _mm_unpacklo_pd(A, B), Yab = _mm_unpackhi_pd(A, B); /* aex bex, aey bey */
+  const __m128d Xcd = _mm_unpacklo_pd(C, D), Ycd = _mm_unpackhi_pd(C, D);
+  const __m128d Xbc = _mm_shuffle_pd(Xab, Xcd, 1), Ybc = _mm_shuffle_pd(Yab, Ycd, 1);
+  const __m128d Xda = _mm_shuffle_pd(Xcd, Xab, 1), Yda = _mm_shuffle_pd(Ycd, Yab, 1);
+  const __m128d M1 = _mm_sub_pd(_mm_mul_pd(Xab, Ybc), _mm_mul_pd(Xbc, Yab)); /* ab bc */
+  const __m128d M2 = _mm_sub_pd(_mm_mul_pd(Xcd, Yda), _mm_mul_pd(Xda, Ycd)); /* cd da */
+  const __m128d M3 = _mm_sub_pd(_mm_mul_pd(Xab, Ycd), _mm_mul_pd(Xcd, Yab)); /* ac bd */
+  const __m128d Zab = _mm_unpacklo_pd(Zac, Zbd), Zcd = _mm_unpackhi_pd(Zac, Zbd);
+  const __m128d Zbc = _mm_shuffle_pd(Zab, Zcd, 1), Zda = _mm_shuffle_pd(Zcd, Zab, 1);
+  /* abc = aez bc - bez ac + cez ab, bcd = bez cd - cez bd + dez bc */
+  const __m128d R1 = _mm_add_pd(
+      _mm_sub_pd(_mm_mul_pd(Zab, _mm_shuffle_pd(M1, M2, 1)), _mm_mul_pd(Zbc, M3)),
+      _mm_mul_pd(Zcd, M1));
+  /* cda = cez da + dez ac + aez cd, dab = dez ab + aez bd + bez da */
+  const __m128d R2 = _mm_add_pd(
+      _mm_add_pd(_mm_mul_pd(Zcd, _mm_shuffle_pd(M2, M1, 1)), _mm_mul_pd(Zda, M3)),
+      _mm_mul_pd(Zab, M2));
+  /* (alift bcd - blift cda) + (clift dab - dlift abc) */
+  const __m128d S = _mm_sub_pd(_mm_mul_pd(Lac, _mm_unpackhi_pd(R1, R2)),
+                               _mm_mul_pd(Lbd, _mm_shuffle_pd(R2, R1, 0)));
+  return _mm_cvtsd_f64(_mm_add_sd(S, _mm_unpackhi_pd(S, S)));
+}
+#else
+static inline double pred_insphere_det(const double *a, const double *b, const double *c,
+                                       const double *d, const double *e) {
+  return pred_insphere_det_scalar(a, b, c, d, e);
+}
+#endif
 
 /* orient3d filter trying the static bound seps first (points in its box),
  * then the second stage; may return PRED_ZERO (exactly 0). */

@@ -349,6 +349,11 @@ static void check_case(pred_stats *st, double pt[5][3]) {
     if (f && (f == PRED_ZERO ? o != 0 : f != o) && mism[2]++ < 5)
       fprintf(stderr, "orient3d staged filter: %d vs ref %d\n", f, o);
     staged_decided += f != 0;
+    /* the kernel's (SIMD) determinant is the scalar one bit for bit */
+    double dv = pred_insphere_det(p[0], p[1], p[2], p[3], p[4]);
+    double ds = pred_insphere_det_scalar(p[0], p[1], p[2], p[3], p[4]);
+    if (!(isnan(dv) && isnan(ds)) && memcmp(&dv, &ds, sizeof dv) && mism[3]++ < 5)
+      fprintf(stderr, "insphere det %a differs from the scalar %a\n", dv, ds);
   }
   if (o != 0 && r == 0) {
     /* perturbed insphere on a positively oriented tet */
