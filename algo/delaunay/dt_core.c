@@ -91,10 +91,12 @@ void dt_worker_free(cdt3_ctx *ctx, dt_worker *W) {
   dt_scratch *s = &W->s;
   core_free(ctx, s->stack);
   core_free(ctx, s->cav);
+  core_free(ctx, s->cfrom);
   core_free(ctx, s->outl);
   core_free(ctx, s->bf);
   core_free(ctx, s->newt);
   core_free(ctx, s->hash);
+  core_free(ctx, s->glue);
   memset(s, 0, sizeof *s);
 }
 
@@ -187,6 +189,14 @@ cdt3_status dt_wgrow(dt_tess *T, dt_worker *W, void **p, size_t *cap, size_t nee
   cdt3_status st = core_grow(T->ctx, p, cap, need, elt);
   dt_round_unlock(W->round);
   return st;
+}
+
+void *dt_walloc(dt_tess *T, dt_worker *W, size_t bytes) {
+  if (!W->round) return core_malloc(T->ctx, bytes);
+  dt_round_lock(W->round);
+  void *p = core_malloc(T->ctx, bytes);
+  dt_round_unlock(W->round);
+  return p;
 }
 
 /* Tet arrays grow by 1/8 (not doubling): at a million points the slack of a

@@ -74,6 +74,26 @@ static inline void hash_glue(dt_scratch *s, uint32_t *adj, uint32_t u, uint32_t 
   tab[h].val = code;
 }
 
+/* Phase 1's gluing (dt_glue): the local id of boundary vertex v, the next
+ * free one when v is new; -1 when all DT_GLUE_MAX are taken (the caller
+ * glues by the hash instead). The table is at most a quarter full, so
+ * probing ends. */
+static inline int glue_lid(dt_glue *G, uint32_t v, uint32_t *n) {
+  uint32_t key = v + 2, h = (key * 2654435761u) >> 24; /* 256 slots */
+  for (;;) {
+    uint32_t k = G->vkey[h];
+    if (k == key) return G->vlid[h];
+    if (k == 0) {
+      if (*n == DT_GLUE_MAX) return -1;
+      G->vkey[h] = key;
+      G->vlid[h] = (uint8_t)*n;
+      G->gpos[*n] = (uint8_t)h;
+      return (int)(*n)++;
+    }
+    h = (h + 1) & (DT_GLUE_VSLOTS - 1);
+  }
+}
+
 /* ---------------------------------------------------------------- slots */
 
 /* A slot of W's private pool (dt_pool_reserve made room). */
@@ -197,18 +217,35 @@ static inline cdt3_status fill_cavity(dt_tess *T, dt_worker *W, uint32_t pid, in
   if (s->cap_newt < nb && dt_wgrow(T, W, (void **)&s->newt, &s->cap_newt, nb, sizeof(uint32_t)))
     return CDT3_ELIMIT;
   if (hash_prepare(T, W, 3 * nb)) return CDT3_ELIMIT;
+  /* Phase 1 glues the new tets by local vertex ids (no probing for edges):
+   * its cavity is a ball, so the boundary is a triangulated sphere with
+   * nb / 2 + 2 vertices, and every directed boundary edge belongs to exactly
+   * one boundary face, its reverse to the neighbouring one. Larger cavities,
+   * and the later phases, use the edge hash (prepared above, so switching to
+   * it midway needs no allocation). */
+  dt_glue *G = NULL;
+  if (build && nb / 2 + 2 <= DT_GLUE_MAX) {
+    if (!s->glue) {
+      if (!(s->glue = dt_walloc(T, W, sizeof *s->glue))) return CDT3_ELIMIT;
+      memset(s->glue->vkey, 0, sizeof s->glue->vkey);
+    }
+    G = s->glue;
+  }
+  uint32_t nl = 0;
   uint32_t *vert = T->vert, *adj = T->adj;
   uint8_t *flags = build ? NULL : T->flags;
-  int64_t dghost = 0;
-  for (size_t k = 0; k < nc; k++) dghost -= vert[4 * (size_t)s->cav[k] + 3] == DT_INF;
+  int64_t dghost = build ? -(int64_t)s->ncavghost : 0; /* grow_build counted them */
+  if (!build)
+    for (size_t k = 0; k < nc; k++) dghost -= vert[4 * (size_t)s->cav[k] + 3] == DT_INF;
   /* Slots: the cavity's first, then fresh ones. The boundary records hold
    * everything we need from the old tets, so a slot can be overwritten as
    * soon as it is taken. New ghosts are listed in outl (free by now) and
    * rotated after all gluing (rotation rewires neighbours). */
   size_t nghost = 0;
   uint32_t finite = DT_NONE;
+  int ghosts = !build || s->ncavghost; /* a face through INF is a ghost's face */
   for (size_t k = 0; k < nb; k++) {
-    const dt_bface *f = &s->bf[k];
+    dt_bface *f = &s->bf[k];
     uint32_t t = k < nc ? s->cav[k] : build ? pool_slot(W, adj) : dt_new_slot(T);
     s->newt[k] = t;
     uint32_t *tv = vert + 4 * (size_t)t;
@@ -219,10 +256,30 @@ static inline cdt3_status fill_cavity(dt_tess *T, dt_worker *W, uint32_t pid, in
     adj[4 * (size_t)t + 3] = f->outer;
     adj[f->outer] = 4 * t + 3;
     if (flags) flags[t] = (uint8_t)(f->flag << 3);
-    hash_glue(s, adj, f->v[1], f->v[2], 4 * t + 0);
-    hash_glue(s, adj, f->v[2], f->v[0], 4 * t + 1);
-    hash_glue(s, adj, f->v[0], f->v[1], 4 * t + 2);
-    if (f->v[0] == DT_INF || f->v[1] == DT_INF || f->v[2] == DT_INF) {
+    if (G) {
+      int l0 = glue_lid(G, f->v[0], &nl), l1 = glue_lid(G, f->v[1], &nl), l2 = glue_lid(G, f->v[2], &nl);
+      if ((l0 | l1 | l2) >= 0) {
+        uint32_t *e = G->gedge;
+        e[l1 * DT_GLUE_MAX + l2] = 4 * t + 0;
+        e[l2 * DT_GLUE_MAX + l0] = 4 * t + 1;
+        e[l0 * DT_GLUE_MAX + l1] = 4 * t + 2;
+        f->inner = (uint32_t)l0 | (uint32_t)l1 << 8 | (uint32_t)l2 << 16; /* for the second pass */
+      } else { /* more boundary vertices than a sphere has: the hash, from the start */
+        G = NULL;
+        for (size_t j = 0; j <= k; j++) {
+          const dt_bface *g = &s->bf[j];
+          uint32_t u = s->newt[j];
+          hash_glue(s, adj, g->v[1], g->v[2], 4 * u + 0);
+          hash_glue(s, adj, g->v[2], g->v[0], 4 * u + 1);
+          hash_glue(s, adj, g->v[0], g->v[1], 4 * u + 2);
+        }
+      }
+    } else {
+      hash_glue(s, adj, f->v[1], f->v[2], 4 * t + 0);
+      hash_glue(s, adj, f->v[2], f->v[0], 4 * t + 1);
+      hash_glue(s, adj, f->v[0], f->v[1], 4 * t + 2);
+    }
+    if (ghosts && (f->v[0] == DT_INF || f->v[1] == DT_INF || f->v[2] == DT_INF)) {
       /* outl held at least as many entries (every ghost of the cone sits on
        * a ghost outside or inside the cavity) but grows if not */
       if (nghost == s->cap_outl &&
@@ -233,6 +290,18 @@ static inline cdt3_status fill_cavity(dt_tess *T, dt_worker *W, uint32_t pid, in
       finite = t;
     }
   }
+  if (G) { /* second pass: each face through p meets the reverse of its edge */
+    const uint32_t *e = G->gedge;
+    for (size_t k = 0; k < nb; k++) {
+      uint32_t t = s->newt[k], l = s->bf[k].inner;
+      uint32_t l0 = l & 0xFF, l1 = (l >> 8) & 0xFF, l2 = l >> 16;
+      adj[4 * (size_t)t + 0] = e[l2 * DT_GLUE_MAX + l1];
+      adj[4 * (size_t)t + 1] = e[l0 * DT_GLUE_MAX + l2];
+      adj[4 * (size_t)t + 2] = e[l1 * DT_GLUE_MAX + l0];
+    }
+  }
+  if (s->glue)
+    for (uint32_t i = 0; i < nl; i++) s->glue->vkey[s->glue->gpos[i]] = 0;
   for (size_t k = nb; k < nc; k++) {
     if (build)
       pool_kill(W, vert, adj, s->cav[k]);
@@ -280,6 +349,17 @@ static void clear_marks(dt_tess *T, dt_worker *W, int cavity) {
     for (size_t k = 0; k < s->ncav; k++) T->vert[4 * (size_t)s->cav[k]] &= DT_M_ID;
 }
 
+/* Makes room for need cavity tets in phase 1's search: the faces to look
+ * across (cfrom), and the cavity list at least as many (cap_cav >=
+ * cap_cfrom, the search checks the latter). */
+static cdt3_status grow_cav(dt_tess *T, dt_worker *W, size_t need) {
+  dt_scratch *s = &W->s;
+  if (dt_wgrow(T, W, (void **)&s->cfrom, &s->cap_cfrom, need, 1) ||
+      dt_wgrow(T, W, (void **)&s->cav, &s->cap_cav, s->cap_cfrom, sizeof(uint32_t)))
+    return CDT3_ELIMIT;
+  return CDT3_OK;
+}
+
 /* The phase-1 cavity search: no blocking, breadth first over the cavity list
  * itself (no separate stack), the four neighbours' vertices prefetched
  * together. The marks live in the two top bits of vert[4t] (DT_M_CAVITY,
@@ -298,17 +378,31 @@ static inline int grow_build(dt_tess *T, dt_worker *W, uint32_t start, const dou
   uint64_t decided = 0;
   size_t ncav = 0, nout = 0, nbf = 0;
   int rc = 0;
+  size_t ncg = vert[4 * (size_t)start + 3] == DT_INF; /* ghosts in the cavity */
   s->cav[ncav++] = start;
+  s->cfrom[0] = 0xF; /* every face to look across */
   vert[4 * (size_t)start] |= DT_M_CAVITY;
+  {
+    const uint32_t *ta = adj + 4 * (size_t)start;
+    for (int i = 0; i < 4; i++) DT_PREFETCH(vert + 4 * (size_t)(ta[i] >> 2));
+  }
   for (size_t k = 0; k < ncav && !rc; k++) {
     uint32_t t = s->cav[k];
     const uint32_t *ta = adj + 4 * (size_t)t;
     uint32_t a[4] = {ta[0], ta[1], ta[2], ta[3]};
-    DT_PREFETCH(vert + 4 * (size_t)(a[0] >> 2));
-    DT_PREFETCH(vert + 4 * (size_t)(a[1] >> 2));
-    DT_PREFETCH(vert + 4 * (size_t)(a[2] >> 2));
-    DT_PREFETCH(vert + 4 * (size_t)(a[3] >> 2));
-    for (int i = 0; i < 4; i++) {
+    /* the neighbours of the next cavity tet, one step ahead (this tet's were
+     * requested a step ago) */
+    if (k + 1 < ncav) {
+      const uint32_t *tb = adj + 4 * (size_t)s->cav[k + 1];
+      DT_PREFETCH(vert + 4 * (size_t)(tb[0] >> 2));
+      DT_PREFETCH(vert + 4 * (size_t)(tb[1] >> 2));
+      DT_PREFETCH(vert + 4 * (size_t)(tb[2] >> 2));
+      DT_PREFETCH(vert + 4 * (size_t)(tb[3] >> 2));
+    }
+    /* the faces to look across: all but the one t was entered through (the
+     * cavity tet on the other side needs no look), in increasing order */
+    for (unsigned m = s->cfrom[k]; m; m &= m - 1) {
+      int i = __builtin_ctz(m);
       uint32_t n = a[i] >> 2;
       uint32_t *nv = vert + 4 * (size_t)n;
       uint32_t v0 = nv[0];
@@ -333,13 +427,14 @@ static inline int grow_build(dt_tess *T, dt_worker *W, uint32_t start, const dou
             rc = 1;
             break;
           }
-          if (ncav == s->cap_cav &&
-              dt_wgrow(T, W, (void **)&s->cav, &s->cap_cav, ncav + 1, sizeof(uint32_t))) {
+          if (ncav == s->cap_cfrom && grow_cav(T, W, ncav + 1)) {
             rc = -1;
             break;
           }
           nv[0] = v0 | DT_M_CAVITY;
+          ncg += nv[3] == DT_INF;
           DT_PREFETCH(adj + 4 * (size_t)n); /* read when n's turn comes */
+          s->cfrom[ncav] = (uint8_t)(0xF & ~(1u << (a[i] & 3)));
           s->cav[ncav++] = n;
           continue;
         }
@@ -363,11 +458,10 @@ static inline int grow_build(dt_tess *T, dt_worker *W, uint32_t start, const dou
       f->v[0] = w[fv[0]];
       f->v[1] = w[fv[1]];
       f->v[2] = w[fv[2]];
-      f->outer = a[i];
-      f->inner = 4 * t + (uint32_t)i;
-      f->flag = 0; /* phase 1 has no constraints */
+      f->outer = a[i]; /* inner and flag: phase 1 needs neither */
     }
   }
+  s->ncavghost = ncg;
   s->ncav = ncav;
   s->nout = nout;
   s->nbf = nbf;
@@ -393,8 +487,7 @@ static inline int build_insert(dt_tess *T, dt_worker *W, uint32_t r, uint32_t *d
         return DT_INS_DUP;
       }
   }
-  if (s->cap_cav < 64 && dt_wgrow(T, W, (void **)&s->cav, &s->cap_cav, 64, sizeof(uint32_t)))
-    return DT_INS_ERROR;
+  if (s->cap_cfrom < 64 && grow_cav(T, W, 64)) return DT_INS_ERROR;
   int rc = grow_build(T, W, t, p, r, owner);
   if (rc) return rc > 0 ? DT_INS_DEFER : DT_INS_ERROR;
   if (s->nbf > s->ncav) {

@@ -25,7 +25,8 @@
 
 /* One boundary face of a cavity: its vertices as listed by the inner tet
  * (the inner tet's apex on their positive side), the outer neighbour, the
- * constraint bit. */
+ * constraint bit. Phase 1 sets neither inner nor flag (its fill uses inner
+ * as scratch). */
 typedef struct dt_bface {
   uint32_t v[3];
   uint32_t outer; /* 4u + j */
@@ -43,6 +44,10 @@ typedef struct dt_scratch {
   size_t cap_stack;
   uint32_t *cav; /* cavity tets */
   size_t ncav, cap_cav;
+  size_t ncavghost; /* ghosts among them (phase 1's search counts them) */
+  uint8_t *cfrom;   /* phase 1: per cavity tet, the faces its search looks
+                       across (bit i: face i); cap_cfrom <= cap_cav */
+  size_t cap_cfrom;
   uint32_t *outl; /* tets marked DT_F_OUTSIDE */
   size_t nout, cap_outl;
   dt_bface *bf;
@@ -53,7 +58,22 @@ typedef struct dt_scratch {
    * a slot is in use when its stamp is the current one (no clearing) */
   struct dt_hslot *hash;
   uint32_t hcap, hshift, stamp;
+  /* phase 1's gluing (dt_insert.c, NULL until first used): the boundary
+   * vertices of one cavity get local ids 0..DT_GLUE_MAX-1 through an open
+   * table of DT_GLUE_VSLOTS vertex keys (v + 2; 0 empty, all emptied again
+   * after each insertion, gpos lists the slots in use), and a directed edge
+   * (a, b) of local ids is entry a * DT_GLUE_MAX + b of gedge */
+  struct dt_glue *glue;
 } dt_scratch;
+
+#define DT_GLUE_MAX 64
+#define DT_GLUE_VSLOTS 256
+typedef struct dt_glue {
+  uint32_t vkey[DT_GLUE_VSLOTS];
+  uint8_t vlid[DT_GLUE_VSLOTS];
+  uint8_t gpos[DT_GLUE_MAX + 1];
+  uint32_t gedge[DT_GLUE_MAX * DT_GLUE_MAX];
+} dt_glue;
 
 struct dt_round;
 /* The round's lock (dt_par.c): allocation from the context and slot chunks. */
@@ -114,6 +134,8 @@ void dt_kill_slot(dt_tess *T, uint32_t t);
  * context's allocator, under the round's lock when other threads run). */
 cdt3_status dt_grow(dt_tess *T, void **p, size_t *cap, size_t need, size_t elt);
 cdt3_status dt_wgrow(dt_tess *T, dt_worker *W, void **p, size_t *cap, size_t need, size_t elt);
+/* bytes from the context's allocator on W's path (NULL: out of memory) */
+void *dt_walloc(dt_tess *T, dt_worker *W, size_t bytes);
 /* The tie-break rank of vertex v of the tets: during dt_build v is a build
  * slot (gid maps it to its rank), afterwards a point id. */
 static inline uint32_t dt_gid(const dt_tess *T, uint32_t v) { return T->gid ? T->gid[v] : dt_rank(T, v); }
