@@ -98,11 +98,12 @@ static cdt3_status make_first(dt_tess *T) {
   return CDT3_OK;
 }
 
-cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order, int copy) {
+cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order, int copy, double *buf) {
   uint32_t n = T->npoints;
   if (copy) { /* one scatter pass: independent writes, no dependent chain of loads */
-    double *y = core_malloc(T->ctx, 3 * (size_t)T->cap_points * sizeof(double) + 1);
+    double *y = buf ? buf : core_malloc(T->ctx, 3 * (size_t)T->cap_points * sizeof(double) + 1);
     if (y) {
+      if (buf) T->cap_points = n;
       const double *x = T->xyz;
       for (uint32_t r = 0; r < n; r++) memcpy(y + 3 * (size_t)order[r], x + 3 * (size_t)r, 3 * sizeof(double));
       core_free(T->ctx, T->xyz);
@@ -403,7 +404,7 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
     }
     T->last = B.w[0].last; /* the last insertion's */
   }
-  if ((st = dt_unpermute(T, order, 0))) goto done;
+  if ((st = dt_unpermute(T, order, 0, NULL))) goto done;
   /* Constraint bits start now (zero): phase 1 never needs flags[], so the
    * array is only allocated here and the insertions never write it. */
   if (!(T->flags = core_calloc(ctx, T->cap_tets + 1, 1))) st = CDT3_ELIMIT;

@@ -118,12 +118,41 @@ static cdt3_status sort_bucket(cdt3_ctx *ctx, uint32_t *o, uint32_t b0, uint32_t
   return CDT3_OK;
 }
 
+/* Sorts the bucket [b0, b1) of src (the tets whose smallest vertex is the
+ * same) by (v1, v2, v3) as one key of 3 x bits bits (ids below 2^bits,
+ * 3 bits <= 64: a single comparison per step) and writes it to the same rows
+ * of dst, every id renamed by relabel when given. At most 64 tets. */
+static void sort_bucket_key(const uint32_t *src, uint32_t *dst, uint32_t b0, uint32_t b1, int bits,
+                            const uint32_t *relabel) {
+  uint64_t key[64];
+  uint32_t n = b1 - b0, v0 = src[4 * (size_t)b0];
+  const uint64_t mask = ((uint64_t)1 << bits) - 1;
+  for (uint32_t i = 0; i < n; i++) {
+    const uint32_t *q = src + 4 * (size_t)(b0 + i);
+    uint64_t k = ((uint64_t)q[1] << bits | q[2]) << bits | q[3];
+    uint32_t j = i;
+    while (j > 0 && key[j - 1] > k) {
+      key[j] = key[j - 1];
+      j--;
+    }
+    key[j] = k;
+  }
+  uint32_t *o = dst + 4 * (size_t)b0;
+  for (uint32_t i = 0; i < n; i++, o += 4) {
+    uint32_t w[4] = {v0, (uint32_t)(key[i] >> (2 * bits)), (uint32_t)(key[i] >> bits & mask),
+                     (uint32_t)(key[i] & mask)};
+    if (relabel)
+      for (int k = 0; k < 4; k++) w[k] = relabel[w[k]];
+    memcpy(o, w, sizeof w);
+  }
+}
+
 /* Ids per coarse bucket of dt_canonical_tets (a power of two): the tets of
  * one coarse bucket (about 7 per id) fit in the L2 cache. */
 #define DT_CANON_FINE_BITS 10
 
 cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_t npoints,
-                              const uint32_t *relabel, uint32_t **out) {
+                              const uint32_t *relabel, uint32_t *buf, uint32_t **out) {
   *out = NULL;
   /* Two counting-sort passes on the smallest vertex v0, then each bucket of
    * one v0 by (v1, v2, v3): first by v0's high bits into o (one write stream
@@ -132,11 +161,11 @@ cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_
    * into the same range of tet (free by then) and back. */
   const uint32_t fine = 1u << DT_CANON_FINE_BITS;
   uint32_t ncoarse = (uint32_t)(((size_t)npoints + fine - 1) >> DT_CANON_FINE_BITS);
-  uint32_t *o = core_malloc(ctx, 4 * (size_t)nt * sizeof(uint32_t) + 1);
+  uint32_t *o = buf ? buf : core_malloc(ctx, 4 * (size_t)nt * sizeof(uint32_t) + 1);
   uint32_t *cstart = count_buckets(ctx, ncoarse);
   uint32_t *start = count_buckets(ctx, fine);
   if (!o || !cstart || !start) {
-    core_free(ctx, o);
+    if (o != buf) core_free(ctx, o);
     core_free(ctx, cstart);
     core_free(ctx, start);
     return CDT3_ELIMIT;
@@ -156,15 +185,34 @@ cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_
   cdt3_status st = CDT3_OK;
   sort_rec *rec = NULL;
   size_t cap_rec = 0;
+  /* ids of bits bits make one 64-bit key of (v1, v2, v3); INF is no id here
+   * (finite tets only) */
+  int bits = 1;
+  while (bits < 22 && ((uint64_t)1 << bits) < npoints) bits++;
+  int keyed = 3 * bits <= 64; /* then relabel is applied on the way */
   for (uint32_t c = 0; c < ncoarse && !st; c++) {
     uint32_t c0 = cstart[c], c1 = cstart[c + 1];
-    if (c1 - c0 < 2) continue;
+    if (c1 - c0 < 2 && !keyed) continue;
     memset(start, 0, ((size_t)fine + 2) * sizeof(uint32_t));
     for (uint32_t i = c0; i < c1; i++) start[(o[4 * (size_t)i] & (fine - 1)) + 1]++;
     prefix(start, fine);
     uint32_t *dst = tet + 4 * (size_t)c0;
     for (uint32_t i = c0; i < c1; i++)
       memcpy(dst + 4 * (size_t)start[(o[4 * (size_t)i] & (fine - 1)) + 1]++, o + 4 * (size_t)i, 16);
+    if (keyed) { /* each bucket sorted from dst back into o, renamed */
+      uint32_t *oc = o + 4 * (size_t)c0;
+      for (uint32_t v = 0; v < fine && !st; v++) {
+        uint32_t b0 = start[v], b1 = start[v + 1];
+        if (b1 - b0 <= 64) {
+          if (b1 > b0) sort_bucket_key(dst, oc, b0, b1, bits, relabel);
+          continue;
+        }
+        st = sort_bucket(ctx, dst, b0, b1, &rec, &cap_rec);
+        for (size_t k = 4 * (size_t)b0; k < 4 * (size_t)b1; k++)
+          oc[k] = relabel ? relabel[dst[k]] : dst[k];
+      }
+      continue;
+    }
     for (uint32_t v = 0; v < fine && !st; v++)
       if (start[v + 1] - start[v] > 1) st = sort_bucket(ctx, dst, start[v], start[v + 1], &rec, &cap_rec);
     memcpy(o + 4 * (size_t)c0, dst, 16 * (size_t)(c1 - c0));
@@ -173,10 +221,10 @@ cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_
   core_free(ctx, start);
   core_free(ctx, cstart);
   if (st) {
-    core_free(ctx, o);
+    if (o != buf) core_free(ctx, o);
     return st;
   }
-  if (relabel)
+  if (relabel && !keyed)
     for (size_t k = 0; k < 4 * (size_t)nt; k++) o[k] = relabel[o[k]];
   *out = o;
   return CDT3_OK;

@@ -3,12 +3,14 @@
  * The tets and hull faces go out in canonical order (dt_canon.c; faces: each
  * rotated to start with its smallest id, then sorted), so the mesh does not
  * depend on T's slots: a T built with any number of threads exports the same
- * arrays. Memory: the adjacency, flags, maps and scratch are freed first, the
- * finite tets are compacted in place at the front of vert[] and sorted into a
- * new array of their size, and xyz becomes the mesh's point array: the peak
- * stays that of the build (vert and adj). After a DT_LAYOUT_ANY build the
- * tets are sorted by insertion slots (the order they were made in, so the
- * sort moves memory nearly in order) and renamed to point ids on the way. */
+ * arrays. Memory: flags, maps and scratch are freed first, the finite tets
+ * are compacted in place at the front of vert[] and sorted into adj's memory
+ * (already touched: no fresh pages to fault in), which is then shrunk to
+ * their size; vert's memory then takes the points back in input order, and
+ * xyz becomes the mesh's point array: the peak stays that of the build (vert
+ * and adj). After a DT_LAYOUT_ANY build the tets are sorted by insertion
+ * slots (the order they were made in, so the sort moves memory nearly in
+ * order) and renamed to point ids on the way. */
 #include "dt_internal.h"
 
 #include "mesh.h"
@@ -27,8 +29,6 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
                       cdt3_mesh **out) {
   cdt3_ctx *ctx = T->ctx;
   *out = NULL;
-  core_free(ctx, T->adj);
-  T->adj = NULL;
   core_free(ctx, T->flags);
   T->flags = NULL;
   core_free(ctx, T->vtet);
@@ -73,15 +73,25 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
   }
   T->vert = comp;
   T->cap_tets = nf;
+  /* the sorted tets go to adj's memory (touched already, at least as large),
+   * then shrunk to size */
   uint32_t *tets;
-  if (dt_canonical_tets(ctx, comp, nf, T->npoints, T->relabel, &tets)) {
+  if (dt_canonical_tets(ctx, comp, nf, T->npoints, T->relabel, T->adj, &tets)) {
     cdt3_mesh_free(m);
     return CDT3_ELIMIT;
   }
-  core_free(ctx, comp);
+  T->adj = NULL;
+  uint32_t *shrunk = core_realloc(ctx, tets, 4 * (size_t)nf * sizeof(uint32_t) + 1);
+  if (shrunk) tets = shrunk;
   T->vert = NULL;
   if (T->relabel) { /* points from build slots back to input order */
-    cdt3_status st = dt_unpermute(T, T->relabel, 1); /* the tets are sorted: room for a copy */
+    /* the tets are sorted: comp is free, and holds the points when there
+     * are at least 1.5 tets per point (16 bytes each against 24) */
+    int fits = 4 * (size_t)nf * sizeof(uint32_t) >= 3 * (size_t)T->npoints * sizeof(double);
+    double *buf = fits ? (double *)(void *)comp : NULL;
+    if (!fits) core_free(ctx, comp);
+    cdt3_status st = dt_unpermute(T, T->relabel, 1, buf);
+    if (st && fits) core_free(ctx, comp);
     core_free(ctx, T->relabel);
     T->relabel = NULL;
     if (st) {
@@ -89,6 +99,8 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
       cdt3_mesh_free(m);
       return st;
     }
+  } else {
+    core_free(ctx, comp);
   }
   T->ntets = T->cap_tets = 0;
   core_free(ctx, m->tet);

@@ -308,15 +308,16 @@ cdt3_status dt_par_level(dt_buildstate *B, uint32_t lo, uint32_t hi);
  * rotation, renaming vertex v to relabel[v]; see dt_canon.c. */
 cdt3_status dt_canonical_layout(dt_tess *T, const uint32_t *relabel);
 /* Sorts the nt finite tets tet[4k..4k+3] (ids below npoints) into canonical
- * order and rotation in a new array (*out, nt * 4 ids), then renames id v to
- * relabel[v] when relabel is given; tet serves as scratch (its contents
- * are left unspecified), nothing is freed. */
+ * order and rotation in buf (room for nt * 4 ids; NULL: a new array), which
+ * *out then is, renaming id v to relabel[v] when relabel is given; tet
+ * serves as scratch (its contents are left unspecified), nothing is freed. */
 cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_t npoints,
-                              const uint32_t *relabel, uint32_t **out);
+                              const uint32_t *relabel, uint32_t *buf, uint32_t **out);
 /* Puts the points back in input order: xyz[order[r]] = old xyz[r]; in place
- * (a bitmap of n bits besides), or with copy into a new array (faster; in
- * place when that allocation fails). */
-cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order, int copy);
+ * (a bitmap of n bits besides), or with copy into buf (room for npoints
+ * points, then T's) or, buf NULL, a new array (faster; in place when that
+ * allocation fails). */
+cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order, int copy, double *buf);
 
 /* ---- dt_sort.c */
 /* Insertion order of the n points: BRIO rounds (seeded shuffle), each round in
