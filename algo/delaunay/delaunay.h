@@ -109,6 +109,7 @@ typedef struct dt_tess {
   uint32_t *relabel;
   double box_lo[3], box_hi[3]; /* bounding box of all points */
   double seps3, seps5;         /* static filter bounds for that box (pred_static_eps) */
+  int threads;                 /* threads dt_build ran with (dt_export sorts with as many) */
   core_rng rng;
   struct dt_worker *w;
 } dt_tess;

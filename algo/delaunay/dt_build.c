@@ -290,11 +290,12 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   int compat = layout == DT_LAYOUT_INSERTION;
   int threads = !compat && opt && opt->threads > 1 ? opt->threads : 1;
   if (threads > DT_MAXTHREADS) threads = DT_MAXTHREADS;
+  T->threads = threads;
   uint32_t *order = core_malloc(ctx, (size_t)n * sizeof(uint32_t));
   if (!order) return CDT3_ELIMIT;
   uint32_t levs[DT_MAXLEV + 2];
   int nlev;
-  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, compat, order, levs, &nlev))) {
+  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, compat, threads, order, levs, &nlev))) {
     core_free(ctx, order);
     return st;
   }

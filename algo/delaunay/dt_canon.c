@@ -12,8 +12,10 @@
  * Two tets never have the same rotated ids (distinct vertex sets), so the
  * order is total. The sort is a counting sort on v0 (ids below npoints), then
  * each bucket (the tets whose smallest vertex is v0) by (v1, v2, v3). */
+#define _POSIX_C_SOURCE 200809L
 #include "dt_internal.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -83,8 +85,8 @@ static void prefix(uint32_t *start, uint32_t npoints) {
  * v3); a bucket holds the tets whose smallest vertex is the same, a few
  * dozen at most but for a vertex that sees the whole mesh, for which a
  * record sort is used. */
-static cdt3_status sort_bucket(cdt3_ctx *ctx, uint32_t *o, uint32_t b0, uint32_t b1, sort_rec **rec,
-                               size_t *cap_rec) {
+static cdt3_status sort_bucket(cdt3_ctx *ctx, pthread_mutex_t *lock, uint32_t *o, uint32_t b0,
+                               uint32_t b1, sort_rec **rec, size_t *cap_rec) {
   if (b1 - b0 <= 64) {
     /* keys (v1, v2) as one 64-bit number, v3 apart: (v1, v2) is shared by at
      * most the two tets on one triangle, so the second comparison is rare */
@@ -111,7 +113,12 @@ static cdt3_status sort_bucket(cdt3_ctx *ctx, uint32_t *o, uint32_t b0, uint32_t
     }
     return CDT3_OK;
   }
-  if (core_grow(ctx, (void **)rec, cap_rec, b1 - b0, sizeof **rec)) return CDT3_ELIMIT;
+  if (b1 - b0 > *cap_rec) { /* the context's allocator: one thread at a time */
+    if (lock) pthread_mutex_lock(lock);
+    cdt3_status st = core_grow(ctx, (void **)rec, cap_rec, b1 - b0, sizeof **rec);
+    if (lock) pthread_mutex_unlock(lock);
+    if (st) return CDT3_ELIMIT;
+  }
   for (uint32_t i = b0; i < b1; i++) memcpy((*rec)[i - b0].v, o + 4 * (size_t)i, 16);
   qsort(*rec, b1 - b0, sizeof **rec, cmp_rec);
   for (uint32_t i = b0; i < b1; i++) memcpy(o + 4 * (size_t)i, (*rec)[i - b0].v, 16);
@@ -151,8 +158,96 @@ static void sort_bucket_key(const uint32_t *src, uint32_t *dst, uint32_t b0, uin
  * one coarse bucket (about 7 per id) fit in the L2 cache. */
 #define DT_CANON_FINE_BITS 10
 
+/* One thread's share of dt_canonical_tets: phase 1 rotates the tets
+ * [t0, t1) and counts them by coarse bucket (cnt, ncoarse entries); phase 2
+ * scatters them into o from the positions cnt then holds; phase 3 sorts the
+ * coarse buckets [c0, c1). Shares cover the tets and the buckets in order,
+ * so the result is that of one thread. */
+typedef struct canon_job {
+  cdt3_ctx *ctx;
+  pthread_mutex_t *lock; /* the context's allocator (NULL: one thread) */
+  uint32_t *tet, *o;
+  const uint32_t *relabel, *cstart;
+  uint32_t t0, t1, c0, c1, ncoarse;
+  uint32_t *cnt;
+  int bits, keyed, phase;
+  cdt3_status st;
+} canon_job;
+
+static void canon_coarse(canon_job *J) {
+  const uint32_t fine = 1u << DT_CANON_FINE_BITS;
+  uint32_t *tet = J->tet, *o = J->o;
+  const uint32_t *cstart = J->cstart, *relabel = J->relabel;
+  uint32_t start[(1u << DT_CANON_FINE_BITS) + 2];
+  sort_rec *rec = NULL;
+  size_t cap_rec = 0;
+  cdt3_status st = CDT3_OK;
+  for (uint32_t c = J->c0; c < J->c1 && !st; c++) {
+    uint32_t c0 = cstart[c], c1 = cstart[c + 1];
+    if (c1 - c0 < 2 && !J->keyed) continue;
+    memset(start, 0, sizeof start);
+    for (uint32_t i = c0; i < c1; i++) start[(o[4 * (size_t)i] & (fine - 1)) + 1]++;
+    prefix(start, fine);
+    uint32_t *dst = tet + 4 * (size_t)c0;
+    for (uint32_t i = c0; i < c1; i++)
+      memcpy(dst + 4 * (size_t)start[(o[4 * (size_t)i] & (fine - 1)) + 1]++, o + 4 * (size_t)i, 16);
+    if (J->keyed) { /* each bucket sorted from dst back into o, renamed */
+      uint32_t *oc = o + 4 * (size_t)c0;
+      for (uint32_t v = 0; v < fine && !st; v++) {
+        uint32_t b0 = start[v], b1 = start[v + 1];
+        if (b1 - b0 <= 64) {
+          if (b1 > b0) sort_bucket_key(dst, oc, b0, b1, J->bits, relabel);
+          continue;
+        }
+        st = sort_bucket(J->ctx, J->lock, dst, b0, b1, &rec, &cap_rec);
+        for (size_t k = 4 * (size_t)b0; k < 4 * (size_t)b1; k++)
+          oc[k] = relabel ? relabel[dst[k]] : dst[k];
+      }
+      continue;
+    }
+    for (uint32_t v = 0; v < fine && !st; v++)
+      if (start[v + 1] - start[v] > 1)
+        st = sort_bucket(J->ctx, J->lock, dst, start[v], start[v + 1], &rec, &cap_rec);
+    memcpy(o + 4 * (size_t)c0, dst, 16 * (size_t)(c1 - c0));
+  }
+  if (J->lock) pthread_mutex_lock(J->lock);
+  core_free(J->ctx, rec);
+  if (J->lock) pthread_mutex_unlock(J->lock);
+  J->st = st;
+}
+
+static void *canon_run(void *arg) {
+  canon_job *J = arg;
+  uint32_t *tet = J->tet, *cnt = J->cnt;
+  if (J->phase == 1) { /* rotate in place, count */
+    uint8_t P[4];
+    for (uint32_t t = J->t0; t < J->t1; t++) {
+      uint32_t *q = tet + 4 * (size_t)t, r[4];
+      canon_perm(q, P);
+      for (int k = 0; k < 4; k++) r[k] = q[P[k]];
+      memcpy(q, r, sizeof r);
+      cnt[r[0] >> DT_CANON_FINE_BITS]++;
+    }
+  } else if (J->phase == 2) {
+    for (uint32_t t = J->t0; t < J->t1; t++)
+      memcpy(J->o + 4 * (size_t)cnt[tet[4 * (size_t)t] >> DT_CANON_FINE_BITS]++, tet + 4 * (size_t)t, 16);
+  } else {
+    canon_coarse(J);
+  }
+  return NULL;
+}
+
+/* Runs phase ph of the nj jobs. */
+static void canon_phase(canon_job *J, int nj, int ph) {
+  for (int k = 0; k < nj; k++) J[k].phase = ph;
+  dt_run_threads(canon_run, J, sizeof J[0], nj);
+}
+
+/* Tets below which dt_canonical_tets uses one thread. */
+#define DT_CANON_PAR_MIN 65536u
+
 cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_t npoints,
-                              const uint32_t *relabel, uint32_t *buf, uint32_t **out) {
+                              const uint32_t *relabel, uint32_t *buf, int threads, uint32_t **out) {
   *out = NULL;
   /* Two counting-sort passes on the smallest vertex v0, then each bucket of
    * one v0 by (v1, v2, v3): first by v0's high bits into o (one write stream
@@ -161,64 +256,59 @@ cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_
    * into the same range of tet (free by then) and back. */
   const uint32_t fine = 1u << DT_CANON_FINE_BITS;
   uint32_t ncoarse = (uint32_t)(((size_t)npoints + fine - 1) >> DT_CANON_FINE_BITS);
+  int nj = threads < 1 || nt < DT_CANON_PAR_MIN ? 1 : threads > DT_MAXTHREADS ? DT_MAXTHREADS : threads;
   uint32_t *o = buf ? buf : core_malloc(ctx, 4 * (size_t)nt * sizeof(uint32_t) + 1);
   uint32_t *cstart = count_buckets(ctx, ncoarse);
-  uint32_t *start = count_buckets(ctx, fine);
-  if (!o || !cstart || !start) {
+  uint32_t *cnt = core_calloc(ctx, (size_t)nj * ((size_t)ncoarse + 1), sizeof(uint32_t));
+  canon_job J[DT_MAXTHREADS];
+  pthread_mutex_t lock;
+  int locked = nj > 1 && pthread_mutex_init(&lock, NULL) == 0;
+  if (!locked) nj = 1;
+  if (!o || !cstart || !cnt) {
     if (o != buf) core_free(ctx, o);
     core_free(ctx, cstart);
-    core_free(ctx, start);
+    core_free(ctx, cnt);
+    if (locked) pthread_mutex_destroy(&lock);
     return CDT3_ELIMIT;
   }
-  uint8_t P[4];
-  for (uint32_t t = 0; t < nt; t++) { /* rotate in place, count */
-    uint32_t *q = tet + 4 * (size_t)t, r[4];
-    canon_perm(q, P);
-    for (int k = 0; k < 4; k++) r[k] = q[P[k]];
-    memcpy(q, r, sizeof r);
-    cstart[(r[0] >> DT_CANON_FINE_BITS) + 1]++;
-  }
-  prefix(cstart, ncoarse);
-  for (uint32_t t = 0; t < nt; t++)
-    memcpy(o + 4 * (size_t)cstart[(tet[4 * (size_t)t] >> DT_CANON_FINE_BITS) + 1]++,
-           tet + 4 * (size_t)t, 16);
-  cdt3_status st = CDT3_OK;
-  sort_rec *rec = NULL;
-  size_t cap_rec = 0;
   /* ids of bits bits make one 64-bit key of (v1, v2, v3); INF is no id here
    * (finite tets only) */
   int bits = 1;
   while (bits < 22 && ((uint64_t)1 << bits) < npoints) bits++;
   int keyed = 3 * bits <= 64; /* then relabel is applied on the way */
-  for (uint32_t c = 0; c < ncoarse && !st; c++) {
-    uint32_t c0 = cstart[c], c1 = cstart[c + 1];
-    if (c1 - c0 < 2 && !keyed) continue;
-    memset(start, 0, ((size_t)fine + 2) * sizeof(uint32_t));
-    for (uint32_t i = c0; i < c1; i++) start[(o[4 * (size_t)i] & (fine - 1)) + 1]++;
-    prefix(start, fine);
-    uint32_t *dst = tet + 4 * (size_t)c0;
-    for (uint32_t i = c0; i < c1; i++)
-      memcpy(dst + 4 * (size_t)start[(o[4 * (size_t)i] & (fine - 1)) + 1]++, o + 4 * (size_t)i, 16);
-    if (keyed) { /* each bucket sorted from dst back into o, renamed */
-      uint32_t *oc = o + 4 * (size_t)c0;
-      for (uint32_t v = 0; v < fine && !st; v++) {
-        uint32_t b0 = start[v], b1 = start[v + 1];
-        if (b1 - b0 <= 64) {
-          if (b1 > b0) sort_bucket_key(dst, oc, b0, b1, bits, relabel);
-          continue;
-        }
-        st = sort_bucket(ctx, dst, b0, b1, &rec, &cap_rec);
-        for (size_t k = 4 * (size_t)b0; k < 4 * (size_t)b1; k++)
-          oc[k] = relabel ? relabel[dst[k]] : dst[k];
-      }
-      continue;
-    }
-    for (uint32_t v = 0; v < fine && !st; v++)
-      if (start[v + 1] - start[v] > 1) st = sort_bucket(ctx, dst, start[v], start[v + 1], &rec, &cap_rec);
-    memcpy(o + 4 * (size_t)c0, dst, 16 * (size_t)(c1 - c0));
+  for (int k = 0; k < nj; k++) {
+    J[k] = (canon_job){ctx, locked ? &lock : NULL, tet, o, relabel, cstart,
+                       (uint32_t)((uint64_t)nt * (uint64_t)k / (uint64_t)nj),
+                       (uint32_t)((uint64_t)nt * (uint64_t)(k + 1) / (uint64_t)nj), 0, 0, ncoarse,
+                       cnt + (size_t)k * ((size_t)ncoarse + 1), bits, keyed, 0, CDT3_OK};
   }
-  core_free(ctx, rec);
-  core_free(ctx, start);
+  canon_phase(J, nj, 1);
+  /* coarse bucket c starts at cstart[c]; job k scatters after jobs 0..k-1 */
+  uint32_t sum = 0;
+  for (uint32_t c = 0; c < ncoarse; c++) {
+    cstart[c] = sum;
+    for (int k = 0; k < nj; k++) {
+      uint32_t n = J[k].cnt[c];
+      J[k].cnt[c] = sum;
+      sum += n;
+    }
+  }
+  cstart[ncoarse] = sum;
+  canon_phase(J, nj, 2);
+  /* the coarse buckets split by their tets */
+  uint32_t c = 0;
+  for (int k = 0; k < nj; k++) {
+    uint32_t until = (uint32_t)((uint64_t)nt * (uint64_t)(k + 1) / (uint64_t)nj);
+    J[k].c0 = c;
+    while (c < ncoarse && (k == nj - 1 || cstart[c + 1] <= until)) c++;
+    J[k].c1 = c;
+  }
+  canon_phase(J, nj, 3);
+  cdt3_status st = CDT3_OK;
+  for (int k = 0; k < nj; k++)
+    if (J[k].st) st = J[k].st;
+  if (locked) pthread_mutex_destroy(&lock);
+  core_free(ctx, cnt);
   core_free(ctx, cstart);
   if (st) {
     if (o != buf) core_free(ctx, o);

@@ -76,7 +76,7 @@ cdt3_status dt_export(dt_tess *T, const uint8_t *kinds, int hull_faces, const in
   /* the sorted tets go to adj's memory (touched already, at least as large),
    * then shrunk to size */
   uint32_t *tets;
-  if (dt_canonical_tets(ctx, comp, nf, T->npoints, T->relabel, T->adj, &tets)) {
+  if (dt_canonical_tets(ctx, comp, nf, T->npoints, T->relabel, T->adj, T->threads, &tets)) {
     cdt3_mesh_free(m);
     return CDT3_ELIMIT;
   }

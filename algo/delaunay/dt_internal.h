@@ -75,6 +75,11 @@ typedef struct dt_glue {
   uint32_t gedge[DT_GLUE_MAX * DT_GLUE_MAX];
 } dt_glue;
 
+/* Runs fn on each of the nj jobs (job k at (char *)jobs + k * size), job 0
+ * on the calling thread, the others on POSIX threads (dt_par.c); a job whose
+ * thread cannot start runs on the calling thread after job 0. */
+void dt_run_threads(void *(*fn)(void *), void *jobs, size_t size, int nj);
+
 struct dt_round;
 /* The round's lock (dt_par.c): allocation from the context and slot chunks. */
 void dt_round_lock(struct dt_round *R);
@@ -310,9 +315,10 @@ cdt3_status dt_canonical_layout(dt_tess *T, const uint32_t *relabel);
 /* Sorts the nt finite tets tet[4k..4k+3] (ids below npoints) into canonical
  * order and rotation in buf (room for nt * 4 ids; NULL: a new array), which
  * *out then is, renaming id v to relabel[v] when relabel is given; tet
- * serves as scratch (its contents are left unspecified), nothing is freed. */
+ * serves as scratch (its contents are left unspecified), nothing is freed.
+ * Up to threads POSIX threads (the result does not depend on them). */
 cdt3_status dt_canonical_tets(cdt3_ctx *ctx, uint32_t *tet, uint32_t nt, uint32_t npoints,
-                              const uint32_t *relabel, uint32_t *buf, uint32_t **out);
+                              const uint32_t *relabel, uint32_t *buf, int threads, uint32_t **out);
 /* Puts the points back in input order: xyz[order[r]] = old xyz[r]; in place
  * (a bitmap of n bits besides), or with copy into buf (room for npoints
  * points, then T's) or, buf NULL, a new array (faster; in place when that
@@ -324,9 +330,10 @@ cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order, int copy, double *bu
  * Hilbert order (fine: 21 bits per axis, the order of earlier releases; else
  * a grid of about 64 cells per point). order has room for n ids; round k (in
  * insertion order) is order[lev[k] .. lev[k+1]), *nlev rounds (lev has
- * DT_MAXLEV + 2 entries). */
+ * DT_MAXLEV + 2 entries). The keys are computed by up to threads POSIX
+ * threads (the order does not depend on them). */
 #define DT_MAXLEV 15
 cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng *rng, int fine,
-                          uint32_t *order, uint32_t *lev, int *nlev);
+                          int threads, uint32_t *order, uint32_t *lev, int *nlev);
 
 #endif

@@ -36,6 +36,20 @@ struct dt_round {
   atomic_int stop; /* the progress callback asked to stop: every job ends */
 };
 
+void dt_run_threads(void *(*fn)(void *), void *jobs, size_t size, int nj) {
+  pthread_t th[DT_MAXTHREADS];
+  int started[DT_MAXTHREADS] = {0};
+  char *J = jobs;
+  for (int k = 1; k < nj; k++) started[k] = pthread_create(&th[k], NULL, fn, J + (size_t)k * size) == 0;
+  fn(J);
+  for (int k = 1; k < nj; k++) {
+    if (started[k])
+      pthread_join(th[k], NULL);
+    else
+      fn(J + (size_t)k * size);
+  }
+}
+
 void dt_round_lock(struct dt_round *R) { pthread_mutex_lock(&R->lock); }
 void dt_round_unlock(struct dt_round *R) { pthread_mutex_unlock(&R->lock); }
 
@@ -187,7 +201,6 @@ cdt3_status dt_par_level(dt_buildstate *B, uint32_t lo, uint32_t hi) {
   int nw = B->nw;
   if (hi - lo < DT_PAR_MIN || B->inserted < DT_PAR_MESH) return dt_build_seq(B, NULL, 0, lo, hi);
   dt_job jobs[DT_MAXTHREADS];
-  pthread_t th[DT_MAXTHREADS];
   struct dt_round R;
   if (pthread_mutex_init(&R.lock, NULL)) return dt_build_seq(B, NULL, 0, lo, hi);
   atomic_init(&R.stop, 0);
@@ -225,15 +238,8 @@ cdt3_status dt_par_level(dt_buildstate *B, uint32_t lo, uint32_t hi) {
       j->ndefer = j->done = 0;
       j->err = 0;
     }
-    int started[DT_MAXTHREADS] = {0};
-    for (int k = 1; k < nw; k++) started[k] = pthread_create(&th[k], NULL, run_job, &jobs[k]) == 0;
-    run_job(&jobs[0]);
-    for (int k = 1; k < nw; k++) {
-      if (started[k])
-        pthread_join(th[k], NULL);
-      else /* disjoint slabs: the same work, one after the other */
-        run_job(&jobs[k]);
-    }
+    /* disjoint slabs: a job whose thread cannot start does the same work after */
+    dt_run_threads(run_job, jobs, sizeof jobs[0], nw);
     size_t done = 0, ndef = 0;
     int err = 0;
     for (int k = 0; k < nw; k++) {

@@ -58,8 +58,38 @@ static int level_bits(size_t c) {
   return b;
 }
 
+/* The Hilbert keys of points [i0, i1) (one thread's share: the keys are
+ * independent, so the threads do not change them). */
+typedef struct key_job {
+  const double *xyz;
+  const uint8_t *lev;
+  const int *bits;
+  double lo[3], scale;
+  uint64_t *key;
+  uint32_t i0, i1;
+} key_job;
+
+static void *key_run(void *arg) {
+  const key_job *J = arg;
+  for (uint32_t i = J->i0; i < J->i1; i++) {
+    const double *p = J->xyz + 3 * (size_t)i;
+    int b = J->bits[J->lev[i]];
+    uint32_t c[3];
+    for (int k = 0; k < 3; k++) {
+      double q = (p[k] * 0.5 - J->lo[k] * 0.5) * J->scale;
+      c[k] = q <= 0 ? 0 : (q >= (double)((1u << 21) - 1) ? (1u << 21) - 1 : (uint32_t)q);
+      c[k] >>= 21 - b;
+    }
+    J->key[i] = hilbert(c[0], c[1], c[2], b);
+  }
+  return NULL;
+}
+
+/* Points below which the keys are computed by one thread. */
+#define DT_SORT_PAR_MIN 65536u
+
 cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng *rng, int fine,
-                          uint32_t *order, uint32_t *levs, int *nlev) {
+                          int threads, uint32_t *order, uint32_t *levs, int *nlev) {
   for (uint32_t i = 0; i < n; i++) order[i] = i;
   *nlev = 1;
   levs[0] = 0;
@@ -108,17 +138,14 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
   }
   int bits[MAXLEV + 1];
   for (int L = 0; L <= MAXLEV; L++) bits[L] = fine ? 21 : level_bits(count[L]);
-  for (uint32_t i = 0; i < n; i++) {
-    const double *p = xyz + 3 * (size_t)i;
-    int b = bits[lev[i]];
-    uint32_t c[3];
-    for (int k = 0; k < 3; k++) {
-      double q = (p[k] * 0.5 - lo[k] * 0.5) * scale;
-      c[k] = q <= 0 ? 0 : (q >= (double)((1u << 21) - 1) ? (1u << 21) - 1 : (uint32_t)q);
-      c[k] >>= 21 - b;
-    }
-    key[i] = hilbert(c[0], c[1], c[2], b);
+  key_job J[DT_MAXTHREADS];
+  int nj = threads < 1 || n < DT_SORT_PAR_MIN ? 1 : threads > DT_MAXTHREADS ? DT_MAXTHREADS : threads;
+  for (int k = 0; k < nj; k++) {
+    J[k] = (key_job){xyz, lev, bits, {lo[0], lo[1], lo[2]}, scale, key,
+                     (uint32_t)((uint64_t)n * (uint64_t)k / (uint64_t)nj),
+                     (uint32_t)((uint64_t)n * (uint64_t)(k + 1) / (uint64_t)nj)};
   }
+  dt_run_threads(key_run, J, sizeof J[0], nj);
   /* counting sort by decreasing level (stable) into order/tkey */
   size_t start[MAXLEV + 2], pos = 0;
   for (int L = MAXLEV; L >= 0; L--) {
