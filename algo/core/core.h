@@ -74,6 +74,10 @@ static inline cdt3_status core_u32v_push(cdt3_ctx *ctx, core_u32v *v, uint32_t x
  * a major one orders by both. n < 2^32. CDT3_ELIMIT when out of memory (perm
  * unchanged). */
 cdt3_status core_sort_perm(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, size_t n);
+/* The same with the caller's scratch buf (8-byte aligned, core_sort_perm_scratch(n)
+ * bytes; NULL: allocated), so a large sort need not leave freed memory behind. */
+cdt3_status core_sort_perm_buf(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, size_t n, void *buf);
+size_t core_sort_perm_scratch(size_t n);
 /* Sorts the n records of elt bytes at a by (major[i], minor[i]) ascending
  * (minor NULL: major only; ties keep their order), the keys given per record
  * in a's current order. CDT3_ELIMIT when out of memory (a unchanged). */

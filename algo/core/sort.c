@@ -5,15 +5,13 @@
 
 #include <string.h>
 
-cdt3_status core_sort_perm(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, size_t n) {
-  if (n < 2) return CDT3_OK;
-  uint64_t *k0 = core_malloc(ctx, 2 * n * sizeof(uint64_t));
-  uint32_t *p1 = core_malloc(ctx, n * sizeof(uint32_t));
-  uint32_t *cnt = core_malloc(ctx, (n < 65536 ? 256 : 65536) * sizeof(uint32_t));
-  if (!k0 || !p1 || !cnt) {
-    core_free(ctx, k0), core_free(ctx, p1), core_free(ctx, cnt);
-    return CDT3_ELIMIT;
-  }
+size_t core_sort_perm_scratch(size_t n) {
+  return 2 * n * sizeof(uint64_t) + n * sizeof(uint32_t) + (n < 65536 ? 256 : 65536) * sizeof(uint32_t);
+}
+
+/* The sort with k0 (2n keys), p1 (n ids) and cnt (the digit counters) given. */
+static void sort_perm(const uint64_t *key, uint32_t *perm, size_t n, uint64_t *k0, uint32_t *p1,
+                      uint32_t *cnt) {
   uint64_t *k1 = k0 + n, all_or = 0, all_and = ~(uint64_t)0;
   for (size_t i = 0; i < n; i++) {
     k0[i] = key[perm[i]];
@@ -45,14 +43,29 @@ cdt3_status core_sort_perm(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, s
     uint32_t *tp = p0;
     p0 = p1, p1 = tp;
   }
-  if (p0 != perm) { /* an odd number of passes: the result is in the scratch */
+  if (p0 != perm) /* an odd number of passes: the result is in the scratch */
     memcpy(perm, p0, n * sizeof(uint32_t));
-    p1 = p0;
+}
+
+cdt3_status core_sort_perm_buf(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, size_t n, void *buf) {
+  if (n < 2) return CDT3_OK;
+  if (buf) {
+    uint64_t *k0 = buf;
+    uint32_t *p1 = (uint32_t *)(void *)(k0 + 2 * n);
+    sort_perm(key, perm, n, k0, p1, p1 + n);
+    return CDT3_OK;
   }
-  core_free(ctx, k0 < k1 ? k0 : k1);
-  core_free(ctx, p1);
-  core_free(ctx, cnt);
-  return CDT3_OK;
+  uint64_t *k0 = core_malloc(ctx, 2 * n * sizeof(uint64_t));
+  uint32_t *p1 = core_malloc(ctx, n * sizeof(uint32_t));
+  uint32_t *cnt = core_malloc(ctx, (n < 65536 ? 256 : 65536) * sizeof(uint32_t));
+  cdt3_status st = k0 && p1 && cnt ? CDT3_OK : CDT3_ELIMIT;
+  if (!st) sort_perm(key, perm, n, k0, p1, cnt);
+  core_free(ctx, k0), core_free(ctx, p1), core_free(ctx, cnt);
+  return st;
+}
+
+cdt3_status core_sort_perm(cdt3_ctx *ctx, const uint64_t *key, uint32_t *perm, size_t n) {
+  return core_sort_perm_buf(ctx, key, perm, n, NULL);
 }
 
 cdt3_status core_sort_records(cdt3_ctx *ctx, void *a, size_t elt, size_t n, const uint64_t *major,

@@ -291,11 +291,19 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   int threads = !compat && opt && opt->threads > 1 ? opt->threads : 1;
   if (threads > DT_MAXTHREADS) threads = DT_MAXTHREADS;
   T->threads = threads;
+  /* Capacity for about 3 tets per point from the start (points in convex
+   * position give that many, uniform ones over 6): the arrays are then not
+   * regrown through a series of small copies, whose freed blocks the
+   * allocator keeps (touched memory that the peak RSS counts). Reserved
+   * before the insertion order, whose scratch (the keys, the sort's
+   * buffers) then lives in vert, not in blocks freed again. */
+  if ((st = dt_reserve_total(T, 3 * (size_t)nact + 1024))) return st;
   uint32_t *order = core_malloc(ctx, (size_t)n * sizeof(uint32_t));
   if (!order) return CDT3_ELIMIT;
   uint32_t levs[DT_MAXLEV + 2];
   int nlev;
-  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, compat, threads, order, levs, &nlev))) {
+  void *bscratch = T->cap_tets * 4 * sizeof(uint32_t) >= dt_brio_scratch(n) ? (void *)T->vert : NULL;
+  if ((st = dt_brio_order(ctx, T->xyz, n, &T->rng, compat, threads, bscratch, order, levs, &nlev))) {
     core_free(ctx, order);
     return st;
   }
@@ -362,11 +370,7 @@ cdt3_status dt_build(dt_tess *T, const dt_build_opt *opt) {
   if (threads > 1 && !distinct && (st = round_dups(T, levs, nlev, &sd))) goto done;
   B.sdup = sd.a;
   B.nsdup = sd.n;
-  /* Capacity for about 3 tets per point from the start (points in convex
-   * position give that many, uniform ones over 6): the arrays are then not
-   * regrown through a series of small copies, whose freed blocks the
-   * allocator keeps (touched memory that the peak RSS counts). */
-  if ((st = dt_reserve_total(T, 3 * (size_t)nact + 1024)) || (st = make_first(T))) goto done;
+  if ((st = make_first(T))) goto done;
   B.w[0].last = T->last;
   B.inserted = 4;
   for (int L = 0; L < nlev && !st; L++) {

@@ -330,10 +330,13 @@ cdt3_status dt_unpermute(dt_tess *T, const uint32_t *order, int copy, double *bu
  * Hilbert order (fine: 21 bits per axis, the order of earlier releases; else
  * a grid of about 64 cells per point). order has room for n ids; round k (in
  * insertion order) is order[lev[k] .. lev[k+1]), *nlev rounds (lev has
- * DT_MAXLEV + 2 entries). The keys are computed by up to threads POSIX
+ * DT_MAXLEV + 2 entries), with dt_brio_scratch(n) bytes of scratch. The keys are computed by up to threads POSIX
  * threads (the order does not depend on them). */
 #define DT_MAXLEV 15
 cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng *rng, int fine,
-                          int threads, uint32_t *order, uint32_t *lev, int *nlev);
+                          int threads, void *scratch, uint32_t *order, uint32_t *lev, int *nlev);
+/* Bytes of scratch dt_brio_order uses for n points (8-byte aligned; NULL:
+ * it allocates its own). */
+size_t dt_brio_scratch(uint32_t n);
 
 #endif

@@ -88,8 +88,12 @@ static void *key_run(void *arg) {
 /* Points below which the keys are computed by one thread. */
 #define DT_SORT_PAR_MIN 65536u
 
+size_t dt_brio_scratch(uint32_t n) {
+  return (size_t)n * sizeof(uint64_t) + core_sort_perm_scratch(n) + (size_t)n;
+}
+
 cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng *rng, int fine,
-                          int threads, uint32_t *order, uint32_t *levs, int *nlev) {
+                          int threads, void *scratch, uint32_t *order, uint32_t *levs, int *nlev) {
   for (uint32_t i = 0; i < n; i++) order[i] = i;
   *nlev = 1;
   levs[0] = 0;
@@ -113,11 +117,12 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
   /* q = (p - lo) / 2 * scale lies in [0, 2^21 - 1] */
   double scale = ext > 0 ? (double)((1u << 21) - 1) / ext : 0.0;
   if (!(scale < 1e300)) scale = 0.0; /* extent subnormal-tiny: one cell */
-  uint64_t *key = core_malloc(ctx, (size_t)n * sizeof(uint64_t)); /* per point */
-  uint8_t *lev = core_malloc(ctx, (size_t)n);
+  /* per point: key, then the sort's scratch, then lev (in scratch when given) */
+  uint64_t *key = scratch ? scratch : core_malloc(ctx, (size_t)n * sizeof(uint64_t));
+  void *sbuf = scratch ? (void *)(key + n) : NULL;
+  uint8_t *lev = scratch ? (uint8_t *)sbuf + core_sort_perm_scratch(n) : core_malloc(ctx, (size_t)n);
   if (!key || !lev) {
-    core_free(ctx, key);
-    core_free(ctx, lev);
+    if (!scratch) core_free(ctx, key), core_free(ctx, lev);
     return CDT3_ELIMIT;
   }
   /* Rounds: point i goes to round L with probability (3/4) 4^-L (two random
@@ -158,17 +163,17 @@ cdt3_status dt_brio_order(cdt3_ctx *ctx, const double *xyz, uint32_t n, core_rng
     size_t d = fill[lev[i]]++;
     order[d] = i;
   }
-  core_free(ctx, lev);
+  if (!scratch) core_free(ctx, lev);
   *nlev = 0;
   cdt3_status st = CDT3_OK;
   for (int L = MAXLEV; !st && L >= 0; L--) {
     /* each round along the curve (stable: ties keep point order) */
-    if (count[L] > 1) st = core_sort_perm(ctx, key, order + start[L], count[L]);
+    if (count[L] > 1) st = core_sort_perm_buf(ctx, key, order + start[L], count[L], sbuf);
     if (count[L]) {
       levs[*nlev] = (uint32_t)start[L];
       levs[++*nlev] = (uint32_t)(start[L] + count[L]);
     }
   }
-  core_free(ctx, key);
+  if (!scratch) core_free(ctx, key);
   return st;
 }
