@@ -76,9 +76,19 @@ def standard_meshers(bindir):
     }
 
 
+def _kill_group(p):
+    try:
+        os.killpg(p.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+
+
 def run_limited(argv, cwd, timeout):
     """Runs argv in its own process group: (returncode or None on timeout,
-    stdout+stderr text, seconds)."""
+    stdout+stderr text, seconds). The group is killed when the time is up,
+    and when the fuzzer itself is interrupted (Ctrl-C, or SIGTERM turned into
+    SystemExit by scripts/fuzz): its own session does not get the terminal's
+    signal, and would run on alone."""
     t0 = time.monotonic()
     p = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          start_new_session=True)
@@ -86,12 +96,13 @@ def run_limited(argv, cwd, timeout):
         out, _ = p.communicate(timeout=timeout)
         rc = p.returncode
     except subprocess.TimeoutExpired:
-        try:
-            os.killpg(p.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
+        _kill_group(p)
         out, _ = p.communicate()
         rc = None
+    except BaseException:
+        _kill_group(p)
+        p.wait()
+        raise
     return rc, out.decode("utf-8", "replace"), time.monotonic() - t0
 
 
