@@ -221,7 +221,6 @@ cdt3_status fct_prepare(cdt3_ctx *ctx, const cdt3_plc *plc, const cdt3_options *
     if (!st) st = plc_check_segments(pp);
     if (!st && tiebreak) st = plc_tiebreak_rank(pp, &pp->rank, NULL);
     if (!st) st = fct_set_build(pp, opt->seed, &fs);
-    if (!st) st = plc_check_across(pp); /* the PLC is valid: can it be meshed? */
     if (st != PLC_MERGE_UNSAFE) {
       *pp_out = pp; /* also on failure: the caller reads its counts */
       *fs_out = fs;

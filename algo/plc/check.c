@@ -200,8 +200,7 @@ static void seg_name(const plc_prep *pp, uint32_t s, char *buf, size_t n) {
 
 /* ------------------------------------------------------------ segments */
 
-int plc_near_crossing(const double *A, const double *B, const double *C, const double *D, double *s, double *t,
-                      double *ulps) {
+int plc_near_crossing(const double *A, const double *B, const double *C, const double *D, double *s, double *t) {
   double u[3], v[3], w[3];
   for (int k = 0; k < 3; k++) u[k] = B[k] - A[k], v[k] = D[k] - C[k], w[k] = A[k] - C[k];
   double a = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], b = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
@@ -225,64 +224,9 @@ int plc_near_crossing(const double *A, const double *B, const double *C, const d
     const double x[4] = {fabs(A[k]), fabs(B[k]), fabs(C[k]), fabs(D[k])};
     for (int j = 0; j < 4; j++) m = x[j] > m ? x[j] : m;
   }
+  if (!(sqrt(g) > m * PLC_NEAR_ULPS * DBL_EPSILON)) return 0;
   *s = ps, *t = pt;
-  if (ulps) *ulps = m > 0 ? sqrt(g) / (m * DBL_EPSILON) : 0;
-  return sqrt(g) > m * PLC_NEAR_ULPS * DBL_EPSILON ? 1 : 2;
-}
-
-static int seg_on_facet(const plc_prep *pp, uint32_t s, uint32_t f);
-static int cmp_u64(const void *pa, const void *pb);
-
-/* Why: a segment within PLC_NEAR_ULPS ulps of two edges of a triangle is
- * within the rounding of the triangle's plane over the whole stretch between
- * them (its distance to the plane is linear along it), and facet recovery
- * would have to put the facet's subfaces under it, and tets between them,
- * with Steiner points closer together than doubles can be: its refinement
- * there never ends. */
-
-cdt3_status plc_check_across(const plc_prep *pp) {
-  const cdt3_plc *plc = pp->plc;
-  const double *xyz = plc->xyz;
-  int base = plc->firstnumber;
-  if (!pp->ntight) return CDT3_OK;
-  /* (segment, partner) both ways, sorted: the partners of each segment in a run */
-  size_t n = 2 * (size_t)pp->ntight;
-  uint64_t *e = core_malloc(pp->ctx, (n + 1) * sizeof *e);
-  if (!e) return CDT3_ELIMIT;
-  for (size_t i = 0; i < n; i++) e[i] = (uint64_t)pp->tight[i] << 32 | pp->tight[i ^ 1];
-  qsort(e, n, sizeof *e, cmp_u64);
-  cdt3_status st = CDT3_OK;
-  for (size_t i = 0; !st && i < n; i++)
-    for (size_t j = i + 1; !st && j < n && e[j] >> 32 == e[i] >> 32; j++) {
-      uint32_t x = (uint32_t)(e[i] >> 32), y1 = (uint32_t)e[i], y2 = (uint32_t)e[j];
-      for (uint32_t k = pp->seg_fct_start[y1]; k < pp->seg_fct_start[y1 + 1]; k++) {
-        uint32_t m = pp->seg_fct[k];
-        if (!seg_on_facet(pp, y2, m) || seg_on_facet(pp, x, m)) continue;
-        if (pp->fct_in_start[m + 1] - pp->fct_in_start[m] != 1) continue;
-        uint32_t f = pp->fct_in[pp->fct_in_start[m]];
-        if (plc_facet_npolys(plc, f) != 1 || plc_poly_nverts(plc, plc->facet_poly[f]) != 3) continue;
-        const uint32_t *ex = pp->seg + 2 * (size_t)x;
-        double u[2], ps, pt;
-        for (int q = 0; q < 2; q++) {
-          const uint32_t *g = pp->seg + 2 * (size_t)(q ? y2 : y1);
-          plc_near_crossing(xyz + 3 * (size_t)ex[0], xyz + 3 * (size_t)ex[1], xyz + 3 * (size_t)g[0],
-                            xyz + 3 * (size_t)g[1], &ps, &pt, &u[q]);
-        }
-        char w[300], sx[64], s1[64], s2[64], ln[32];
-        seg_name(pp, x, sx, sizeof sx);
-        seg_name(pp, y1, s1, sizeof s1);
-        seg_name(pp, y2, s2, sizeof s2);
-        st = core_error(pp->ctx, CDT3_EFAIL,
-                        "%s: segment %s passes %.2g and %.2g ulp from edges %s and %s of facet %u%s: it "
-                        "runs across that facet closer than the rounding of a point, and no Steiner "
-                        "point can separate the two",
-                        plc_where(plc, pp->seg_line[x], w, sizeof w), sx, u[0], u[1], s1, s2, f + base,
-                        line_note(plc->facet_line[f], 1, ln, sizeof ln));
-        break;
-      }
-    }
-  core_free(pp->ctx, e);
-  return st;
+  return 1;
 }
 
 cdt3_status plc_check_segments(plc_prep *pp) {
@@ -305,7 +249,7 @@ cdt3_status plc_check_segments(plc_prep *pp) {
   }
   plc_grid g;
   cdt3_status st = plc_grid_build(ctx, box, pp->nsegs, 8.0, &g);
-  core_u32v near = {0}, tight = {0};
+  core_u32v near = {0};
   int near_oom = 0;
   uint32_t *ilo = st ? NULL : item_lows(ctx, &g, box, pp->nsegs);
   if (!st && !ilo) st = CDT3_ELIMIT;
@@ -359,9 +303,8 @@ cdt3_status plc_check_segments(plc_prep *pp) {
                               line_note(pp->seg_line[t], 1, ln, sizeof ln));
               break;
             }
-            int nc = plc_near_crossing(A, B, C, D, &ps, &pt, NULL);
-            core_u32v *to = nc == 1 ? &near : nc == 2 ? &tight : NULL;
-            if (to && (core_u32v_push(ctx, to, s < t ? s : t) || core_u32v_push(ctx, to, s < t ? t : s)))
+            if (plc_near_crossing(A, B, C, D, &ps, &pt) &&
+                (core_u32v_push(ctx, &near, s < t ? s : t) || core_u32v_push(ctx, &near, s < t ? t : s)))
               near_oom = 1;
           }
         }
@@ -371,12 +314,8 @@ cdt3_status plc_check_segments(plc_prep *pp) {
     core_free(ctx, pp->near);
     pp->near = near.a, pp->nnear = (uint32_t)(near.n / 2);
     near.a = NULL;
-    core_free(ctx, pp->tight);
-    pp->tight = tight.a, pp->ntight = (uint32_t)(tight.n / 2);
-    tight.a = NULL;
   }
   core_free(ctx, near.a);
-  core_free(ctx, tight.a);
   plc_grid_free(&g);
   core_free(ctx, box);
   core_free(ctx, ilo);

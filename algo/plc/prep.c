@@ -24,7 +24,6 @@ void plc_prep_free(plc_prep *pp) {
   cdt3_plc_free(pp->own_plc);
   core_free(pp->ctx, pp->unsafe);
   core_free(pp->ctx, pp->near);
-  core_free(pp->ctx, pp->tight);
   void *a[] = {pp->rep,      pp->seg,        pp->seg_marker,    pp->seg_line,   pp->seg_flags,
                pp->seg_fct_start, pp->seg_fct, pp->fct_poly,  pp->poly_vert,  pp->vert,
                pp->fct_hole, pp->hole_xyz,   pp->fct_marker,    pp->fct_line,   pp->fct_in_start,

@@ -153,8 +153,6 @@ typedef struct plc_prep {
   uint32_t nnear;          /* pairs of segments that nearly cross (plc_near_crossing) */
   uint32_t *near;          /* 2 per pair (lower segment id first, in search order):
                               plc_check_segments' output */
-  uint32_t ntight;         /* pairs of segments closer than that (plc_near_crossing 2) */
-  uint32_t *tight;         /* 2 per pair, as near: plc_check_across reads them */
 } plc_prep;
 
 /* Builds the prepared PLC of plc with opt's merge settings (opt NULL = the
@@ -188,32 +186,20 @@ uint32_t plc_prep_find_segment(const plc_prep *pp, uint32_t a, uint32_t b);
  * triangulations): a vertex in the open interior of a segment, two segments
  * crossing or overlapping. CDT3_EINPUT naming both elements with source lines.
  * Uses a uniform grid: near-linear on real inputs. On success also lists
- * the pairs of segments that nearly cross (pp->near, pp->nnear) and those
- * closer than PLC_NEAR_ULPS ulps (pp->tight, pp->ntight). */
+ * the pairs of segments that nearly cross (pp->near, pp->nnear). */
 cdt3_status plc_check_segments(plc_prep *pp);
-
-/* After every validity check has passed: CDT3_EFAIL (the PLC is valid, cdt3
- * cannot mesh it) when a segment passes within PLC_NEAR_ULPS ulps of two
- * edges of a triangle facet it does not lie on (two of pp->tight's pairs):
- * it runs across the facet within the rounding of a point, and no Steiner
- * point can be put between them. The message names the three segments and
- * the facet. */
-cdt3_status plc_check_across(const plc_prep *pp);
 
 /* Segments AB and CD (no common endpoint) nearly cross: their closest points
  * A + s (B - A) and C + t (D - C) are interior to both and closer to each
  * other than PLC_NEAR_RATIO times the distance of either to the nearer end
- * of its segment (nearly parallel segments never qualify): 1 when farther
- * apart than PLC_NEAR_ULPS ulps of the largest coordinate, 2 when not
- * (points there could not be told apart from the other segment), else 0;
- * s, t set for 1 and 2, and *ulps (may be NULL) to their distance in ulps
- * of that coordinate. Floating point: it chooses Steiner points (phase 2
- * splits pairs of kind 1 there) and which error a pair of kind 2 gives
- * (plc_check_segments); it decides nothing about the PLC's validity. */
+ * of its segment, yet farther apart than PLC_NEAR_ULPS ulps of the largest
+ * coordinate (nearer, points there could not be told apart from the other
+ * segment; nearly parallel segments never qualify). Floating point: it
+ * chooses Steiner points (phase 2 splits such pairs there), it decides
+ * nothing about the PLC. */
 #define PLC_NEAR_RATIO (1.0 / 1048576)
 #define PLC_NEAR_ULPS 8.0
-int plc_near_crossing(const double *A, const double *B, const double *C, const double *D, double *s, double *t,
-                      double *ulps);
+int plc_near_crossing(const double *A, const double *B, const double *C, const double *D, double *s, double *t);
 
 /* Exact checks against the facets, given a triangulation of each merged facet
  * (ntri triangles tri[3t..3t+2] over representatives, tri_fct[t] its facet,

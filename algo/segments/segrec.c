@@ -909,7 +909,7 @@ cdt3_status seg_split_near(seg_state *st) {
     const double *A = xyz + 3 * (size_t)e[0], *B = xyz + 3 * (size_t)e[1];
     const double *C = xyz + 3 * (size_t)f[0], *D = xyz + 3 * (size_t)f[1];
     double s, t;
-    if (plc_near_crossing(A, B, C, D, &s, &t, NULL) != 1) continue; /* cannot happen: the same test */
+    if (!plc_near_crossing(A, B, C, D, &s, &t)) continue; /* cannot happen: the same test */
     near_split *x = sp + n, *y = sp + n + 1;
     x->seg = s0, x->t = s, y->seg = s1, y->t = t;
     for (int c = 0; c < 3; c++) x->p[c] = A[c] + s * (B[c] - A[c]), y->p[c] = C[c] + t * (D[c] - C[c]);

@@ -40,10 +40,6 @@ CAUSES = (
     (r"crosses subsegment .*closer than the rounding of a point", "subsegments-within-rounding",
      "a vertex of one subsegment lies less than one ulp (the message gives it) from the line of "
      "another in their common plane: after rounding, the two subsegments cross"),
-    (r"runs across that facet closer than the rounding of a point", "segment-across-facet-within-rounding",
-     "a segment passes less than a few ulps (the message gives them) from two edges of a triangle "
-     "facet it is not on: it runs across the facet within the rounding of a point, and no Steiner "
-     "point can be put between them"),
     (r"closer than the rounding of their Steiner points", "facets-within-rounding",
      "two facets that do not touch come closer than the rounding of a Steiner point: the rounded "
      "point lands so that a subface of one facet is also one of the other"),

@@ -22,7 +22,6 @@
 # valid, P agrees): certified, the two segments that nearly cross split at
 # their closest points first (segments.steiner_near >= 2)
 #   a needle triangle thinner than an ulp on an open surface             the hull kept, certified
-#   an edge running across another triangle within an ulp of it          exit 1 at once, the three segments named
 #   a file with no points                                                exit 3
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -187,22 +186,6 @@ done
 cp "$CDT3_SRC/verify/tests/data/needle_plane.off" "$work/needle.off"
 certified "$work/needle.off" needle "the facets enclose no volume"
 grep -q "groups_tiled_on_their_second_plane=1" "$work/needle.vlog" || { echo "FAILED: needle: not tiled on its second plane"; fail=1; }
-# four triangles of a rotated CAD surface, one edge (6-7) passing under an ulp
-# from two edges of another triangle (1): it runs across that facet within
-# the rounding of a point (valid: CGAL and P find no intersection), where no
-# Steiner point can separate them; exit 1 at once, naming the three segments
-# (facet recovery refined there without end, up to its bound of 2000 points)
-printf 'OFF\n12 4 0\n-0.36564447840710324 0.14278451998344294 -1.326504072060075\n-0.39003706019120427 0.10529042643730069 -1.222305181705623\n-0.5371733245260915 0.1671985171724169 -1.3018673766171942\n-0.19434612630568687 -0.6425158648701006 -1.189929451305611\n-0.20736022528951134 -0.628649490785598 -1.1705911182508182\n-0.19983456837075952 -0.6360665648224733 -1.1837929724623313\n-0.20066531514207692 -0.6539611570880685 -1.1195120209101799\n-0.20563900876507898 -0.6286842217694901 -1.1791889755295715\n-0.2115830186542962 -0.6205925690238748 -1.176259605754131\n-1.015848295064582 -0.14947706836779745 -1.0067166862355896\n-0.986426200994226 -0.004276971957781872 -1.259082161861788\n-1.018757806801231 -0.15557340980803425 -0.9987318754364316\n3 0 2 1\n3 4 3 5\n3 6 7 8\n3 10 11 9\n' >"$work/across.off"
-rc=0
-"$CDT3_BIN/cdt3" mesh "$work/across.off" -o "$work/across" >"$work/across.log" 2>&1 || rc=$?
-prc=0
-"$CDT3_BIN/cdt3-verify" --plc "$work/across.off" --plc-only -q >"$work/across.plog" 2>&1 || prc=$?
-[ $prc = 0 ] || { echo "FAILED: across: check P exit $prc: $(cat "$work/across.plog")"; fail=1; }
-if [ $rc = 1 ] && grep -q "across.off:17: segment 6-7 passes [0-9.e-]* and [0-9.e-]* ulp from edges 3-4 and 4-5 of facet 1 (line 16): it runs across that facet closer than the rounding of a point" "$work/across.log"; then
-  echo "ok: across: exit 1: $(cat "$work/across.log")"
-else
-  echo "FAILED: across: exit $rc: $(cat "$work/across.log")"; fail=1
-fi
 # a file with no points is bad input: exit 3 naming the file
 printf 'OFF\n0 0 0\n' >"$work/empty.off"
 refused "$work/empty.off" empty "empty.off: no points (an empty PLC)"

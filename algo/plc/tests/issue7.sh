@@ -17,15 +17,13 @@
 #     minimized (fuzz case 9783): a sliver (facet 34 here, 687 in the model)
 #     folded onto its neighbour along their shared segment, valid in exact
 #     3D; three rounded Steiner points of that segment made one flat triangle
-#     that both facets' CDTs held, written twice; refused at once (exit 1,
-#     "runs across that facet": segment 17-25 passes 1.7 and 0.74 ulp from
-#     two edges of facet 56, so no Steiner point fits between them)
+#     that both facets' CDTs held, written twice; facet recovery must refuse
+#     (exit 1, "fold onto each other") instead
 #   issue7_pcbvicebar_fold.off     bad-stl-pcbvicebar rotated and moved with
 #     an edge collapsed, minimized (structural fuzz case 6531 of seed 2026):
 #     six triangles, valid (CGAL and P), two of which fold onto each other
 #     closer than the rounding of the Steiner points facet recovery puts on
-#     them (a subface of one is one of the other); facet recovery must refuse
-#     (exit 1, "fold onto each other") instead of writing it twice
+#     them; the same refusal
 # Exit 1 is accepted only with the message named in the call (a clean refusal).
 # A mesh of the kept convex hull (stats event carve.no_volume) is verified in
 # --hull mode, as scripts/fuzz and cdt3-bench do. Each file must also show
@@ -72,7 +70,7 @@ run issue7_pcbvicebar_jitter.poly plc.merge_unsafe_facets
 run issue7_945f_rotate.poly plc.merge_thin_facets
 run issue7_degtri_jitter.poly ""
 run issue7_945f_jitter.poly "" "enclose no volume"
-run issue7_adns2610_jitter.poly "" "runs across that facet closer than the rounding of a point"
+run issue7_adns2610_jitter.poly "" "fold onto each other"
 run issue7_pcbvicebar_fold.off "" "fold onto each other"
 # Unperturbed, the fetched bases are invalid PLCs: still a clean exit 3.
 for b in openscad/bad-stl-pcbvicebar openscad/issue945f cgal/degtri_sliding openscad/adns2610_dev_circuit_inv; do
