@@ -74,6 +74,14 @@ static inline void hash_glue(dt_scratch *s, uint32_t *adj, uint32_t u, uint32_t 
   tab[h].val = code;
 }
 
+/* The three faces of new tet t through the cavity's point, glued by the
+ * edge hash (boundary face f's edges). */
+static inline void hash_glue_face(dt_scratch *s, uint32_t *adj, const dt_bface *f, uint32_t t) {
+  hash_glue(s, adj, f->v[1], f->v[2], 4 * t + 0);
+  hash_glue(s, adj, f->v[2], f->v[0], 4 * t + 1);
+  hash_glue(s, adj, f->v[0], f->v[1], 4 * t + 2);
+}
+
 /* Phase 1's gluing (dt_glue): the local id of boundary vertex v, the next
  * free one when v is new; -1 when all DT_GLUE_MAX are taken (the caller
  * glues by the hash instead). The table is at most a quarter full, so
@@ -266,18 +274,10 @@ static inline cdt3_status fill_cavity(dt_tess *T, dt_worker *W, uint32_t pid, in
         f->inner = (uint32_t)l0 | (uint32_t)l1 << 8 | (uint32_t)l2 << 16; /* for the second pass */
       } else { /* more boundary vertices than a sphere has: the hash, from the start */
         G = NULL;
-        for (size_t j = 0; j <= k; j++) {
-          const dt_bface *g = &s->bf[j];
-          uint32_t u = s->newt[j];
-          hash_glue(s, adj, g->v[1], g->v[2], 4 * u + 0);
-          hash_glue(s, adj, g->v[2], g->v[0], 4 * u + 1);
-          hash_glue(s, adj, g->v[0], g->v[1], 4 * u + 2);
-        }
+        for (size_t j = 0; j <= k; j++) hash_glue_face(s, adj, &s->bf[j], s->newt[j]);
       }
     } else {
-      hash_glue(s, adj, f->v[1], f->v[2], 4 * t + 0);
-      hash_glue(s, adj, f->v[2], f->v[0], 4 * t + 1);
-      hash_glue(s, adj, f->v[0], f->v[1], 4 * t + 2);
+      hash_glue_face(s, adj, f, t);
     }
     if (ghosts && (f->v[0] == DT_INF || f->v[1] == DT_INF || f->v[2] == DT_INF)) {
       /* outl held at least as many entries (every ghost of the cone sits on
