@@ -12,9 +12,10 @@
 #  1. cdt3's mesh (committed, with its claims) is CERTIFIED, with its claims
 #     and with --ignore-claims, and F says the group was tiled on its second
 #     plane.
-#  2. The Steiner point moved 1, 2 or 3 ulps up in z (its subfaces then fold
-#     in the facet's plane) or the mesh with either of the facet's two .face
-#     rows dropped: rejected.
+#  2. Either of the facet's two .face rows dropped: rejected by F on that
+#     second plane (an edge of the other row bounds it but is no subsegment).
+#  3. The Steiner point moved 1, 2 or 3 ulps up in z (its subfaces then fold
+#     in the facet's plane): rejected (by V or T: its tets turn over first).
 m=needle_plane
 . "${CDT3_SRC:-.}/verify/tests/lib.sh"
 for how in claims ignore; do
@@ -29,7 +30,7 @@ for how in claims ignore; do
     fails=$((fails + 1))
   fi
 done
-# 2. the Steiner point (row 7) moved k ulps up in z
+# 3. the Steiner point (row 7) moved k ulps up in z
 for k in 1 2 3; do
   for e in ele face edge; do cp "$D/$m.$e" "$W/u$k.$e"; done
   /usr/bin/python3 - "$D/$m.node" "$W/u$k.node" "$k" <<'PY'
@@ -52,7 +53,8 @@ for r in 1 2; do
   for e in node ele edge; do cp "$D/$m.$e" "$W/d$r.$e"; done
   awk '!/^#/ && NF' "$D/$m.face" | tail -n +2 | awk -v r="$r" '$1 != r' > "$W/body"
   { echo "8 1"; cat "$W/body"; } > "$W/d$r.face"
-  want_reject "$m without .face row $r" "^NOT CERTIFIED" "$D/$m.off" "$W/d$r" --hull --ignore-claims
+  want_reject "$m without .face row $r" "^F FAIL .*facet 0: edge .* bounds its subfaces" "$D/$m.off" "$W/d$r" \
+    --hull --ignore-claims
 done
 echo "needle_plane: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]
