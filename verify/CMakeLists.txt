@@ -74,6 +74,8 @@ cdt3_script_test(verify_needle_plane verify/tests/needle_plane.sh)
 cdt3_script_test(verify_wrong_meshes verify/tests/wrong_meshes.sh LABELS nosan)
 # Shuffled rows and ignored claims leave every verdict unchanged (100 meshes).
 cdt3_script_test(verify_row_order verify/tests/row_order.sh LABELS nosan)
+# The floating-point filters never change the report (--no-filter, 160 meshes).
+cdt3_script_test(verify_filters verify/tests/filters.sh LABELS nosan)
 # Random local edits of valid meshes, each rejected by its check (240 mutants).
 cdt3_script_test(verify_adversarial verify/tests/adversarial.sh LABELS nosan)
 # Runs the TetGen peer and Python: Release pass only.

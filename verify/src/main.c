@@ -85,6 +85,10 @@ static const char *HELP2 =
     "  --ignore-claims  do not use the mesher's claims (PREFIX.claims): search for\n"
     "                   every Steiner point's carrier and every subface's facet as\n"
     "                   for a foreign mesh (the verdict must be the same)\n"
+    "  --no-filter      decide every geometric test in exact arithmetic (GMP),\n"
+    "                   without the floating-point filters that settle most of\n"
+    "                   them first: much slower, the same verdict (a check of the\n"
+    "                   filters); deviations reported may differ in the last digits\n"
     "  --dump-nondelaunay FILE  write every interior non-subface face found by D\n"
     "                   not strictly Delaunay, one per line: N (violation) or C\n"
     "                   (cospherical tie, allowed), its 3 vertices, the 2 apexes\n"
@@ -194,6 +198,8 @@ int main(int argc, char **argv) {
       opt.threads = (int)t;
     } else if (!strcmp(a, "--ignore-claims")) {
       opt.ignore_claims = 1;
+    } else if (!strcmp(a, "--no-filter")) {
+      opt.no_filter = 1;
     } else if (!strcmp(a, "--plc-only")) {
       opt.plc_only = 1;
     } else if (!strcmp(a, "--hull")) {

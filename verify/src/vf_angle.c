@@ -200,28 +200,55 @@ static const double *tri_normal(vf_angle *A, uint32_t f, uint32_t pa, uint32_t p
   return A->tn_state[f] == 1 ? n : NULL;
 }
 
-/* 1 when segment s is surely no mergeable pair: an edge of two triangle
- * facets whose normals' lines make an angle phi with cos(phi) < c, c the
- * double cos(DEG) the exact test compares with. The exact test accepts only
- * cos(theta) >= c, theta the dihedral angle's deviation from flat, and
- * cos(theta) <= cos(phi) (phi = min(theta, pi - theta): both normals are
- * orthogonal to the edge). With the computed normals n' (directions within
- * asin(r) <= 2r of the exact ones), cos(phi) <= |n_f'.n_g'| / |n_f'||n_g'| +
- * 2 (r_f + r_g); 1e-14 covers the rounding of the dot product, the norms
- * and this bound. */
-static int tri_refuse(vf_angle *A, uint32_t s) {
+/* +1 when (pa, pb, third vertex) is an even permutation of triangle facet
+ * f's vertices, else -1: then (n x (pb - pa)) points into f for its normal
+ * n = (v1 - v0) x (v2 - v0) times this sign, since (n x e) . (c - pa) =
+ * n . (e x (c - pa)) and e x (c - pa) = +-n. */
+static int tri_turn(const vf_plc *p, uint32_t f, uint32_t pa, uint32_t pb) {
+  const uint32_t *v = p->vert + p->pvert[p->fpoly[f]];
+  int ia = v[0] == pa ? 0 : v[1] == pa ? 1 : 2, ib = v[0] == pb ? 0 : v[1] == pb ? 1 : 2;
+  return ib == (ia + 1) % 3 ? 1 : -1;
+}
+
+/* Decides segment s between two triangle facets in doubles when it can: 0 no
+ * mergeable pair, 1 mergeable (*dev set), -1 for the exact test. The exact
+ * test's directions into the facets are u = t_f n_f x e and v = t_g n_g x e
+ * (t from tri_turn; for a triangle, its region's side of the segment is the
+ * side of its third vertex), and n_f . e = n_g . e = 0, so u . v =
+ * t_f t_g (n_f . n_g) |e|^2 and cos(u, v) = t_f t_g cos(n_f, n_g). It accepts
+ * when u . v < 0 and (u . v)^2 >= c^2 |u|^2 |v|^2, c the double cos(DEG).
+ * With the computed normals n' (directions within asin(r) <= 2r of the exact
+ * ones), cos(n_f, n_g) is within 2 (r_f + r_g) of cos(n_f', n_g'); 1e-14
+ * covers the rounding of the dot product, the norms and this bound. */
+static int tri_decide(vf_angle *A, uint32_t s, double *dev) {
   const vf_plc *p = A->st->plc;
-  if (!A->st->num.filter_ok) return 0;
+  if (!A->st->num.filter_ok) return -1;
   uint32_t pa = p->seg[2 * s], pb = p->seg[2 * s + 1];
-  const double *nf = tri_normal(A, p->sf[p->sfoff[s]], pa, pb);
-  const double *ng = nf ? tri_normal(A, p->sf[p->sfoff[s] + 1], pa, pb) : NULL;
-  if (!ng) return 0;
-  double rf = nf[3], rg = ng[3];
-  double c = cos(A->deg * (3.14159265358979323846 / 180.0));
+  uint32_t f = p->sf[p->sfoff[s]], g = p->sf[p->sfoff[s] + 1];
+  const double *nf = tri_normal(A, f, pa, pb);
+  const double *ng = nf ? tri_normal(A, g, pa, pb) : NULL;
+  if (!ng) return -1;
+  double c = fabs(cos(A->deg * (3.14159265358979323846 / 180.0)));
+  double err = 2 * (nf[3] + ng[3]) + 1e-14;
   double d = nf[0] * ng[0] + nf[1] * ng[1] + nf[2] * ng[2];
   double l = sqrt((nf[0] * nf[0] + nf[1] * nf[1] + nf[2] * nf[2]) *
                   (ng[0] * ng[0] + ng[1] * ng[1] + ng[2] * ng[2]));
-  return fabs(d) < (c - 2 * (rf + rg) - 1e-14) * l;
+  double cuv = tri_turn(p, f, pa, pb) * tri_turn(p, g, pa, pb) * (d / l);
+  if (fabs(cuv) < c - err) return 0; /* as the exact test: |cos(u, v)| < c */
+  if (!(fabs(cuv) > err)) return -1; /* the sign of u . v is not certain */
+  if (cuv > 0) return 0;             /* a fold: u . v > 0 */
+  if (-cuv - err < c) return -1;
+  /* the deviation from flat: the angle between t_f n_f and -t_g n_g (the
+   * map n -> n x e keeps angles between normals orthogonal to e), as
+   * atan2(|n_f x n_g|, |n_f . n_g|) for its accuracy at small angles */
+  double x[3];
+  for (int k = 0; k < 3; k++) {
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    x[k] = nf[i] * ng[j] - nf[j] * ng[i];
+  }
+  *dev = atan2(sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), fabs(d)) *
+         (180.0 / 3.14159265358979323846);
+  return 1;
 }
 
 static void dot3(mpq_t out, mpq_t x[3], mpq_t y[3]) {
@@ -239,7 +266,8 @@ int vf_angle_mergeable(vf_angle *A, uint32_t s, double *dev) {
   const vf_plc *p = A->st->plc;
   *dev = INFINITY;
   if (p->seg_explicit[s] || p->sfoff[s + 1] - p->sfoff[s] != 2) return 0;
-  if (tri_refuse(A, s)) return 0;
+  int td = tri_decide(A, s, dev);
+  if (td >= 0) return td;
   /* a fold or a flat pair has (anti)parallel normals: facets whose double
    * Newell normals are farther than twice DEG (and 1e-6 rad) from that are
    * no pair to merge; this only ever refuses, and exactly where the exact
@@ -267,11 +295,15 @@ int vf_angle_mergeable(vf_angle *A, uint32_t s, double *dev) {
     dot3(uv, u, v);
     dot3(uu, u, u);
     dot3(vv, v, v);
-    /* the angle between u and v is the dihedral angle; flat is 180 */
-    double cuv = mpq_get_d(uv) / sqrt(mpq_get_d(uu) * mpq_get_d(vv));
-    if (cuv < -1) cuv = -1;
-    if (cuv > 1) cuv = 1;
-    *dev = 180.0 - acos(cuv) * (180.0 / 3.14159265358979323846);
+    /* the angle between u and v is the dihedral angle; flat is 180: the
+     * deviation is the angle between u and -v, atan2(|u x v|, -u . v)
+     * (accurate also where it is tiny, unlike an arccosine near 1) */
+    mpq_t w[3];
+    vf_q3_init(w);
+    vf_q3_cross(w, u, v);
+    dot3(c2, w, w);
+    *dev = atan2(sqrt(mpq_get_d(c2)), -mpq_get_d(uv)) * (180.0 / 3.14159265358979323846);
+    vf_q3_clear(w);
     if (mpq_sgn(uv) < 0 && mpq_sgn(uu) > 0 && mpq_sgn(vv) > 0) {
       double c = cos(A->deg * (3.14159265358979323846 / 180.0));
       mpq_set_d(c2, c);

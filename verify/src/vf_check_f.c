@@ -724,6 +724,38 @@ out:
 
 static int hull_optional(const vf_state *st, uint32_t f);
 
+/* 1 when group g is one triangle facet whose one subface is that triangle
+ * (not flat on (ax, ay), no hull face that may be left out) and whose three
+ * segments are subsegments of themselves: then everything tile_group checks
+ * holds (its vertices are the facet's, its edges the facet's segments, each
+ * covered on the side of the facet's region, the other side outside it), so
+ * the region need not be built. */
+static int self_tiled(vf_state *st, const vf_fctx *c, uint32_t g, const uint32_t *fl, uint32_t nfl,
+                      const vf_u32v *gs, int ax, int ay) {
+  const vf_plc *p = st->plc;
+  const vf_mesh *m = st->mesh;
+  if (nfl != 1 || c->goff[g + 1] - c->goff[g] != 1 || gs->n != 3 || hull_optional(st, fl[0]))
+    return 0;
+  uint32_t f = c->gfac[c->goff[g]], q = p->fpoly[f];
+  if (p->fpoly[f + 1] - q != 1 || p->fhole[f + 1] != p->fhole[f] || p->pvert[q + 1] - p->pvert[q] != 3)
+    return 0;
+  const uint32_t *v = p->vert + p->pvert[q], *t = m->face + 3 * (size_t)fl[0];
+  for (int k = 0; k < 3; k++) {
+    uint32_t x = st->plc2mesh[v[k]];
+    if (x != t[0] && x != t[1] && x != t[2]) return 0;
+  }
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return 0;
+  for (size_t i = 0; i < 3; i++) {
+    uint32_t s = gs->v[i];
+    if (st->chain_off[s + 1] - st->chain_off[s] != 2) return 0;
+  }
+  for (int k = 0; k < 3; k++) {
+    uint32_t sg;
+    if (!is_subseg(st, t[k], t[(k + 1) % 3], &sg) || !seg_in_list(gs, sg)) return 0;
+  }
+  return vf_orient2d(&st->num, P(t[0]), P(t[1]), P(t[2]), ax, ay) != 0;
+}
+
 /* The regions outside the mesh again (vf_domain.h), now with the absent
  * cells as sheets between them: each side of each absent cell must face the
  * unbounded region or a cavity holding a hole point, as much as each patch of
@@ -1293,6 +1325,10 @@ static int check_f_mode(vf_state *st, vf_result *r, int merge_present) {
       break;
     }
     if (vf_fg_segments(&c, g, &gs)) goto out;
+    if (self_tiled(st, &c, g, tlist + t0, nt, &gs, ax, ay)) {
+      n_badmark += check_markers(st, &c, g, tlist + t0, nt, r);
+      continue;
+    }
     /* the region */
     free(inl);
     free(inr);

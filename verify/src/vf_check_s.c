@@ -70,8 +70,13 @@ static mpair *merge_pairs(vf_state *st, double tol, const uint32_t *rep, size_t 
   vf_q3_init(ng);
   for (size_t i = 0; i < w; i++) {
     uint32_t f = (uint32_t)(mp[i].key >> 32), g = (uint32_t)mp[i].key;
-    mp[i].ok = vf_merge_maybe(p, f, g, tol, &mp[i].dev);
-    if (!mp[i].ok) continue;
+    /* the filter in doubles decides when it can (its bounds need the
+     * coordinates in the filter's range); vf_merge_ok decides the rest */
+    mp[i].ok = st->num.filter_ok ? vf_merge_maybe(p, f, g, tol, &mp[i].dev) : 1;
+    if (mp[i].ok != 1) {
+      mp[i].ok = mp[i].ok == 2;
+      continue;
+    }
     if (vf_facet_normal(st, f, nf) || vf_facet_normal(st, g, ng)) {
       free(mp);
       mp = NULL;

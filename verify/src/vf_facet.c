@@ -48,24 +48,72 @@ static const uint32_t *tri_verts(const vf_plc *p, uint32_t f) {
 }
 
 /* The sum of group g's facets' exact Newell normals (vf_facet_newell, as P
- * projects a facet), each turned to agree with the sum so far, into n. */
-static void group_normal(const vf_fctx *c, uint32_t g, mpq_t n[3]) {
-  mpq_t nf[3], dot;
-  vf_q3_init(nf);
-  mpq_init(dot);
-  for (int d = 0; d < 3; d++) mpq_set_ui(n[d], 0, 1);
+ * projects a facet), each turned to agree with the sum so far, times a
+ * positive power of two (vf_group_newell_z), into n. */
+static void group_normal(const vf_fctx *c, uint32_t g, mpz_t n[3]) {
+  vf_group_newell_z(c->p, c->gfac + c->goff[g], c->goff[g + 1] - c->goff[g], n);
+}
+
+/* The axis of n's largest |component| (the first on ties). */
+static int major_axis_z(mpz_t n[3]) {
+  int k = 0;
+  for (int d = 1; d < 3; d++)
+    if (mpz_cmpabs(n[d], n[k]) > 0) k = d;
+  return k;
+}
+
+/* major_axis_z of group_normal decided in doubles when every member is a
+ * triangle: each member's normal n_f = (b - a) x (c - a) is computed with
+ * per-component error bounds e (Shewchuk's ccwerrboundA, 2^-51 (|t1| + |t2|),
+ * its differences' rounding included), the running sum S with bounds E (each
+ * addition's rounding added); a member's turn needs the sign of n_f . S
+ * certain: |computed dot| above sum_k (|n'_k| E_k + e_k |S'_k| + e_k E_k) plus
+ * the dot's own rounding (3 eps sum_k |n'_k S'_k|, inflated); the axis needs
+ * |S'_k| - E_k above |S'_d| + E_d for the others. -1 when something is not
+ * certain (then the exact sum decides). Only for coordinates in the filter's
+ * range (no underflow or overflow). */
+static int group_axis_d(const vf_fctx *c, uint32_t g) {
+  const vf_plc *p = c->p;
+  double S[3] = {0, 0, 0}, E[3] = {0, 0, 0};
+  const double eps = 0x1p-53;
   for (uint32_t k = c->goff[g]; k < c->goff[g + 1]; k++) {
-    vf_facet_newell(c->p, c->gfac[k], nf);
-    vf_q3_dot(dot, nf, n);
+    const uint32_t *t = tri_verts(p, c->gfac[k]);
+    if (!t) return -1;
+    const double *o = p->xyz + 3 * (size_t)t[0], *a = p->xyz + 3 * (size_t)t[1],
+                 *b = p->xyz + 3 * (size_t)t[2];
+    double n[3], e[3], dot = 0, bound = 0, mag = 0;
     for (int d = 0; d < 3; d++) {
-      if (mpq_sgn(dot) < 0)
-        mpq_sub(n[d], n[d], nf[d]);
-      else
-        mpq_add(n[d], n[d], nf[d]);
+      int i = (d + 1) % 3, j = (d + 2) % 3;
+      double t1 = (a[i] - o[i]) * (b[j] - o[j]), t2 = (a[j] - o[j]) * (b[i] - o[i]);
+      n[d] = t1 - t2;
+      e[d] = ldexp(fabs(t1) + fabs(t2), -51);
+    }
+    for (int d = 0; d < 3; d++) {
+      dot += n[d] * S[d];
+      mag += fabs(n[d] * S[d]);
+      bound += fabs(n[d]) * E[d] + e[d] * fabs(S[d]) + e[d] * E[d];
+    }
+    bound = (bound + 4 * eps * mag) * (1 + 8 * eps);
+    int sg;
+    if (S[0] == 0 && S[1] == 0 && S[2] == 0 && E[0] == 0 && E[1] == 0 && E[2] == 0)
+      sg = 1; /* the sum is exactly 0: the exact dot is 0, so add */
+    else if (dot > bound)
+      sg = 1;
+    else if (-dot > bound)
+      sg = -1;
+    else
+      return -1;
+    for (int d = 0; d < 3; d++) {
+      S[d] += sg * n[d];
+      E[d] = (E[d] + e[d] + eps * fabs(S[d])) * (1 + 4 * eps);
     }
   }
-  vf_q3_clear(nf);
-  mpq_clear(dot);
+  int k = 0;
+  for (int d = 1; d < 3; d++)
+    if (fabs(S[d]) > fabs(S[k])) k = d;
+  for (int d = 0; d < 3; d++)
+    if (d != k && !(fabs(S[k]) - E[k] > (fabs(S[d]) + E[d]) * (1 + 4 * eps))) return -1;
+  return k;
 }
 
 /* Projection plane of group g: the one orthogonal to the largest component
@@ -92,42 +140,39 @@ void vf_fg_axes(const vf_fctx *c, uint32_t g, int *ax, int *ay) {
       return;
     }
   }
-  mpq_t n[3];
-  vf_q3_init(n);
+  int k = c->st->num.filter_ok ? group_axis_d(c, g) : -1;
+  if (k >= 0) {
+    *ax = (k + 1) % 3;
+    *ay = (k + 2) % 3;
+    if (c->gaxis) c->gaxis[g] = (uint8_t)(k + 1);
+    return;
+  }
+  mpz_t n[3];
+  mpz_inits(n[0], n[1], n[2], NULL);
   group_normal(c, g, n);
-  int k = vf_major_axis(n);
+  k = major_axis_z(n);
   *ax = (k + 1) % 3;
   *ay = (k + 2) % 3;
   if (c->gaxis) c->gaxis[g] = (uint8_t)(k + 1);
-  vf_q3_clear(n);
+  mpz_clears(n[0], n[1], n[2], NULL);
 }
 
 int vf_fg_axes_alt(const vf_fctx *c, uint32_t g, int *ax, int *ay) {
-  mpq_t n[3], a, b;
-  vf_q3_init(n);
-  mpq_inits(a, b, NULL);
+  mpz_t n[3], a;
+  mpz_inits(n[0], n[1], n[2], a, NULL);
   group_normal(c, g, n);
-  int k = vf_major_axis(n), d = -1;
+  int k = major_axis_z(n), d = -1;
   for (int e = 0; e < 3; e++) {
     if (e == k) continue;
-    if (d < 0) {
-      d = e;
-      continue;
-    }
-    mpq_abs(a, n[e]);
-    mpq_abs(b, n[d]);
-    if (mpq_cmp(a, b) > 0) d = e;
+    if (d < 0 || mpz_cmpabs(n[e], n[d]) > 0) d = e;
   }
-  mpq_abs(a, n[d]);
-  mpq_add(a, a, a);
-  mpq_abs(b, n[k]);
-  int ok = mpq_sgn(n[d]) != 0 && mpq_cmp(a, b) >= 0;
+  mpz_mul_2exp(a, n[d], 1);
+  int ok = mpz_sgn(n[d]) != 0 && mpz_cmpabs(a, n[k]) >= 0;
   if (ok) {
     *ax = (d + 1) % 3;
     *ay = (d + 2) % 3;
   }
-  vf_q3_clear(n);
-  mpq_clears(a, b, NULL);
+  mpz_clears(n[0], n[1], n[2], a, NULL);
   return ok ? d : -1;
 }
 

@@ -8,6 +8,7 @@
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 void vf_q3_sub(mpq_t out[3], const double *x, const double *y) {
   mpq_t t;
@@ -130,16 +131,13 @@ int vf_seg_locate(const double *a, const double *b, const double *w, double tol,
   return ok;
 }
 
-static void poly_newell(const vf_plc *p, uint32_t q, mpq_t out[3]) {
-  /* N = sum over edges (v_i, v_j) of (y_i - y_j)(z_i + z_j), (z_i - z_j)(x_i + x_j),
-   *     (x_i - x_j)(y_i + y_j), summed in integers: every coordinate is
-   *     z 2^e for the polygon's common exponent e (vf_num_emin), so N is the
-   *     integer sum times 2^(2e), exactly */
+/* Smallest binary exponent of the last mantissa bit of polygon q's nonzero
+ * coordinates (INT_MAX when it has fewer than 3 vertices or only zeros). */
+static int poly_emin(const vf_plc *p, uint32_t q) {
   uint32_t k = p->pvert[q + 1] - p->pvert[q];
   const uint32_t *v = p->vert + p->pvert[q];
-  for (int c = 0; c < 3; c++) mpq_set_ui(out[c], 0, 1);
-  if (k < 3) return;
   int emin = INT_MAX;
+  if (k < 3) return emin;
   for (uint32_t i = 0; i < k; i++)
     for (int c = 0; c < 3; c++) {
       double x = p->xyz[3 * (size_t)v[i] + (size_t)c];
@@ -148,66 +146,131 @@ static void poly_newell(const vf_plc *p, uint32_t q, mpq_t out[3]) {
       (void)frexp(x, &e);
       if (e - DBL_MANT_DIG < emin) emin = e - DBL_MANT_DIG;
     }
-  if (emin == INT_MAX) return; /* all coordinates 0 */
-  mpz_t d, s, t, acc[3];
-  mpz_inits(d, s, t, acc[0], acc[1], acc[2], NULL);
+  return emin;
+}
+
+static int facet_emin(const vf_plc *p, uint32_t f) {
+  int emin = INT_MAX;
+  for (uint32_t q = p->fpoly[f]; q < p->fpoly[f + 1]; q++) {
+    int e = poly_emin(p, q);
+    if (e < emin) emin = e;
+  }
+  return emin;
+}
+
+/* Scratch of the integer Newell sums. */
+typedef struct nz {
+  mpz_t d, s, t, best[3], cur[3], nb, nc;
+} nz;
+
+static void nz_init(nz *z) {
+  mpz_inits(z->d, z->s, z->t, z->best[0], z->best[1], z->best[2], z->cur[0], z->cur[1],
+            z->cur[2], z->nb, z->nc, NULL);
+}
+
+static void nz_clear(nz *z) {
+  mpz_clears(z->d, z->s, z->t, z->best[0], z->best[1], z->best[2], z->cur[0], z->cur[1],
+             z->cur[2], z->nb, z->nc, NULL);
+}
+
+/* N = sum over edges (v_i, v_j) of (y_i - y_j)(z_i + z_j), (z_i - z_j)(x_i + x_j),
+ * (x_i - x_j)(y_i + y_j) of polygon q, in integers: with every coordinate
+ * z 2^emin (emin at most poly_emin), out = N 2^(-2 emin), exactly. */
+static void poly_newell_z(const vf_plc *p, uint32_t q, int emin, mpz_t out[3], nz *z) {
+  uint32_t k = p->pvert[q + 1] - p->pvert[q];
+  const uint32_t *v = p->vert + p->pvert[q];
+  for (int c = 0; c < 3; c++) mpz_set_ui(out[c], 0);
+  if (k < 3) return;
   for (uint32_t i = 0; i < k; i++) {
     const double *x = p->xyz + 3 * (size_t)v[i], *y = p->xyz + 3 * (size_t)v[(i + 1) % k];
     for (int c = 0; c < 3; c++) {
       int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-      vf_num_mpz(d, x[c1], emin);
-      vf_num_mpz(t, y[c1], emin);
-      mpz_sub(d, d, t);
-      vf_num_mpz(s, x[c2], emin);
-      vf_num_mpz(t, y[c2], emin);
-      mpz_add(s, s, t);
-      mpz_addmul(acc[c], d, s);
+      vf_num_mpz(z->d, x[c1], emin);
+      vf_num_mpz(z->t, y[c1], emin);
+      mpz_sub(z->d, z->d, z->t);
+      vf_num_mpz(z->s, x[c2], emin);
+      vf_num_mpz(z->t, y[c2], emin);
+      mpz_add(z->s, z->s, z->t);
+      mpz_addmul(out[c], z->d, z->s);
     }
   }
+}
+
+/* Facet f's Newell normal (vf_facet_newell) times 2^(-2 emin), emin at most
+ * facet_emin: the polygons' vectors, each signed to agree with the one of
+ * largest norm (the first on ties). */
+static void facet_newell_z(const vf_plc *p, uint32_t f, int emin, mpz_t out[3], nz *z) {
+  uint32_t q0 = p->fpoly[f], q1 = p->fpoly[f + 1];
+  if (q1 - q0 == 1) {
+    poly_newell_z(p, q0, emin, out, z);
+    return;
+  }
+  for (int c = 0; c < 3; c++) mpz_set_ui(out[c], 0);
+  mpz_set_si(z->nb, -1);
+  for (uint32_t q = q0; q < q1; q++) {
+    poly_newell_z(p, q, emin, z->cur, z);
+    z3_dot(z->nc, z->cur, z->cur);
+    if (mpz_cmp(z->nc, z->nb) > 0) {
+      mpz_set(z->nb, z->nc);
+      for (int c = 0; c < 3; c++) mpz_set(z->best[c], z->cur[c]);
+    }
+  }
+  for (uint32_t q = q0; q < q1; q++) {
+    poly_newell_z(p, q, emin, z->cur, z);
+    z3_dot(z->nc, z->cur, z->best);
+    for (int c = 0; c < 3; c++) {
+      if (mpz_sgn(z->nc) >= 0)
+        mpz_add(out[c], out[c], z->cur[c]);
+      else
+        mpz_sub(out[c], out[c], z->cur[c]);
+    }
+  }
+}
+
+void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]) {
+  int emin = facet_emin(p, f);
+  for (int c = 0; c < 3; c++) mpq_set_ui(out[c], 0, 1);
+  if (emin == INT_MAX) return; /* all coordinates 0, or no polygon of 3 vertices */
+  nz z;
+  mpz_t n[3];
+  nz_init(&z);
+  mpz_inits(n[0], n[1], n[2], NULL);
+  facet_newell_z(p, f, emin, n, &z);
   for (int c = 0; c < 3; c++) {
-    mpq_set_z(out[c], acc[c]);
+    mpq_set_z(out[c], n[c]);
     if (emin >= 0)
       mpq_mul_2exp(out[c], out[c], (mp_bitcnt_t)(2 * (long)emin));
     else
       mpq_div_2exp(out[c], out[c], (mp_bitcnt_t)(-2 * (long)emin));
   }
-  mpz_clears(d, s, t, acc[0], acc[1], acc[2], NULL);
+  mpz_clears(n[0], n[1], n[2], NULL);
+  nz_clear(&z);
 }
 
-void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]) {
-  uint32_t q0 = p->fpoly[f], q1 = p->fpoly[f + 1];
-  if (q1 - q0 == 1) { /* one polygon: its own normal */
-    poly_newell(p, q0, out);
-    return;
+void vf_group_newell_z(const vf_plc *p, const uint32_t *fac, uint32_t nfac, mpz_t out[3]) {
+  int emin = INT_MAX;
+  for (uint32_t k = 0; k < nfac; k++) {
+    int e = facet_emin(p, fac[k]);
+    if (e < emin) emin = e;
   }
-  mpq_t best[3], cur[3], nb, nc, dot;
-  vf_q3_init(best);
-  vf_q3_init(cur);
-  mpq_inits(nb, nc, dot, NULL);
-  for (int c = 0; c < 3; c++) mpq_set_ui(out[c], 0, 1);
-  /* reference: the polygon of largest |N|^2 (first one on ties) */
-  mpq_set_si(nb, -1, 1);
-  for (uint32_t q = q0; q < q1; q++) {
-    poly_newell(p, q, cur);
-    vf_q3_dot(nc, cur, cur);
-    if (mpq_cmp(nc, nb) > 0) {
-      mpq_set(nb, nc);
-      for (int c = 0; c < 3; c++) mpq_set(best[c], cur[c]);
-    }
-  }
-  for (uint32_t q = q0; q < q1; q++) {
-    poly_newell(p, q, cur);
-    vf_q3_dot(dot, cur, best);
+  for (int c = 0; c < 3; c++) mpz_set_ui(out[c], 0);
+  if (emin == INT_MAX) return;
+  nz z;
+  mpz_t nf[3], dot;
+  nz_init(&z);
+  mpz_inits(nf[0], nf[1], nf[2], dot, NULL);
+  for (uint32_t k = 0; k < nfac; k++) {
+    facet_newell_z(p, fac[k], emin, nf, &z);
+    z3_dot(dot, nf, out);
     for (int c = 0; c < 3; c++) {
-      if (mpq_sgn(dot) >= 0)
-        mpq_add(out[c], out[c], cur[c]);
+      if (mpz_sgn(dot) < 0)
+        mpz_sub(out[c], out[c], nf[c]);
       else
-        mpq_sub(out[c], out[c], cur[c]);
+        mpz_add(out[c], out[c], nf[c]);
     }
   }
-  vf_q3_clear(best);
-  vf_q3_clear(cur);
-  mpq_clears(nb, nc, dot, NULL);
+  mpz_clears(nf[0], nf[1], nf[2], dot, NULL);
+  nz_clear(&z);
 }
 
 void vf_plane_init(vf_plane *pl) {
@@ -387,6 +450,33 @@ static void poly_newell_d(const vf_plc *p, uint32_t q, double out[3]) {
     }
 }
 
+/* When facet f is one polygon of 3 vertices: n = (v1 - v0) x (v2 - v0) in
+ * doubles (its exact Newell normal, rounded) and the largest bound of its
+ * components' errors, 2^-51 (|t1| + |t2|) (Shewchuk's ccwerrboundA, the
+ * differences' rounding included; no underflow in the filter's range);
+ * INFINITY (n untouched) otherwise. */
+static double tri_cross_d(const vf_plc *p, uint32_t f, double n[3]) {
+  uint32_t q = p->fpoly[f];
+  if (p->pvert[q + 1] - p->pvert[q] != 3) return INFINITY;
+  const uint32_t *v = p->vert + p->pvert[q];
+  const double *o = p->xyz + 3 * (size_t)v[0], *a = p->xyz + 3 * (size_t)v[1],
+               *b = p->xyz + 3 * (size_t)v[2];
+  double e = 0, m[3];
+  for (int k = 0; k < 3; k++) {
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    double t1 = (a[i] - o[i]) * (b[j] - o[j]), t2 = (a[j] - o[j]) * (b[i] - o[i]);
+    m[k] = t1 - t2;
+    e = fmax(e, ldexp(fabs(t1) + fabs(t2), -51));
+  }
+  for (int k = 0; k < 3; k++) n[k] = m[k];
+  return e;
+}
+
+/* Signed distance of x from the plane through lo with normal n of norm nn. */
+static double plane_s_d(const double *x, const double *lo, const double *n, double nn) {
+  return ((x[0] - lo[0]) * n[0] + (x[1] - lo[1]) * n[1] + (x[2] - lo[2]) * n[2]) / nn;
+}
+
 /* The pre-rejection, with its error accounted: only facets of one polygon
  * (the exact measure aligns several polygons by signs this would have to
  * trust). With M the largest |coordinate| and L the union's bounding-box
@@ -423,6 +513,16 @@ int vf_merge_maybe(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *
                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
   if (!(L > 0) || !(M < 1e150)) return 1;
   double E = 8.0 * nv * nv * eps * (M + L) * (M + L);
+  /* two triangles: their normals as cross products of edge vectors, each
+   * component within Shewchuk's orient2d bound (its differences rounded
+   * too), far tighter than the Newell sums' when the coordinates are large
+   * against the triangles */
+  double tf[3], tg[3], et = fmax(tri_cross_d(p, F, tf), tri_cross_d(p, G, tg));
+  if (et < E) {
+    E = et;
+    memcpy(nf, tf, sizeof tf);
+    memcpy(ng, tg, sizeof tg);
+  }
   double lf = sqrt(nf[0] * nf[0] + nf[1] * nf[1] + nf[2] * nf[2]);
   double lg = sqrt(ng[0] * ng[0] + ng[1] * ng[1] + ng[2] * ng[2]);
   double dot = nf[0] * ng[0] + nf[1] * ng[1] + nf[2] * ng[2];
@@ -435,14 +535,35 @@ int vf_merge_maybe(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *
   double smin = INFINITY, smax = -INFINITY;
   for (int pass = 0; pass < 2; pass++)
     for (uint32_t i = pass ? b0 : a0; i < (pass ? b1 : a1); i++) {
-      const double *x = p->xyz + 3 * (size_t)p->fv[i];
-      double s = ((x[0] - lo[0]) * n[0] + (x[1] - lo[1]) * n[1] + (x[2] - lo[2]) * n[2]) / nn;
+      double s = plane_s_d(p->xyz + 3 * (size_t)p->fv[i], lo, n, nn);
       if (s < smin) smin = s;
       if (s > smax) smax = s;
     }
   double slab = smax - smin, slack = 2 * (L * 2 * en / nn + 8 * eps * (M + L));
   *dev = slab / (2 * L);
-  return !(slab - slack > 2 * tol * L * (1 + 1e-9));
+  if (slab - slack > 2 * tol * L * (1 + 1e-9)) return 0;
+  /* the exact measure's largest distance from its centroid plane is at most
+   * the exact slab (the centroid is between the extremes), which is at most
+   * slab + slack: within tol L (L's rounding covered) it surely holds; *dev is
+   * then the same measure in doubles (the vertex set without repeats) */
+  if (slab + slack > tol * L * (1 - 1e-9)) return 1;
+  double sum = 0, dmax = 0;
+  uint32_t cnt = 0;
+  for (uint32_t i = a0; i < a1; i++, cnt++) sum += plane_s_d(p->xyz + 3 * (size_t)p->fv[i], lo, n, nn);
+  for (uint32_t j = b0, i = a0; j < b1; j++) { /* G's vertices that are not F's */
+    while (i < a1 && p->fv[i] < p->fv[j]) i++;
+    if (i < a1 && p->fv[i] == p->fv[j]) continue;
+    sum += plane_s_d(p->xyz + 3 * (size_t)p->fv[j], lo, n, nn);
+    cnt++;
+  }
+  double mean = sum / cnt;
+  for (int pass = 0; pass < 2; pass++)
+    for (uint32_t i = pass ? b0 : a0; i < (pass ? b1 : a1); i++) {
+      double d = fabs(plane_s_d(p->xyz + 3 * (size_t)p->fv[i], lo, n, nn) - mean);
+      if (d > dmax) dmax = d;
+    }
+  *dev = dmax / L;
+  return 2;
 }
 
 int vf_major_axis(mpq_t n[3]) {

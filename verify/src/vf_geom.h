@@ -31,6 +31,12 @@ void vf_q3_clear(mpq_t v[3]);
  * of >= 3 vertices), each signed to agree with the one of largest norm.
  * out[3] initialized. */
 void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]);
+/* The sum of facets fac[0..nfac-1]'s Newell normals, each turned to agree
+ * with the sum so far (+ when orthogonal), times a positive power of two
+ * (one exponent for all the facets' coordinates, so the sum is an integer
+ * vector): its signs, its largest component and every sign of a product with
+ * it are those of the rational sum. out[3] initialized. */
+void vf_group_newell_z(const vf_plc *p, const uint32_t *fac, uint32_t nfac, mpz_t out[3]);
 /* The coordinate axis of n's largest |component| (exact; the first on ties). */
 int vf_major_axis(mpq_t n[3]);
 /* vf_major_axis of the Newell normal (b - a) x (c - a) of triangle abc,
@@ -64,9 +70,11 @@ int vf_plane_excess(const vf_plane *pl, const double *x, double tol, double *exc
  * (rounded). */
 int vf_merge_ok(const vf_plc *p, uint32_t F, uint32_t G, mpq_t nF[3], mpq_t nG[3], double tol,
                 double *dev);
-/* 0 when a floating-point evaluation of the same measure shows F u G far
- * beyond the tolerance (by more than its rounding can explain: then
- * vf_merge_ok fails too), 1 when vf_merge_ok must decide. *dev as there, rough. */
+/* The same measure in doubles, its rounding bounded (coordinates in vf_num's
+ * filter range): 0 when F u G is beyond the tolerance by more than the
+ * rounding can explain (then vf_merge_ok fails too), 2 when within it by more
+ * (then vf_merge_ok holds), 1 when vf_merge_ok must decide. *dev as there,
+ * rough. */
 int vf_merge_maybe(const vf_plc *p, uint32_t F, uint32_t G, double tol, double *dev);
 
 #endif

@@ -583,8 +583,38 @@ int vf_normal_dot_cross(vf_num *nm, const double *a, const double *b, const doub
   return mpz_sgn(z[39]);
 }
 
+/* The filters of the two centroid predicates: with q3 = a + b + c - 3u, each
+ * component computed in three roundings (two sums, the product 3u; the
+ * difference) errs by at most 4 eps (|a| + |b| + |c| + 3|u|) =: E (first-order
+ * bound 3 eps of that; the factor covers the higher orders), and v - u by
+ * eps |v - u|. In the filter's range no operation underflows to a subnormal
+ * (every nonzero input is at least 2^-100; products at least 2^-400). */
+static double centroid_q3(double u, double a, double b, double c, double *err) {
+  *err = 4 * VF_EPS * (fabs(a) + fabs(b) + fabs(c) + 3 * fabs(u));
+  return (a + b + c) - 3 * u;
+}
+
 int vf_orient2d_centroid(vf_num *nm, const double *u, const double *v, const double *a,
                          const double *b, const double *c, int i, int j) {
+  if (nm->filter_ok) {
+    /* det[v - u, q3] = (v-u)_i q3_j - (v-u)_j q3_i (3 times det[v-u, q-u]);
+     * with |d_k - d'_k| <= eps |d'_k| (1 + eps) and |q3_k - q3'_k| <= E_k,
+     * each product errs by at most |d'| E + 2 eps |d'| (|q3'| + E) and the
+     * final difference by eps |det'|: the bound below covers all of it */
+    double ei, ej;
+    double qi = centroid_q3(u[i], a[i], b[i], c[i], &ei);
+    double qj = centroid_q3(u[j], a[j], b[j], c[j], &ej);
+    double di = v[i] - u[i], dj = v[j] - u[j];
+    double t1 = di * qj, t2 = dj * qi, det = t1 - t2;
+    double bound = (1 + 8 * VF_EPS) * (fabs(di) * ej + fabs(dj) * ei) +
+                   4 * VF_EPS * (fabs(di) * (fabs(qj) + ej) + fabs(dj) * (fabs(qi) + ei)) +
+                   VF_SLACK;
+    if (det > bound || -det > bound) {
+      nm->n_filter[VF_P_CENTROID]++;
+      return sgn(det);
+    }
+  }
+  nm->n_exact[VF_P_CENTROID]++;
   const double *w[10] = {&u[i], &u[j], &v[i], &v[j], &a[i], &a[j], &b[i], &b[j], &c[i], &c[j]};
   int emin = vf_num_emin(w, 10);
   mpz_t *z = nm->z;
@@ -605,6 +635,15 @@ int vf_orient2d_centroid(vf_num *nm, const double *u, const double *v, const dou
 
 int vf_cmp_centroid(vf_num *nm, const double *u, const double *a, const double *b,
                     const double *c, int k) {
+  if (nm->filter_ok) {
+    double e, q3 = centroid_q3(u[k], a[k], b[k], c[k], &e);
+    e += VF_SLACK;
+    if (q3 > e || -q3 > e) {
+      nm->n_filter[VF_P_CENTROID]++;
+      return -sgn(q3); /* sign(u - q) = -sign(a + b + c - 3u) */
+    }
+  }
+  nm->n_exact[VF_P_CENTROID]++;
   const double *w[4] = {&u[k], &a[k], &b[k], &c[k]};
   int emin = vf_num_emin(w, 4);
   mpz_t *z = nm->z;

@@ -23,7 +23,7 @@
 #include <gmp.h>
 #include <stdint.h>
 
-enum { VF_P_ORIENT3D, VF_P_INSPHERE, VF_P_ORIENT2D, VF_P_INCIRCLE, VF_NPRED };
+enum { VF_P_ORIENT3D, VF_P_INSPHERE, VF_P_ORIENT2D, VF_P_INCIRCLE, VF_P_CENTROID, VF_NPRED };
 
 typedef struct vf_num {
   int filter_ok;               /* 1 while all coordinates are in the filter's range */
@@ -76,7 +76,7 @@ int vf_normal_dot_vec(vf_num *nm, const double *a, const double *b, const double
                       const double *p, const double *q);
 int vf_normal_dot_cross(vf_num *nm, const double *a, const double *b, const double *c,
                         const double *p, const double *q, const double *r);
-/* Exact, no filter: sign det[v-u, q-u] in the (i, j) plane, q the centroid
+/* Filtered exact: sign det[v-u, q-u] in the (i, j) plane, q the centroid
  * (a+b+c)/3; and sign(u[k] - q[k]). */
 int vf_orient2d_centroid(vf_num *nm, const double *u, const double *v, const double *a,
                          const double *b, const double *c, int i, int j);

@@ -87,6 +87,14 @@ static int bad_pair(const vf_region *rg, uint32_t s, uint32_t t) {
 static int winding(const vf_region *rg, uint32_t c, const double *a, const double *b,
                    const double *c3) {
   int single = a == b && b == c3;
+  /* the centroid lies in the closed box of a, b, c3 (exactly); outside the
+   * cycle's box it is outside the cycle */
+  const double *bx = rg->cbox + 4 * (size_t)c;
+  for (int d = 0; d < 2; d++) {
+    int k = d ? rg->ay : rg->ax;
+    double lo = fmin(a[k], fmin(b[k], c3[k])), hi = fmax(a[k], fmax(b[k], c3[k]));
+    if (hi < bx[2 * d] || lo > bx[2 * d + 1]) return 0;
+  }
   int wn = 0;
   uint32_t h0 = rg->cfirst[c], h = h0;
   do {
@@ -265,6 +273,17 @@ int vf_region_build(vf_region *rg, vf_num *nm, const vf_mesh *m, int ax, int ay,
       h = rg->hout[rg->hoff[d] + (rg->hpos[tw] + deg - 1) % deg];
     } while (h != h0);
     ncyc++;
+  }
+  rg->cbox = vf_alloc(4 * (size_t)(ncyc ? ncyc : 1), sizeof(double));
+  if (!rg->cbox) goto out;
+  for (uint32_t k = 0; k < 4 * ncyc; k++) rg->cbox[k] = k % 2 ? -INFINITY : INFINITY;
+  for (uint32_t h = 0; h < 2 * ns; h++) {
+    double *bx = rg->cbox + 4 * (size_t)rg->hcyc[h];
+    uint32_t u = h_org(rg, h);
+    bx[0] = fmin(bx[0], X(u));
+    bx[1] = fmax(bx[1], X(u));
+    bx[2] = fmin(bx[2], Y(u));
+    bx[3] = fmax(bx[3], Y(u));
   }
   rg->csign = vf_alloc(ncyc ? ncyc : 1, sizeof(int));
   rg->carea = vf_alloc(ncyc ? ncyc : 1, sizeof(mpz_t));
@@ -451,6 +470,7 @@ void vf_region_free(vf_region *rg) {
   free(rg->csign);
   free(rg->carea);
   free(rg->cfirst);
+  free(rg->cbox);
   free(rg->ccell);
   free(rg->cin);
   memset(rg, 0, sizeof *rg);

@@ -34,6 +34,7 @@ typedef struct vf_region {
   mpz_t *carea;        /* per cycle: twice its area, scaled; all 0 when at most one
                           cycle is bounded (areas are compared only between those) */
   uint32_t *cfirst;    /* per cycle: one of its half-edges */
+  double *cbox;        /* per cycle: x min, x max, y min, y max of its vertices */
   uint32_t *ccell;     /* per cycle: its cell (cycle id of the cell's face, or ncyc = unbounded) */
   uint8_t *cin;        /* per cycle: 1 when its cell is in the region */
 } vf_region;

@@ -206,7 +206,8 @@ int vf_report_json(const char *path, const vf_state *st, const vf_inputs *in, ch
           (unsigned long long)(st->nkind[1] + st->nkind[2] + st->nkind[3] + st->nkind[4]),
           (unsigned long long)st->nkind[1], (unsigned long long)st->nkind[2],
           (unsigned long long)st->nkind[3], (unsigned long long)st->nkind[4]);
-  static const char *pn[VF_NPRED] = {"orient3d", "insphere", "orient2d", "incircle"};
+  static const char *pn[VF_NPRED] = {"orient3d", "insphere", "orient2d", "incircle",
+                                     "centroid2d"};
   fputs(" \"predicates\": {", f);
   for (int i = 0; i < VF_NPRED; i++)
     fprintf(f, "%s\"%s\": {\"filter\": %llu, \"exact\": %llu}", i ? ", " : "", pn[i],

@@ -260,6 +260,7 @@ int vf_run(vf_state *st, const vf_opts *opt, const vf_plc *plc, const vf_mesh *m
   vf_num_range(&st->num, plc->fhole_xyz, 3 * (size_t)plc->fhole[plc->nfacets]);
   vf_num_range(&st->num, plc->vhole_xyz, 3 * (size_t)plc->nvholes);
   vf_num_range(&st->num, plc->region_xyz, 3 * (size_t)plc->nregions);
+  if (opt->no_filter) st->num.filter_ok = 0;
   st->diag = plc->diag;
   if (!(st->diag > 0) && mesh->npoints) {
     double lo[3], hi[3];

@@ -29,6 +29,8 @@ typedef struct vf_opts {
   int threads;           /* threads for the large loops (>= 1); results do not depend on it */
   int ignore_claims;     /* 1: search as for a foreign mesh even when the mesher's claims
                             (PREFIX.claims) are there */
+  int no_filter;         /* 1: no floating-point filter (num.filter_ok = 0): every
+                            predicate and criterion decided exactly */
   int plc_only;          /* run P alone (the mesh is not read: an empty one is given) */
   int skip_p;            /* tests only: P counts as held without running, so that the
                             mesh checks can be exercised on a PLC that is itself invalid */

@@ -32,7 +32,6 @@ exit 0 when every mutant is rejected by its check, 1 otherwise, 77 when a tool
 is missing. Prints the count per edit.
 """
 import argparse
-import csv
 import os
 import random
 import re
@@ -42,9 +41,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import meshset as ms  # noqa: E402
 import tgmesh as tg  # noqa: E402
-
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def first_fail(verify, plc, prefix, extra):
@@ -401,15 +399,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     R = Runner(a, work)
     rng = random.Random(a.seed)
-    gen = os.path.join(work, "gen")
-    if not os.path.isfile(os.path.join(gen, "MANIFEST.tsv")):
-        subprocess.run(["/usr/bin/python3", os.path.join(REPO, "corpora", "generate"), gen],
-                       stdout=subprocess.DEVNULL, check=True)
-    plcs = []
-    with open(os.path.join(gen, "MANIFEST.tsv"), newline="") as fh:
-        for r in csv.DictReader(fh, delimiter="\t"):
-            if r["expected"] == "valid" and int(r.get("facets") or 0) <= 400:
-                plcs.append(os.path.join(gen, r["file"]))
+    plcs = ms.generated(work, lambda r: int(r.get("facets") or 0) <= 400)
     nested = os.path.join(work, "nested3.poly")
     tg.nested_boxes(nested, [3, 2, 1])
     plcs.append(nested)

@@ -15,7 +15,6 @@ usage: row_order.py --bin DIR [--count N] [--work DIR] [-v]
 exit 0 when every verdict agrees, 1 otherwise, 77 when a tool is missing.
 """
 import argparse
-import csv
 import os
 import re
 import shutil
@@ -24,9 +23,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import meshset as ms  # noqa: E402
 import tgmesh as tg  # noqa: E402
-
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def results(verify, plc, prefix, extra):
@@ -42,67 +40,21 @@ def main():
     ap.add_argument("--work")
     ap.add_argument("-v", action="store_true")
     a = ap.parse_args()
-    cdt3 = os.path.join(a.bin, "cdt3")
-    verify = os.path.join(a.bin, "cdt3-verify")
-    tetgen = shutil.which("tetgen")
-    if not (os.access(cdt3, os.X_OK) and os.access(verify, os.X_OK)):
-        print("SKIP: cdt3 or cdt3-verify not built")
+    t = ms.tools(a.bin)
+    if not t:
         return 77
-    if not tetgen:
-        print("SKIP: tetgen not installed")
-        return 77
+    cdt3, verify, tetgen = t
     work = a.work or tempfile.mkdtemp(prefix="cdt3-order.")
     os.makedirs(work, exist_ok=True)
-    gen = os.path.join(work, "gen")
-    if not os.path.isfile(os.path.join(gen, "MANIFEST.tsv")):
-        subprocess.run(["/usr/bin/python3", os.path.join(REPO, "corpora", "generate"), gen],
-                       stdout=subprocess.DEVNULL, check=True)
-    inputs = []
-    with open(os.path.join(gen, "MANIFEST.tsv"), newline="") as fh:
-        for r in csv.DictReader(fh, delimiter="\t"):
-            if r["expected"] == "valid":
-                inputs.append(os.path.join(gen, r["file"]))
     # the repository's own examples and two generated surfaces (a bumpy
     # icosphere; a UV sphere repeating its poles), there without the team
     # corpora too
-    ex = os.path.join(REPO, "examples")
-    for f in sorted(os.listdir(ex)) if os.path.isdir(ex) else []:
-        if f.endswith((".poly", ".smesh", ".off", ".stl")):
-            inputs.append(os.path.join(ex, f))
-    for name, args in (("bumpy_2.off", ["bumpy", "2"]), ("uv_16x8.off", ["uv", "16", "8"])):
-        f = os.path.join(work, name)
-        subprocess.run(["/usr/bin/python3", os.path.join(REPO, "corpora", "gen", "surfaces.py")] + args + [f],
-                       stdout=subprocess.DEVNULL, check=True)
-        inputs.append(f)
-    corp = os.environ.get("CDT3_CORPORA", "")
-    if corp and os.path.isfile(os.path.join(corp, "MANIFEST.tsv")):
-        with open(os.path.join(corp, "MANIFEST.tsv"), newline="") as fh:
-            for r in csv.DictReader(fh, delimiter="\t"):
-                if os.path.isfile(os.path.join(corp, r["file"])):
-                    inputs.append(os.path.join(corp, r["file"]))
+    inputs = ms.inputs(work, (("bumpy_2.off", ["bumpy", "2"]), ("uv_16x8.off", ["uv", "16", "8"])))
     meshes, bad, nmesh = 0, 0, 0
     for k, plc in enumerate(inputs):
         if meshes >= a.count:
             break
-        base = os.path.join(work, "m%03d" % k)
-        os.makedirs(base, exist_ok=True)
-        runs = []
-        pre = os.path.join(base, "c")
-        r = subprocess.run([cdt3, "mesh", plc, "-o", pre, "-q", "--stats", pre + ".json"],
-                           capture_output=True, text=True)
-        if r.returncode == 0:
-            hull = '"carve.no_volume": 1' in open(pre + ".json").read()
-            runs.append(("cdt3", plc, pre, ["--hull"] if hull else []))
-        tdir = os.path.join(base, "t")
-        os.makedirs(tdir, exist_ok=True)
-        tin = os.path.join(tdir, "in" + os.path.splitext(plc)[1])
-        shutil.copyfile(plc, tin)
-        nd = os.path.splitext(plc)[0] + ".node"
-        if plc.endswith((".poly", ".smesh")) and os.path.isfile(nd):
-            shutil.copyfile(nd, os.path.join(tdir, "in.node"))
-        r = subprocess.run([tetgen, "-pO0Q", os.path.basename(tin)], cwd=tdir, capture_output=True)
-        if r.returncode == 0 and os.path.isfile(os.path.join(tdir, "in.1.ele")):
-            runs.append(("tetgen", tin, os.path.join(tdir, "in.1"), ["--merge-angle", "0.1"]))
+        runs = ms.meshes(cdt3, tetgen, plc, os.path.join(work, "m%03d" % k))
         for mesher, p, prefix, extra in runs:
             meshes += 1
             m = tg.Mesh.read(prefix)

@@ -285,6 +285,54 @@ int main(void) {
   CHECK(nm3.filter_ok && nm3.n_exact[VF_P_ORIENT3D] > 10000);
   CHECKF(bad3 == 0, "%d of 20000 near-coplanar orient3d disagree with rational arithmetic", bad3);
   vf_num_clear(&nm3);
+  /* the centroid predicates (filtered): points whose coordinates sum to
+   * nearly 3 u or lie on the line through the centroid, against rationals */
+  vf_num nm4;
+  vf_num_init(&nm4);
+  int bad4 = 0;
+  static const double cscales[] = {1, 1e-20, 1e20};
+  for (int it = 0; it < 30000; it++) {
+    double sc = cscales[it % 3], q[5][3];
+    for (int i = 0; i < 5; i++) point(q[i], it % 2, sc);
+    if (it % 4 == 1) /* u on the centroid's line through v (in the plane (0,1)), rounded */
+      for (int k = 0; k < 2; k++) {
+        double g = (q[2][k] + q[3][k] + q[4][k]) / 3;
+        q[0][k] = g + (q[1][k] - g) * 0.5;
+      }
+    if (it % 4 == 2) /* u at the rounded centroid, maybe an ulp off */
+      for (int k = 0; k < 3; k++) {
+        q[0][k] = (q[2][k] + q[3][k] + q[4][k]) / 3;
+        if (it % 8 == 2) q[0][k] = nextafter(q[0][k], INFINITY);
+      }
+    vf_num_range(&nm4, &q[0][0], 15);
+    mpq_t qx, qy, t, g[2], d[2];
+    mpq_inits(qx, qy, t, g[0], g[1], d[0], d[1], NULL);
+    for (int k = 0; k < 2; k++) { /* g = centroid - u, d = v - u, exactly */
+      mpq_set_d(g[k], q[2][k]);
+      mpq_set_d(t, q[3][k]);
+      mpq_add(g[k], g[k], t);
+      mpq_set_d(t, q[4][k]);
+      mpq_add(g[k], g[k], t);
+      mpq_set_ui(t, 3, 1);
+      mpq_div(g[k], g[k], t);
+      mpq_set_d(t, q[0][k]);
+      mpq_sub(g[k], g[k], t);
+      mpq_set_d(d[k], q[1][k]);
+      mpq_sub(d[k], d[k], t);
+    }
+    mpq_mul(qx, d[0], g[1]);
+    mpq_mul(qy, d[1], g[0]);
+    mpq_sub(qx, qx, qy);
+    int want_o = mpq_sgn(qx), want_c = -mpq_sgn(g[it % 2]);
+    bad4 += vf_orient2d_centroid(&nm4, q[0], q[1], q[2], q[3], q[4], 0, 1) != want_o;
+    bad4 += vf_cmp_centroid(&nm4, q[0], q[2], q[3], q[4], it % 2) != want_c;
+    mpq_clears(qx, qy, t, g[0], g[1], d[0], d[1], NULL);
+  }
+  printf("centroid predicates: %llu by the filter, %llu exact\n",
+         (unsigned long long)nm4.n_filter[VF_P_CENTROID], (unsigned long long)nm4.n_exact[VF_P_CENTROID]);
+  CHECK(nm4.filter_ok && nm4.n_exact[VF_P_CENTROID] > 1000 && nm4.n_filter[VF_P_CENTROID] > 1000);
+  CHECKF(bad4 == 0, "%d of 60000 centroid predicates disagree with rational arithmetic", bad4);
+  vf_num_clear(&nm4);
   vf_num_clear(&nm);
   return test_done("test_vf_num");
 }
