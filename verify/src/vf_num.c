@@ -5,13 +5,10 @@
 #include <math.h>
 #include <string.h>
 
-/* Shewchuk's epsilon: half an ulp of 1 for IEEE doubles (2^-53). */
-#define VF_EPS 0x1p-53
-#define VF_O3D_BOUND ((7.0 + 56.0 * VF_EPS) * VF_EPS)
+/* Shewchuk's filter bounds (VF_EPS, VF_O3D_BOUND in vf_num.h). */
 #define VF_ISP_BOUND ((16.0 + 224.0 * VF_EPS) * VF_EPS)
 #define VF_CCW_BOUND ((3.0 + 16.0 * VF_EPS) * VF_EPS)
 #define VF_ICC_BOUND ((10.0 + 96.0 * VF_EPS) * VF_EPS)
-#define VF_SLACK 0x1p-600
 
 void vf_num_init(vf_num *nm) {
   nm->filter_ok = 1;
@@ -284,6 +281,17 @@ int vf_orient3d(vf_num *nm, const double *a, const double *b, const double *c,
   nm->n_exact[VF_P_ORIENT3D]++;
   if (nm->filter_ok) return orient3d_expansion(a, b, c, d); /* in range: expansions are exact */
   return orient3d_exact(nm, a, b, c, d);
+}
+
+void vf_o3d_fix_init(vf_o3d_fix *f, const double *a, const double *b, const double *c) {
+  f->a = a, f->b = b, f->c = c;
+  double bx = b[0] - a[0], by = b[1] - a[1], bz = b[2] - a[2];
+  double cx = c[0] - a[0], cy = c[1] - a[1], cz = c[2] - a[2];
+  double t[6] = {by * cz, bz * cy, bz * cx, bx * cz, bx * cy, by * cx};
+  for (int k = 0; k < 3; k++) {
+    f->m[k] = t[2 * k] - t[2 * k + 1];
+    f->p[k] = fabs(t[2 * k]) + fabs(t[2 * k + 1]);
+  }
 }
 
 /* ---------------------------------------------------------------- insphere */

@@ -23,6 +23,12 @@
 #include <gmp.h>
 #include <stdint.h>
 
+/* Shewchuk's epsilon (half an ulp of 1), his orient3d filter's bound factor,
+ * and an absolute slack covering underflow in the filter's range. */
+#define VF_EPS 0x1p-53
+#define VF_O3D_BOUND ((7.0 + 56.0 * VF_EPS) * VF_EPS)
+#define VF_SLACK 0x1p-600
+
 enum { VF_P_ORIENT3D, VF_P_INSPHERE, VF_P_ORIENT2D, VF_P_INCIRCLE, VF_P_CENTROID, VF_NPRED };
 
 typedef struct vf_num {
@@ -59,6 +65,37 @@ int vf_incircle2d(vf_num *nm, const double *a, const double *b, const double *c,
 /* Exact conversion: z = x * 2^-e for the common exponent e of vf_num_emin(). */
 int vf_num_emin(const double *const *vals, int n);
 void vf_num_mpz(mpz_t z, double x, int emin);
+
+/* vf_orient3d(a, b, c, d) for many d and one a, b, c (vf_o3d_fixed): the minors of b - a and
+ * c - a computed once (vf_o3d_fix_init), then per d one dot product and the
+ * bound of Shewchuk's orient3d filter, whose expression it has with the rows
+ * taken in another order; undecided calls go to vf_orient3d. a, b, c must
+ * outlive the struct. */
+typedef struct vf_o3d_fix {
+  const double *a, *b, *c;
+  double m[3], p[3]; /* the minors along d - a, and their permanents */
+} vf_o3d_fix;
+void vf_o3d_fix_init(vf_o3d_fix *f, const double *a, const double *b, const double *c);
+/* vf_orient3d(a, b, c, d) = -sign det[a-d, b-d, c-d] = sign det[d-a, b-a,
+ * c-a], here expanded along its row d - a: three rounded differences times
+ * 2x2 minors of rounded differences, summed as in Shewchuk's formula
+ * (expanded there along a column), so his bound holds with the permanent of
+ * this expansion. Inline: it runs once per apex of every edge's ring. */
+static inline int vf_o3d_fixed(vf_num *nm, const vf_o3d_fix *f, const double *d) {
+  if (nm->filter_ok) {
+    const double *a = f->a;
+    double x = d[0] - a[0], y = d[1] - a[1], z = d[2] - a[2];
+    double det = x * f->m[0] + y * f->m[1] + z * f->m[2];
+    double perm = __builtin_fabs(x) * f->p[0] + __builtin_fabs(y) * f->p[1] +
+                  __builtin_fabs(z) * f->p[2];
+    double bound = VF_O3D_BOUND * perm + VF_SLACK;
+    if (det > bound || -det > bound) {
+      nm->n_filter[VF_P_ORIENT3D]++;
+      return (det > 0) - (det < 0);
+    }
+  }
+  return vf_orient3d(nm, f->a, f->b, f->c, d);
+}
 
 /* Exact, no filter (rare calls): sign det[p1-p0, p2-p0, q-p0] with q the
  * centroid (a+b+c)/3; i.e. the side of plane p0p1p2 that q is on. */

@@ -125,8 +125,10 @@ static uint32_t walk_back(const vf_tedge_chunk *c, uint32_t j, uint32_t *x, uint
 /* 1 when the apex sequence a[0..n) passes a[0]'s direction again. */
 static int wound(vf_num *nm, const vf_mesh *m, uint32_t u, uint32_t v, const uint32_t *a, size_t n) {
   int prev = 1;
+  vf_o3d_fix fx;
+  if (n > 2) vf_o3d_fix_init(&fx, P(u), P(v), P(a[0]));
   for (size_t j = 2; j < n; j++) {
-    int s = vf_orient3d(nm, P(u), P(v), P(a[0]), P(a[j]));
+    int s = vf_o3d_fixed(nm, &fx, P(a[j]));
     if (prev < 0 && s >= 0) return 1;
     prev = s;
   }
