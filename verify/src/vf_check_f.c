@@ -734,8 +734,9 @@ static int self_tiled(vf_state *st, const vf_fctx *c, uint32_t g, const uint32_t
                       const vf_u32v *gs, int ax, int ay) {
   const vf_plc *p = st->plc;
   const vf_mesh *m = st->mesh;
-  if (nfl != 1 || c->goff[g + 1] - c->goff[g] != 1 || gs->n != 3 || hull_optional(st, fl[0]))
-    return 0;
+  if (st->opt->no_filter || nfl != 1 || c->goff[g + 1] - c->goff[g] != 1 || gs->n != 3 ||
+      hull_optional(st, fl[0]))
+    return 0; /* --no-filter: the full check, so that it can be compared */
   uint32_t f = c->gfac[c->goff[g]], q = p->fpoly[f];
   if (p->fpoly[f + 1] - q != 1 || p->fhole[f + 1] != p->fhole[f] || p->pvert[q + 1] - p->pvert[q] != 3)
     return 0;

@@ -30,7 +30,8 @@ typedef struct vf_opts {
   int ignore_claims;     /* 1: search as for a foreign mesh even when the mesher's claims
                             (PREFIX.claims) are there */
   int no_filter;         /* 1: no floating-point filter (num.filter_ok = 0): every
-                            predicate and criterion decided exactly */
+                            predicate and criterion decided exactly; every facet
+                            tiled in full (no one-triangle shortcut) */
   int plc_only;          /* run P alone (the mesh is not read: an empty one is given) */
   int skip_p;            /* tests only: P counts as held without running, so that the
                             mesh checks can be exercised on a PLC that is itself invalid */

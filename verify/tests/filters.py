@@ -5,10 +5,11 @@ Every geometric decision of cdt3-verify is exact; most are settled first in
 doubles with a bound on their rounding (predicates, the merge criteria, the
 projection planes of facet groups, the centroid tests of facet regions) and
 go to GMP only when the bound cannot decide. `--no-filter` turns the filters
-off. On each mesh below the whole report (every check's verdict, counts and
-witness) must be the same with and without them; the deviations printed
-(%.3g) may differ only where they are below 1e-12 (a double's rounding of a
-zero).
+off (and a facet that is one triangle tiled by itself is then tiled in full,
+not taken as tiled). On each mesh below the whole report (every check's
+verdict, counts and witness) must be the same with and without them; the
+deviations printed (%.3g) may differ only where they are below 1e-12 (a
+double's rounding of a zero).
 
 Meshes: cdt3's and TetGen 1.5 -pO0's outputs of the valid generated PLCs of
 corpora/generate, of examples/, of generated surfaces (a bumpy icosphere, a UV
