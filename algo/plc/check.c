@@ -76,10 +76,56 @@ static int point_in_tri_2d(const double *p, const double *a, const double *b, co
          s * orient2_ax(c, a, p, ax) >= 0;
 }
 
-/* Closed segment pq meets closed non-degenerate triangle abc. */
-static int seg_tri(const double *p, const double *q, const double *a, const double *b,
-                   const double *c) {
-  int o1 = pred_orient3d(a, b, c, p), o2 = pred_orient3d(a, b, c, q);
+/* A triangle's plane, for the many orient3d tests against it: its first
+ * corner o, the cross product n of its rounded edge vectors b - o, c - o, and
+ * their per-axis maxima m of the rounded |coordinates|. */
+typedef struct tri_plane {
+  const double *o;
+  double n[3], m[3];
+} tri_plane;
+
+static void plane_of(const double *xyz, const uint32_t *t, tri_plane *pl) {
+  const double *a = xyz + 3 * (size_t)t[0], *b = xyz + 3 * (size_t)t[1], *c = xyz + 3 * (size_t)t[2];
+  double bax = b[0] - a[0], bay = b[1] - a[1], baz = b[2] - a[2];
+  double cax = c[0] - a[0], cay = c[1] - a[1], caz = c[2] - a[2];
+  pl->o = a;
+  pl->n[0] = bay * caz - baz * cay;
+  pl->n[1] = baz * cax - bax * caz;
+  pl->n[2] = bax * cay - bay * cax;
+  pl->m[0] = fabs(bax) > fabs(cax) ? fabs(bax) : fabs(cax);
+  pl->m[1] = fabs(bay) > fabs(cay) ? fabs(bay) : fabs(cay);
+  pl->m[2] = fabs(baz) > fabs(caz) ? fabs(baz) : fabs(caz);
+}
+
+/* pred_orient3d(a, b, c, p), where (a, b, c) is a cyclic rotation of the
+ * corners of the triangle of plane pl (an even permutation: the same sign).
+ * The filter in front is pred_orient3d_filter's on the
+ * cofactor expansion along the row p - o: each of the 6 monomials again has
+ * one factor per axis and at most 8 roundings (3 differences, the minor's
+ * product and subtraction, the product with p - o, two additions), and the
+ * axis maxima and the bound are the same values computed the same way, so
+ * its error bound (pred_filter.h) holds as it is. When it cannot decide, the
+ * exact predicate on the caller's points. */
+static int plane_side(const tri_plane *pl, const double *a, const double *b, const double *c,
+                      const double *p) {
+  const double *o = pl->o;
+  double dx = p[0] - o[0], dy = p[1] - o[1], dz = p[2] - o[2];
+  double det = dx * pl->n[0] + dy * pl->n[1] + dz * pl->n[2];
+  double mx = pl->m[0] > fabs(dx) ? pl->m[0] : fabs(dx);
+  double my = pl->m[1] > fabs(dy) ? pl->m[1] : fabs(dy);
+  double mz = pl->m[2] > fabs(dz) ? pl->m[2] : fabs(dz);
+  if (PRED_IN(mx, PRED_O3_LO, PRED_O3_HI) && PRED_IN(my, PRED_O3_LO, PRED_O3_HI) &&
+      PRED_IN(mz, PRED_O3_LO, PRED_O3_HI)) {
+    int s = pred_sign_eps(det, PRED_O3_C * mx * my * mz);
+    if (s) return s;
+  }
+  return pred_orient3d(a, b, c, p);
+}
+
+/* Closed segment pq meets closed non-degenerate triangle abc, where o1, o2
+ * are the signs of orient3d(a, b, c, p) and orient3d(a, b, c, q). */
+static int seg_tri_o(const double *p, const double *q, const double *a, const double *b,
+                     const double *c, int o1, int o2) {
   if (o1 * o2 > 0) return 0;
   if (o1 == 0 && o2 == 0) {
     int ax = tri_axis(a, b, c);
@@ -90,12 +136,25 @@ static int seg_tri(const double *p, const double *q, const double *a, const doub
   return !((s1 > 0 || s2 > 0 || s3 > 0) && (s1 < 0 || s2 < 0 || s3 < 0));
 }
 
-/* Segment v->q meets the triangle v e f in more than v. */
-static int sector(const double *v, const double *q, const double *e, const double *f) {
-  if (pred_orient3d(v, e, f, q) != 0) return 0;
+/* The same with the signs found here (pl: the plane of abc, for plane_side). */
+static int seg_tri(const double *p, const double *q, const double *a, const double *b,
+                   const double *c, const tri_plane *pl) {
+  return seg_tri_o(p, q, a, b, c, plane_side(pl, a, b, c, p), plane_side(pl, a, b, c, q));
+}
+
+/* Segment v->q meets the triangle v e f in more than v, given that q is on
+ * the plane of v e f. */
+static int sector_on(const double *v, const double *q, const double *e, const double *f) {
   int ax = tri_axis(v, e, f);
   int s = orient2_ax(v, e, f, ax);
   return s * orient2_ax(v, e, q, ax) >= 0 && s * orient2_ax(v, q, f, ax) >= 0;
+}
+
+/* Segment v->q meets the triangle v e f in more than v (pl: its plane, for
+ * plane_side). */
+static int sector(const double *v, const double *q, const double *e, const double *f,
+                  const tri_plane *pl) {
+  return plane_side(pl, v, e, f, q) == 0 && sector_on(v, q, e, f);
 }
 
 /* Closed segments pq, rs with four distinct endpoints meet. */
@@ -110,9 +169,10 @@ static int seg_seg(const double *p, const double *q, const double *r, const doub
   return seg_seg_2d(p, q, r, s, ax);
 }
 
-/* Triangles t1, t2 (vertex ids, non-degenerate) meet outside their common
- * vertices and edges. */
-static int tri_tri(const double *xyz, const uint32_t *t1, const uint32_t *t2) {
+/* Triangles t1, t2 (vertex ids, non-degenerate; planes p1, p2) meet outside
+ * their common vertices and edges. */
+static int tri_tri(const double *xyz, const uint32_t *t1, const uint32_t *t2, const tri_plane *p1,
+                   const tri_plane *p2) {
   int sh1[3] = {-1, -1, -1}, k = 0; /* sh1[i] = index in t2 of t1[i] */
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
@@ -128,7 +188,7 @@ static int tri_tri(const double *xyz, const uint32_t *t1, const uint32_t *t2) {
     int j = 0;
     while (used & (1 << j)) j++;
     const double *u = X(t1[(i + 1) % 3]), *v = X(t1[(i + 2) % 3]), *c = X(t1[i]), *f = X(t2[j]);
-    if (pred_orient3d(u, v, c, f) != 0) return 0;
+    if (plane_side(p1, u, v, c, f) != 0) return 0;
     int ax = tri_axis(u, v, c);
     return orient2_ax(u, v, c, ax) * orient2_ax(u, v, f, ax) > 0;
   }
@@ -140,22 +200,26 @@ static int tri_tri(const double *xyz, const uint32_t *t1, const uint32_t *t2) {
     const double *e = X(t2[(j + 1) % 3]), *f = X(t2[(j + 2) % 3]);
     /* One triangle strictly on one side of the other's plane but for v: they
      * meet in v only. */
-    if (pred_orient3d(v, e, f, b) * pred_orient3d(v, e, f, c) > 0 ||
-        pred_orient3d(v, b, c, e) * pred_orient3d(v, b, c, f) > 0)
-      return 0;
-    return seg_tri(b, c, v, e, f) || seg_tri(e, f, v, b, c) || sector(v, b, e, f) ||
-           sector(v, c, e, f) || sector(v, e, b, c) || sector(v, f, b, c);
+    int ob = plane_side(p2, v, e, f, b), oc = plane_side(p2, v, e, f, c);
+    if (ob * oc > 0) return 0;
+    int oe = plane_side(p1, v, b, c, e), of = plane_side(p1, v, b, c, f);
+    if (oe * of > 0) return 0;
+    /* the segment and sector tests on these four signs */
+    return seg_tri_o(b, c, v, e, f, ob, oc) || seg_tri_o(e, f, v, b, c, oe, of) ||
+           (ob == 0 && sector_on(v, b, e, f)) || (oc == 0 && sector_on(v, c, e, f)) ||
+           (oe == 0 && sector_on(v, e, b, c)) || (of == 0 && sector_on(v, f, b, c));
   }
   const double *a = X(t1[0]), *b = X(t1[1]), *c = X(t1[2]);
   const double *d = X(t2[0]), *e = X(t2[1]), *f = X(t2[2]);
 #undef X
   /* One triangle strictly on one side of the other's plane: disjoint. */
-  int od = pred_orient3d(a, b, c, d), oe = pred_orient3d(a, b, c, e), of = pred_orient3d(a, b, c, f);
+  int od = plane_side(p1, a, b, c, d), oe = plane_side(p1, a, b, c, e), of = plane_side(p1, a, b, c, f);
   if ((od > 0 && oe > 0 && of > 0) || (od < 0 && oe < 0 && of < 0)) return 0;
-  int oa = pred_orient3d(d, e, f, a), ob = pred_orient3d(d, e, f, b), oc = pred_orient3d(d, e, f, c);
+  int oa = plane_side(p2, d, e, f, a), ob = plane_side(p2, d, e, f, b), oc = plane_side(p2, d, e, f, c);
   if ((oa > 0 && ob > 0 && oc > 0) || (oa < 0 && ob < 0 && oc < 0)) return 0;
-  return seg_tri(a, b, d, e, f) || seg_tri(b, c, d, e, f) || seg_tri(c, a, d, e, f) ||
-         seg_tri(d, e, a, b, c) || seg_tri(e, f, a, b, c) || seg_tri(f, d, a, b, c);
+  return seg_tri_o(a, b, d, e, f, oa, ob) || seg_tri_o(b, c, d, e, f, ob, oc) ||
+         seg_tri_o(c, a, d, e, f, oc, oa) || seg_tri_o(d, e, a, b, c, od, oe) ||
+         seg_tri_o(e, f, a, b, c, oe, of) || seg_tri_o(f, d, a, b, c, of, od);
 }
 
 /* ------------------------------------------------------------ boxes */
@@ -181,6 +245,20 @@ static uint32_t *item_lows(cdt3_ctx *ctx, const plc_grid *g, const double *box, 
   uint32_t *lo = core_malloc(ctx, (3 * (size_t)n + 1) * sizeof(uint32_t)), hi[3];
   for (uint32_t i = 0; lo && i < n; i++) plc_grid_range(g, box + 6 * (size_t)i, lo + 3 * (size_t)i, hi);
   return lo;
+}
+
+/* The first entry of cell c whose item is above i: a cell's items ascend
+ * (plc_grid_build fills them in item order), so those above i are a suffix. */
+static uint32_t items_after(const plc_grid *g, uint32_t c, uint32_t i) {
+  uint32_t k = g->cell_start[c], up = g->cell_start[c + 1];
+  while (k < up) {
+    uint32_t mid = k + (up - k) / 2;
+    if (g->item[mid] <= i)
+      k = mid + 1;
+    else
+      up = mid;
+  }
+  return k;
 }
 
 /* The pair of boxes whose ranges start at cells la and lb meets in cell
@@ -286,10 +364,10 @@ cdt3_status plc_check_segments(plc_prep *pp) {
       for (uint32_t y = lo[1]; !st && y <= hi[1]; y++)
         for (uint32_t x = lo[0]; !st && x <= hi[0]; x++) {
           uint32_t c = plc_grid_cell(&g, x, y, z);
-          for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
+          for (uint32_t k = items_after(&g, c, s); k < g.cell_start[c + 1]; k++) {
             uint32_t t = g.item[k];
             const uint32_t *f = pp->seg + 2 * (size_t)t;
-            if (t <= s || e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1]) continue;
+            if (e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1]) continue;
             const double *bt = box + 6 * (size_t)t;
             if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)t, x, y, z)) continue;
             const double *A = xyz + 3 * (size_t)e[0], *B = xyz + 3 * (size_t)e[1];
@@ -368,6 +446,7 @@ typedef struct fc_pass {
   const uint8_t *grouped; /* per merged facet */
   uint8_t *unsafe;        /* per input facet; NULL: validity mode */
   uint32_t nunsafe;
+  tri_plane *plane; /* per triangle (facet_pass fills it) */
 } fc_pass;
 
 static void mark_group(fc_pass *r, uint32_t m) {
@@ -439,7 +518,7 @@ static int visit_point(void *arg, uint32_t j, uint32_t p, uint32_t c) {
   if (p >= vs->best || pp->rep[p] != p || v[0] == p || v[1] == p || v[2] == p) return 0;
   const double *x = xyz + 3 * (size_t)p;
   const double *a = xyz + 3 * (size_t)v[0], *b = xyz + 3 * (size_t)v[1], *cc = xyz + 3 * (size_t)v[2];
-  if (pred_orient3d(a, b, cc, x) != 0 || !point_in_tri_2d(x, a, b, cc, tri_axis(a, b, cc)) ||
+  if (plane_side(r->plane + t, a, b, cc, x) != 0 || !point_in_tri_2d(x, a, b, cc, tri_axis(a, b, cc)) ||
       (!r->unsafe && vertex_of_facet(pp, r->tri_fct[t], p)))
     return 0;
   fc_hit(vs, p, t, UINT32_MAX);
@@ -468,11 +547,11 @@ static int visit_segment(void *arg, uint32_t j, uint32_t s, uint32_t c) {
   if (ia >= 0 && ib >= 0)
     hit = 1; /* the segment is an edge of the facet's triangulation: inside the facet */
   else if (ia >= 0)
-    hit = sector(P, Q, X((ia + 1) % 3), X((ia + 2) % 3));
+    hit = sector(P, Q, X((ia + 1) % 3), X((ia + 2) % 3), r->plane + t);
   else if (ib >= 0)
-    hit = sector(Q, P, X((ib + 1) % 3), X((ib + 2) % 3));
+    hit = sector(Q, P, X((ib + 1) % 3), X((ib + 2) % 3), r->plane + t);
   else
-    hit = seg_tri(P, Q, X(0), X(1), X(2));
+    hit = seg_tri(P, Q, X(0), X(1), X(2), r->plane + t);
 #undef X
   if (hit) fc_hit(vs, s, t, UINT32_MAX);
   return 0;
@@ -486,7 +565,8 @@ static int visit_triangle(void *arg, uint32_t j, uint32_t t, uint32_t c) {
   uint32_t u = vs->tg ? vs->tg[j] : j;
   int t_in = !r->unsafe || r->grouped[r->tri_fct[t]];
   if (t >= vs->best || (t_in && u <= t) || r->tri_fct[u] == r->tri_fct[t]) return 0;
-  if (tri_tri(r->pp->plc->xyz, r->tri + 3 * (size_t)t, r->tri + 3 * (size_t)u)) fc_hit(vs, t, u, t);
+  if (tri_tri(r->pp->plc->xyz, r->tri + 3 * (size_t)t, r->tri + 3 * (size_t)u, r->plane + t, r->plane + u))
+    fc_hit(vs, t, u, t);
   return 0;
 }
 
@@ -503,14 +583,20 @@ static cdt3_status facet_pass(fc_pass *r) {
   double *sbox = core_malloc(ctx, ((size_t)pp->nsegs + 1) * 6 * sizeof(double));
   uint32_t *sid = core_malloc(ctx, ((size_t)pp->nsegs + 1) * sizeof(uint32_t));
   uint8_t *sel = core_malloc(ctx, (size_t)pp->nsegs + 1);
-  if (!box || !sbox || !sid || !sel) {
+  r->plane = core_malloc(ctx, (size_t)ntri * sizeof *r->plane);
+  if (!box || !sbox || !sid || !sel || !r->plane) {
     core_free(ctx, box);
     core_free(ctx, sbox);
     core_free(ctx, sid);
     core_free(ctx, sel);
+    core_free(ctx, r->plane);
+    r->plane = NULL;
     return CDT3_ELIMIT;
   }
-  for (uint32_t t = 0; t < ntri; t++) box_of(xyz, tri + 3 * (size_t)t, 3, box + 6 * (size_t)t);
+  for (uint32_t t = 0; t < ntri; t++) {
+    box_of(xyz, tri + 3 * (size_t)t, 3, box + 6 * (size_t)t);
+    plane_of(xyz, tri + 3 * (size_t)t, r->plane + t);
+  }
   /* The grid holds the triangles that can be hit: all of them (validity), the
    * merged groups' (safety: tg[j] is the triangle of grid item j, tbox its
    * box); points, segments and all triangles are searched against it. */
@@ -639,6 +725,8 @@ done:
   core_free(ctx, sel);
   core_free(ctx, vs_start);
   core_free(ctx, tg);
+  core_free(ctx, r->plane);
+  r->plane = NULL;
   return st;
 }
 
@@ -682,7 +770,7 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
     }
     t = t1;
   }
-  fc_pass r = {pp, nm, mt, mf, mn, grouped, NULL, 0};
+  fc_pass r = {pp, nm, mt, mf, mn, grouped, NULL, 0, NULL};
   if (!st) st = facet_pass(&r);
   /* Safety of the merging: a merged facet's triangulation lies within the
    * merge tolerance of its members, so it may pass through a point, segment
@@ -691,7 +779,7 @@ cdt3_status plc_check_facets(const plc_prep *pp, uint32_t ntri, const uint32_t *
    * caller merges again without them (PLC_MERGE_UNSAFE). */
   if (!st && ngroups) {
     for (uint32_t t = 0; t < ntri; t++) mn[t] = facet_id(pp, tri_fct[t]);
-    fc_pass q = {pp, ntri, tri, tri_fct, mn, grouped, pp->unsafe, 0};
+    fc_pass q = {pp, ntri, tri, tri_fct, mn, grouped, pp->unsafe, 0, NULL};
     st = facet_pass(&q);
     if (!st && q.nunsafe) st = PLC_MERGE_UNSAFE;
   }
@@ -721,18 +809,21 @@ static int tri_member(const cdt3_plc *plc, uint32_t f) {
   return plc_facet_npolys(plc, f) == 1 && plc_poly_nverts(plc, plc->facet_poly[f]) == 3;
 }
 
-/* Interiors of projected triangles t1, t2 (both non-degenerate along ax) meet:
- * no edge line of either has the other triangle on its closed outer side
- * (separating axes of two convex polygons in the plane). */
-static int tri_overlap_2d(const double *const t1[3], const double *const t2[3], int ax) {
+/* Interiors of projected triangles t1, t2 (both non-degenerate along ax, of
+ * orientations s1, s2 there) meet: no edge line of either has the other
+ * triangle on its closed outer side (separating axes of two convex polygons
+ * in the plane). A corner of the other triangle that is an end of the edge
+ * (the same point) is on the line, where orient2d is exactly 0. */
+static int tri_overlap_2d(const double *const t1[3], const double *const t2[3], int ax, int s1, int s2) {
   for (int pass = 0; pass < 2; pass++) {
     const double *const *p = pass ? t2 : t1, *const *q = pass ? t1 : t2;
-    int s = orient2_ax(p[0], p[1], p[2], ax);
+    int s = pass ? s2 : s1;
     for (int i = 0; i < 3; i++) {
       const double *a = p[i], *b = p[(i + 1) % 3];
-      if (s * orient2_ax(a, b, q[0], ax) <= 0 && s * orient2_ax(a, b, q[1], ax) <= 0 &&
-          s * orient2_ax(a, b, q[2], ax) <= 0)
-        return 0;
+      int outer = 1;
+      for (int k = 0; k < 3 && outer; k++)
+        outer = q[k] == a || q[k] == b || s * orient2_ax(a, b, q[k], ax) <= 0;
+      if (outer) return 0;
     }
   }
   return 1;
@@ -789,9 +880,10 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
   double *box = core_malloc(ctx, ((size_t)nf + 1) * 6 * sizeof(double));
   uint32_t *tid = core_malloc(ctx, ((size_t)nf + 1) * sizeof(uint32_t));
   uint8_t *poly = core_malloc(ctx, (size_t)nf + 1);
+  int8_t *tsgn = core_malloc(ctx, (size_t)nf + 1); /* a triangle member's orientation in its projection */
   uint64_t *vg = NULL;
   cdt3_status st = CDT3_OK;
-  if (!cnt || !mem || !axis || !box || !tid || !poly) {
+  if (!cnt || !mem || !axis || !box || !tid || !poly || !tsgn) {
     st = CDT3_ELIMIT;
     goto out;
   }
@@ -858,10 +950,12 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
     }
     const uint32_t *v = plc_poly_verts(plc, plc->facet_poly[f]);
     uint32_t tv[3] = {rep[v[0]], rep[v[1]], rep[v[2]]};
-    if (!orient2_ax(xyz + 3 * (size_t)tv[0], xyz + 3 * (size_t)tv[1], xyz + 3 * (size_t)tv[2], ax)) {
+    int sg = orient2_ax(xyz + 3 * (size_t)tv[0], xyz + 3 * (size_t)tv[1], xyz + 3 * (size_t)tv[2], ax);
+    if (!sg) {
       audit_keep(keep, f, nnew, &first);
       continue;
     }
+    tsgn[nt] = (int8_t)sg;
     box_of(xyz, tv, 3, box + 6 * (size_t)nt);
     box[6 * (size_t)nt + ax] = box[6 * (size_t)nt + 3 + ax] = 0;
     poly[nt] = 0;
@@ -874,6 +968,7 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
   if (nt) st = plc_grid_build(ctx, box, nt, 8.0, &g);
   if (nt && !st && !(ilo = item_lows(ctx, &g, box, nt))) st = CDT3_ELIMIT;
   for (uint32_t i = 0; !st && i < nt; i++) {
+    if (poly[i]) continue; /* pairs of triangle members j > i only */
     uint32_t lo[3], hi[3], fi = tid[i];
     const double *bi = box + 6 * (size_t)i;
     plc_grid_range(&g, bi, lo, hi);
@@ -881,10 +976,10 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
       for (uint32_t y = lo[1]; y <= hi[1]; y++)
         for (uint32_t x = lo[0]; x <= hi[0]; x++) {
           uint32_t c = plc_grid_cell(&g, x, y, z);
-          for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; k++) {
+          for (uint32_t k = items_after(&g, c, i); k < g.cell_start[c + 1]; k++) {
             uint32_t j = g.item[k], fj = tid[j];
             const double *bj = box + 6 * (size_t)j;
-            if (j <= i || poly[i] || poly[j] || group[fj] != group[fi] || !box_overlap(bi, bj) ||
+            if (poly[j] || group[fj] != group[fi] || !box_overlap(bi, bj) ||
                 !first_cell(lo, ilo + 3 * (size_t)j, x, y, z))
               continue;
             const uint32_t *vi = plc_poly_verts(plc, plc->facet_poly[fi]);
@@ -894,7 +989,7 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
               t1[q] = xyz + 3 * (size_t)rep[vi[q]];
               t2[q] = xyz + 3 * (size_t)rep[vj[q]];
             }
-            if (tri_overlap_2d(t1, t2, axis[group[fi]])) {
+            if (tri_overlap_2d(t1, t2, axis[group[fi]], tsgn[i], tsgn[j])) {
               audit_keep(keep, fi, nnew, &first);
               audit_keep(keep, fj, nnew, &first);
             }
@@ -917,7 +1012,20 @@ cdt3_status plc_merge_audit(const plc_prep *pp, uint32_t nseg, const uint32_t *a
         vg[nvg++] = (uint64_t)rep[plc_poly_verts(plc, p)[i]] << 32 | group[f];
       }
   }
-  if (!st && nvg) qsort(vg, nvg, sizeof *vg, cmp_u64);
+  if (!st && nvg) { /* ascending (equal keys are equal records: any sort gives these bits) */
+    uint32_t *perm = core_malloc(ctx, nvg * sizeof(uint32_t));
+    uint64_t *sorted = core_malloc(ctx, nvg * sizeof(uint64_t));
+    if (!perm || !sorted) st = CDT3_ELIMIT;
+    for (size_t i = 0; !st && i < nvg; i++) perm[i] = (uint32_t)i;
+    if (!st) st = core_sort_perm(ctx, vg, perm, nvg);
+    for (size_t i = 0; !st && i < nvg; i++) sorted[i] = vg[perm[i]];
+    if (!st) {
+      core_free(ctx, vg);
+      vg = sorted, sorted = NULL;
+    }
+    core_free(ctx, perm);
+    core_free(ctx, sorted);
+  }
   for (uint32_t s = 0; !st && s < nseg && nvg; s++) {
     if (removed[s]) continue;
     uint32_t a = ab[2 * (size_t)s], b = ab[2 * (size_t)s + 1];
@@ -989,6 +1097,7 @@ out:
   core_free(ctx, box);
   core_free(ctx, tid);
   core_free(ctx, poly);
+  core_free(ctx, tsgn);
   core_free(ctx, vg);
   return st;
 }
