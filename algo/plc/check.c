@@ -106,7 +106,7 @@ static void plane_of(const double *xyz, const uint32_t *t, tri_plane *pl) {
  * axis maxima and the bound are the same values computed the same way, so
  * its error bound (pred_filter.h) holds as it is. When it cannot decide, the
  * exact predicate on the caller's points. */
-static int plane_side(const tri_plane *pl, const double *a, const double *b, const double *c,
+static inline int plane_side(const tri_plane *pl, const double *a, const double *b, const double *c,
                       const double *p) {
   const double *o = pl->o;
   double dx = p[0] - o[0], dy = p[1] - o[1], dz = p[2] - o[2];
@@ -366,10 +366,11 @@ cdt3_status plc_check_segments(plc_prep *pp) {
           uint32_t c = plc_grid_cell(&g, x, y, z);
           for (uint32_t k = items_after(&g, c, s); k < g.cell_start[c + 1]; k++) {
             uint32_t t = g.item[k];
+            if (!box_overlap(bs, box + 6 * (size_t)t)) continue; /* rejects most, at once */
             const uint32_t *f = pp->seg + 2 * (size_t)t;
-            if (e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1]) continue;
-            const double *bt = box + 6 * (size_t)t;
-            if (!box_overlap(bs, bt) || !first_cell(lo, ilo + 3 * (size_t)t, x, y, z)) continue;
+            if (e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1] ||
+                !first_cell(lo, ilo + 3 * (size_t)t, x, y, z))
+              continue;
             const double *A = xyz + 3 * (size_t)e[0], *B = xyz + 3 * (size_t)e[1];
             const double *C = xyz + 3 * (size_t)f[0], *D = xyz + 3 * (size_t)f[1];
             double ps, pt;

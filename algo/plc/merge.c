@@ -208,13 +208,23 @@ static int triangle_facet(const cdt3_plc *plc, uint32_t f) {
 
 /* The dihedral angle's deviation from flat, in radians, of two facets at
  * their common segment, from their sides sf, sg there (edge_side: the
- * directions into the facets); INFINITY when undefined. */
-static double flat_dev(const double *sf, const double *sg) {
+ * directions into the facets); INFINITY when undefined, and when y / x
+ * exceeds lim (see far_tan: then the angle fails the caller's bound). */
+static double flat_dev(const double *sf, const double *sg, double lim) {
   double c[3] = {sf[1] * sg[2] - sf[2] * sg[1], sf[2] * sg[0] - sf[0] * sg[2], sf[0] * sg[1] - sf[1] * sg[0]};
   double x = -dot3(sf, sg), y = sqrt(dot3(c, c));
   if (!(x > 0) || !isfinite(y)) return INFINITY;
+  if (y / x > lim) return INFINITY;
   return atan2(y, x);
 }
+
+/* A ratio y / x above which atan2(y, x) exceeds the bound b (the angle
+ * rule's theta (1 - MERGE_MARGIN)) by far more than any rounding: tan(b)
+ * with 0.1 % to spare, for 0 < b < 1.5 (else INFINITY: no such shortcut).
+ * fl(y / x) > lim gives y / x > tan(b) (1 + 9e-4), so atan(y / x) > b +
+ * 4.4e-4 sin(2 b) > b + 4e-5 b, while atan2 errs by about an ulp on the
+ * same x and y: the rule refuses such a pair. */
+static double far_tan(double b) { return b > 0 && b < 1.5 ? tan(b) * 1.001 : INFINITY; }
 
 /* TetGen 1.4.2's coplanarity measure of triangles abc and abd (facets f, g at
  * segment {a, b}, representatives): |det(b - a, c - a, d - a)| / l^3, l the
@@ -360,6 +370,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
   double theta = opt->merge_angle > 0 ? opt->merge_angle * (3.14159265358979323846 / 180) : 0;
   /* The group bound: D * L (see prep.h). */
   double D = opt->merge_tol > sine(theta) ? opt->merge_tol : sine(theta);
+  double far_lim = far_tan(theta * (1 - MERGE_MARGIN));
   size_t nc = 0;
   for (uint32_t s = 0; s < nseg; s++) nc += merge_candidate(plc, s, flags, sin_start, sin, keep);
   if (!nc) return CDT3_OK;
@@ -436,7 +447,7 @@ cdt3_status plc_merge_decide(plc_prep *pp, const cdt3_options *opt, uint32_t nse
       /* Within MERGE_MARGIN of the bound (and 1e-9 radians: the rounding
        * of the sides) the exact criterion of cdt3-verify could disagree:
        * not merged by this rule. */
-      ang = flat_dev(sf, sg);
+      ang = flat_dev(sf, sg, far_lim);
       if (!(ang + 1e-9 <= theta * (1 - MERGE_MARGIN))) ang = INFINITY;
       /* 1.4.2's test, within the angle bound; then no angle-only merges */
       if (tg142 && !by_tol && ang < INFINITY) {
