@@ -383,19 +383,21 @@ typedef struct cand_xyz {
   double x[SEG_NCAND], y[SEG_NCAND], z[SEG_NCAND];
 } cand_xyz;
 
-/* What conflict_mask needs of finite tet t, found once per split: the
- * circumcentre o relative to the first vertex A, its norm lo and the factor
- * cc = 1e-10 times the condition; filter = 0 for ghosts and slivers, whose
- * candidates all go to in_conflict. */
+/* What conflict_mask needs of finite tet v[0..3] (its vertices in slot
+ * order): the circumcentre o relative to the first vertex A = v[0], its norm
+ * lo and the factor cc = 1e-10 times the condition; cc = 0 for ghosts and
+ * slivers, whose candidates all go to in_conflict. A function of v alone
+ * (the coordinates of a vertex never change), so an entry whose v is the
+ * slot's current vertices holds that tet's values, whenever it was made. */
 struct seg_circ {
-  uint32_t t;
-  int filter;
+  uint32_t v[4];
   double o[3], lo, cc;
 };
 
 static void circ_of(const segdt *d, uint32_t t, struct seg_circ *r) {
   const uint32_t *tv = segdt_tet(d, t);
-  r->t = t, r->filter = 0;
+  memcpy(r->v, tv, sizeof r->v);
+  r->cc = 0;
   if (tv[3] == segdt_inf(d)) return;
   const double *A = XYZ(tv[0]), *B = XYZ(tv[1]), *C = XYZ(tv[2]), *D = XYZ(tv[3]);
   double u[3], v[3], w[3];
@@ -411,14 +413,36 @@ static void circ_of(const segdt *d, uint32_t t, struct seg_circ *r) {
   double cond = K / fabs(det);
   for (int k = 0; k < 3; k++) r->o[k] = (lu * vw[k] + lv * wu[k] + lw * uv[k]) / (2 * det);
   r->lo = sqrt(r->o[0] * r->o[0] + r->o[1] * r->o[1] + r->o[2] * r->o[2]);
-  r->cc = 1e-10 * cond;
-  r->filter = 1;
+  r->cc = 1e-10 * cond; /* > 0: cond >= 1 (Hadamard) and finite */
+}
+
+/* Tet t's entry of the circumsphere cache (st->circ), made when missing or
+ * stale. Slot t owns entry tcirc[t] (NONE: none yet), so the cache holds at
+ * most one entry per slot and a slot reused for another tet overwrites its
+ * own; the entry is current when its vertices are the slot's. */
+static cdt3_status circ_get(seg_state *st, uint32_t t, const struct seg_circ **out) {
+  const segdt *d = st->dt;
+  const uint32_t *tv = segdt_tet(d, t);
+  uint32_t j = st->tcirc[t];
+  if (j != NONE) {
+    struct seg_circ *r = st->circ + j;
+    if (r->v[0] != tv[0] || r->v[1] != tv[1] || r->v[2] != tv[2] || r->v[3] != tv[3]) circ_of(d, t, r);
+    *out = r;
+    return CDT3_OK;
+  }
+  if (st->ncirc == st->cap_circ &&
+      core_grow(st->ctx, (void **)&st->circ, &st->cap_circ, st->ncirc + 1, sizeof *st->circ))
+    return CDT3_ELIMIT;
+  st->tcirc[t] = (uint32_t)st->ncirc;
+  struct seg_circ *r = st->circ + st->ncirc++;
+  circ_of(d, t, r);
+  *out = r;
+  return CDT3_OK;
 }
 
 /* Bit c set when candidate cand[c], c in [from, to), (to be vertex pid) is
  * (perturbed-)inside the circumsphere of tet t, as in_conflict decides it
- * (cx: the same candidates by axis; from = 0 starts a split's cache of
- * circumspheres, st->circ, which a later call with from > 0 reads).
+ * (cx: the same candidates by axis).
  * Finite tets: the circumcentre o of t in floating point, relative to its
  * first vertex A, and for each candidate q = p - A,
  *     delta = |q|^2 - 2 q.(o - A)  =  |p - o|^2 - r^2;
@@ -432,22 +456,10 @@ static cdt3_status conflict_mask(seg_state *st, uint32_t t, const double (*cand)
                                  int from, int to, uint32_t pid, uint32_t *out) {
   const segdt *d = st->dt;
   const uint32_t *tv = segdt_tet(d, t);
-  struct seg_circ here, *r = &here;
-  uint32_t j = st->tcirc[t];
-  if (j < st->ncirc && st->circ[j].t == t) {
-    r = st->circ + j;
-  } else if (from == 0) {
-    if (st->ncirc == st->cap_circ &&
-        core_grow(st->ctx, (void **)&st->circ, &st->cap_circ, st->ncirc + 1, sizeof *st->circ))
-      return CDT3_ELIMIT;
-    st->tcirc[t] = (uint32_t)st->ncirc;
-    r = st->circ + st->ncirc++;
-    circ_of(d, t, r);
-  } else {
-    circ_of(d, t, r);
-  }
+  const struct seg_circ *r;
+  if (circ_get(st, t, &r)) return CDT3_ELIMIT;
   uint32_t mask = 0;
-  if (r->filter) {
+  if (r->cc > 0) {
     const double *A = XYZ(tv[0]);
     double delta[SEG_NCAND], tol[SEG_NCAND], a0 = A[0], a1 = A[1], a2 = A[2];
     double o0 = r->o[0], o1 = r->o[1], o2 = r->o[2], cc = r->cc, lo = r->lo;
@@ -525,10 +537,9 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     if (core_grow(st->ctx, (void **)&st->tcirc, &st->cap_tcirc, st->cap_tstamp, sizeof(uint32_t)))
       s = CDT3_ELIMIT;
     else
-      memset(st->tcirc + old, 0, (st->cap_tcirc - old) * sizeof(uint32_t));
+      memset(st->tcirc + old, 0xff, (st->cap_tcirc - old) * sizeof(uint32_t)); /* NONE: no entry */
   }
   if (s) return s;
-  if (from == 0) st->ncirc = 0;
   cand_xyz cx;
   for (int c = from; c < to; c++) cx.x[c] = cand[c][0], cx.y[c] = cand[c][1], cx.z[c] = cand[c][2];
   st->ncav = 0;

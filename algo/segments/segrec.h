@@ -60,9 +60,9 @@ typedef struct seg_state {
   size_t cap_tstamp, cap_vstamp;
   uint16_t *tmask;  /* per tet slot: split candidates it conflicts with (valid in the current epoch) */
   size_t cap_tmask;
-  /* The circumspheres conflict_mask computed in the first split_costs of the
-   * current split (the mesh does not change until the split point goes in):
-   * circ[tcirc[t]] is tet t's when tcirc[t] < ncirc and circ[tcirc[t]].t == t. */
+  /* The circumspheres conflict_mask computed, kept across splits: slot t
+   * owns entry circ[tcirc[t]] (tcirc[t] = NONE: none), which holds the tet
+   * whose vertices it records (circ_get, segrec.c). */
   struct seg_circ *circ;
   uint32_t *tcirc;
   size_t ncirc, cap_circ, cap_tcirc;
