@@ -19,6 +19,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+/* Two-lane SSE2 (part of every x86-64) for conflict_mask's screen; other
+ * targets, or CDT3_NO_SIMD, use the scalar loop (the same values). */
+#if defined(__SSE2__) && !defined(CDT3_NO_SIMD)
+#define SEG_SSE2 1
+#include <emmintrin.h>
+#endif
 
 #define NONE PLC_NONE
 /* The sphere rule's point may not come closer than this fraction of the
@@ -377,11 +383,42 @@ static cdt3_status cav_push(seg_state *st, uint32_t t) {
 /* The candidates of one split (recover_one): at most SEG_NCAND points. */
 #define SEG_NCAND 15
 
-/* The candidates' coordinates one array per axis, so that the arithmetic of
- * conflict_mask runs over consecutive memory for all of them at once. */
+/* Lanes of the screen: SEG_NCAND rounded up to pairs. */
+#define SEG_NLANE 16
+
+/* The candidates of one split_costs call, one array per axis, so that the
+ * arithmetic of conflict_mask runs over consecutive memory for all of them
+ * at once: their coordinates, and for conflict_mask's screen their
+ * differences z = p - C from the centre C of their bounding box, |z|^2 as
+ * rounded (z2), and rz >= every sqrt(z2) as rounded. Lanes outside the
+ * call's candidates hold zeros. */
 typedef struct cand_xyz {
   double x[SEG_NCAND], y[SEG_NCAND], z[SEG_NCAND];
+  _Alignas(16) double zx[SEG_NLANE];
+  _Alignas(16) double zy[SEG_NLANE];
+  _Alignas(16) double zz[SEG_NLANE];
+  _Alignas(16) double z2[SEG_NLANE];
+  double C[3], rz;
 } cand_xyz;
+
+static void cand_xyz_fill(cand_xyz *cx, const double (*cand)[3], int from, int to) {
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; k++) lo[k] = hi[k] = cand[from][k];
+  for (int c = from; c < to; c++) {
+    cx->x[c] = cand[c][0], cx->y[c] = cand[c][1], cx->z[c] = cand[c][2];
+    for (int k = 0; k < 3; k++) lo[k] = fmin(lo[k], cand[c][k]), hi[k] = fmax(hi[k], cand[c][k]);
+  }
+  for (int k = 0; k < 3; k++) cx->C[k] = 0.5 * lo[k] + 0.5 * hi[k];
+  cx->rz = 0;
+  for (int c = 0; c < SEG_NLANE; c++) {
+    cx->zx[c] = cx->zy[c] = cx->zz[c] = cx->z2[c] = 0;
+    if (c < from || c >= to) continue;
+    double z0 = cand[c][0] - cx->C[0], z1 = cand[c][1] - cx->C[1], z2 = cand[c][2] - cx->C[2];
+    cx->zx[c] = z0, cx->zy[c] = z1, cx->zz[c] = z2;
+    cx->z2[c] = (z0 * z0 + z1 * z1) + z2 * z2;
+    cx->rz = fmax(cx->rz, sqrt(cx->z2[c]));
+  }
+}
 
 /* What conflict_mask needs of finite tet v[0..3] (its vertices in slot
  * order): the circumcentre o relative to the first vertex A = v[0], its norm
@@ -440,9 +477,69 @@ static cdt3_status circ_get(seg_state *st, uint32_t t, const struct seg_circ **o
   return CDT3_OK;
 }
 
+/* The filter of conflict_mask for candidate c of finite tet tv (circumsphere
+ * r, first vertex A): 1 or 0 when it decides, -1 when in_conflict must. */
+static int lane_filter(const struct seg_circ *r, const double *A, const cand_xyz *cx, int c) {
+  double q0 = cx->x[c] - A[0], q1 = cx->y[c] - A[1], q2 = cx->z[c] - A[2];
+  double qq = q0 * q0 + q1 * q1 + q2 * q2;
+  double delta = qq - 2 * (q0 * r->o[0] + q1 * r->o[1] + q2 * r->o[2]);
+  double tol = r->cc * (qq + 2 * sqrt(qq) * r->lo);
+  return delta < -tol ? 1 : delta > tol ? 0 : -1;
+}
+
+/* The lanes of [from, to) that lane_filter decides, without it: *in those it
+ * answers 1 for, *out those it answers 0 for; the others (neither bit) are
+ * left to it. With g = C - A, kappa = |g|^2 - 2 g.o and h = g - o,
+ *     Delta = |p - A|^2 - 2 (p - A).o = kappa + 2 z.h + |z|^2
+ * (p = C + z): per lane one dot product instead of two and a square root.
+ * Bound (standard model, u = 2^-53, every operation as written, no FMA):
+ * let M >= |g| + |z| >= |p - A| (real norms) and S = M^2 + 2 M lo. The
+ * value here is within 8.1 u S of the exact Delta of the stored p, A, o;
+ * lane_filter's delta within 6.1 u S (gamma_6 terms, |o| <= lo (1 + 3u));
+ * its tol is at most cc S (1 + 8u). T below is at least (cc + 64u) S as
+ * rounded, more than tol plus both errors (cc < 1e-3), so a value below -T
+ * puts lane_filter's delta below -tol, and one above T above tol: the bit
+ * lane_filter would give, whatever it would compute. M: the rounded |g| and
+ * rz are within 4u of the real norms, and (|g| + rz)(1 + 2^-40) is more.
+ * Underflow costs at most 2^-1074 per operation, far below the 2^-40 T of
+ * slack while T > 2^-800; T < 2^800 keeps every intermediate (at most about
+ * S) finite; NaN or infinity decides nothing. */
+static void lane_screen(const struct seg_circ *r, const double *A, const cand_xyz *cx, int from, int to,
+                        uint32_t *in, uint32_t *out) {
+  double g0 = cx->C[0] - A[0], g1 = cx->C[1] - A[1], g2 = cx->C[2] - A[2];
+  double o0 = r->o[0], o1 = r->o[1], o2 = r->o[2];
+  double gg = (g0 * g0 + g1 * g1) + g2 * g2, go = (g0 * o0 + g1 * o1) + g2 * o2;
+  double kappa = gg - 2 * go, h0 = g0 - o0, h1 = g1 - o1, h2 = g2 - o2;
+  double M = (sqrt(gg) + cx->rz) * (1 + 0x1p-40);
+  double T = ((r->cc + 0x1p-47) * (M * M + 2 * M * r->lo)) * (1 + 0x1p-40);
+  *in = *out = 0;
+  if (!(T > 0x1p-800 && T < 0x1p800)) return;
+  uint32_t mi = 0, mo = 0;
+#ifdef SEG_SSE2
+  const __m128d K = _mm_set1_pd(kappa), H0 = _mm_set1_pd(h0), H1 = _mm_set1_pd(h1), H2 = _mm_set1_pd(h2);
+  const __m128d Tp = _mm_set1_pd(T), Tm = _mm_set1_pd(-T);
+  for (int c = from & ~1; c < to; c += 2) { /* each lane the scalar loop's operations */
+    __m128d zh = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_load_pd(cx->zx + c), H0), _mm_mul_pd(_mm_load_pd(cx->zy + c), H1)),
+                            _mm_mul_pd(_mm_load_pd(cx->zz + c), H2));
+    __m128d v = _mm_add_pd(K, _mm_add_pd(_mm_add_pd(zh, zh), _mm_load_pd(cx->z2 + c)));
+    mi |= (uint32_t)_mm_movemask_pd(_mm_cmplt_pd(v, Tm)) << c;
+    mo |= (uint32_t)_mm_movemask_pd(_mm_cmpgt_pd(v, Tp)) << c;
+  }
+#else
+  for (int c = from; c < to; c++) {
+    double zh = (cx->zx[c] * h0 + cx->zy[c] * h1) + cx->zz[c] * h2;
+    double v = kappa + ((zh + zh) + cx->z2[c]);
+    mi |= (uint32_t)(v < -T) << c;
+    mo |= (uint32_t)(v > T) << c;
+  }
+#endif
+  uint32_t lanes = (uint32_t)((1u << to) - (1u << from));
+  *in = mi & lanes, *out = mo & lanes;
+}
+
 /* Bit c set when candidate cand[c], c in [from, to), (to be vertex pid) is
  * (perturbed-)inside the circumsphere of tet t, as in_conflict decides it
- * (cx: the same candidates by axis).
+ * (cx: the same candidates by axis, cand_xyz_fill).
  * Finite tets: the circumcentre o of t in floating point, relative to its
  * first vertex A, and for each candidate q = p - A,
  *     delta = |q|^2 - 2 q.(o - A)  =  |p - o|^2 - r^2;
@@ -451,7 +548,8 @@ static cdt3_status circ_get(seg_state *st, uint32_t t, const struct seg_circ **o
  * of the edge vectors, with a wide safety factor), and slivers (det below
  * 1e-6 of that product) go to in_conflict whole. Ghost tets: in_conflict.
  * The answers are in_conflict's wherever the bound holds; they only steer the
- * choice of a split point. */
+ * choice of a split point. That filter (lane_filter) runs only on the lanes
+ * that lane_screen, which gives its answers where it decides, leaves. */
 static cdt3_status conflict_mask(seg_state *st, uint32_t t, const double (*cand)[3], const cand_xyz *cx,
                                  int from, int to, uint32_t pid, uint32_t *out) {
   const segdt *d = st->dt;
@@ -461,19 +559,20 @@ static cdt3_status conflict_mask(seg_state *st, uint32_t t, const double (*cand)
   uint32_t mask = 0;
   if (r->cc > 0) {
     const double *A = XYZ(tv[0]);
-    double delta[SEG_NCAND], tol[SEG_NCAND], a0 = A[0], a1 = A[1], a2 = A[2];
-    double o0 = r->o[0], o1 = r->o[1], o2 = r->o[2], cc = r->cc, lo = r->lo;
-    for (int c = from; c < to; c++) { /* no branch: vectorizes */
-      double q0 = cx->x[c] - a0, q1 = cx->y[c] - a1, q2 = cx->z[c] - a2;
-      double qq = q0 * q0 + q1 * q1 + q2 * q2;
-      delta[c] = qq - 2 * (q0 * o0 + q1 * o1 + q2 * o2);
-      tol[c] = cc * (qq + 2 * sqrt(qq) * lo);
-    }
-    for (int c = from; c < to; c++) {
-      if (delta[c] < -tol[c])
-        mask |= 1u << c;
-      else if (!(delta[c] > tol[c]) && in_conflict(d, tv, cand[c], pid))
-        mask |= 1u << c;
+    uint32_t in, no;
+    lane_screen(r, A, cx, from, to, &in, &no);
+#if CDT3_CHECKS
+    for (int c = from; c < to; c++)
+      if ((in >> c & 1 && lane_filter(r, A, cx, c) != 1) || (no >> c & 1 && lane_filter(r, A, cx, c) != 0))
+        return core_error(st->ctx, CDT3_EFAIL, "segment recovery: conflict screen disagrees with its filter "
+                          "(internal error)");
+#endif
+    mask = in;
+    uint32_t left = (uint32_t)((1u << to) - (1u << from)) & ~(in | no);
+    for (; left; left &= left - 1) {
+      int c = __builtin_ctz(left);
+      int f = lane_filter(r, A, cx, c);
+      if (f == 1 || (f < 0 && in_conflict(d, tv, cand[c], pid))) mask |= 1u << c;
     }
   } else {
     for (int c = from; c < to; c++)
@@ -541,7 +640,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
   }
   if (s) return s;
   cand_xyz cx;
-  for (int c = from; c < to; c++) cx.x[c] = cand[c][0], cx.y[c] = cand[c][1], cx.z[c] = cand[c][2];
+  cand_xyz_fill(&cx, cand, from, to);
   st->ncav = 0;
   for (size_t k = 0; !s && k < st->ntets; k++) {
     uint32_t t = st->tets[k];
