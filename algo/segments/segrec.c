@@ -5,8 +5,8 @@
  * subsegments the insertion destroyed are queued too. Before inserting, the
  * would-be cavity of each candidate point is found to count the subsegments
  * that would be missing after it (halves not yet edges, recovered
- * subsegments destroyed): the rule's point alone, then the other candidates
- * together, in one growth of the union of their cavities (split_costs).
+ * subsegments destroyed): all candidates together, in one growth of the
+ * union of their cavities (split_costs).
  * Another rule's point (or a point shifted along the subsegment) replaces
  * the rule's only when that count is lower, since each missing subsegment
  * costs at least one more point. All geometric decisions are exact
@@ -56,6 +56,7 @@ void seg_state_free(seg_state *st) {
   core_free(ctx, st->tstamp);
   core_free(ctx, st->vstamp);
   core_free(ctx, st->tmask);
+  core_free(ctx, st->vmask);
   core_free(ctx, st->circ);
   core_free(ctx, st->tcirc);
   memset(st, 0, sizeof *st);
@@ -608,8 +609,35 @@ static void ring_masks(const seg_state *st, uint32_t t, int ia, int ib, int want
   *all = 0; /* not a ring: never loop forever */
 }
 
+/* Subsegment j (ends x < y) in the costs of the candidates of every (bits of
+ * split_costs' masks): cnt[c] when every tet around it has bit c (the
+ * insertion of cand[c] removes it), enc[c] (want_enc) when some has and
+ * cand[c] is strictly inside its diametral ball. Finds j's edge with
+ * ct_seg_edge, which renews j's hint when stale. */
+static void subseg_costs(seg_state *st, uint32_t j, uint32_t x, uint32_t y, const double (*cand)[3], uint32_t every,
+                         int want_enc, uint32_t *cnt, uint32_t *enc) {
+  const segdt *d = st->dt;
+  uint32_t w;
+  int ia, ib;
+  if (!ct_seg_edge(st->c, j, &w, &ia, &ib)) return; /* no edge: in no tet of the union */
+  uint32_t all = every, any = 0;
+  ring_masks(st, w, ia, ib, want_enc, &all, &any);
+  const double *X = XYZ(x), *Y = XYZ(y);
+  for (uint32_t m = every; m; m &= m - 1) {
+    int c = __builtin_ctz(m);
+    if (all >> c & 1) {
+      cnt[c]++; /* removed by the insertion */
+    } else if (want_enc && (any >> c & 1)) {
+      const double *p = cand[c];
+      double dot = 0;
+      for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
+      if (dot < 0) enc[c]++; /* strictly inside its diametral ball: a later split nearby may remove it */
+    }
+  }
+}
+
 /* The cost of splitting live subsegment i at each candidate cand[c], c in
- * [from, to), in subsegments that will be missing afterwards (each needs at
+ * [0, m), in subsegments that will be missing afterwards (each needs at
  * least one more point): cnt[c] counts the halves whose far end is not a
  * vertex of the candidate's cavity (the new tets join it to the cavity's
  * vertices only) and the other live subsegments that its insertion removes
@@ -620,16 +648,25 @@ static void ring_masks(const seg_state *st, uint32_t t, int ia, int ib, int want
  * met gets the mask of the candidates it conflicts with (conflict_mask), and
  * a candidate's cavity is the tets with its bit (a Delaunay cavity is
  * connected and holds the crossing tets whose closure holds the point, so
- * the union's growth reaches all of it). Only steers the choice of a split
- * point: whatever it says, the insertion itself rechecks every subsegment. */
-static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3], int from, int to,
+ * the union's growth reaches all of it, and a candidate's costs do not
+ * depend on the others). The costs of candidates 1.. are only wanted when
+ * candidate 0's leave room (cnt[0] > 0, or enc[0] > 0 with nprim > 1: the
+ * condition of recover_one); else they are left incomplete. Subsegments are
+ * looked at (ct_seg_edge, which renews stale hints) exactly when both ends
+ * are vertices of candidate 0's cavity, or of the union of the others' when
+ * those are wanted. Only steers the choice of a split point: whatever it
+ * says, the insertion itself rechecks every subsegment. */
+static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3], int m, int nprim,
                                int want_enc, uint32_t *cnt, uint32_t *enc) {
   segdt *d = st->dt;
   uint32_t pid = segdt_nverts(d), inf = segdt_inf(d);
-  for (int c = from; c < to; c++) cnt[c] = enc[c] = 0;
+  for (int c = 0; c < m; c++) cnt[c] = enc[c] = 0;
   cdt3_status s = stamps_fit(st);
   if (!s && st->cap_tmask < st->cap_tstamp &&
       core_grow(st->ctx, (void **)&st->tmask, &st->cap_tmask, st->cap_tstamp, sizeof(uint16_t)))
+    s = CDT3_ELIMIT;
+  if (!s && st->cap_vmask < st->cap_vstamp &&
+      core_grow(st->ctx, (void **)&st->vmask, &st->cap_vmask, st->cap_vstamp, sizeof(uint16_t)))
     s = CDT3_ELIMIT;
   if (!s && st->cap_tcirc < st->cap_tstamp) {
     size_t old = st->cap_tcirc;
@@ -640,12 +677,12 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
   }
   if (s) return s;
   cand_xyz cx;
-  cand_xyz_fill(&cx, cand, from, to);
+  cand_xyz_fill(&cx, cand, 0, m);
   st->ncav = 0;
   for (size_t k = 0; !s && k < st->ntets; k++) {
     uint32_t t = st->tets[k];
     uint32_t mk;
-    if ((s = conflict_mask(st, t, cand, &cx, from, to, pid, &mk))) break;
+    if ((s = conflict_mask(st, t, cand, &cx, 0, m, pid, &mk))) break;
     st->tstamp[t] = st->epoch, st->tmask[t] = (uint16_t)mk;
     if (mk) s = cav_push(st, t);
   }
@@ -654,7 +691,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
       uint32_t n = segdt_adj(d, st->cav[k], f);
       if (st->tstamp[n] == st->epoch) continue;
       uint32_t mk;
-      if ((s = conflict_mask(st, n, cand, &cx, from, to, pid, &mk))) break;
+      if ((s = conflict_mask(st, n, cand, &cx, 0, m, pid, &mk))) break;
       st->tstamp[n] = st->epoch, st->tmask[n] = (uint16_t)mk;
       if (mk) s = cav_push(st, n);
     }
@@ -669,13 +706,16 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
       if (t[c] == b) vb |= mk;
     }
   }
-  for (int c = from; c < to; c++) cnt[c] = !(va >> c & 1) + !(vb >> c & 1);
+  for (int c = 0; c < m; c++) cnt[c] = !(va >> c & 1) + !(vb >> c & 1);
   /* Every subsegment that is an edge of a tet of the union: both ends are
-   * vertices of the union (listed once each in st->cand, marked in vstamp),
-   * and some tet around it is in the union (else its masks are 0 and it
-   * counts nothing). Each is taken from its lower end, around its edge from
-   * the tet ct_seg_edge finds (its hint, or a star walk when that is gone). */
-  uint32_t every = (uint32_t)((1u << to) - (1u << from));
+   * vertices of the union (listed once each in st->cand, marked in vstamp,
+   * vmask the candidates whose cavity they are vertices of), and some tet
+   * around it is in the union (else its masks are 0 and it counts nothing).
+   * Each is taken from its lower end, around its edge from the tet
+   * ct_seg_edge finds (its hint, or a star walk when that is gone). One
+   * whose ends are not both vertices of candidate c's cavity counts nothing
+   * for c. */
+  uint32_t all = (uint32_t)((1u << m) - 1), rest = all & ~1u;
   if (++st->vepoch == 0) {
     memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
     st->vepoch = 1;
@@ -683,34 +723,31 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
   st->ncand = 0;
   for (size_t k = 0; !s && k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
+    uint16_t mk = st->tmask[st->cav[k]];
     for (int ix = 0; !s && ix < 4; ix++) {
       uint32_t x = t[ix];
-      if (x == inf || st->vstamp[x] == st->vepoch) continue;
-      st->vstamp[x] = st->vepoch;
+      if (x == inf) continue;
+      if (st->vstamp[x] == st->vepoch) {
+        st->vmask[x] |= mk;
+        continue;
+      }
+      st->vstamp[x] = st->vepoch, st->vmask[x] = mk;
       if ((s = core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t)))) break;
       st->cand[st->ncand++] = x;
     }
   }
-  for (size_t k = 0; !s && k < st->ncand; k++) {
-    uint32_t x = st->cand[k];
-    for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
-      uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
-      if (y < x || j == i || st->vstamp[y] != st->vepoch) continue;
-      uint32_t w;
-      int ia, ib;
-      if (!ct_seg_edge(st->c, j, &w, &ia, &ib)) continue; /* no edge: in no tet of the union */
-      uint32_t all = every, any = 0;
-      ring_masks(st, w, ia, ib, want_enc, &all, &any);
-      const double *X = XYZ(x), *Y = XYZ(y);
-      for (int c = from; c < to; c++) {
-        if (all >> c & 1) {
-          cnt[c]++; /* removed by the insertion */
-        } else if (want_enc && (any >> c & 1)) {
-          const double *p = cand[c];
-          double dot = 0;
-          for (int q = 0; q < 3; q++) dot += (p[q] - X[q]) * (p[q] - Y[q]);
-          if (dot < 0) enc[c]++; /* strictly inside its diametral ball: a later split nearby may remove it */
-        }
+  /* Candidate 0's subsegments first (with every candidate's costs), then,
+   * when the others are wanted, the rest of theirs. */
+  for (int pass = 0; !s && pass < 2; pass++) {
+    if (pass == 1 && !(m > 1 && (cnt[0] || (want_enc && enc[0] && 1 < nprim)))) break;
+    for (size_t k = 0; k < st->ncand; k++) {
+      uint32_t x = st->cand[k];
+      for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
+        uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
+        if (y < x || j == i || st->vstamp[y] != st->vepoch) continue;
+        int on0 = st->vmask[x] & st->vmask[y] & 1;
+        if (pass == 0 ? !on0 : on0 || !(st->vmask[x] & rest) || !(st->vmask[y] & rest)) continue;
+        subseg_costs(st, j, x, y, cand, pass == 0 ? all : rest, want_enc, cnt, enc);
       }
     }
   }
@@ -931,12 +968,10 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
    * on those circles only. */
   int pick = 0, use_enc = rule == SEG_RULE_SPHERE && t > 0.5;
   uint32_t cn[SEG_NCAND], ce[SEG_NCAND];
-  /* The rule's point alone first: most splits stop there. */
-  cdt3_status s2 = split_costs(st, i, (const double(*)[3])cand, 0, 1, use_enc, cn, ce);
-  uint32_t best_n = cn[0], best_e = use_enc ? ce[0] : 0;
-  if (!s2 && m > 1 && (best_n || (best_e && 1 < nprim)))
-    s2 = split_costs(st, i, (const double(*)[3])cand, 1, m, use_enc, cn, ce);
+  /* The others' costs are complete only where the loop below reads them. */
+  cdt3_status s2 = split_costs(st, i, (const double(*)[3])cand, m, nprim, use_enc, cn, ce);
   if (s2) return s2;
+  uint32_t best_n = cn[0], best_e = use_enc ? ce[0] : 0;
   for (int c = 1; c < m && (best_n || (best_e && c < nprim)); c++) {
     uint32_t n = cn[c], ne = use_enc && c < nprim ? ce[c] : best_e;
     if (n < best_n || (n == best_n && ne < best_e)) best_n = n, best_e = ne, pick = c;

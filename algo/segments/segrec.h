@@ -59,7 +59,8 @@ typedef struct seg_state {
   uint32_t *tstamp, *vstamp;
   size_t cap_tstamp, cap_vstamp;
   uint16_t *tmask;  /* per tet slot: split candidates it conflicts with (valid in the current epoch) */
-  size_t cap_tmask;
+  uint16_t *vmask;  /* per vertex: split candidates whose cavity it is a vertex of (valid in vepoch) */
+  size_t cap_tmask, cap_vmask;
   /* The circumspheres conflict_mask computed, kept across splits: slot t
    * owns entry circ[tcirc[t]] (tcirc[t] = NONE: none), which holds the tet
    * whose vertices it records (circ_get, segrec.c). */
