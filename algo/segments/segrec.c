@@ -326,6 +326,89 @@ static int face_met(const segdt *d, const uint32_t *t, int i, uint32_t a, uint32
          r.seg == PRED_SEG_INTERIOR;
 }
 
+/* The signs of b against the faces through a (corner c) of finite tet t:
+ * o[j] = orient3d of t with corner j replaced by b, as star_tet_meets
+ * computes it, for j != c in order until the first negative one, whose
+ * corner is returned (-1: none, every o[j] >= 0, t meets the open segment
+ * ab). Corner skip's face is known positive (-1: none). */
+static int star_tet_signs(const segdt *d, const uint32_t *t, int c, uint32_t b, int skip, int o[4]) {
+  for (int j = 0; j < 4; j++) {
+    if (j == c) continue;
+    if (j == skip) {
+      o[j] = 1;
+      continue;
+    }
+    const double *p[4] = {XYZ(t[0]), XYZ(t[1]), XYZ(t[2]), XYZ(t[3])};
+    p[j] = XYZ(b);
+    if ((o[j] = pred_orient3d(p[0], p[1], p[2], p[3])) < 0) return j;
+  }
+  return -1;
+}
+
+/* The tets of a's star (st->tets, stamped) that star_tet_meets accepts,
+ * moved to the front of st->tets in star order; their number, or SIZE_MAX
+ * when the walk gives up (the caller tests the whole star). A tet meets ab
+ * exactly when the direction b - a lies in its closed cone at a; the finite
+ * tets' cones tile the directions into the hull at a. A walk from a star tet
+ * across a face through a that has b strictly on its far side reaches a
+ * cone holding the direction (at most one step per star tet, else it gives
+ * up; a ghost ends it too). The other cones holding it hold the same
+ * lowest-dimensional cell of that tiling (a sector of a face through a, or
+ * an edge's ray), and are reached from the first across faces through that
+ * cell, on whose plane b lies (sign 0). Crossing a face from a tet where b
+ * is strictly on its far side, b is strictly on the near side of it in the
+ * next tet (exact signs), so that face is not tested again. */
+static size_t star_entered(seg_state *st, uint32_t a, uint32_t b) {
+  const segdt *d = st->dt;
+  uint32_t inf = segdt_inf(d), t = NONE;
+  size_t ns = st->ntets;
+  for (size_t k = 0; k < ns && t == NONE; k++)
+    if (corner_of(segdt_tet(d, st->tets[k]), inf) < 0) t = st->tets[k];
+  if (t == NONE) return SIZE_MAX;
+  int o[4], skip = -1;
+  for (size_t step = 0;; step++) {
+    if (step > ns) return SIZE_MAX;
+    const uint32_t *tv = segdt_tet(d, t);
+    int c = corner_of(tv, a), j = star_tet_signs(d, tv, c, b, skip, o);
+    if (j < 0) break;
+    uint32_t nx = segdt_adj_corner(d, t, j);
+    t = nx >> 2, skip = (int)(nx & 3);
+    if (corner_of(segdt_tet(d, t), inf) >= 0) return SIZE_MAX;
+  }
+  /* t meets ab; the others through faces of sign 0 (a handful). */
+  enum { KMAX = 64 };
+  uint32_t keep[KMAX];
+  size_t nk = 0;
+  keep[nk++] = t;
+  for (size_t q = 0; q < nk; q++) {
+    const uint32_t *tv = segdt_tet(d, keep[q]);
+    int c = corner_of(tv, a);
+    /* the first one's signs are the walk's (its skipped face positive) */
+    if (q > 0 && star_tet_signs(d, tv, c, b, -1, o) >= 0) return SIZE_MAX; /* cannot happen: see above */
+    for (int j = 0; j < 4; j++) {
+      if (j == c || o[j] != 0) continue;
+      uint32_t u = segdt_adj(d, keep[q], j);
+      int seen = corner_of(segdt_tet(d, u), inf) >= 0;
+      for (size_t r = 0; r < nk && !seen; r++) seen = keep[r] == u;
+      if (seen) continue;
+      if (nk == KMAX) return SIZE_MAX;
+      keep[nk++] = u;
+    }
+  }
+  if (nk == 1) {
+    st->tets[0] = t;
+    return 1;
+  }
+  size_t n = 0;
+  for (size_t k = 0; k < ns; k++)
+    for (size_t r = 0; r < nk; r++)
+      if (keep[r] == st->tets[k]) {
+        st->tets[n++] = st->tets[k];
+        break;
+      }
+  return n;
+}
+
 /* The tets meeting the open segment ab (ab not an edge), into st->tets: the
  * tets of a's star that it enters, then every tet across a face that it
  * meets from a tet found. That finds them all: a finite tet m outside a's
@@ -341,12 +424,15 @@ static cdt3_status crossing_tets(seg_state *st, uint32_t a, uint32_t b) {
   cdt3_status s = stamps_fit(st);
   if (!s) s = star(st, a);
   if (s) return s;
-  /* Keep the tets of a's star that the segment enters (the star stays
-   * stamped, so it is not revisited). */
-  size_t n = 0;
-  for (size_t k = 0; k < st->ntets; k++) {
-    const uint32_t *t = segdt_tet(d, st->tets[k]);
-    if (corner_of(t, inf) < 0 && star_tet_meets(d, t, a, b)) st->tets[n++] = st->tets[k];
+  /* Keep the tets of a's star that the segment enters, in star order (the
+   * star stays stamped, so it is not revisited). */
+  size_t n = star_entered(st, a, b);
+  if (n == SIZE_MAX) { /* the walk gave up: test every tet of the star */
+    n = 0;
+    for (size_t k = 0; k < st->ntets; k++) {
+      const uint32_t *t = segdt_tet(d, st->tets[k]);
+      if (corner_of(t, inf) < 0 && star_tet_meets(d, t, a, b)) st->tets[n++] = st->tets[k];
+    }
   }
   st->ntets = n;
   for (size_t k = 0; k < st->ntets; k++) {
