@@ -493,7 +493,10 @@ static void cand_xyz_fill(cand_xyz *cx, const double (*cand)[3], int from, int t
   for (int k = 0; k < 3; k++) lo[k] = hi[k] = cand[from][k];
   for (int c = from; c < to; c++) {
     cx->x[c] = cand[c][0], cx->y[c] = cand[c][1], cx->z[c] = cand[c][2];
-    for (int k = 0; k < 3; k++) lo[k] = fmin(lo[k], cand[c][k]), hi[k] = fmax(hi[k], cand[c][k]);
+    for (int k = 0; k < 3; k++) {
+      if (cand[c][k] < lo[k]) lo[k] = cand[c][k];
+      if (cand[c][k] > hi[k]) hi[k] = cand[c][k];
+    }
   }
   for (int k = 0; k < 3; k++) cx->C[k] = 0.5 * lo[k] + 0.5 * hi[k];
   cx->rz = 0;
@@ -503,7 +506,8 @@ static void cand_xyz_fill(cand_xyz *cx, const double (*cand)[3], int from, int t
     double z0 = cand[c][0] - cx->C[0], z1 = cand[c][1] - cx->C[1], z2 = cand[c][2] - cx->C[2];
     cx->zx[c] = z0, cx->zy[c] = z1, cx->zz[c] = z2;
     cx->z2[c] = (z0 * z0 + z1 * z1) + z2 * z2;
-    cx->rz = fmax(cx->rz, sqrt(cx->z2[c]));
+    double r = sqrt(cx->z2[c]);
+    if (!(r <= cx->rz)) cx->rz = r; /* a NaN stays: then the screen decides nothing */
   }
 }
 
@@ -959,11 +963,17 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
   const double *A = XYZ(a), *B = XYZ(b);
   uint32_t inf = segdt_inf(d), ref = NONE;
   double best = 2;
+  /* Each vertex once (vstamp): a repeat would decide nothing new. */
+  if (++st->vepoch == 0) {
+    memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
+    st->vepoch = 1;
+  }
   for (size_t k = 0; k < st->ntets; k++) {
     const uint32_t *t = segdt_tet(d, st->tets[k]);
     for (int c = 0; c < 4; c++) {
       uint32_t v = t[c];
-      if (v == a || v == b || v == inf) continue;
+      if (v == a || v == b || v == inf || st->vstamp[v] == st->vepoch) continue;
+      st->vstamp[v] = st->vepoch;
       const double *V = XYZ(v);
       if (pred_point_segment(V, A, B) == PRED_PS_INTERIOR)
         return seg_fail(st, i, "passes through", v);
