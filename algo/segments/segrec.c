@@ -228,31 +228,37 @@ static cdt3_status star(seg_state *st, uint32_t v) {
 }
 
 /* Is {a, b} an edge of the tetrahedralization? Walks a's star (into
- * st->tets, in a fresh epoch) and stops at the first tet holding b (*where,
- * when yes). */
+ * st->tets, in a fresh epoch) breadth-first and stops at the first tet
+ * holding b (*where, when yes). Tets are looked at when queued: the queue is
+ * first in, first out, so the first one queued that holds b is the first
+ * one the walk would reach. */
 static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes, uint32_t *where) {
   segdt *d = st->dt;
   *yes = 0;
   cdt3_status s = stamps_fit(st);
+  if (s) return s;
   st->ntets = 0;
-  if (!s) s = tets_push(st, segdt_vertex_tet(d, a));
-  for (size_t k = 0; !s && k < st->ntets; k++) {
-    const uint32_t *t = segdt_tet(d, st->tets[k]);
-    int c = -1;
+  uint32_t t0 = segdt_vertex_tet(d, a);
+  if (corner_of(segdt_tet(d, t0), b) >= 0) {
+    *yes = 1, *where = t0;
+    return CDT3_OK;
+  }
+  if ((s = tets_push(st, t0))) return s;
+  for (size_t k = 0; k < st->ntets; k++) {
+    uint32_t t = st->tets[k];
+    int c = corner_of(segdt_tet(d, t), a);
     for (int i = 0; i < 4; i++) {
-      if (t[i] == b) {
-        *yes = 1, *where = st->tets[k];
+      if (i == c) continue; /* the face opposite a does not contain it */
+      uint32_t n = segdt_adj(d, t, i);
+      if (st->tstamp[n] == st->epoch) continue;
+      if (corner_of(segdt_tet(d, n), b) >= 0) {
+        *yes = 1, *where = n;
         return CDT3_OK;
       }
-      if (t[i] == a) c = i;
-    }
-    for (int i = 0; !s && i < 4; i++) {
-      if (i == c) continue; /* the face opposite a does not contain it */
-      uint32_t n = segdt_adj(d, st->tets[k], i);
-      if (st->tstamp[n] != st->epoch) s = tets_push(st, n);
+      if ((s = tets_push(st, n))) return s;
     }
   }
-  return s;
+  return CDT3_OK;
 }
 
 /* Is subsegment j an edge of the tetrahedralization? The tet where it was
