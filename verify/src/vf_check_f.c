@@ -852,7 +852,14 @@ static int claims_attribute(vf_state *st, vf_fctx *c, uint32_t *attr, vf_result 
         continue;
       }
       (*n_none)++;
-      vf_fail(r, "claims: .face row %u is claimed to lie on no facet", f + m->base);
+      /* cdt3 claims no facet for the faces of a convex-hull mesh (made so
+       * when the input encloses no volume): say so when it is one */
+      int hint = !st->opt->hull && tf != VF_NONE && st->topo.adj[tf] == VF_NONE;
+      vf_fail(r, "claims: .face row %u is claimed to lie on no facet%s", f + m->base,
+              hint ? " (a boundary face: cdt3 claims that for the faces of a convex-hull mesh, "
+                     "which it makes when the input encloses no volume; verify such a mesh with "
+                     "--hull)"
+                   : "");
       continue;
     }
     if (F >= p->nfacets) {

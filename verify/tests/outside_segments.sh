@@ -398,7 +398,7 @@ tj_open() { # $1 PLC $2 label
     { echo "FAIL: $label: no T-junction split"; fails=$((fails + 1)); }
   want_cert "$label, hull" 'convex-hull CDT' "$plc" "$W/tjo" --hull
   want_cert "$label, hull, no claims" 'convex-hull CDT' "$plc" "$W/tjo" --hull --ignore-claims
-  want_reject "$label, carved" 'claimed to lie on no facet' "$plc" "$W/tjo"
+  want_reject "$label, carved" 'claimed to lie on no facet (a boundary face: .* verify such a mesh with --hull)' "$plc" "$W/tjo"
   want_reject "$label, carved, no claims" 'lies on no input facet' "$plc" "$W/tjo" --ignore-claims
   drop_face "$W/tjo" "$W/tjof"
   want_reject "$label, hull, a subface dropped" 'NOT CERTIFIED' "$plc" "$W/tjof" --hull
