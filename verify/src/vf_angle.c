@@ -184,15 +184,9 @@ static const double *tri_normal(vf_angle *A, uint32_t f, uint32_t pa, uint32_t p
   if (A->tn_state[f] == 0) {
     const double *o = p->xyz + 3 * (size_t)v[0], *a = p->xyz + 3 * (size_t)v[1],
                  *b = p->xyz + 3 * (size_t)v[2];
-    double x[3] = {a[0] - o[0], a[1] - o[1], a[2] - o[2]};
-    double y[3] = {b[0] - o[0], b[1] - o[1], b[2] - o[2]};
-    double E = 0;
-    for (int k = 0; k < 3; k++) {
-      int i = (k + 1) % 3, j = (k + 2) % 3;
-      double t1 = x[i] * y[j], t2 = x[j] * y[i];
-      n[k] = t1 - t2;
-      E += ldexp(fabs(t1) + fabs(t2), -51);
-    }
+    double e[3];
+    vf_tri_cross_d(o, a, b, n, e);
+    double E = e[0] + e[1] + e[2];
     double N = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     n[3] = N > 0 ? E / N * (1 + 1e-9) : INFINITY;
     A->tn_state[f] = n[3] <= 1e-3 ? 1 : 2;

@@ -64,8 +64,7 @@ static int major_axis_z(mpz_t n[3]) {
 
 /* major_axis_z of group_normal decided in doubles when every member is a
  * triangle: each member's normal n_f = (b - a) x (c - a) is computed with
- * per-component error bounds e (Shewchuk's ccwerrboundA, 2^-51 (|t1| + |t2|),
- * its differences' rounding included), the running sum S with bounds E (each
+ * per-component error bounds e (vf_tri_cross_d), the running sum S with bounds E (each
  * addition's rounding added); a member's turn needs the sign of n_f . S
  * certain: |computed dot| above sum_k (|n'_k| E_k + e_k |S'_k| + e_k E_k) plus
  * the dot's own rounding (3 eps sum_k |n'_k S'_k|, inflated); the axis needs
@@ -82,12 +81,7 @@ static int group_axis_d(const vf_fctx *c, uint32_t g) {
     const double *o = p->xyz + 3 * (size_t)t[0], *a = p->xyz + 3 * (size_t)t[1],
                  *b = p->xyz + 3 * (size_t)t[2];
     double n[3], e[3], dot = 0, bound = 0, mag = 0;
-    for (int d = 0; d < 3; d++) {
-      int i = (d + 1) % 3, j = (d + 2) % 3;
-      double t1 = (a[i] - o[i]) * (b[j] - o[j]), t2 = (a[j] - o[j]) * (b[i] - o[i]);
-      n[d] = t1 - t2;
-      e[d] = ldexp(fabs(t1) + fabs(t2), -51);
-    }
+    vf_tri_cross_d(o, a, b, n, e);
     for (int d = 0; d < 3; d++) {
       dot += n[d] * S[d];
       mag += fabs(n[d] * S[d]);

@@ -450,26 +450,17 @@ static void poly_newell_d(const vf_plc *p, uint32_t q, double out[3]) {
     }
 }
 
-/* When facet f is one polygon of 3 vertices: n = (v1 - v0) x (v2 - v0) in
- * doubles (its exact Newell normal, rounded) and the largest bound of its
- * components' errors, 2^-51 (|t1| + |t2|) (Shewchuk's ccwerrboundA, the
- * differences' rounding included; no underflow in the filter's range);
- * INFINITY (n untouched) otherwise. */
+/* When facet f is one polygon of 3 vertices: its normal (vf_tri_cross_d)
+ * and the largest bound of its components' errors; INFINITY (n untouched)
+ * otherwise. */
 static double tri_cross_d(const vf_plc *p, uint32_t f, double n[3]) {
   uint32_t q = p->fpoly[f];
   if (p->pvert[q + 1] - p->pvert[q] != 3) return INFINITY;
   const uint32_t *v = p->vert + p->pvert[q];
-  const double *o = p->xyz + 3 * (size_t)v[0], *a = p->xyz + 3 * (size_t)v[1],
-               *b = p->xyz + 3 * (size_t)v[2];
-  double e = 0, m[3];
-  for (int k = 0; k < 3; k++) {
-    int i = (k + 1) % 3, j = (k + 2) % 3;
-    double t1 = (a[i] - o[i]) * (b[j] - o[j]), t2 = (a[j] - o[j]) * (b[i] - o[i]);
-    m[k] = t1 - t2;
-    e = fmax(e, ldexp(fabs(t1) + fabs(t2), -51));
-  }
-  for (int k = 0; k < 3; k++) n[k] = m[k];
-  return e;
+  double e[3];
+  vf_tri_cross_d(p->xyz + 3 * (size_t)v[0], p->xyz + 3 * (size_t)v[1], p->xyz + 3 * (size_t)v[2],
+                 n, e);
+  return fmax(e[0], fmax(e[1], e[2]));
 }
 
 /* Signed distance of x from the plane through lo with normal n of norm nn. */
@@ -579,17 +570,20 @@ int vf_major_axis(mpq_t n[3]) {
   return k;
 }
 
-int vf_tri_major_axis(const double *a, const double *b, const double *c) {
-  /* component k = orient2d of the projections on the other two axes; its
-   * computed value errs by at most (3 + 16 eps) eps (|t1| + |t2|) (Shewchuk's
-   * ccwerrboundA, eps = 2^-53); 2^-51 (|t1| + |t2|) bounds that */
-  double v[3], e[3];
+void vf_tri_cross_d(const double *a, const double *b, const double *c, double n[3], double e[3]) {
+  /* component k = orient2d of the projections on the other two axes */
   for (int k = 0; k < 3; k++) {
     int i = (k + 1) % 3, j = (k + 2) % 3;
     double t1 = (b[i] - a[i]) * (c[j] - a[j]), t2 = (b[j] - a[j]) * (c[i] - a[i]);
-    v[k] = fabs(t1 - t2);
+    n[k] = t1 - t2;
     e[k] = ldexp(fabs(t1) + fabs(t2), -51);
   }
+}
+
+int vf_tri_major_axis(const double *a, const double *b, const double *c) {
+  double v[3], e[3];
+  vf_tri_cross_d(a, b, c, v, e);
+  for (int k = 0; k < 3; k++) v[k] = fabs(v[k]);
   /* |n_d| > |n_k| for sure when |v_d| - |v_k| > e_d + e_k, and not when
    * |v_k| - |v_d| > e_d + e_k; the factor covers the rounding of these sums */
   int k = 0;

@@ -39,6 +39,12 @@ void vf_facet_newell(const vf_plc *p, uint32_t f, mpq_t out[3]);
 void vf_group_newell_z(const vf_plc *p, const uint32_t *fac, uint32_t nfac, mpz_t out[3]);
 /* The coordinate axis of n's largest |component| (exact; the first on ties). */
 int vf_major_axis(mpq_t n[3]);
+/* n = (b - a) x (c - a) in doubles, the exact Newell normal of triangle abc
+ * rounded, and per component the bound e of its error: 2^-51 (|t1| + |t2|)
+ * for its two products t1, t2 (Shewchuk's ccwerrboundA, (3 + 16 eps) eps,
+ * the differences' rounding included). Only for coordinates in vf_num's
+ * filter range, where nothing here underflows or overflows. */
+void vf_tri_cross_d(const double *a, const double *b, const double *c, double n[3], double e[3]);
 /* vf_major_axis of the Newell normal (b - a) x (c - a) of triangle abc,
  * decided in doubles with a forward error bound, or -1 when the bound cannot
  * decide a comparison (then the caller takes the exact path). Only for

@@ -22,7 +22,6 @@ hand over to the exact test.
 usage: filters.py --bin DIR [--work DIR] [-v]
 exit 0 when every report agrees, 1 otherwise, 77 when a tool is missing.
 """
-import argparse
 import math
 import os
 import random
@@ -30,7 +29,6 @@ import re
 import shutil
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import meshset as ms  # noqa: E402
@@ -113,17 +111,10 @@ def same(a, b):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bin", required=True)
-    ap.add_argument("--work")
-    ap.add_argument("-v", action="store_true")
-    a = ap.parse_args()
-    t = ms.tools(a.bin)
-    if not t:
+    st = ms.start("cdt3-filters.")
+    if not st:
         return 77
-    cdt3, verify, tetgen = t
-    work = a.work or tempfile.mkdtemp(prefix="cdt3-filters.")
-    os.makedirs(work, exist_ok=True)
+    a, (cdt3, verify, tetgen), work = st
     inputs = ms.inputs(work, (("bumpy_2.off", ["bumpy", "2"]), ("uv_16x8.off", ["uv", "16", "8"]),
                               ("cube_dup.off", ["cube_dup"])), team=False)
     k = 0

@@ -2,12 +2,34 @@
 valid generated PLCs of corpora/generate, examples/, generated surfaces, the
 team corpora when $CDT3_CORPORA is set; each meshed by cdt3 and by TetGen 1.5
 -pO0 (Python 3, standard library only)."""
+import argparse
 import csv
 import os
 import shutil
 import subprocess
+import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def start(prefix, count=None):
+    """The common command line (--bin DIR [--work DIR] [-v], and --count N
+    with that default when count is given): (args, (cdt3, cdt3-verify,
+    tetgen), work folder, made when not given), or None when a tool is
+    missing (printed; the test then skips)."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", required=True)
+    if count is not None:
+        ap.add_argument("--count", type=int, default=count)
+    ap.add_argument("--work")
+    ap.add_argument("-v", action="store_true")
+    a = ap.parse_args()
+    t = tools(a.bin)
+    if not t:
+        return None
+    work = a.work or tempfile.mkdtemp(prefix=prefix)
+    os.makedirs(work, exist_ok=True)
+    return a, t, work
 
 
 def tools(bindir):

@@ -14,13 +14,11 @@ cdt3 mesh must be certified both ways.
 usage: row_order.py --bin DIR [--count N] [--work DIR] [-v]
 exit 0 when every verdict agrees, 1 otherwise, 77 when a tool is missing.
 """
-import argparse
 import os
 import re
 import shutil
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import meshset as ms  # noqa: E402
@@ -34,18 +32,10 @@ def results(verify, plc, prefix, extra):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bin", required=True)
-    ap.add_argument("--count", type=int, default=100)
-    ap.add_argument("--work")
-    ap.add_argument("-v", action="store_true")
-    a = ap.parse_args()
-    t = ms.tools(a.bin)
-    if not t:
+    st = ms.start("cdt3-order.", count=100)
+    if not st:
         return 77
-    cdt3, verify, tetgen = t
-    work = a.work or tempfile.mkdtemp(prefix="cdt3-order.")
-    os.makedirs(work, exist_ok=True)
+    a, (cdt3, verify, tetgen), work = st
     # the repository's own examples and two generated surfaces (a bumpy
     # icosphere; a UV sphere repeating its poles), there without the team
     # corpora too

@@ -267,7 +267,7 @@ int main(void) {
    * filter */
   vf_num nm3;
   vf_num_init(&nm3);
-  int bad3 = 0;
+  int bad3 = 0, badf = 0;
   for (int it = 0; it < 20000; it++) {
     double p[4][3], u[3], v[3], o0[3];
     for (int k = 0; k < 3; k++) o0[k] = rnd() * 10 - 5, u[k] = rnd() - 0.5, v[k] = rnd() - 0.5;
@@ -278,22 +278,12 @@ int main(void) {
     }
     if (it % 5 == 0) memcpy(p[3], p[0], sizeof p[0]); /* a repeated point: exactly 0 */
     vf_num_range(&nm3, &p[0][0], 12);
-    bad3 += vf_orient3d(&nm3, p[0], p[1], p[2], p[3]) != q_orient3d(p[0], p[1], p[2], p[3]);
-  }
-  /* the same points through vf_o3d_fixed (a, b, c fixed): the same signs */
-  int badf = 0;
-  for (int it = 0; it < 20000; it++) {
-    double p[4][3], u[3], v[3], o0[3];
-    for (int k = 0; k < 3; k++) o0[k] = rnd() * 10 - 5, u[k] = rnd() - 0.5, v[k] = rnd() - 0.5;
-    for (int i = 0; i < 4; i++) {
-      double s = rnd() * 4 - 2, w = rnd() * 4 - 2;
-      for (int k = 0; k < 3; k++) p[i][k] = o0[k] + s * u[k] + w * v[k];
-      if (it % 3 == 0 && i == 3) p[i][it % 3] = nextafter(p[i][it % 3], it % 2 ? INFINITY : -INFINITY);
-      if (it % 7 == 0 && i == 3) p[i][it % 3] += (rnd() - 0.5) * 1e-3;
-    }
+    int want = q_orient3d(p[0], p[1], p[2], p[3]);
+    bad3 += vf_orient3d(&nm3, p[0], p[1], p[2], p[3]) != want;
+    /* the same points through vf_o3d_fixed (a, b, c fixed): the same signs */
     vf_o3d_fix fx;
     vf_o3d_fix_init(&fx, p[0], p[1], p[2]);
-    badf += vf_o3d_fixed(&nm3, &fx, p[3]) != q_orient3d(p[0], p[1], p[2], p[3]);
+    badf += vf_o3d_fixed(&nm3, &fx, p[3]) != want;
   }
   CHECKF(badf == 0, "%d of 20000 vf_o3d_fix calls disagree with rational arithmetic", badf);
   printf("near-coplanar orient3d: %llu by the filter, %llu exact (expansions)\n",
