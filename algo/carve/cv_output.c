@@ -120,7 +120,7 @@ cdt3_status cv_output(const ct *c, const cv_result *res, cdt3_mesh **out, cdt3_s
     memcpy(m->xyz + 3 * (size_t)w, dt_point(T, v), 3 * sizeof(double));
     uint8_t kd = ct_kind(c, v);
     m->kind[w] = kd;
-    m->point_marker[w] = v < ni ? pp->plc->point_marker[v] : 0;
+    m->point_marker[w] = v < ni ? plc_point_marker(pp->plc, v) : 0;
     if (v >= ni) kinds[kd & 3]++;
   }
   uint32_t k = 0;

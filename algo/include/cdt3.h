@@ -155,6 +155,8 @@ uint32_t cdt3_plc_npoints(const cdt3_plc *plc);
 const double *cdt3_plc_points(const cdt3_plc *plc); /* 3 doubles per point */
 uint32_t cdt3_plc_nfacets(const cdt3_plc *plc);
 uint32_t cdt3_plc_nsegments(const cdt3_plc *plc);   /* explicit segments only */
+/* npoints markers, or NULL when every point's marker is 0 (no array is kept
+ * then, as TetGen leaves pointmarkerlist NULL). */
 const int32_t *cdt3_plc_point_markers(const cdt3_plc *plc);
 /* Facet f: its number of polygons, marker and hole points (3 doubles each). */
 uint32_t cdt3_plc_facet_npolygons(const cdt3_plc *plc, uint32_t f);

@@ -161,7 +161,7 @@ static cdt3_status read_ascii(io_text *t, cdt3_plc *plc, vhash *h) {
       if (r < 0) st = CDT3_ELIMIT;
       if (r > 0)
         st = io_text_error_at(t, line, "facet uses the point at line %u twice (degenerate facet)",
-                              plc->point_line[dup]);
+                              plc_point_line(plc, dup));
     }
     if (!st) st = plc_add_facet_line(plc, 1, &nc, verts.a, 0, NULL, 0, line, NULL);
   }

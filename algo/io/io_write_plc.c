@@ -13,7 +13,8 @@ typedef struct plc_job {
 
 static int base_of(const cdt3_plc *plc) { return plc->firstnumber == 0 ? 0 : 1; }
 
-static int any_nonzero(const int32_t *a, uint32_t n) {
+static int any_nonzero(const int32_t *a, uint32_t n) { /* a NULL: all 0 */
+  if (!a) return 0;
   for (uint32_t i = 0; i < n; i++)
     if (a[i]) return 1;
   return 0;

@@ -347,7 +347,7 @@ cdt3_status plc_check_segments(plc_prep *pp) {
           between_open(xyz + 3 * (size_t)a, xyz + 3 * (size_t)b, x)) {
         seg_name(pp, s, sn, sizeof sn);
         st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies in the interior of segment %s%s",
-                        plc_where(plc, plc->point_line[p], w, sizeof w), p + base, sn,
+                        plc_where(plc, plc_point_line(plc, p), w, sizeof w), p + base, sn,
                         line_note(pp->seg_line[s], 1, ln, sizeof ln));
         break;
       }
@@ -628,7 +628,7 @@ static cdt3_status facet_pass(fc_pass *r) {
   if (!st && v.best != UINT32_MAX) {
     uint32_t p = v.best, f = tri_name[v.best_t];
     st = core_error(ctx, CDT3_EINPUT, "%s: point %u lies on facet %u%s but is not one of its vertices",
-                    plc_where(plc, plc->point_line[p], w, sizeof w), p + base, f + base,
+                    plc_where(plc, plc_point_line(plc, p), w, sizeof w), p + base, f + base,
                     line_note(plc->facet_line[f], 1, ln, sizeof ln));
   }
   /* Segments. A segment s that is an edge of a triangle T1 of a facet it lies

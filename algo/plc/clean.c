@@ -46,7 +46,7 @@ cdt3_status plc_point_reps(const cdt3_plc *plc, uint32_t **rep_out, uint32_t *nd
     char w[300];
     int base = plc->firstnumber;
     core_log(ctx, 0, "%s: point %u has the same coordinates as point %u; merged (%u duplicate point%s in all)",
-             plc_where(plc, plc->point_line[first_dup], w, sizeof w), first_dup + base,
+             plc_where(plc, plc_point_line(plc, first_dup), w, sizeof w), first_dup + base,
              first_rep + base, ndup, ndup == 1 ? "" : "s");
     core_event_add(ctx, "plc.points_duplicate", ndup);
   }
@@ -214,7 +214,7 @@ cdt3_status plc_collapse(const cdt3_plc *plc, const uint32_t *rep, cdt3_plc **ou
   if (st) goto done;
   p->firstnumber = plc->firstnumber;
   for (uint32_t i = 0; !st && i < plc->npoints; i++)
-    st = plc_add_point_line(p, plc->xyz + 3 * (size_t)i, plc->point_marker[i], plc->point_line[i], NULL);
+    st = plc_add_point_line(p, plc->xyz + 3 * (size_t)i, plc_point_marker(plc, i), plc_point_line(plc, i), NULL);
   w.pos = core_malloc(ctx, (plc->npoints ? plc->npoints : 1) * sizeof(uint32_t));
   if (!w.pos) st = CDT3_ELIMIT;
   for (uint32_t i = 0; !st && i < plc->npoints; i++) w.pos[i] = PLC_NONE;

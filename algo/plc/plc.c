@@ -59,17 +59,25 @@ cdt3_status plc_set_points_file(cdt3_plc *plc, const char *path) {
 
 const char *cdt3_plc_points_file(const cdt3_plc *plc) { return plc->points_file; }
 
-/* Grows the three per-point arrays together. */
+/* Grows the per-point arrays together (the marker and line arrays only once
+ * they exist). */
 static cdt3_status grow_points(cdt3_plc *p, size_t need) {
   cdt3_ctx *ctx = p->ctx;
   if (need <= p->cap_points) return CDT3_OK;
   size_t cap = p->cap_points, c2 = p->cap_points, c3 = p->cap_points;
   if (core_grow(ctx, (void **)&p->xyz, &cap, need, 3 * sizeof(double)) ||
-      core_grow(ctx, (void **)&p->point_marker, &c2, need, sizeof(int32_t)) ||
-      core_grow(ctx, (void **)&p->point_line, &c3, need, sizeof(uint32_t)))
+      (p->point_marker && core_grow(ctx, (void **)&p->point_marker, &c2, cap, sizeof(int32_t))) ||
+      (p->point_line && core_grow(ctx, (void **)&p->point_line, &c3, cap, sizeof(uint32_t))))
     return CDT3_ELIMIT;
   p->cap_points = cap;
   return CDT3_OK;
+}
+
+/* The per-point array *a (NULL so far: every value 0) made, cap_points
+ * entries, all 0. */
+static cdt3_status make_point_array(cdt3_plc *p, void **a, size_t size) {
+  *a = core_calloc(p->ctx, p->cap_points, size);
+  return *a ? CDT3_OK : CDT3_ELIMIT;
 }
 
 cdt3_status plc_add_point_line(cdt3_plc *p, const double xyz[3], int marker, uint32_t line,
@@ -80,9 +88,13 @@ cdt3_status plc_add_point_line(cdt3_plc *p, const double xyz[3], int marker, uin
   if (p->npoints == UINT32_MAX - 1)
     return core_error(p->ctx, CDT3_ELIMIT, "%s: too many points", p->name);
   if (grow_points(p, (size_t)p->npoints + 1)) return CDT3_ELIMIT;
+  if (marker && !p->point_marker && make_point_array(p, (void **)&p->point_marker, sizeof(int32_t)))
+    return CDT3_ELIMIT;
+  if (line && !p->point_line && make_point_array(p, (void **)&p->point_line, sizeof(uint32_t)))
+    return CDT3_ELIMIT;
   memcpy(p->xyz + 3 * (size_t)p->npoints, xyz, 3 * sizeof(double));
-  p->point_marker[p->npoints] = marker;
-  p->point_line[p->npoints] = line;
+  if (p->point_marker) p->point_marker[p->npoints] = marker;
+  if (p->point_line) p->point_line[p->npoints] = line;
   if (id) *id = p->npoints;
   p->npoints++;
   return CDT3_OK;
@@ -244,7 +256,7 @@ cdt3_status plc_clone(const cdt3_plc *src, cdt3_plc **out) {
   if (!st && src->points_file) st = plc_set_points_file(p, src->points_file);
   p->firstnumber = src->firstnumber;
   for (uint32_t i = 0; !st && i < src->npoints; i++)
-    st = plc_add_point_line(p, src->xyz + 3 * (size_t)i, src->point_marker[i], src->point_line[i],
+    st = plc_add_point_line(p, src->xyz + 3 * (size_t)i, plc_point_marker(src, i), plc_point_line(src, i),
                             NULL);
   uint32_t *sizes = NULL;
   size_t cap = 0;

@@ -28,6 +28,10 @@ struct cdt3_plc {
   uint32_t npoints;
   size_t cap_points;
   double *xyz;
+  /* Per-point marker and source line, each NULL while every value added is 0
+   * (points added through the API, or from a format without markers): a
+   * points-only PLC of n points then holds 24n bytes, not 32n. Read them
+   * through plc_point_marker / plc_point_line. */
   int32_t *point_marker;
   uint32_t *point_line;
 
@@ -67,6 +71,13 @@ struct cdt3_plc {
   double *region_attr;
   double *region_maxvol;
 };
+
+static inline int32_t plc_point_marker(const cdt3_plc *plc, uint32_t i) {
+  return plc->point_marker ? plc->point_marker[i] : 0;
+}
+static inline uint32_t plc_point_line(const cdt3_plc *plc, uint32_t i) {
+  return plc->point_line ? plc->point_line[i] : 0;
+}
 
 /* Source lines: readers record where each element came from, so later checks
  * (validation, merging) can report "FILE:LINE: facet 12 ...". */

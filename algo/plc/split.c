@@ -208,7 +208,7 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
   if (!st && plc->points_file) st = plc_set_points_file(p, plc->points_file);
   if (!st) p->firstnumber = plc->firstnumber;
   for (uint32_t i = 0; !st && i < plc->npoints; i++)
-    st = plc_add_point_line(p, xyz + 3 * (size_t)i, plc->point_marker[i], plc->point_line[i], NULL);
+    st = plc_add_point_line(p, xyz + 3 * (size_t)i, plc_point_marker(plc, i), plc_point_line(plc, i), NULL);
   uint32_t split_edges = 0;
   for (size_t e = 0; e < w.nedge; e++) split_edges += hstart[e + 1] > hstart[e];
   /* Polygons: each edge gets its interior points, in order. A polygon one of
@@ -289,7 +289,7 @@ cdt3_status plc_split_segments(const cdt3_plc *plc, const uint32_t *rep, cdt3_pl
     core_log(ctx, 0,
              "%s: point %u lies on segment %u-%u%s, strictly between its ends; the segment is split "
              "there (%u segment%s split at %zu point%s in all)",
-             plc_where(plc, plc->point_line[h->p], wh, sizeof wh), h->p + base, e->a + base,
+             plc_where(plc, plc_point_line(plc, h->p), wh, sizeof wh), h->p + base, e->a + base,
              e->b + base, ln, split_edges, split_edges == 1 ? "" : "s", w.nhit, w.nhit == 1 ? "" : "s");
     core_event_add(ctx, "plc.segments_split", split_edges);
   }

@@ -27,7 +27,7 @@ cdt3_status seg_hull_mesh(const ct *c, cdt3_mesh **out) {
     const double *x = segdt_xyz(d, v);
     for (int k = 0; k < 3; k++) m->xyz[3 * (size_t)v + k] = x[k];
     m->kind[v] = ct_kind(c, v);
-    m->point_marker[v] = v < pp->npoints ? pp->plc->point_marker[v] : 0;
+    m->point_marker[v] = v < pp->npoints ? plc_point_marker(pp->plc, v) : 0;
   }
   uint32_t a = 0, b = 0;
   for (uint32_t t = 0; t < nslots; t++) {

@@ -212,7 +212,8 @@ class PLC:
     @property
     def point_markers(self):
         n = C.plc_npoints(self._ptr)
-        return np.ctypeslib.as_array(C.plc_point_markers(self._ptr), (n,)).copy() if n else np.zeros(0, np.int32)
+        pm = C.plc_point_markers(self._ptr)  # NULL when every marker is 0
+        return np.ctypeslib.as_array(pm, (n,)).copy() if n and pm else np.zeros(n, np.int32)
 
     @property
     def facets(self):

@@ -170,16 +170,71 @@ def examples_section(out):
 # ------------------------------------------------------------------ Delaunay bench
 
 def dt_runs(out):
-    main, series = [], []
+    """The point sets of the main table, the size series, and the target runs
+    (target-*.json: 1M uniform points against CGAL, cdt3 on 1 and 2 threads)."""
+    main, series, target = [], [], []
     for p in sorted(glob.glob(os.path.join(out, "dt", "*.json"))):
         d = load_json(p)
         if not d or "systems" not in d:
             continue
         d["_file"] = os.path.relpath(p, out)
-        (series if os.path.basename(p).startswith("series-") else main).append(d)
+        base = os.path.basename(p)
+        (series if base.startswith("series-") else target if base.startswith("target-")
+         else main).append(d)
     order = {"uniform": 0, "sphere": 1, "grid": 2, "clustered": 3}
     main.sort(key=lambda d: (order.get(d["dist"], 9), d["points"]))
-    return main, series
+    target.sort(key=lambda d: (d["points"], d.get("cdt3_threads", 1)))
+    return main, series, target
+
+
+# The Delaunay targets: cdt3 / CGAL at most this with 1 and with 2 threads, and
+# at most DT_TARGET_BPT bytes per tet (peak RSS).
+DT_TARGET_RATIO = {1: 0.5, 2: 0.35}
+DT_TARGET_BPT = 40.0
+
+
+def dt_target_lines(target):
+    """The table of the target runs and one line per target, met or not."""
+    if not target:
+        return []
+    lines = ["### Targets: 1M uniform points, cdt3 on 1 and 2 threads", "",
+             "Each row is one `cdt3-bench dt --vs cgal --threads N --check` process (CGAL on one "
+             "thread). Targets: cdt3 / CGAL at most {} with one thread and {} with two; at most "
+             "{:.0f} bytes per tet.".format(DT_TARGET_RATIO[1], DT_TARGET_RATIO[2], DT_TARGET_BPT),
+             "",
+             "| points | cdt3 threads | cdt3 s | CGAL s | cdt3/CGAL | target | bytes/tet cdt3 / CGAL "
+             "| check | source |", "|---|---|---|---|---|---|---|---|---|"]
+    verdicts = []
+    for d in target:
+        s = {x["name"]: x for x in d["systems"]}
+        th = d.get("cdt3_threads", 1)
+        c, g = s.get("cdt3"), s.get("cgal")
+        ok = c and g and c["status"] == "ok" and g["status"] == "ok"
+        r = d.get("ratio", {}).get("cgal")
+        lim = DT_TARGET_RATIO.get(th)
+        chk = next((k for k in d.get("checks", []) if k["a"] == "cdt3"), None)
+        chks = chk["result"] if chk else "-"
+        lines.append("| {} | {} | {} | {} | {} | {} | {} / {} | {} | `{}` |".format(
+            d["points"], th, fnum(c["median_s"]) if ok else (c or {}).get("status", "-"),
+            fnum(g["median_s"]) if ok else (g or {}).get("status", "-"), fnum(r),
+            "<= {}".format(lim) if lim else "-",
+            fnum(c.get("bytes_per_tet"), "%.1f") if ok else "-",
+            fnum(g.get("bytes_per_tet"), "%.1f") if ok else "-", chks, d["_file"]))
+        if lim is not None:
+            met = ok and plots.finite(r) and r <= lim
+            verdicts.append("- {} points, {} thread{}: cdt3/CGAL {} (target <= {}): **{}**.".format(
+                d["points"], th, "s" if th > 1 else "", fnum(r), lim, "met" if met else "NOT MET"))
+        if ok:
+            b = c.get("bytes_per_tet")
+            met = plots.finite(b) and b <= DT_TARGET_BPT
+            verdicts.append("- {} points, {} thread{}: {} bytes/tet (target <= {:.0f}): "
+                            "**{}**.".format(d["points"], th, "s" if th > 1 else "",
+                                             fnum(b, "%.1f"), DT_TARGET_BPT,
+                                             "met" if met else "NOT MET"))
+        if chk and chk["result"] != "identical":
+            verdicts.append("- {} points, {} threads: the tets of cdt3 and CGAL are "
+                            "**{}**.".format(d["points"], th, chk["result"]))
+    return lines + [""] + verdicts + [""]
 
 
 def dt_table(d):
@@ -225,8 +280,8 @@ def dt_table(d):
 
 
 def dt_section(out, plotdir):
-    main, series = dt_runs(out)
-    if not main and not series:
+    main, series, target = dt_runs(out)
+    if not main and not series and not target:
         return []
     lines = ["## Delaunay tetrahedralization: cdt3 vs CGAL vs TetGen (`cdt3-bench dt`)", "",
              "One `cdt3-bench dt` process per point set; systems alternate repetition by "
@@ -238,8 +293,9 @@ def dt_section(out, plotdir):
              "/ tets, so it includes each system's copy of the input points. A ratio cdt3/peer "
              "below 1 means cdt3 is faster. Times on a shared machine are noisy: compare the "
              "ratios of one run.".format(
-                 (main or series)[0].get("versions", {}).get("tetgen_switches", "?")), ""]
-    cg = (main or series)[0].get("versions", {}).get("cgal")
+                 (main or series or target)[0].get("versions", {}).get("tetgen_switches", "?")),
+             ""]
+    cg = (main or series or target)[0].get("versions", {}).get("cgal")
     if cg:
         lines += ["CGAL version (from its headers): {}.".format(cg), ""]
     if main:
@@ -274,6 +330,7 @@ def dt_section(out, plotdir):
             lines += dt_table(d) + [""]
     else:
         figs = []
+    lines += dt_target_lines(target)
     if series:
         figs.append(plots.dt_scaling(series + [d for d in main if d["dist"] == "uniform"],
                                      os.path.join(plotdir, "dt_scaling.png")))

@@ -2,7 +2,8 @@
 # Delaunay bench: cdt3 against CGAL 5.5 and TetGen 1.5 on generated points, one
 # process run per point set, systems alternating (cdt3-bench dt). Uniform
 # points at N (1M with --full, 200k by default), the other distributions at a
-# smaller N, and a size series for the scaling plot. --check compares the
+# smaller N, 1M uniform points against CGAL with 1 and 2 threads, and a size
+# series for the scaling plot. --check compares the
 # tetrahedra of cdt3 and CGAL (and TetGen and CGAL) as sets.
 # Writes OUT/dt/NAME.json (read by scripts/report/results.py) and NAME.txt.
 set -uo pipefail
@@ -25,6 +26,11 @@ run() {
 run "uniform-$n" --points "$n" --dist uniform --repeat "$rep" --seed 1 --check
 for d in sphere grid clustered; do
   run "$d-$nsmall" --points "$nsmall" --dist "$d" --repeat "$rep" --seed 1 --check
+done
+# issue targets at 1M uniform points, cdt3 against CGAL with one and with two
+# threads (cdt3's result does not depend on them: --check compares with CGAL)
+for t in 1 2; do
+  run "target-1000000-t$t" --points 1000000 --dist uniform --vs cgal --repeat "$rep" --seed 1 --threads "$t" --check
 done
 for s in "${series[@]}"; do
   run "series-uniform-$s" --points "$s" --dist uniform --repeat "$rep" --seed 2

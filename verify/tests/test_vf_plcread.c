@@ -51,7 +51,7 @@ static const char *diff_merged(const vf_plcfile *f, const cdt3_plc *c) {
     free(sz);
   }
   vf_rd_init(&r, "b", "", 0, 0, &theirs, err, sizeof err);
-  for (uint32_t i = 0; !rc && i < c->npoints; i++) rc = vf_rd_point(&r, c->xyz + 3 * (size_t)i, 0, c->point_line[i], NULL);
+  for (uint32_t i = 0; !rc && i < c->npoints; i++) rc = vf_rd_point(&r, c->xyz + 3 * (size_t)i, 0, plc_point_line(c, i), NULL);
   for (uint32_t q = 0; !rc && q < c->nfacets; q++) {
     uint32_t np = c->facet_poly[q + 1] - c->facet_poly[q], *sz = malloc((np + 1) * sizeof *sz);
     for (uint32_t k = 0; k < np; k++) sz[k] = plc_poly_nverts(c, c->facet_poly[q] + k);

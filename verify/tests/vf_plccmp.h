@@ -20,9 +20,21 @@ static inline int same_u(const uint32_t *a, const uint32_t *b, size_t n) {
 static inline int same_i(const int32_t *a, const int32_t *b, size_t n) {
   return n == 0 || memcmp(a, b, n * sizeof(int32_t)) == 0;
 }
+/* The point markers of c (NULL: all 0) against a. */
+static inline int same_pmark(const int32_t *a, const cdt3_plc *c) {
+  for (uint32_t i = 0; i < c->npoints; i++)
+    if (a[i] != plc_point_marker(c, i)) return 0;
+  return 1;
+}
 static inline int same_loc(const uint64_t *a, const uint32_t *b, size_t n) {
   for (size_t i = 0; i < n; i++)
     if (a[i] != b[i]) return 0;
+  return 1;
+}
+/* The point lines of c (NULL: all 0) against a. */
+static inline int same_ploc(const uint64_t *a, const cdt3_plc *c) {
+  for (uint32_t i = 0; i < c->npoints; i++)
+    if (a[i] != plc_point_line(c, i)) return 0;
   return 1;
 }
 
@@ -30,8 +42,8 @@ static inline int same_loc(const uint64_t *a, const uint32_t *b, size_t n) {
 static inline const char *diff_raw(const vf_plcfile *f, const cdt3_plc *c) {
   if (f->npoints != c->npoints) return "number of points";
   if (!same_d(f->xyz, c->xyz, 3 * (size_t)f->npoints)) return "point coordinates";
-  if (!same_i(f->pmarker, c->point_marker, f->npoints)) return "point markers";
-  if (!f->binary && !same_loc(f->ploc, c->point_line, f->npoints)) return "point lines";
+  if (!same_pmark(f->pmarker, c)) return "point markers";
+  if (!f->binary && !same_ploc(f->ploc, c)) return "point lines";
   if (f->nfacets != c->nfacets) return "number of facets";
   if (f->nfacets) {
     if (!same_u(f->fpoly, c->facet_poly, (size_t)f->nfacets + 1)) return "polygons per facet";

@@ -18,7 +18,7 @@ static inline int vf_test_plc_from_cdt3(vf_plc *out, const cdt3_plc *src, char *
   vf_rd_init(&r, "test", "", 0, 0, &pf, err, errlen);
   int rc = 0;
   for (uint32_t i = 0; !rc && i < cdt3_plc_npoints(src); i++)
-    rc = vf_rd_point(&r, cdt3_plc_points(src) + 3 * (size_t)i, cdt3_plc_point_markers(src)[i], 0, NULL);
+    rc = vf_rd_point(&r, cdt3_plc_points(src) + 3 * (size_t)i, cdt3_plc_point_markers(src) ? cdt3_plc_point_markers(src)[i] : 0, 0, NULL);
   for (uint32_t f = 0; !rc && f < cdt3_plc_nfacets(src); f++) {
     uint32_t np = cdt3_plc_facet_npolygons(src, f), sz[64], vv[1024], nv = 0;
     if (np > 64) return -1; /* tests' PLCs are small */

@@ -60,9 +60,9 @@ static void test_tetgen(void) {
     CHECK(p->npoints == 3 && p->firstnumber == 0 && p->nfacets == 0);
     CHECK(p->xyz[0] == 1.5 && p->xyz[1] == -2 && p->xyz[2] == 3e-3);
     CHECK(p->xyz[3] == 0.1 && p->xyz[5] == 0.3 && p->xyz[7] == 1e300);
-    CHECK(p->point_marker[0] == 4 && p->point_marker[1] == -1);
-    CHECK(p->point_marker[2] == 0); /* the missing marker defaults to 0, as in TetGen */
-    CHECK(p->point_line[0] == 3 && p->point_line[1] == 5);
+    CHECK(plc_point_marker(p, 0) == 4 && plc_point_marker(p, 1) == -1);
+    CHECK(plc_point_marker(p, 2) == 0); /* the missing marker defaults to 0, as in TetGen */
+    CHECK(plc_point_line(p, 0) == 3 && plc_point_line(p, 1) == 5);
     cdt3_plc_free(p);
   }
   /* .poly: facets with polygons of 1, 2 and 4 corners, a corner list that goes
@@ -77,7 +77,7 @@ static void test_tetgen(void) {
                      "2\n1 0.1 0.2 0.3 10 0.5\n2 0.4 0.5 0.6\n";
   p = goods(IO_FMT_POLY, "b.poly", poly);
   if (p) {
-    CHECK(p->firstnumber == 1 && p->npoints == 8 && p->point_marker[0] == 5);
+    CHECK(p->firstnumber == 1 && p->npoints == 8 && plc_point_marker(p, 0) == 5);
     CHECK(p->nfacets == 3 && p->npolys == 5);
     CHECK(plc_facet_npolys(p, 0) == 1 && plc_facet_npolys(p, 1) == 3);
     CHECK(p->facet_marker[0] == -3 && p->facet_marker[1] == 9 && p->facet_marker[2] == 0);
@@ -215,7 +215,7 @@ static void test_off_obj(void) {
     CHECK(p->firstnumber == 1 && p->npoints == 4 && p->nfacets == 3);
     CHECK(p->vert[0] == 0 && p->vert[2] == 2 && p->vert[3] == 0 && p->vert[4] == 1 &&
           p->vert[5] == 3);
-    CHECK(p->facet_line[0] == 11 && p->point_line[3] == 12);
+    CHECK(p->facet_line[0] == 11 && plc_point_line(p, 3) == 12);
     cdt3_plc_free(p);
   }
   BAD(J, "b.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", 3, "at least 3");
@@ -238,10 +238,10 @@ static void test_medit(void) {
                       "Normals 1 0 0 1.0\nEnd\n");
   if (p) {
     CHECK(p->firstnumber == 1 && p->npoints == 4 && p->nfacets == 2 && p->nsegments == 1);
-    CHECK(p->point_marker[0] == 1 && p->point_marker[1] == 2);
+    CHECK(plc_point_marker(p, 0) == 1 && plc_point_marker(p, 1) == 2);
     CHECK(p->facet_marker[0] == 7 && p->facet_marker[1] == -8 && plc_poly_nverts(p, 1) == 4);
     CHECK(p->seg[0] == 0 && p->seg[1] == 3 && p->seg_marker[0] == 5);
-    CHECK(p->facet_line[0] == 12 && p->point_line[0] == 6);
+    CHECK(p->facet_line[0] == 12 && plc_point_line(p, 0) == 6);
     cdt3_plc_free(p);
   }
   const io_format M = IO_FMT_MEDIT;
@@ -304,7 +304,7 @@ static void test_stl(void) {
     CHECK(p->vert[3] == 1 && p->vert[4] == 2 && p->vert[5] == 3 && p->vert[6] == 3 &&
           p->vert[8] == 1);
     CHECK(p->xyz[6] == 0 && !signbit(p->xyz[6])); /* first occurrence kept (+0) */
-    CHECK(p->facet_line[1] == 9 && p->point_line[3] == 13);
+    CHECK(p->facet_line[1] == 9 && plc_point_line(p, 3) == 13);
     cdt3_plc_free(p);
   }
   const float tri[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1.5f};

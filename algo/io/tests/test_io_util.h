@@ -29,8 +29,8 @@ static inline int plc_diff(const cdt3_plc *a, const cdt3_plc *b, int what) {
          "point coordinates differ");
   }
   if (what & CMP_PMARK)
-    DIFF(a->npoints && memcmp(a->point_marker, b->point_marker, sizeof(int32_t) * a->npoints),
-         "point markers differ");
+    for (uint32_t i = 0; i < a->npoints; i++)
+      DIFF(plc_point_marker(a, i) != plc_point_marker(b, i), "point %u's markers differ", i);
   if (what & CMP_FACETS) {
     DIFF(a->nfacets != b->nfacets, "nfacets %u vs %u", a->nfacets, b->nfacets);
     DIFF(a->npolys != b->npolys, "npolys %u vs %u", a->npolys, b->npolys);

@@ -100,7 +100,7 @@ static void test_rotate(cdt3_ctx *ctx) {
   CHECK(a->xyz[2] != a->xyz[5] || a->xyz[2] != a->xyz[8]);
   /* Connectivity and markers are untouched. */
   CHECK(a->nfacets == 6 && a->nverts == 24 && !memcmp(a->vert, base->vert, 24 * sizeof(uint32_t)));
-  CHECK(a->point_marker[5] == 5 && a->facet_marker[3] == 4 && a->region_attr[0] == 5);
+  CHECK(plc_point_marker(a, 5) == 5 && a->facet_marker[3] == 4 && a->region_attr[0] == 5);
 
   /* A small angle moves each point by at most angle * distance to the centre. */
   cdt3_plc *s = clone(base);

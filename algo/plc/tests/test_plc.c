@@ -67,6 +67,29 @@ int main(void) {
   CHECK(c->region_attr[0] == 2.5 && c->nfholes == 1);
   cdt3_plc_free(c);
   cdt3_plc_free(plc);
+
+  /* Point markers and lines: no array while every value is 0; the first
+   * nonzero one makes it, with 0 for the points before; grown with the points
+   * after; kept by a clone. */
+  REQUIRE(cdt3_plc_new(ctx, &plc) == CDT3_OK);
+  for (int i = 0; i < 40; i++) {
+    double p[3] = {i, i * i, 1};
+    REQUIRE(cdt3_plc_add_point(plc, p, 0, NULL) == CDT3_OK);
+  }
+  CHECK(cdt3_plc_point_markers(plc) == NULL && plc->point_line == NULL);
+  CHECK(plc_point_marker(plc, 39) == 0 && plc_point_line(plc, 39) == 0);
+  double q[3] = {-1, 0, 0};
+  REQUIRE(cdt3_plc_add_point(plc, q, -7, NULL) == CDT3_OK);
+  CHECK(plc->point_line == NULL);
+  for (int i = 0; i < 100; i++) REQUIRE(plc_add_point_line(plc, q, 0, i == 50 ? 12 : 0, NULL) == CDT3_OK);
+  const int32_t *pm = cdt3_plc_point_markers(plc);
+  CHECK(pm && pm[0] == 0 && pm[39] == 0 && pm[40] == -7 && pm[41] == 0 && pm[140] == 0);
+  CHECK(plc_point_line(plc, 91) == 12 && plc_point_line(plc, 90) == 0 && plc_point_line(plc, 140) == 0);
+  REQUIRE(plc_clone(plc, &c) == CDT3_OK);
+  CHECK(c->npoints == 141 && plc_point_marker(c, 40) == -7 && plc_point_line(c, 91) == 12);
+  CHECK(plc_point_marker(c, 140) == 0 && plc_point_line(c, 0) == 0);
+  cdt3_plc_free(c);
+  cdt3_plc_free(plc);
   CHECK(cdt3_ctx_bytes(ctx) == 0);
   cdt3_ctx_free(ctx);
   return test_done("test_plc");

@@ -31,6 +31,13 @@ mkdir -p "$w/out"
   "$w/gen/invalid_bowtie.poly" "$w/gen/stairs_3.poly" --algos new,classic,new-nomerge,classic-nomerge \
   --vs none --timeout 60 --json "$w/out/claims-corpora.json" > "$w/claims.txt" 2>&1 ||
   { cat "$w/claims.txt"; echo "FAIL: cdt3-bench mesh (claims)"; exit 1; }
+# the Delaunay targets' runs (scripts/repro.d/20-dt-bench.sh), small
+mkdir -p "$w/out/dt"
+for t in 1 2; do
+  "$bin/cdt3-bench" dt --points 3000 --vs cgal --repeat 1 --threads $t --check \
+    --json "$w/out/dt/target-3000-t$t.json" > "$w/dt$t.txt" 2>&1 ||
+    { cat "$w/dt$t.txt"; echo "FAIL: cdt3-bench dt --threads $t"; exit 1; }
+done
 
 CDT3_REPRO_COMMIT=0123456789abcdef0123456789abcdef01234567 CDT3_REPRO_DIRTY=0 \
   "$PY" scripts/report/results.py "$w/out" "$w/plots" > "$w/clean.md"
@@ -123,6 +130,22 @@ for f in figs:
                 fails.append("%s differs between two runs on the same data" % os.path.basename(p))
     if "[PDF](" + os.path.splitext(f)[0] + ".pdf)" not in text:
         fails.append("%s: no PDF link" % f)
+# the Delaunay targets: one verdict per target and run, as the JSON's figures say
+import json
+for t, lim in ((1, 0.5), (2, 0.35)):
+    d = json.load(open(os.path.join(w, "out", "dt", "target-3000-t%d.json" % t)))
+    r = d["ratio"]["cgal"]
+    bpt = next(x for x in d["systems"] if x["name"] == "cdt3")["bytes_per_tet"]
+    th = "thread" if t == 1 else "threads"
+    want = ["- 3000 points, %d %s: cdt3/CGAL %.3f (target <= %s): **%s**." %
+            (t, th, r, lim, "met" if r <= lim else "NOT MET"),
+            "- 3000 points, %d %s: %.1f bytes/tet (target <= 40): **%s**." %
+            (t, th, bpt, "met" if bpt <= 40 else "NOT MET")]
+    for l in want:
+        if l not in lines:
+            fails.append("Delaunay targets: no line %r" % l)
+    if not any(l.startswith("| 3000 | %d | " % t) and "| identical |" in l for l in lines):
+        fails.append("Delaunay targets: no row for 3000 points, %d threads, check identical" % t)
 # the Steiner plot names the runs that did not finish
 svg = open(os.path.join(w, "plots", "mesh_steiner.svg")).read()
 if "did not finish" not in svg:
