@@ -47,6 +47,10 @@ static const char usage[] =
     "  --verify-jobs N     verifications run at once, after an input's timed runs, each\n"
     "                      cdt3-verify with --threads (processors / N) (default: the\n"
     "                      number of processors)\n"
+    "  --verify-threads N  cdt3-verify --threads N for every verification (default:\n"
+    "                      processors / the verifications at once); with\n"
+    "                      --verify-jobs 1 --verify-threads 1 each verification runs\n"
+    "                      alone on one thread, as cdt3 mesh does by default\n"
     "  --json FILE         write the results as JSON\n"
     "  --work DIR          keep every output under DIR (default: a temporary folder,\n"
     "                      removed at the end)\n"
@@ -599,6 +603,7 @@ static void write_json_body(const mesh_run *m, FILE *f) {
   bn_jw_u64(&w, "cdt3_threads", (uint64_t)m->threads);
   bn_jw_u64(&w, "repeat", (uint64_t)m->repeat);
   bn_jw_u64(&w, "verify_jobs", (uint64_t)m->verify_jobs);
+  if (m->verify_threads) bn_jw_u64(&w, "verify_threads", (uint64_t)m->verify_threads);
   bn_jw_str(&w, "tetgen", m->tetgen);
   bn_jw_str(&w, "tetgen_switches", "-pO0");
   bn_jw_arr(&w, "systems");
@@ -737,6 +742,7 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
   m->threads = 1;
   m->repeat = 1;
   m->verify_jobs = bn_ncpu();
+  m->verify_threads = 0;
   m->sys[0] = cdt3_systems[0];
   m->sys[1] = cdt3_systems[1];
   m->nsys = 2;
@@ -780,10 +786,12 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
     } else if (!strcmp(a, "--work")) {
       if (!v) return bn_fail(2, "--work needs a folder");
       *work = v, i++;
-    } else if (!strcmp(a, "--threads") || !strcmp(a, "--verify-jobs")) {
+    } else if (!strcmp(a, "--threads") || !strcmp(a, "--verify-jobs") || !strcmp(a, "--verify-threads")) {
       uint64_t t;
       if (bn_parse_u64(v, &t) || t < 1 || t > 64) return bn_fail(2, "%s takes an integer from 1 to 64", a);
-      *(a[2] == 't' ? &m->threads : &m->verify_jobs) = (int)t, i++;
+      *(!strcmp(a, "--threads") ? &m->threads : !strcmp(a, "--verify-jobs") ? &m->verify_jobs
+                                                                            : &m->verify_threads) = (int)t;
+      i++;
     } else if (!strcmp(a, "--repeat")) {
       uint64_t n;
       if (bn_parse_u64(v, &n) || n < 1 || n > BN_MESH_MAXREP)
@@ -865,6 +873,7 @@ static void jsonl_header(const mesh_run *m, FILE *f) {
   bn_jw_u64(&w, "cdt3_threads", (uint64_t)m->threads);
   bn_jw_u64(&w, "repeat", (uint64_t)m->repeat);
   bn_jw_u64(&w, "verify_jobs", (uint64_t)m->verify_jobs);
+  if (m->verify_threads) bn_jw_u64(&w, "verify_threads", (uint64_t)m->verify_threads);
   bn_jw_str(&w, "tetgen", m->tetgen);
   bn_jw_str(&w, "tetgen_switches", "-pO0");
   bn_jw_num(&w, "loadavg_start", m->load_start);
@@ -954,7 +963,8 @@ static void run_all(mesh_run *m, FILE *jf) {
     int nout = 0;
     for (int s = 0; s < m->nsys; s++) nout += prefixes[s] != NULL;
     int jobs = nout < m->verify_jobs ? nout : m->verify_jobs;
-    int vthreads = bn_ncpu() / (jobs > 0 ? jobs : 1); /* the processors, shared */
+    int vthreads = m->verify_threads ? m->verify_threads
+                                     : bn_ncpu() / (jobs > 0 ? jobs : 1); /* the processors, shared */
     vjob vj[BN_MESH_MAXSYS];
     bn_proc_job pj[BN_MESH_MAXSYS];
     int nv = 0;

@@ -62,6 +62,7 @@ typedef struct mesh_run {
   int threads;     /* cdt3 mesh --threads */
   int repeat;      /* timed runs per input and system, the systems in turn */
   int verify_jobs; /* verifications run at once (after an input's timed runs) */
+  int verify_threads; /* cdt3-verify --threads of each (0: processors / verify_jobs) */
   /* shards */
   unsigned shard_k, shard_n; /* 0 0: not sharded */
   size_t total;              /* inputs in the full list */

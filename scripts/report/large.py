@@ -179,12 +179,17 @@ def verify_lines(d, res):
             rows_.append((x, cells, ratios))
     if not rows_:
         return []
-    jobs = d.get("verify_jobs")
+    jobs, vth = d.get("verify_jobs"), d.get("verify_threads")
+    if jobs == 1 and vth:
+        how = ("each output verified alone, after the timed runs, by `cdt3-verify --threads {}`, "
+               "as the mesher ran alone with `--threads {}`".format(vth, d.get("cdt3_threads", 1)))
+    else:
+        how = ("an input's outputs verified together, up to {} at once, each with `--threads` {}"
+               .format(jobs if jobs else "-", vth if vth else "processors / that number"))
     lines = ["The verifier's wall time on each certified output against the wall time of the mesher "
-             "that made it (`cdt3-verify` as the bench runs it: an input's outputs verified together, "
-             "up to {} at once, each with `--threads` processors / that number; cdt3's outputs with "
-             "their claims). Targets: verify / mesh at most 1.0 for cdt3's outputs, at most 3 for "
-             "TetGen's.".format(jobs if jobs else "-"),
+             "that made it (`cdt3-verify` as the bench runs it: {}; cdt3's outputs with their "
+             "claims; one verification against the median of the mesher's timed runs). Targets: "
+             "verify / mesh at most 1.0 for cdt3's outputs, at most 3 for TetGen's.".format(how),
              "",
              "| input | triangles | cdt3 s | verify s | verify / cdt3 | TetGen s | verify s | verify / TetGen |",
              "|---|---|---|---|---|---|---|---|"]

@@ -41,8 +41,11 @@ PYEOF
 rm -rf "$out/large.work"
 rc=0
 # three timed runs per system, in turn: one run of a few seconds on a shared
-# machine moves a ratio by 20% (the median is kept)
+# machine moves a ratio by 20% (the median is kept). Each output is verified
+# alone on one thread, as each timed run meshed alone on one thread, so that
+# verify / mesh compares like with like.
 "$bin/cdt3-bench" mesh --manifest "$out/large.tsv" --algos new --vs tetgen --timeout "$timeout" --repeat 3 \
+  --verify-jobs 1 --verify-threads 1 \
   --work "$(cd "$out" && pwd)/large.work" ${CDT3_PROGRESS_FD:+--progress-fd "$CDT3_PROGRESS_FD"} --json "$out/large.json" > "$out/large.txt" 2> "$out/large.log" || rc=$?
 # keep the stats and logs, not the meshes
 find "$out/large.work" -type f ! -name '*.json' ! -name '*.txt' ! -name '*.err' -delete 2>/dev/null

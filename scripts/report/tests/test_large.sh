@@ -63,6 +63,14 @@ json.dump(d, open(os.path.join(tmp, "large.json"), "w"))
 text = "\n".join(large.section(tmp, os.path.join(tmp, "plots"), results.figure_links))
 assert "- cdt3's outputs: verify / mesh at most 1.0 on 3 of 3 (largest 0.75)." in text, text
 assert "- TetGen's outputs: verify / mesh at most 3 on 2 of 3 (largest 4.00)." in text, text
+assert "up to 2 at once, each with `--threads` processors / that number" in text, text
+# the conditions as the JSON states them: alone on one thread (scripts/repro.d/50-large.sh)
+d["verify_jobs"], d["verify_threads"], d["cdt3_threads"] = 1, 1, 1
+json.dump(d, open(os.path.join(tmp, "large.json"), "w"))
+text = "\n".join(large.section(tmp, os.path.join(tmp, "plots"), results.figure_links))
+assert ("each output verified alone, after the timed runs, by `cdt3-verify --threads 1`, as the "
+        "mesher ran alone with `--threads 1`") in text, text
+assert "at once" not in text, text
 if plots.HAVE_MPL:
     for f in ("large_time.png", "large_memory.png", "large_phases.png"):
         assert os.path.getsize(os.path.join(tmp, "plots", f)) > 1000, f
