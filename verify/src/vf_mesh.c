@@ -157,10 +157,13 @@ static int read_ele(vf_mesh *m, const char *path, char *err, size_t errlen) {
     vf_text_fail(&t, "out of memory for %u tetrahedra", m->ntets);
     goto out;
   }
+  const int plain = h[1] == 4 && !m->ntetattr;
   for (uint32_t i = 0; i < m->ntets; i++) {
-    if (next_row(&t, i, m->ntets, "tetrahedra")) goto out;
     long long id, v, row[5];
-    if (h[1] == 4 && !m->ntetattr && vf_text_uints(&t, row, 5)) { /* the plain row */
+    /* the plain row, read with its line or after the line search */
+    int fast = plain && vf_text_uints_row(&t, row, 5);
+    if (!fast && next_row(&t, i, m->ntets, "tetrahedra")) goto out;
+    if (fast || (plain && vf_text_uints(&t, row, 5))) {
       for (int k = 0; k < 4; k++) {
         uint32_t id0 = map_id(row[k + 1], m->base, m->npoints);
         m->tet[4 * (size_t)i + k] = id0;

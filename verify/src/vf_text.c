@@ -19,8 +19,10 @@
 /* Zero bytes kept after the data's NUL: 8-byte loads at any data position
  * stay inside the buffer and read defined bytes. */
 #define VF_TEXT_PAD 8
+#define VF_HASH_WIN 4096
 
 static int fill(vf_text *t) {
+  t->hash_ok = 0; /* the data move and grow */
   if (t->pos > 0) {
     memmove(t->buf, t->buf + t->pos, t->len - t->pos);
     t->len -= t->pos;
@@ -111,8 +113,19 @@ int vf_text_next(vf_text *t) {
       t->pos = (size_t)(e - t->buf) + 1;
     }
     t->line++;
-    char *hash = memchr(s, '#', (size_t)(e - s));
-    if (hash) e = hash;
+    /* '#' looked for in windows of VF_HASH_WIN bytes (at least the line), not
+     * per line: no '#' lies in [s, hash) while the lines stay at or before
+     * hash, which is a '#' when hash_real */
+    size_t s0 = (size_t)(s - t->buf), e0 = (size_t)(e - t->buf);
+    if (!t->hash_ok || t->hash < s0 || (!t->hash_real && t->hash < e0)) {
+      size_t w = e0 - s0 > VF_HASH_WIN ? e0 - s0 : VF_HASH_WIN;
+      if (w > t->len - s0) w = t->len - s0;
+      char *h = memchr(s, '#', w);
+      t->hash = h ? (size_t)(h - t->buf) : s0 + w;
+      t->hash_real = h != NULL;
+      t->hash_ok = 1;
+    }
+    if (t->hash_real && t->hash < e0) e = t->buf + t->hash;
     while (s < e && is_sep(*s)) s++;
     if (s < e) {
       t->p = s;
@@ -216,6 +229,37 @@ int vf_text_uints(vf_text *t, long long *out, int n) {
   while (is_sep(*s)) s++;
   if (s < le) return 0;
   t->p = (char *)(uintptr_t)s;
+  return 1;
+}
+
+int vf_text_uints_row(vf_text *t, long long *out, int n) {
+  /* the buffer's NUL after the data is no digit, separator or '\n': a line
+   * not complete in the buffer fails below, and the padding makes the 8-byte
+   * loads safe */
+  const char *s = t->buf + t->pos;
+  static const uint64_t p10[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+  for (int i = 0; i < n; i++) {
+    while (is_sep(*s)) s++;
+    uint64_t v, w;
+    unsigned nd = digits8(s, &v);
+    if (nd == 0) return 0;
+    s += nd;
+    if (nd == 8) {
+      unsigned nw = digits8(s, &w);
+      if (nw == 8) return 0;
+      v = v * p10[nw] + w;
+      s += nw;
+    }
+    if (!is_sep(*s) && *s != '\n') return 0;
+    out[i] = (long long)v;
+  }
+  while (is_sep(*s)) s++;
+  if (*s != '\n') return 0;
+  /* digits and separators only up to its '\n': no '#', not blank, so
+   * vf_text_next would stop at this line, and vf_text_uints read it so */
+  t->pos = (size_t)(s - t->buf) + 1;
+  t->line++;
+  t->p = t->le = (char *)(uintptr_t)s;
   return 1;
 }
 

@@ -15,6 +15,8 @@ typedef struct vf_text {
   FILE *f;
   char *buf;      /* data in [0, len), buf[len] = '\0'; lines are not modified */
   size_t cap, len, pos;
+  size_t hash;    /* hash_ok: no '#' from the current line's start to hash, */
+  int hash_ok, hash_real; /* a '#' when hash_real (vf_text_next) */
   int eof;
   char *p, *le;   /* the current line's unread tokens are in [p, le) */
   uint64_t line;  /* 1-based number of the current line */
@@ -40,6 +42,12 @@ int vf_text_double(vf_text *t, double *out, const char *what);
  * what n calls of vf_text_int and vf_text_row_end would give. Otherwise 0
  * and nothing consumed (the general getters then decide). */
 int vf_text_uints(vf_text *t, long long *out, int n);
+/* The next line, when it is exactly n plain unsigned decimals as
+ * vf_text_uints reads them, ended by a '\n' in the data already read: then 1,
+ * the values in out[0..n) and the line counted and consumed -- what
+ * vf_text_next and vf_text_uints would give. Otherwise 0 and nothing
+ * consumed (vf_text_next then goes on). */
+int vf_text_uints_row(vf_text *t, long long *out, int n);
 /* 0 when the current line has no token left; else -1 with "PATH:LINE: what:
  * unexpected data after ..." (a row longer than its header declares). */
 int vf_text_row_end(vf_text *t, const char *what);
