@@ -1,8 +1,9 @@
 /* vf_topo.c -- stars, edge rings, face matching, adjacency (see vf_topo.h).
  *
- * The star of every vertex (the tets holding it, ascending) is a counting
- * sort of the tet list; each thread counts and fills the stars of its vertex
- * range, scanning the whole list (sequential reads, writes in its range).
+ * The star of every vertex (the tets holding it, ascending, with its local
+ * index in each) is a counting sort of the tet list; each thread counts and
+ * fills the stars of its vertex range, scanning the whole list (sequential
+ * reads, writes in its range).
  *
  * Per vertex u, one pass over its star lists its distinct neighbours (in order
  * of discovery, each with a slot) and buckets the star's entries (tet, local
@@ -55,11 +56,6 @@ static int row_ok(const uint32_t *v) {
          v[1] != v[2] && v[0] != v[2];
 }
 
-/* Local index of x in T (x in T). */
-static unsigned loc4(const uint32_t *T, uint32_t x) {
-  return (unsigned)((T[1] == x) | ((T[2] == x) << 1) | ((T[3] == x) * 3));
-}
-
 /* For local indices (iu, iv) of an edge: its apexes' local indices (lx, ly),
  * ordered so that (iu, iv, lx, ly) is an even permutation of (0, 1, 2, 3),
  * packed as 4 lx + ly. */
@@ -103,7 +99,7 @@ typedef struct chunk {
   uint32_t *ent, *eslot;/* star entries of neighbours w > u (4 i + q) and their slots */
   uint64_t *acc;        /* per slot, in the current edge: (sum << 32) + count of the tets holding it */
   uint32_t *h0;         /* per slot, in the current edge: the first tet holding it */
-  uint8_t *ul;          /* per star tet: the local index of u */
+  const uint8_t *ul;    /* per star tet: the local index of u (tp->vtl of u) */
   size_t scap;          /* capacity of the per-star arrays, in star entries */
   uint32_t *et, *ex, *ey, *ox, *oy, *tfs, *fa, *fj, *sx, *sy;
   uint8_t *lx, *ly;     /* local indices of the apexes in their tets */
@@ -142,12 +138,9 @@ static int reserve_star(chunk *c, size_t ns) {
     return -1;
   /* acc is all zero between edges: grown zeroed */
   uint64_t *acc = vf_zalloc(4 * cap + 1, sizeof *acc);
-  uint8_t *ul = vf_realloc(c->ul, cap + 1, 1);
   if (!acc) return -1;
   free(c->acc);
   c->acc = acc;
-  if (!ul) return -1;
-  c->ul = ul;
   c->scap = cap;
   return 0;
 }
@@ -363,11 +356,10 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
     static const uint8_t other[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
     uint32_t mark = u + 1, nn = 0, ne = 0;
     uint32_t *sl = c->sl, *nb = c->nb, *slot = c->slot, *ent = c->ent, *eslot = c->eslot;
-    uint8_t *ulv = c->ul;
+    const uint8_t *ulv = c->ul = tp->vtl + tp->vtoff[u];
     for (uint32_t i = 0; i < ns; i++) {
       const uint32_t *T = m->tet + 4 * (size_t)st[i];
-      unsigned iu = loc4(T, u);
-      ulv[i] = (uint8_t)iu;
+      unsigned iu = ulv[i];
       for (int h = 0; h < 3; h++) { /* u's own entry is never looked up */
         uint32_t q = other[iu][h], w = T[q], isnew = sl[2 * (size_t)w] != mark;
         uint32_t s2 = isnew ? nn : sl[2 * (size_t)w + 1];
@@ -430,6 +422,7 @@ static void csr_range(void *arg, size_t lo, size_t hi, int k) {
   const vf_mesh *m = cs->m;
   /* x in [vlo, vhi) exactly when x - vlo < span (unsigned) */
   uint32_t vlo = (uint32_t)lo, span = (uint32_t)(hi - lo), *off = tp->vtoff, *vtet = tp->vtet;
+  uint8_t *vtl = tp->vtl;
   const uint8_t *ok = cs->ok;
   (void)k;
   if (cs->pass == 0) {
@@ -444,7 +437,11 @@ static void csr_range(void *arg, size_t lo, size_t hi, int k) {
       const uint32_t *v = m->tet + 4 * (size_t)t;
       if (!ok[t]) continue;
       for (int q = 0; q < 4; q++)
-        if (v[q] - vlo < span) vtet[off[v[q] + 1]++] = t;
+        if (v[q] - vlo < span) {
+          uint32_t o = off[v[q] + 1]++;
+          vtet[o] = t;
+          vtl[o] = (uint8_t)q;
+        }
     }
   }
 }
@@ -464,7 +461,8 @@ static int build_csr_tets(vf_topo *tp, const vf_mesh *m, const uint8_t *ok, int 
     tp->vtoff[v + 2] = (uint32_t)tot;
   }
   tp->vtet = vf_alloc(tot + 1, sizeof(uint32_t));
-  if (!tp->vtet) return -1;
+  tp->vtl = vf_alloc(tot + 1, 1);
+  if (!tp->vtet || !tp->vtl) return -1;
   cs.pass = 1;
   vf_par_for(nch, n, csr_range, &cs);
   return 0;
@@ -583,7 +581,6 @@ out:
     free(c->eslot);
     free(c->acc);
     free(c->h0);
-    free(c->ul);
     free(c->sx);
     free(c->sy);
     free(c->et);
@@ -636,5 +633,6 @@ void vf_topo_free(vf_topo *tp) {
   free(tp->bnd);
   free(tp->vtoff);
   free(tp->vtet);
+  free(tp->vtl);
   memset(tp, 0, sizeof *tp);
 }

@@ -42,6 +42,7 @@ typedef struct vf_topo {
 
   uint32_t *vtoff;      /* npoints+1: the tets holding v are vtet[vtoff[v] .. vtoff[v+1]-1], ascending */
   uint32_t *vtet;
+  uint8_t *vtl;          /* per vtet entry: the local index of its vertex v in its tet */
 } vf_topo;
 
 /* The k tets around an edge uv (u < v), ascending: tet[j], its apex pair
