@@ -4,6 +4,9 @@
 #include <float.h>
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 /* Shewchuk's filter bounds (VF_EPS, VF_O3D_BOUND in vf_num.h). */
 #define VF_ISP_BOUND ((16.0 + 224.0 * VF_EPS) * VF_EPS)
@@ -208,8 +211,11 @@ static int minor_exp(const double *p, int np, const double *q, int nq, const dou
   return sum_exp(n1, t1, n2, t2, h);
 }
 
-/* Exact sign of orient3d (d as origin, as the filter) in expansions. */
-static int orient3d_expansion(const double *a, const double *b, const double *c, const double *d) {
+/* Exact sign of orient3d (d as origin, as the filter) in expansions. Not
+ * inlined (nor orient3d_exact): vf_orient3d's filtered path then saves no
+ * registers for them. */
+__attribute__((noinline)) static int orient3d_expansion(const double *a, const double *b,
+                                                        const double *c, const double *d) {
   double ad[3][2], bd[3][2], cd[3][2];
   int na[3], nb[3], nc[3];
   for (int k = 0; k < 3; k++) {
@@ -231,8 +237,9 @@ static int orient3d_expansion(const double *a, const double *b, const double *c,
 
 /* ---------------------------------------------------------------- orient3d */
 
-static int orient3d_exact(vf_num *nm, const double *a, const double *b, const double *c,
-                          const double *d) {
+__attribute__((noinline)) static int orient3d_exact(vf_num *nm, const double *a,
+                                                    const double *b, const double *c,
+                                                    const double *d) {
   const double *v[12] = {&a[0], &a[1], &a[2], &b[0], &b[1], &b[2],
                          &c[0], &c[1], &c[2], &d[0], &d[1], &d[2]};
   int emin = vf_num_emin(v, 12);
@@ -297,9 +304,11 @@ void vf_o3d_fix_init(vf_o3d_fix *f, const double *a, const double *b, const doub
 /* ---------------------------------------------------------------- insphere */
 
 /* Shewchuk's insphere determinant D = det[p-e, |p-e|^2] over rows p = a,b,c,d;
- * for abcd positive in our sense (negative in his) e is inside when D < 0. */
-static int insphere_exact(vf_num *nm, const double *a, const double *b, const double *c,
-                          const double *d, const double *e) {
+ * for abcd positive in our sense (negative in his) e is inside when D < 0.
+ * Not inlined: vf_insphere's filtered path then saves no registers for it. */
+__attribute__((noinline)) static int insphere_exact(vf_num *nm, const double *a,
+                                                    const double *b, const double *c,
+                                                    const double *d, const double *e) {
   const double *v[15] = {&a[0], &a[1], &a[2], &b[0], &b[1], &b[2], &c[0], &c[1],
                          &c[2], &d[0], &d[1], &d[2], &e[0], &e[1], &e[2]};
   int emin = vf_num_emin(v, 15);
@@ -352,40 +361,125 @@ static int insphere_exact(vf_num *nm, const double *a, const double *b, const do
   return -mpz_sgn(*det);
 }
 
+/* The determinant and the permanent of Shewchuk's insphere filter: every
+ * value the same IEEE operation on the same operands as in his scalar code
+ * (vf_insphere_terms_scalar), SSE2 taking two of them per instruction (the
+ * lanes are independent, x * y = y * x and x + y = y + x exactly, and no sum
+ * is reassociated), so the two give the same bits (test_vf_num). */
+static inline void insphere_terms(const double *a, const double *b, const double *c,
+                                  const double *d, const double *e, double *detp,
+                                  double *permp) {
+#if defined(__SSE2__)
+  const __m128d sign = _mm_set1_pd(-0.0);
+  __m128d exy = _mm_loadu_pd(e);
+  __m128d A = _mm_sub_pd(_mm_loadu_pd(a), exy), B = _mm_sub_pd(_mm_loadu_pd(b), exy);
+  __m128d C = _mm_sub_pd(_mm_loadu_pd(c), exy), D = _mm_sub_pd(_mm_loadu_pd(d), exy);
+  __m128d ez = _mm_set1_pd(e[2]);
+  __m128d Zab = _mm_sub_pd(_mm_set_pd(b[2], a[2]), ez); /* [aez, bez] */
+  __m128d Zcd = _mm_sub_pd(_mm_set_pd(d[2], c[2]), ez); /* [cez, dez] */
+  __m128d Xac = _mm_unpacklo_pd(A, C), Yac = _mm_unpackhi_pd(A, C); /* [aex, cex], [aey, cey] */
+  __m128d Xbd = _mm_unpacklo_pd(B, D), Ybd = _mm_unpackhi_pd(B, D); /* [bex, dex], [bey, dey] */
+  /* the 2x2 minors and their permanents, two per vector */
+  __m128d p1 = _mm_mul_pd(Xac, Ybd), p2 = _mm_mul_pd(Xbd, Yac); /* [aexbey, cexdey], [bexaey, dexcey] */
+  __m128d Mab_cd = _mm_sub_pd(p1, p2);
+  __m128d Pab_cd = _mm_add_pd(_mm_andnot_pd(sign, p1), _mm_andnot_pd(sign, p2));
+  p1 = _mm_mul_pd(Xbd, _mm_shuffle_pd(Yac, Yac, 1)); /* [bexcey, dexaey] */
+  p2 = _mm_mul_pd(_mm_shuffle_pd(Xac, Xac, 1), Ybd); /* [cexbey, aexdey] */
+  __m128d Mbc_da = _mm_sub_pd(p1, p2);
+  __m128d Pbc_da = _mm_add_pd(_mm_andnot_pd(sign, p1), _mm_andnot_pd(sign, p2));
+  p1 = _mm_mul_pd(_mm_unpacklo_pd(Xac, Xbd), _mm_unpackhi_pd(Yac, Ybd)); /* [aexcey, bexdey] */
+  p2 = _mm_mul_pd(_mm_unpackhi_pd(Xac, Xbd), _mm_unpacklo_pd(Yac, Ybd)); /* [cexaey, dexbey] */
+  __m128d Mac_bd = _mm_sub_pd(p1, p2);
+  __m128d Pac_bd = _mm_add_pd(_mm_andnot_pd(sign, p1), _mm_andnot_pd(sign, p2));
+  /* abc = (aez bc - bez ac) + cez ab, bcd = (bez cd - cez bd) + dez bc,
+   * cda = (cez da + dez ac) + aez cd, dab = (dez ab + aez bd) + bez da */
+  __m128d Zbc = _mm_shuffle_pd(Zab, Zcd, 1), Zda = _mm_shuffle_pd(Zcd, Zab, 1);
+  __m128d Mbc_cd = _mm_shuffle_pd(Mbc_da, Mab_cd, 2), Mab_bc = _mm_unpacklo_pd(Mab_cd, Mbc_da);
+  __m128d Mda_ab = _mm_shuffle_pd(Mbc_da, Mab_cd, 1), Mcd_da = _mm_unpackhi_pd(Mab_cd, Mbc_da);
+  __m128d abc_bcd = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(Zab, Mbc_cd), _mm_mul_pd(Zbc, Mac_bd)),
+                               _mm_mul_pd(Zcd, Mab_bc));
+  __m128d cda_dab = _mm_add_pd(_mm_add_pd(_mm_mul_pd(Zcd, Mda_ab), _mm_mul_pd(Zda, Mac_bd)),
+                               _mm_mul_pd(Zab, Mcd_da));
+  /* the lifts (aex aex + aey aey) + aez aez, as [alift, clift], [blift, dlift] */
+  __m128d Zac = _mm_unpacklo_pd(Zab, Zcd), Zbd = _mm_unpackhi_pd(Zab, Zcd);
+  __m128d Lac = _mm_add_pd(_mm_add_pd(_mm_mul_pd(Xac, Xac), _mm_mul_pd(Yac, Yac)), _mm_mul_pd(Zac, Zac));
+  __m128d Lbd = _mm_add_pd(_mm_add_pd(_mm_mul_pd(Xbd, Xbd), _mm_mul_pd(Ybd, Ybd)), _mm_mul_pd(Zbd, Zbd));
+  /* det = (dlift abc - clift dab) + (blift cda - alift bcd) */
+  __m128d q = _mm_sub_pd(_mm_mul_pd(_mm_shuffle_pd(Lbd, Lbd, 1), _mm_unpacklo_pd(abc_bcd, cda_dab)),
+                         _mm_mul_pd(_mm_shuffle_pd(Lac, Lac, 1), _mm_shuffle_pd(cda_dab, abc_bcd, 3)));
+  *detp = _mm_cvtsd_f64(_mm_add_sd(q, _mm_unpackhi_pd(q, q)));
+  /* perm = ((T1 + T2) + T3) + T4 with
+   * T1 = ((Pcd bezp + Pdb cezp) + Pbc dezp) alift, T2 = ((Pda cezp + Pac dezp) + Pcd aezp) blift,
+   * T3 = ((Pab dezp + Pbd aezp) + Pda bezp) clift, T4 = ((Pbc aezp + Pac bezp) + Pab cezp) dlift */
+  __m128d Zabp = _mm_andnot_pd(sign, Zab), Zbcp = _mm_andnot_pd(sign, Zbc);
+  __m128d Zcdp = _mm_andnot_pd(sign, Zcd), Zdap = _mm_andnot_pd(sign, Zda);
+  __m128d Pbd_ac = _mm_shuffle_pd(Pac_bd, Pac_bd, 1);
+  __m128d T12 = _mm_mul_pd(
+      _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_shuffle_pd(Pab_cd, Pbc_da, 3), Zbcp),
+                            _mm_mul_pd(Pbd_ac, Zcdp)),
+                 _mm_mul_pd(_mm_shuffle_pd(Pbc_da, Pab_cd, 2), Zdap)),
+      _mm_unpacklo_pd(Lac, Lbd));
+  __m128d T34 = _mm_mul_pd(
+      _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_unpacklo_pd(Pab_cd, Pbc_da), Zdap),
+                            _mm_mul_pd(Pbd_ac, Zabp)),
+                 _mm_mul_pd(_mm_shuffle_pd(Pbc_da, Pab_cd, 1), Zbcp)),
+      _mm_unpackhi_pd(Lac, Lbd));
+  __m128d pm = _mm_add_sd(T12, _mm_unpackhi_pd(T12, T12));
+  pm = _mm_add_sd(pm, T34);
+  pm = _mm_add_sd(pm, _mm_unpackhi_pd(T34, T34));
+  *permp = _mm_cvtsd_f64(pm);
+#else
+  vf_insphere_terms_scalar(a, b, c, d, e, detp, permp);
+#endif
+}
+
+void vf_insphere_terms_scalar(const double *a, const double *b, const double *c, const double *d,
+                              const double *e, double *detp, double *permp) {
+  double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
+  double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
+  double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
+  double aexbey = aex * bey, bexaey = bex * aey, ab = aexbey - bexaey;
+  double bexcey = bex * cey, cexbey = cex * bey, bc = bexcey - cexbey;
+  double cexdey = cex * dey, dexcey = dex * cey, cd = cexdey - dexcey;
+  double dexaey = dex * aey, aexdey = aex * dey, da = dexaey - aexdey;
+  double aexcey = aex * cey, cexaey = cex * aey, ac = aexcey - cexaey;
+  double bexdey = bex * dey, dexbey = dex * bey, bd = bexdey - dexbey;
+  double abc = aez * bc - bez * ac + cez * ab;
+  double bcd = bez * cd - cez * bd + dez * bc;
+  double cda = cez * da + dez * ac + aez * cd;
+  double dab = dez * ab + aez * bd + bez * da;
+  double alift = aex * aex + aey * aey + aez * aez;
+  double blift = bex * bex + bey * bey + bez * bez;
+  double clift = cex * cex + cey * cey + cez * cez;
+  double dlift = dex * dex + dey * dey + dez * dez;
+  double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  double aezp = fabs(aez), bezp = fabs(bez), cezp = fabs(cez), dezp = fabs(dez);
+  double aexbeyp = fabs(aexbey), bexaeyp = fabs(bexaey), bexceyp = fabs(bexcey);
+  double cexbeyp = fabs(cexbey), cexdeyp = fabs(cexdey), dexceyp = fabs(dexcey);
+  double dexaeyp = fabs(dexaey), aexdeyp = fabs(aexdey), aexceyp = fabs(aexcey);
+  double cexaeyp = fabs(cexaey), bexdeyp = fabs(bexdey), dexbeyp = fabs(dexbey);
+  double perm = ((cexdeyp + dexceyp) * bezp + (dexbeyp + bexdeyp) * cezp +
+                 (bexceyp + cexbeyp) * dezp) * alift +
+                ((dexaeyp + aexdeyp) * cezp + (aexceyp + cexaeyp) * dezp +
+                 (cexdeyp + dexceyp) * aezp) * blift +
+                ((aexbeyp + bexaeyp) * dezp + (bexdeyp + dexbeyp) * aezp +
+                 (dexaeyp + aexdeyp) * bezp) * clift +
+                ((bexceyp + cexbeyp) * aezp + (cexaeyp + aexceyp) * bezp +
+                 (aexbeyp + bexaeyp) * cezp) * dlift;
+  *detp = det;
+  *permp = perm;
+}
+
+void vf_insphere_terms(const double *a, const double *b, const double *c, const double *d,
+                       const double *e, double *det, double *perm) {
+  insphere_terms(a, b, c, d, e, det, perm);
+}
+
 int vf_insphere(vf_num *nm, const double *a, const double *b, const double *c,
                 const double *d, const double *e) {
   if (nm->filter_ok) {
-    double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
-    double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
-    double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
-    double aexbey = aex * bey, bexaey = bex * aey, ab = aexbey - bexaey;
-    double bexcey = bex * cey, cexbey = cex * bey, bc = bexcey - cexbey;
-    double cexdey = cex * dey, dexcey = dex * cey, cd = cexdey - dexcey;
-    double dexaey = dex * aey, aexdey = aex * dey, da = dexaey - aexdey;
-    double aexcey = aex * cey, cexaey = cex * aey, ac = aexcey - cexaey;
-    double bexdey = bex * dey, dexbey = dex * bey, bd = bexdey - dexbey;
-    double abc = aez * bc - bez * ac + cez * ab;
-    double bcd = bez * cd - cez * bd + dez * bc;
-    double cda = cez * da + dez * ac + aez * cd;
-    double dab = dez * ab + aez * bd + bez * da;
-    double alift = aex * aex + aey * aey + aez * aez;
-    double blift = bex * bex + bey * bey + bez * bez;
-    double clift = cex * cex + cey * cey + cez * cez;
-    double dlift = dex * dex + dey * dey + dez * dez;
-    double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-    double aezp = fabs(aez), bezp = fabs(bez), cezp = fabs(cez), dezp = fabs(dez);
-    double aexbeyp = fabs(aexbey), bexaeyp = fabs(bexaey), bexceyp = fabs(bexcey);
-    double cexbeyp = fabs(cexbey), cexdeyp = fabs(cexdey), dexceyp = fabs(dexcey);
-    double dexaeyp = fabs(dexaey), aexdeyp = fabs(aexdey), aexceyp = fabs(aexcey);
-    double cexaeyp = fabs(cexaey), bexdeyp = fabs(bexdey), dexbeyp = fabs(dexbey);
-    double perm = ((cexdeyp + dexceyp) * bezp + (dexbeyp + bexdeyp) * cezp +
-                   (bexceyp + cexbeyp) * dezp) * alift +
-                  ((dexaeyp + aexdeyp) * cezp + (aexceyp + cexaeyp) * dezp +
-                   (cexdeyp + dexceyp) * aezp) * blift +
-                  ((aexbeyp + bexaeyp) * dezp + (bexdeyp + dexbeyp) * aezp +
-                   (dexaeyp + aexdeyp) * bezp) * clift +
-                  ((bexceyp + cexbeyp) * aezp + (cexaeyp + aexceyp) * bezp +
-                   (aexbeyp + bexaeyp) * cezp) * dlift;
+    double det, perm;
+    insphere_terms(a, b, c, d, e, &det, &perm);
     double bound = VF_ISP_BOUND * perm + VF_SLACK;
     if (det > bound || -det > bound) {
       nm->n_filter[VF_P_INSPHERE]++;

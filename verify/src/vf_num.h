@@ -62,6 +62,13 @@ int vf_orient2d(vf_num *nm, const double *a, const double *b, const double *c, i
 int vf_incircle2d(vf_num *nm, const double *a, const double *b, const double *c,
                   const double *d, int i, int j);
 
+/* The determinant and permanent of vf_insphere's filter (its SSE2 code, and
+ * Shewchuk's scalar code it must equal bit for bit: for the tests). */
+void vf_insphere_terms(const double *a, const double *b, const double *c, const double *d,
+                       const double *e, double *det, double *perm);
+void vf_insphere_terms_scalar(const double *a, const double *b, const double *c, const double *d,
+                              const double *e, double *det, double *perm);
+
 /* Exact conversion: z = x * 2^-e for the common exponent e of vf_num_emin(). */
 int vf_num_emin(const double *const *vals, int n);
 void vf_num_mpz(mpz_t z, double x, int emin);

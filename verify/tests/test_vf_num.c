@@ -196,8 +196,36 @@ static void test_strtod(void) {
   CHECKF(bad == 0, "vf_strtod differs from strtod on %d of %d strings", bad, n);
 }
 
+/* vf_insphere's filter terms (SSE2) against Shewchuk's scalar code: the same
+ * bits, on random points of many magnitudes and signs, nearly cospherical
+ * ones and exact zeros among the coordinates. */
+static void test_insphere_terms(void) {
+  int bad = 0, n = 0;
+  for (int it = 0; it < 400000; it++, n++) {
+    double p[5][3];
+    double sc = pow(2.0, (double)(int)(rnd() * 200 - 100));
+    for (int i = 0; i < 5; i++)
+      for (int k = 0; k < 3; k++) {
+        double x = (rnd() - 0.5) * sc;
+        if (it % 7 == 0 && rnd() < 0.3) x = 0;
+        if (it % 11 == 0 && i > 0) x = p[0][k] + (rnd() - 0.5) * sc * 1e-12;
+        if (it % 13 == 0) x = ldexp(rnd() - 0.5, -1060 + (int)(rnd() * 30)); /* subnormal products */
+        p[i][k] = x;
+      }
+    double d1, m1, d2, m2;
+    vf_insphere_terms(p[0], p[1], p[2], p[3], p[4], &d1, &m1);
+    vf_insphere_terms_scalar(p[0], p[1], p[2], p[3], p[4], &d2, &m2);
+    if (memcmp(&d1, &d2, sizeof d1) || memcmp(&m1, &m2, sizeof m1)) {
+      if (bad < 5) fprintf(stderr, "insphere terms differ: det %a %a perm %a %a\n", d1, d2, m1, m2);
+      bad++;
+    }
+  }
+  CHECKF(bad == 0, "insphere filter terms differ from the scalar code on %d of %d inputs", bad, n);
+}
+
 int main(void) {
   test_strtod();
+  test_insphere_terms();
   vf_num nm;
   vf_num_init(&nm);
   /* conventions */
