@@ -214,10 +214,37 @@ static int check_fans(vf_state *st, vf_tedge_chunk *c, uint32_t u, uint32_t v, u
   return 0;
 }
 
-/* Edge uv with its ring c->e. */
-static int check_edge(vf_state *st, vf_tedge_chunk *c, uint32_t u, uint32_t v) {
-  const vf_mesh *m = st->mesh;
+/* The failure of a ring of ntets tets around uv winding more than once. Not
+ * inlined, nor is what follows: check_edge's common path then keeps no
+ * message buffers and saves few registers. */
+__attribute__((noinline)) static void wound_fail(vf_state *st, vf_tedge_chunk *c, uint32_t u,
+                                                 uint32_t v, uint32_t ntets) {
   char b1[128], b2[128];
+  c->c.wind_bad++;
+  vf_fail(&c->r, "the tets around edge %s %s wind around it more than once (%u tets)",
+          vf_pt(st, u, b1, sizeof b1), vf_pt(st, v, b2, sizeof b2), ntets);
+}
+
+/* Edge uv (k tets) when the walk from its first tet did not meet all k. */
+__attribute__((noinline)) static int more_tets(vf_state *st, vf_tedge_chunk *c, uint32_t u,
+                                               uint32_t v, uint32_t k, int closed) {
+  char b1[128], b2[128];
+  if (closed) {
+    c->c.star_split++;
+    vf_fail(&c->r, "edge %s %s: its %u tets form more than one ring", vf_pt(st, u, b1, sizeof b1),
+            vf_pt(st, v, b2, sizeof b2), k);
+    return 0;
+  }
+  c->c.nm_fans++;
+  if (st->opt->hull)
+    vf_fail(&c->r, "hull mode: the tets around edge %s %s form several fans",
+            vf_pt(st, u, b1, sizeof b1), vf_pt(st, v, b2, sizeof b2));
+  return check_fans(st, c, u, v, k);
+}
+
+/* Edge uv with its ring c->e. */
+static inline int check_edge(vf_state *st, vf_tedge_chunk *c, uint32_t u, uint32_t v) {
+  const vf_mesh *m = st->mesh;
   uint32_t k = c->e->k;
   if (k > c->scap) {
     uint8_t *s = vf_realloc(c->seen, 2 * (size_t)k, 1);
@@ -237,23 +264,10 @@ static int check_edge(vf_state *st, vf_tedge_chunk *c, uint32_t u, uint32_t v) {
   uint32_t ntets = (uint32_t)c->tets.n;
   /* each tet turns by less than half a turn: k <= 4 tets cannot close two
    * turns, k <= 2 cannot make one (the test is only needed above that) */
-  if (ntets > (closed ? 4u : 2u) && wound(&c->num, m, u, v, c->apex.v, n)) {
-    c->c.wind_bad++;
-    vf_fail(&c->r, "the tets around edge %s %s wind around it more than once (%u tets)",
-            vf_pt(st, u, b1, sizeof b1), vf_pt(st, v, b2, sizeof b2), ntets);
-  }
+  if (ntets > (closed ? 4u : 2u) && wound(&c->num, m, u, v, c->apex.v, n))
+    wound_fail(st, c, u, v, ntets);
   if (ntets == k) return 0;
-  if (closed) {
-    c->c.star_split++;
-    vf_fail(&c->r, "edge %s %s: its %u tets form more than one ring", vf_pt(st, u, b1, sizeof b1),
-            vf_pt(st, v, b2, sizeof b2), k);
-    return 0;
-  }
-  c->c.nm_fans++;
-  if (st->opt->hull)
-    vf_fail(&c->r, "hull mode: the tets around edge %s %s form several fans",
-            vf_pt(st, u, b1, sizeof b1), vf_pt(st, v, b2, sizeof b2));
-  return check_fans(st, c, u, v, k);
+  return more_tets(st, c, u, v, k, closed);
 }
 
 void vf_tedge_visit(void *arg, int chunk, uint32_t u, uint32_t v, const vf_edge_ring *e) {
