@@ -375,34 +375,37 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
     }
     tp->deg[u] = nn;
     c->nadj += nn;
-    /* bucket those entries by neighbour: stable, so every bucket is ascending */
-    for (uint32_t s = 0; s < nn; s++) c->cnt[s] = 0;
-    for (uint32_t e = 0; e < ne; e++) c->cnt[c->eslot[e]]++;
+    /* bucket those entries by neighbour: stable, so every bucket is ascending
+     * (the arrays in locals: the compiler would reload c's fields after
+     * every store into them) */
+    uint32_t *cnt = c->cnt, *off = c->off, *lt = c->lt, *big = c->big;
+    for (uint32_t s = 0; s < nn; s++) cnt[s] = 0;
+    for (uint32_t e = 0; e < ne; e++) cnt[eslot[e]]++;
     uint32_t sum = 0;
     for (uint32_t s = 0; s < nn; s++) {
-      c->off[s] = sum;
-      sum += c->cnt[s];
+      off[s] = sum;
+      sum += cnt[s];
     }
-    for (uint32_t e = 0; e < ne; e++) c->lt[c->off[c->eslot[e]]++] = c->ent[e];
+    for (uint32_t e = 0; e < ne; e++) lt[off[eslot[e]]++] = ent[e];
     /* the edges uw, w > u, in order of w */
     uint32_t nbig = 0, kmax = 0;
     for (uint32_t s = 0; s < nn; s++) {
-      if (c->nb[s] <= u) continue;
+      if (nb[s] <= u) continue;
       uint32_t p = nbig++;
-      while (p > 0 && c->nb[c->big[p - 1]] > c->nb[s]) {
-        c->big[p] = c->big[p - 1];
+      while (p > 0 && nb[big[p - 1]] > nb[s]) {
+        big[p] = big[p - 1];
         p--;
       }
-      c->big[p] = s;
-      if (c->cnt[s] > kmax) kmax = c->cnt[s];
+      big[p] = s;
+      if (cnt[s] > kmax) kmax = cnt[s];
     }
     if (reserve_edge(c, kmax)) {
       c->oom = 1;
       return;
     }
     for (uint32_t b = 0; b < nbig && !c->oom; b++) {
-      uint32_t s = c->big[b], k = c->cnt[s];
-      edge(cx, c, kc, u, c->nb[s], k, c->lt + c->off[s] - k, st, nn);
+      uint32_t s = big[b], k = cnt[s];
+      edge(cx, c, kc, u, nb[s], k, lt + off[s] - k, st, nn);
     }
   }
 }
@@ -424,17 +427,18 @@ static void csr_range(void *arg, size_t lo, size_t hi, int k) {
   uint32_t vlo = (uint32_t)lo, span = (uint32_t)(hi - lo), *off = tp->vtoff, *vtet = tp->vtet;
   uint8_t *vtl = tp->vtl;
   const uint8_t *ok = cs->ok;
+  const uint32_t *tet = m->tet, ntets = m->ntets; /* in locals: vtl's byte stores */
   (void)k;
   if (cs->pass == 0) {
-    for (uint32_t t = 0; t < m->ntets; t++) {
-      const uint32_t *v = m->tet + 4 * (size_t)t;
+    for (uint32_t t = 0; t < ntets; t++) {
+      const uint32_t *v = tet + 4 * (size_t)t;
       if (!ok[t]) continue;
       for (int q = 0; q < 4; q++)
         if (v[q] - vlo < span) off[v[q] + 2]++;
     }
   } else {
-    for (uint32_t t = 0; t < m->ntets; t++) {
-      const uint32_t *v = m->tet + 4 * (size_t)t;
+    for (uint32_t t = 0; t < ntets; t++) {
+      const uint32_t *v = tet + 4 * (size_t)t;
       if (!ok[t]) continue;
       for (int q = 0; q < 4; q++)
         if (v[q] - vlo < span) {
