@@ -96,7 +96,7 @@ typedef struct chunk {
   uint32_t *vnf;        /* triangles per vertex (range 0 writes tp->vnf) */
   uint32_t *sl;         /* per point v: sl[2v] = u + 1 when seen in u's star, sl[2v+1] its slot */
   uint32_t *nb, *slot, *cnt, *off, *lt, *big;
-  uint32_t *ent, *eslot;/* star entries of neighbours w > u (4 i + q) and their slots */
+  uint64_t *ent;        /* star entries of neighbours w > u: (slot << 32) | (4 i + q) */
   uint64_t *acc;        /* per slot, in the current edge: (sum << 32) + count of the tets holding it */
   uint32_t *h0;         /* per slot, in the current edge: the first tet holding it */
   const uint8_t *ul;    /* per star tet: the local index of u (tp->vtl of u) */
@@ -134,8 +134,11 @@ static int reserve_star(chunk *c, size_t ns) {
   size_t cap = 2 * ns + 16;
   if (grow(&c->nb, 4 * cap + 1) || grow(&c->slot, 4 * cap) || grow(&c->cnt, 4 * cap + 2) ||
       grow(&c->off, 4 * cap + 2) || grow(&c->lt, 4 * cap + 1) || grow(&c->big, 4 * cap + 1) ||
-      grow(&c->ent, 4 * cap + 1) || grow(&c->eslot, 4 * cap + 1) || grow(&c->h0, 4 * cap + 1))
+      grow(&c->h0, 4 * cap + 1))
     return -1;
+  uint64_t *ent = vf_realloc(c->ent, 4 * cap + 1, sizeof *ent);
+  if (!ent) return -1;
+  c->ent = ent;
   /* acc is all zero between edges: grown zeroed */
   uint64_t *acc = vf_zalloc(4 * cap + 1, sizeof *acc);
   if (!acc) return -1;
@@ -355,7 +358,8 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
      * local index of u in every star tet, and the entries of neighbours > u */
     static const uint8_t other[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
     uint32_t mark = u + 1, nn = 0, ne = 0;
-    uint32_t *sl = c->sl, *nb = c->nb, *slot = c->slot, *ent = c->ent, *eslot = c->eslot;
+    uint32_t *sl = c->sl, *nb = c->nb, *slot = c->slot;
+    uint64_t *ent = c->ent;
     const uint8_t *ulv = c->ul = tp->vtl + tp->vtoff[u];
     for (uint32_t i = 0; i < ns; i++) {
       const uint32_t *T = m->tet + 4 * (size_t)st[i];
@@ -368,8 +372,7 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
         nb[nn] = w;
         nn += isnew;
         slot[4 * i + q] = s2;
-        ent[ne] = 4 * i + q;
-        eslot[ne] = s2;
+        ent[ne] = (uint64_t)s2 << 32 | (4 * i + q);
         ne += w > u;
       }
     }
@@ -380,13 +383,13 @@ static void star_range(void *arg, size_t lo, size_t hi, int kc) {
      * every store into them) */
     uint32_t *cnt = c->cnt, *off = c->off, *lt = c->lt, *big = c->big;
     for (uint32_t s = 0; s < nn; s++) cnt[s] = 0;
-    for (uint32_t e = 0; e < ne; e++) cnt[eslot[e]]++;
+    for (uint32_t e = 0; e < ne; e++) cnt[ent[e] >> 32]++;
     uint32_t sum = 0;
     for (uint32_t s = 0; s < nn; s++) {
       off[s] = sum;
       sum += cnt[s];
     }
-    for (uint32_t e = 0; e < ne; e++) lt[off[eslot[e]]++] = ent[e];
+    for (uint32_t e = 0; e < ne; e++) lt[off[ent[e] >> 32]++] = (uint32_t)ent[e];
     /* the edges uw, w > u, in order of w */
     uint32_t nbig = 0, kmax = 0;
     for (uint32_t s = 0; s < nn; s++) {
@@ -582,7 +585,6 @@ out:
     free(c->lt);
     free(c->big);
     free(c->ent);
-    free(c->eslot);
     free(c->acc);
     free(c->h0);
     free(c->sx);
