@@ -215,34 +215,50 @@ int vf_cmp_point_bits(uint64_t ha, const double *a, uint64_t hb, const double *b
 int vf_sort_points_bits(const double *xyz, uint32_t n, const uint32_t *tie, uint32_t *ord,
                         uint64_t *keys) {
   uint64_t *key = vf_alloc((size_t)n + 1, sizeof(uint64_t)), *tk = vf_alloc((size_t)n + 1, sizeof(uint64_t));
+  uint64_t *hk = vf_alloc((size_t)n + 1, sizeof(uint64_t));
   uint32_t *tv = vf_alloc((size_t)n + 1, sizeof(uint32_t));
-  if (!key || !tk || !tv) {
+  if (!key || !tk || !hk || !tv) {
     free(key);
     free(tk);
+    free(hk);
     free(tv);
     return -1;
   }
   for (uint32_t i = 0; i < n; i++) {
     key[i] = point_hash(xyz + 3 * (size_t)i);
+    hk[i] = key[i] >> 31;
     ord[i] = i;
   }
-  vf_sort_kv(key, ord, n, UINT64_MAX, tk, tv);
-  /* runs of equal hashes (bit-identical points, or rare collisions): order by
-   * bits, then tie-break, by insertion (runs are short) */
+  /* The radix sort on the hashes' top 33 bits (three 11-bit passes, not six),
+   * the whole hashes gathered in that order: the runs sharing those bits are
+   * ordered by the insertion below, which compares the whole hash first, so
+   * the order is that of the whole hashes. Such runs are as rare as equal
+   * hashes of different points, the hash being uniform. */
+  vf_sort_kv(hk, ord, n, UINT64_MAX >> 31, tk, tv);
+  free(hk);
+  for (uint32_t i = 0; i < n; i++) tk[i] = key[ord[i]];
+  uint64_t *t = key;
+  key = tk;
+  tk = t;
+  /* runs of equal top bits (bit-identical points, or rare collisions): order
+   * by hash, then bits, then tie-break, by insertion (runs are short) */
   for (size_t i = 0; i < n;) {
     size_t j = i + 1;
-    while (j < n && key[j] == key[i]) j++;
+    while (j < n && key[j] >> 31 == key[i] >> 31) j++;
     for (size_t a = i + 1; a < j; a++) {
       uint32_t x = ord[a];
+      uint64_t kx = key[a];
       size_t b = a;
       while (b > i) {
-        int c = vf_cmp_point_bits(key[i], xyz + 3 * (size_t)ord[b - 1], key[i], xyz + 3 * (size_t)x);
+        int c = vf_cmp_point_bits(key[b - 1], xyz + 3 * (size_t)ord[b - 1], kx, xyz + 3 * (size_t)x);
         uint32_t ty = tie ? tie[ord[b - 1]] : ord[b - 1], tx = tie ? tie[x] : x;
         if (c < 0 || (c == 0 && ty < tx)) break;
         ord[b] = ord[b - 1];
+        key[b] = key[b - 1];
         b--;
       }
       ord[b] = x;
+      key[b] = kx;
     }
     i = j;
   }

@@ -223,8 +223,46 @@ static void test_insphere_terms(void) {
   CHECKF(bad == 0, "insphere filter terms differ from the scalar code on %d of %d inputs", bad, n);
 }
 
+/* vf_sort_points_bits: the points in the one order by (hash, bits, tie), bit-identical
+ * copies together, each key the point's own hash (that of a sort of one point). */
+static void test_sort_points(void) {
+  enum { N = 20000 };
+  static double p[3 * N];
+  static uint32_t ord[N], tie[N];
+  static uint64_t key[N];
+  for (int i = 0; i < N; i++) {
+    for (int k = 0; k < 3; k++) p[3 * i + k] = (double)(int)(rnd() * 40) / 8; /* many copies */
+    if (i % 5 == 0) p[3 * i] = rnd();
+    tie[i] = (uint32_t)(N - 1 - i);
+  }
+  int bad = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    const uint32_t *t = pass ? tie : NULL;
+    CHECK(vf_sort_points_bits(p, N, t, ord, key) == 0);
+    static uint8_t seen[N];
+    memset(seen, 0, sizeof seen);
+    for (int i = 0; i < N; i++) {
+      if (ord[i] >= N || seen[ord[i]]++) bad++;
+      if (i % 97 == 0) { /* the key is the point's hash */
+        uint32_t o1;
+        uint64_t k1;
+        CHECK(vf_sort_points_bits(p + 3 * (size_t)ord[i], 1, NULL, &o1, &k1) == 0);
+        bad += k1 != key[i];
+      }
+      if (i == 0) continue;
+      int c = vf_cmp_point_bits(key[i - 1], p + 3 * (size_t)ord[i - 1], key[i], p + 3 * (size_t)ord[i]);
+      uint32_t ta = t ? t[ord[i - 1]] : ord[i - 1], tb = t ? t[ord[i]] : ord[i];
+      if (c > 0 || (c == 0 && ta >= tb)) bad++;
+      if (c != 0 && !memcmp(p + 3 * (size_t)ord[i - 1], p + 3 * (size_t)ord[i], 3 * sizeof(double)))
+        bad++; /* equal points, different keys */
+    }
+  }
+  CHECKF(bad == 0, "vf_sort_points_bits: %d entries out of order", bad);
+}
+
 int main(void) {
   test_strtod();
+  test_sort_points();
   test_insphere_terms();
   vf_num nm;
   vf_num_init(&nm);
