@@ -18,8 +18,8 @@ static size_t slot(uint32_t a, uint32_t b, uint32_t c, size_t cap) {
 
 static size_t next_slot(size_t j, size_t cap) { return j + 1 == cap ? 0 : j + 1; }
 
-/* A slot is 4 words: the key's three, then the value (CT_NONE empty, CT_TOMB
- * deleted), so that a probe reads one cache line. */
+/* A slot is 4 words: the key's three, then the value (CT_NONE empty), so
+ * that a probe reads one cache line. */
 #define SLOT(h, j) ((h)->slot + 4 * (j))
 
 static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
@@ -28,7 +28,7 @@ static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
   for (size_t i = 0; i < ncap; i++) k[4 * i + 3] = CT_NONE;
   for (size_t i = 0; i < h->cap; i++) {
     const uint32_t *q = SLOT(h, i);
-    if (q[3] >= CT_TOMB) continue;
+    if (q[3] == CT_NONE) continue;
     size_t j = slot(q[0], q[1], q[2], ncap);
     while (k[4 * j + 3] != CT_NONE) j = next_slot(j, ncap);
     memcpy(k + 4 * j, q, 4 * sizeof(uint32_t));
@@ -36,38 +36,30 @@ static cdt3_status rehash(cdt3_ctx *ctx, ct_hash *h, size_t ncap) {
   core_free(ctx, h->slot);
   h->slot = k;
   h->cap = ncap;
-  h->used = h->n;
   return CDT3_OK;
 }
 
 cdt3_status ct_hash_reserve(cdt3_ctx *ctx, ct_hash *h, size_t n) {
-  if (10 * (h->used + n) <= 7 * h->cap) return CDT3_OK;
+  if (10 * (h->n + n) <= 7 * h->cap) return CDT3_OK;
   if (h->n + n > ((size_t)1 << 31)) return core_error(ctx, CDT3_ELIMIT, "too many hash keys");
   size_t ncap = 2 * (h->n + n);
   return rehash(ctx, h, ncap < 64 ? 64 : ncap);
 }
 
 cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint32_t c, uint32_t val) {
-  /* at most 7/10 of the slots used (live or tombstones); a rebuild leaves
-   * the live keys at half the slots: probes stay short while the table
-   * takes 1.4 to 2 slots per key */
+  /* at most 7/10 of the slots hold keys; a rebuild leaves them at half the
+   * slots: probes stay short while the table takes 1.4 to 2 slots per key */
   cdt3_status r = ct_hash_reserve(ctx, h, 1);
   if (r) return r;
-  size_t j = slot(a, b, c, h->cap), tomb = SIZE_MAX;
+  size_t j = slot(a, b, c, h->cap);
   for (;; j = next_slot(j, h->cap)) {
     uint32_t *q = SLOT(h, j);
     if (q[3] == CT_NONE) break;
-    if (q[3] == CT_TOMB) {
-      if (tomb == SIZE_MAX) tomb = j;
-      continue;
-    }
     if (q[0] == a && q[1] == b && q[2] == c) {
       q[3] = val;
       return CDT3_OK;
     }
   }
-  if (tomb != SIZE_MAX) j = tomb;
-  else h->used++;
   uint32_t *q = SLOT(h, j);
   q[0] = a, q[1] = b, q[2] = c, q[3] = val;
   h->n++;
@@ -79,23 +71,35 @@ uint32_t ct_hash_get(const ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
   for (size_t j = slot(a, b, c, h->cap);; j = next_slot(j, h->cap)) {
     const uint32_t *q = SLOT(h, j);
     if (q[3] == CT_NONE) return CT_NONE;
-    if (q[3] == CT_TOMB) continue;
     if (q[0] == a && q[1] == b && q[2] == c) return q[3];
   }
 }
 
+/* Deletion without tombstones (backward shift): the invariant of linear
+ * probing is that every key sits in its home slot or after it with no empty
+ * slot between. The gap left at slot i is filled by the first later key of
+ * the run whose home is not cyclically in (i, k] (k: its slot), which then
+ * keeps the invariant; its own slot becomes the gap, until the run ends. So
+ * a table's probes never grow with deletions, and it is rebuilt only when
+ * its keys grow. */
 void ct_hash_del(ct_hash *h, uint32_t a, uint32_t b, uint32_t c) {
   if (!h->cap) return;
-  for (size_t j = slot(a, b, c, h->cap);; j = next_slot(j, h->cap)) {
-    uint32_t *q = SLOT(h, j);
+  size_t i = slot(a, b, c, h->cap);
+  for (;; i = next_slot(i, h->cap)) {
+    const uint32_t *q = SLOT(h, i);
     if (q[3] == CT_NONE) return;
-    if (q[3] == CT_TOMB) continue;
-    if (q[0] == a && q[1] == b && q[2] == c) {
-      q[3] = CT_TOMB;
-      h->n--;
-      return;
-    }
+    if (q[0] == a && q[1] == b && q[2] == c) break;
   }
+  for (size_t k = next_slot(i, h->cap);; k = next_slot(k, h->cap)) {
+    const uint32_t *q = SLOT(h, k);
+    if (q[3] == CT_NONE) break;
+    size_t home = slot(q[0], q[1], q[2], h->cap);
+    if (i <= k ? (i < home && home <= k) : (i < home || home <= k)) continue;
+    memcpy(SLOT(h, i), q, 4 * sizeof(uint32_t));
+    i = k;
+  }
+  SLOT(h, i)[3] = CT_NONE;
+  h->n--;
 }
 
 void ct_hash_free(cdt3_ctx *ctx, ct_hash *h) {
@@ -109,7 +113,7 @@ void ct_hash_clear(cdt3_ctx *ctx, ct_hash *h) {
     return;
   }
   for (size_t i = 0; i < h->cap; i++) SLOT(h, i)[3] = CT_NONE;
-  h->n = h->used = 0;
+  h->n = 0;
 }
 
 static void *dup(cdt3_ctx *ctx, const void *src, size_t n, cdt3_status *st) {

@@ -39,11 +39,12 @@
 /* ---------------------------------------------------------------- tools */
 
 /* Open-addressing hash from a key of three 32-bit words to a value
- * (< CT_TOMB): linear probing, tombstones, any capacity; rebuilt when 7/10
- * of the slots are used, to twice the live keys. */
+ * (< CT_TOMB): linear probing, deletion by backward shift (no tombstones),
+ * any capacity; rebuilt when its keys would fill 7/10 of the slots, to
+ * twice the keys. */
 typedef struct ct_hash {
-  uint32_t *slot; /* 4 per slot: the key's 3 words, the value (CT_NONE empty, CT_TOMB deleted) */
-  size_t cap, n, used;
+  uint32_t *slot; /* 4 per slot: the key's 3 words, the value (CT_NONE empty) */
+  size_t cap, n;
 } ct_hash;
 
 cdt3_status ct_hash_put(cdt3_ctx *ctx, ct_hash *h, uint32_t a, uint32_t b, uint32_t c, uint32_t val);
