@@ -53,12 +53,9 @@ void seg_state_free(seg_state *st) {
   core_free(ctx, st->cand);
   core_free(ctx, st->cav);
   core_free(ctx, st->ring);
-  core_free(ctx, st->tstamp);
-  core_free(ctx, st->vstamp);
-  core_free(ctx, st->tmask);
-  core_free(ctx, st->vmask);
+  core_free(ctx, st->tm);
+  core_free(ctx, st->vm);
   core_free(ctx, st->circ);
-  core_free(ctx, st->tcirc);
   memset(st, 0, sizeof *st);
 }
 
@@ -175,23 +172,29 @@ cdt3_status seg_acute_vertices(const plc_prep *pp, uint8_t **out) {
 static cdt3_status stamps_fit(seg_state *st) {
   segdt *d = st->dt;
   size_t nt = segdt_ntet_slots(d), nv = (size_t)segdt_nverts(d) + 1;
-  if (nt > st->cap_tstamp) {
-    size_t old = st->cap_tstamp;
-    if (core_grow(st->ctx, (void **)&st->tstamp, &st->cap_tstamp, nt, sizeof(uint32_t)))
-      return CDT3_ELIMIT;
-    memset(st->tstamp + old, 0, (st->cap_tstamp - old) * sizeof(uint32_t));
+  if (nt > st->cap_tm) {
+    size_t old = st->cap_tm;
+    if (core_grow(st->ctx, (void **)&st->tm, &st->cap_tm, nt, sizeof *st->tm)) return CDT3_ELIMIT;
+    for (size_t t = old; t < st->cap_tm; t++) st->tm[t] = (struct seg_tmark){0, NONE, 0};
   }
-  if (nv > st->cap_vstamp) {
-    size_t old = st->cap_vstamp;
-    if (core_grow(st->ctx, (void **)&st->vstamp, &st->cap_vstamp, nv, sizeof(uint32_t)))
-      return CDT3_ELIMIT;
-    memset(st->vstamp + old, 0, (st->cap_vstamp - old) * sizeof(uint32_t));
+  if (nv > st->cap_vm) {
+    size_t old = st->cap_vm;
+    if (core_grow(st->ctx, (void **)&st->vm, &st->cap_vm, nv, sizeof *st->vm)) return CDT3_ELIMIT;
+    for (size_t v = old; v < st->cap_vm; v++) st->vm[v] = (struct seg_vmark){0, 0};
   }
   if (++st->epoch == 0) { /* wrapped: clear */
-    memset(st->tstamp, 0, st->cap_tstamp * sizeof(uint32_t));
+    for (size_t t = 0; t < st->cap_tm; t++) st->tm[t].stamp = 0;
     st->epoch = 1;
   }
   return CDT3_OK;
+}
+
+/* A fresh vertex epoch (vm[].stamp), cleared when it wraps. */
+static void vepoch_next(seg_state *st) {
+  if (++st->vepoch == 0) {
+    for (size_t v = 0; v < st->cap_vm; v++) st->vm[v].stamp = 0;
+    st->vepoch = 1;
+  }
 }
 
 static cdt3_status tets_push(seg_state *st, uint32_t t) {
@@ -199,7 +202,7 @@ static cdt3_status tets_push(seg_state *st, uint32_t t) {
       core_grow(st->ctx, (void **)&st->tets, &st->cap_tets, st->ntets + 1, sizeof(uint32_t)))
     return CDT3_ELIMIT;
   st->tets[st->ntets++] = t;
-  st->tstamp[t] = st->epoch;
+  st->tm[t].stamp = st->epoch;
   return CDT3_OK;
 }
 
@@ -221,7 +224,7 @@ static cdt3_status star(seg_state *st, uint32_t v) {
     for (int i = 0; i < 4; i++) {
       if (i == c) continue; /* the face opposite v does not contain it */
       uint32_t n = segdt_adj(d, t, i);
-      if (st->tstamp[n] != st->epoch && tets_push(st, n)) return CDT3_ELIMIT;
+      if (st->tm[n].stamp != st->epoch && tets_push(st, n)) return CDT3_ELIMIT;
     }
   }
   return CDT3_OK;
@@ -250,7 +253,7 @@ static cdt3_status has_edge(seg_state *st, uint32_t a, uint32_t b, int *yes, uin
     for (int i = 0; i < 4; i++) {
       if (i == c) continue; /* the face opposite a does not contain it */
       uint32_t n = segdt_adj(d, t, i);
-      if (st->tstamp[n] == st->epoch) continue;
+      if (st->tm[n].stamp == st->epoch) continue;
       if (corner_of(segdt_tet(d, n), b) >= 0) {
         *yes = 1, *where = n;
         return CDT3_OK;
@@ -446,7 +449,7 @@ static cdt3_status crossing_tets(seg_state *st, uint32_t a, uint32_t b) {
     const uint32_t *tv = segdt_tet(d, t);
     for (int i = 0; i < 4; i++) {
       uint32_t nb = segdt_adj(d, t, i);
-      if (st->tstamp[nb] == st->epoch || corner_of(segdt_tet(d, nb), inf) >= 0 || !face_met(d, tv, i, a, b)) continue;
+      if (st->tm[nb].stamp == st->epoch || corner_of(segdt_tet(d, nb), inf) >= 0 || !face_met(d, tv, i, a, b)) continue;
       if (tets_push(st, nb)) return CDT3_ELIMIT;
     }
   }
@@ -469,7 +472,7 @@ static cdt3_status cav_push(seg_state *st, uint32_t t) {
   if (st->ncav == st->cap_cav && core_grow(st->ctx, (void **)&st->cav, &st->cap_cav, st->ncav + 1, sizeof(uint32_t)))
     return CDT3_ELIMIT;
   st->cav[st->ncav++] = t;
-  st->tstamp[t] = st->epoch;
+  st->tm[t].stamp = st->epoch;
   return CDT3_OK;
 }
 
@@ -551,13 +554,13 @@ static void circ_of(const segdt *d, uint32_t t, struct seg_circ *r) {
 }
 
 /* Tet t's entry of the circumsphere cache (st->circ), made when missing or
- * stale. Slot t owns entry tcirc[t] (NONE: none yet), so the cache holds at
+ * stale. Slot t owns entry tm[t].circ (NONE: none yet), so the cache holds at
  * most one entry per slot and a slot reused for another tet overwrites its
  * own; the entry is current when its vertices are the slot's. */
 static cdt3_status circ_get(seg_state *st, uint32_t t, const struct seg_circ **out) {
   const segdt *d = st->dt;
   const uint32_t *tv = segdt_tet(d, t);
-  uint32_t j = st->tcirc[t];
+  uint32_t j = st->tm[t].circ;
   if (j != NONE) {
     struct seg_circ *r = st->circ + j;
     if (r->v[0] != tv[0] || r->v[1] != tv[1] || r->v[2] != tv[2] || r->v[3] != tv[3]) circ_of(d, t, r);
@@ -567,7 +570,7 @@ static cdt3_status circ_get(seg_state *st, uint32_t t, const struct seg_circ **o
   if (st->ncirc == st->cap_circ &&
       core_grow(st->ctx, (void **)&st->circ, &st->cap_circ, st->ncirc + 1, sizeof *st->circ))
     return CDT3_ELIMIT;
-  st->tcirc[t] = (uint32_t)st->ncirc;
+  st->tm[t].circ = (uint32_t)st->ncirc;
   struct seg_circ *r = st->circ + st->ncirc++;
   circ_of(d, t, r);
   *out = r;
@@ -690,7 +693,7 @@ static void ring_masks(const seg_state *st, uint32_t t, int ia, int ib, int want
   int k = 0;
   while (k == ia || k == ib) k++;
   for (uint32_t n = 0; n <= segdt_ntet_slots(d); n++) {
-    uint32_t mk = st->tstamp[cur] == st->epoch ? st->tmask[cur] : 0;
+    uint32_t mk = st->tm[cur].stamp == st->epoch ? st->tm[cur].mask : 0;
     *all &= mk, *any |= mk;
     if (!*all && !want_any) return;
     /* cross the face opposite k (it holds a and b); in the next tet, cross
@@ -758,19 +761,6 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
   uint32_t pid = segdt_nverts(d), inf = segdt_inf(d);
   for (int c = 0; c < m; c++) cnt[c] = enc[c] = 0;
   cdt3_status s = stamps_fit(st);
-  if (!s && st->cap_tmask < st->cap_tstamp &&
-      core_grow(st->ctx, (void **)&st->tmask, &st->cap_tmask, st->cap_tstamp, sizeof(uint16_t)))
-    s = CDT3_ELIMIT;
-  if (!s && st->cap_vmask < st->cap_vstamp &&
-      core_grow(st->ctx, (void **)&st->vmask, &st->cap_vmask, st->cap_vstamp, sizeof(uint16_t)))
-    s = CDT3_ELIMIT;
-  if (!s && st->cap_tcirc < st->cap_tstamp) {
-    size_t old = st->cap_tcirc;
-    if (core_grow(st->ctx, (void **)&st->tcirc, &st->cap_tcirc, st->cap_tstamp, sizeof(uint32_t)))
-      s = CDT3_ELIMIT;
-    else
-      memset(st->tcirc + old, 0xff, (st->cap_tcirc - old) * sizeof(uint32_t)); /* NONE: no entry */
-  }
   if (s) return s;
   cand_xyz cx;
   cand_xyz_fill(&cx, cand, 0, m);
@@ -779,16 +769,16 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     uint32_t t = st->tets[k];
     uint32_t mk;
     if ((s = conflict_mask(st, t, cand, &cx, 0, m, pid, &mk))) break;
-    st->tstamp[t] = st->epoch, st->tmask[t] = (uint16_t)mk;
+    st->tm[t].stamp = st->epoch, st->tm[t].mask = (uint16_t)mk;
     if (mk) s = cav_push(st, t);
   }
   for (size_t k = 0; !s && k < st->ncav; k++)
     for (int f = 0; !s && f < 4; f++) {
       uint32_t n = segdt_adj(d, st->cav[k], f);
-      if (st->tstamp[n] == st->epoch) continue;
+      if (st->tm[n].stamp == st->epoch) continue;
       uint32_t mk;
       if ((s = conflict_mask(st, n, cand, &cx, 0, m, pid, &mk))) break;
-      st->tstamp[n] = st->epoch, st->tmask[n] = (uint16_t)mk;
+      st->tm[n].stamp = st->epoch, st->tm[n].mask = (uint16_t)mk;
       if (mk) s = cav_push(st, n);
     }
   if (s) return s;
@@ -796,7 +786,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
   uint32_t a = st->sub->ab[2 * (size_t)i], b = st->sub->ab[2 * (size_t)i + 1], va = 0, vb = 0;
   for (size_t k = 0; k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
-    uint32_t mk = st->tmask[st->cav[k]];
+    uint32_t mk = st->tm[st->cav[k]].mask;
     for (int c = 0; c < 4; c++) {
       if (t[c] == a) va |= mk;
       if (t[c] == b) vb |= mk;
@@ -804,30 +794,27 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
   }
   for (int c = 0; c < m; c++) cnt[c] = !(va >> c & 1) + !(vb >> c & 1);
   /* Every subsegment that is an edge of a tet of the union: both ends are
-   * vertices of the union (listed once each in st->cand, marked in vstamp,
-   * vmask the candidates whose cavity they are vertices of), and some tet
+   * vertices of the union (listed once each in st->cand, marked in vm,
+   * their masks the candidates whose cavity they are vertices of), and some tet
    * around it is in the union (else its masks are 0 and it counts nothing).
    * Each is taken from its lower end, around its edge from the tet
    * ct_seg_edge finds (its hint, or a star walk when that is gone). One
    * whose ends are not both vertices of candidate c's cavity counts nothing
    * for c. */
   uint32_t all = (uint32_t)((1u << m) - 1), rest = all & ~1u;
-  if (++st->vepoch == 0) {
-    memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
-    st->vepoch = 1;
-  }
+  vepoch_next(st);
   st->ncand = 0;
   for (size_t k = 0; !s && k < st->ncav; k++) {
     const uint32_t *t = segdt_tet(d, st->cav[k]);
-    uint16_t mk = st->tmask[st->cav[k]];
+    uint16_t mk = st->tm[st->cav[k]].mask;
     for (int ix = 0; !s && ix < 4; ix++) {
       uint32_t x = t[ix];
       if (x == inf) continue;
-      if (st->vstamp[x] == st->vepoch) {
-        st->vmask[x] |= mk;
+      if (st->vm[x].stamp == st->vepoch) {
+        st->vm[x].mask |= mk;
         continue;
       }
-      st->vstamp[x] = st->vepoch, st->vmask[x] = mk;
+      st->vm[x].stamp = st->vepoch, st->vm[x].mask = mk;
       if ((s = core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t)))) break;
       st->cand[st->ncand++] = x;
     }
@@ -840,9 +827,9 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
       uint32_t x = st->cand[k];
       for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
         uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
-        if (y < x || j == i || st->vstamp[y] != st->vepoch) continue;
-        int on0 = st->vmask[x] & st->vmask[y] & 1;
-        if (pass == 0 ? !on0 : on0 || !(st->vmask[x] & rest) || !(st->vmask[y] & rest)) continue;
+        if (y < x || j == i || st->vm[y].stamp != st->vepoch) continue;
+        int on0 = st->vm[x].mask & st->vm[y].mask & 1;
+        if (pass == 0 ? !on0 : on0 || !(st->vm[x].mask & rest) || !(st->vm[y].mask & rest)) continue;
         subseg_costs(st, j, x, y, cand, pass == 0 ? all : rest, want_enc, cnt, enc);
       }
     }
@@ -909,17 +896,14 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
    * boundary, so both ends are neighbours of q now. */
   if ((s = stamps_fit(st)) || (s = star(st, q))) return s;
   uint32_t inf = segdt_inf(d);
-  if (++st->vepoch == 0) {
-    memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
-    st->vepoch = 1;
-  }
+  vepoch_next(st);
   st->ncand = 0;
   for (size_t k = 0; k < st->ntets; k++) {
     const uint32_t *t = segdt_tet(d, st->tets[k]);
     for (int c = 0; c < 4; c++) {
       uint32_t x = t[c];
-      if (x == inf || x == q || st->vstamp[x] == st->vepoch) continue;
-      st->vstamp[x] = st->vepoch;
+      if (x == inf || x == q || st->vm[x].stamp == st->vepoch) continue;
+      st->vm[x].stamp = st->vepoch;
       if (core_grow(st->ctx, (void **)&st->cand, &st->cap_cand, st->ncand + 1, sizeof(uint32_t)))
         return CDT3_ELIMIT;
       st->cand[st->ncand++] = x;
@@ -930,7 +914,7 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
     for (uint32_t e = ct_seg_first(st->sub, x); !s && e != NONE; e = st->sub->next[e]) {
       uint32_t j = e / 2, y = st->sub->ab[2 * (size_t)j + 1 - e % 2];
       /* each pair once; both ends must neighbour q */
-      if (y < x || st->vstamp[y] != st->vepoch || (st->sub->flags[j] & (CT_SEG_DEAD | CT_SEG_QUEUED)))
+      if (y < x || st->vm[y].stamp != st->vepoch || (st->sub->flags[j] & (CT_SEG_DEAD | CT_SEG_QUEUED)))
         continue;
       int yes;
       s = sub_is_edge(st, j, &yes);
@@ -969,17 +953,14 @@ static cdt3_status recover_one(seg_state *st, uint32_t i, int first_pass) {
   const double *A = XYZ(a), *B = XYZ(b);
   uint32_t inf = segdt_inf(d), ref = NONE;
   double best = 2;
-  /* Each vertex once (vstamp): a repeat would decide nothing new. */
-  if (++st->vepoch == 0) {
-    memset(st->vstamp, 0, st->cap_vstamp * sizeof(uint32_t));
-    st->vepoch = 1;
-  }
+  /* Each vertex once (vm stamps): a repeat would decide nothing new. */
+  vepoch_next(st);
   for (size_t k = 0; k < st->ntets; k++) {
     const uint32_t *t = segdt_tet(d, st->tets[k]);
     for (int c = 0; c < 4; c++) {
       uint32_t v = t[c];
-      if (v == a || v == b || v == inf || st->vstamp[v] == st->vepoch) continue;
-      st->vstamp[v] = st->vepoch;
+      if (v == a || v == b || v == inf || st->vm[v].stamp == st->vepoch) continue;
+      st->vm[v].stamp = st->vepoch;
       const double *V = XYZ(v);
       if (pred_point_segment(V, A, B) == PRED_PS_INTERIOR)
         return seg_fail(st, i, "passes through", v);

@@ -31,6 +31,15 @@ typedef struct seg_policy {
   uint64_t max_steiner; /* --max-steiner on this phase's points (0: none) */
 } seg_policy;
 
+struct seg_tmark {
+  uint32_t stamp, circ;
+  uint16_t mask;
+};
+struct seg_vmark {
+  uint32_t stamp;
+  uint16_t mask;
+};
+
 /* Phase 2's working state (for callers that drive the splits themselves, as
  * classic does; the pipeline calls seg_recover). */
 typedef struct seg_state {
@@ -50,23 +59,26 @@ typedef struct seg_state {
   uint64_t rechecked;           /* subsegments destroyed by an insertion and recovered again */
   uint64_t alternative;         /* splits not at the rule's point: another candidate leaves fewer missing */
   core_rng rng;
-  /* scratch: tet and vertex marks (marked = stamp equals the epoch) */
+  /* scratch: tets and vertices found */
   uint32_t *tets, *cand;
   size_t ntets, cap_tets, ncand, cap_cand;
   /* scratch for choosing a split point: a would-be cavity, an edge ring */
   uint32_t *cav, *ring;
   size_t ncav, cap_cav, cap_ring;
-  uint32_t *tstamp, *vstamp;
-  size_t cap_tstamp, cap_vstamp;
-  uint16_t *tmask;  /* per tet slot: split candidates it conflicts with (valid in the current epoch) */
-  uint16_t *vmask;  /* per vertex: split candidates whose cavity it is a vertex of (valid in vepoch) */
-  size_t cap_tmask, cap_vmask;
-  /* The circumspheres conflict_mask computed, kept across splits: slot t
-   * owns entry circ[tcirc[t]] (tcirc[t] = NONE: none), which holds the tet
-   * whose vertices it records (circ_get, segrec.c). */
+  /* Per tet slot, together so that one cache line serves a tet's mark, its
+   * candidate mask and its circumsphere entry: stamp (marked when it equals
+   * epoch), mask (split candidates it conflicts with, valid when marked),
+   * circ (the circumsphere conflict_mask computed, kept across splits: slot
+   * t owns entry circ[tm[t].circ], NONE: none, which holds the tet whose
+   * vertices it records; circ_get, segrec.c). */
+  struct seg_tmark *tm;
+  size_t cap_tm;
+  /* Per vertex: stamp (marked when it equals vepoch) and mask (split
+   * candidates whose cavity it is a vertex of, valid when marked). */
+  struct seg_vmark *vm;
+  size_t cap_vm;
   struct seg_circ *circ;
-  uint32_t *tcirc;
-  size_t ncirc, cap_circ, cap_tcirc;
+  size_t ncirc, cap_circ;
   uint32_t epoch, vepoch;
 } seg_state;
 
