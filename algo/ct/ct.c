@@ -167,7 +167,7 @@ cdt3_status ct_seg_add(cdt3_ctx *ctx, ct_segs *G, uint32_t a, uint32_t b, uint32
     if (core_grow(ctx, (void **)&G->ab, &c1, need, 2 * sizeof(uint32_t)) ||
         core_grow(ctx, (void **)&G->seg, &c2, need, sizeof(uint32_t)) ||
         core_grow(ctx, (void **)&G->flags, &c3, need, 1) ||
-        core_grow(ctx, (void **)&G->next, &c4, need, 2 * sizeof(uint32_t)) ||
+        core_grow(ctx, (void **)&G->link, &c4, need, 2 * sizeof(ct_seg_link)) ||
         core_grow(ctx, (void **)&G->tet, &c5, need, sizeof(uint32_t)))
       return CDT3_ENOMEM;
     size_t c = c1 < c2 ? c1 : c2;
@@ -189,9 +189,9 @@ cdt3_status ct_seg_add(cdt3_ctx *ctx, ct_segs *G, uint32_t a, uint32_t b, uint32
   G->seg[i] = seg;
   G->flags[i] = 0;
   G->tet[i] = CT_NONE;
-  G->next[2 * (size_t)i] = G->head[a];
+  G->link[2 * (size_t)i] = (ct_seg_link){G->head[a], b};
   G->head[a] = 2 * i;
-  G->next[2 * (size_t)i + 1] = G->head[b];
+  G->link[2 * (size_t)i + 1] = (ct_seg_link){G->head[b], a};
   G->head[b] = 2 * i + 1;
   if (id) *id = i;
   return CDT3_OK;
@@ -201,8 +201,8 @@ void ct_seg_kill(ct_segs *G, uint32_t i) {
   if (G->flags[i] & CT_SEG_DEAD) return;
   for (int side = 0; side < 2; side++) {
     uint32_t v = G->ab[2 * (size_t)i + side], *p = &G->head[v];
-    while (*p != 2 * i + (uint32_t)side) p = &G->next[*p];
-    *p = G->next[2 * (size_t)i + side];
+    while (*p != 2 * i + (uint32_t)side) p = &G->link[*p].next;
+    *p = G->link[2 * (size_t)i + side].next;
   }
   uint32_t a = G->ab[2 * (size_t)i], b = G->ab[2 * (size_t)i + 1];
   ct_hash_del(&G->h, a < b ? a : b, a < b ? b : a, 0);
@@ -213,7 +213,7 @@ static void segs_free(cdt3_ctx *ctx, ct_segs *G) {
   core_free(ctx, G->ab);
   core_free(ctx, G->seg);
   core_free(ctx, G->flags);
-  core_free(ctx, G->next);
+  core_free(ctx, G->link);
   core_free(ctx, G->tet);
   core_free(ctx, G->head);
   ct_hash_free(ctx, &G->h);
@@ -226,7 +226,7 @@ static cdt3_status segs_copy(cdt3_ctx *ctx, const ct_segs *s, ct_segs *d) {
   d->ab = dup(ctx, s->ab, 2 * s->cap * sizeof(uint32_t), &st);
   d->seg = dup(ctx, s->seg, s->cap * sizeof(uint32_t), &st);
   d->flags = dup(ctx, s->flags, s->cap, &st);
-  d->next = dup(ctx, s->next, 2 * s->cap * sizeof(uint32_t), &st);
+  d->link = dup(ctx, s->link, 2 * s->cap * sizeof(ct_seg_link), &st);
   d->tet = dup(ctx, s->tet, s->cap * sizeof(uint32_t), &st);
   d->head = dup(ctx, s->head, s->cap_head * sizeof(uint32_t), &st);
   memset(&d->h, 0, sizeof d->h);

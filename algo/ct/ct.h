@@ -80,13 +80,19 @@ enum {
   CT_SEG_WORK = 4   /* bits from here up belong to the phase at work */
 };
 
+/* An entry of a vertex's list of live subsegments: the next entry and the
+ * subsegment's other end, side by side so that a walk reads both at once. */
+typedef struct ct_seg_link {
+  uint32_t next, other;
+} ct_seg_link;
+
 typedef struct ct_segs {
   uint32_t n;
   size_t cap;
   uint32_t *ab;   /* 2 per subsegment */
   uint32_t *seg;  /* prepared segment it lies on */
   uint8_t *flags; /* CT_SEG_* */
-  uint32_t *next; /* 2 per subsegment: next list entry 2j+side of ab[0], of ab[1] */
+  ct_seg_link *link; /* 2 per subsegment: list entries 2j+side of ab[0], of ab[1] */
   uint32_t *tet;  /* per subsegment: a tet of T that held it when last found, or
                      CT_NONE (a hint: ct_seg_edge checks it before use) */
   uint32_t *head; /* per vertex: first list entry 2i+side, CT_NONE */
@@ -102,12 +108,14 @@ void ct_seg_kill(ct_segs *G, uint32_t i);
 static inline uint32_t ct_seg_find(const ct_segs *G, uint32_t a, uint32_t b) {
   return a < b ? ct_hash_get(&G->h, a, b, 0) : ct_hash_get(&G->h, b, a, 0);
 }
-/* First list entry (2i + side) of vertex v's live subsegments, CT_NONE: none.
- * The next one is G->next[entry]; the other end of entry e is
- * G->ab[2 * (e / 2) + 1 - e % 2]. */
+/* First list entry e = 2i + side of vertex v's live subsegments (i the
+ * subsegment, e / 2), CT_NONE: none. The next one is ct_seg_next, the other
+ * end of i ct_seg_other (= G->ab[2 * (e / 2) + 1 - e % 2]). */
 static inline uint32_t ct_seg_first(const ct_segs *G, uint32_t v) {
   return v < G->cap_head ? G->head[v] : CT_NONE;
 }
+static inline uint32_t ct_seg_next(const ct_segs *G, uint32_t e) { return G->link[e].next; }
+static inline uint32_t ct_seg_other(const ct_segs *G, uint32_t e) { return G->link[e].other; }
 
 /* ---------------------------------------------------------------- subfaces */
 

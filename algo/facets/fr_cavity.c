@@ -494,8 +494,8 @@ static fr_res glue(fr_state *st, work *w) {
   for (size_t k = 0; k < w->newv.n; k++) {
     uint32_t x = w->newv.a[k];
     if (x == DT_INF) continue;
-    for (uint32_t e = ct_seg_first(G, x); e != CT_NONE; e = G->next[e]) {
-      uint32_t j = e / 2, y = G->ab[2 * (size_t)j + 1 - e % 2];
+    for (uint32_t e = ct_seg_first(G, x); e != CT_NONE; e = ct_seg_next(G, e)) {
+      uint32_t j = e / 2, y = ct_seg_other(G, e);
       if (y < x || !fr_vis(st, y) || ct_has_edge(st->c, x, y)) continue;
       if (ct_push(ctx, &st->missing, j)) return FR_ERROR;
       st->n.glue_lost++;

@@ -325,8 +325,8 @@ static cdt3_status insert_filled(fr_state *st, const double *p, uint32_t *q) {
     for (size_t k = 0; !r && k < newv.n; k++) {
       uint32_t x = newv.a[k];
       if (x == DT_INF) continue;
-      for (uint32_t e = ct_seg_first(&st->c->segs, x); !r && e != CT_NONE; e = st->c->segs.next[e]) {
-        uint32_t j = e / 2, y = st->c->segs.ab[2 * (size_t)j + 1 - e % 2];
+      for (uint32_t e = ct_seg_first(&st->c->segs, x); !r && e != CT_NONE; e = ct_seg_next(&st->c->segs, e)) {
+        uint32_t j = e / 2, y = ct_seg_other(&st->c->segs, e);
         if (y < x || !fr_vis(st, y)) continue;
         if (!ct_has_edge(st->c, x, y)) r = ct_push(ctx, &st->missing, j);
       }

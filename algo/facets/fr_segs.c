@@ -179,8 +179,8 @@ cdt3_status fr_check_lost(fr_state *st, uint32_t q) {
   for (size_t k = 0; k < nb->n; k++) {
     uint32_t x = nb->a[k];
     if (x >= G->cap_head) continue;
-    for (uint32_t e = G->head[x]; e != CT_NONE; e = G->next[e]) {
-      uint32_t j = e / 2, y = G->ab[2 * (size_t)j + 1 - e % 2];
+    for (uint32_t e = G->head[x]; e != CT_NONE; e = ct_seg_next(G, e)) {
+      uint32_t j = e / 2, y = ct_seg_other(G, e);
       if (y < x || !fr_vis(st, y)) continue;
       if (!ct_has_edge(st->c, x, y) && (r = ct_push(st->ctx, &st->missing, j))) return r;
     }

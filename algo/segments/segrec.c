@@ -825,8 +825,8 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     if (pass == 1 && !(m > 1 && (cnt[0] || (want_enc && enc[0] && 1 < nprim)))) break;
     for (size_t k = 0; k < st->ncand; k++) {
       uint32_t x = st->cand[k];
-      for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = st->sub->next[h]) {
-        uint32_t j = h / 2, y = st->sub->ab[2 * (size_t)j + 1 - h % 2];
+      for (uint32_t h = ct_seg_first(st->sub, x); h != NONE; h = ct_seg_next(st->sub, h)) {
+        uint32_t j = h / 2, y = ct_seg_other(st->sub, h);
         if (y < x || j == i || st->vm[y].stamp != st->vepoch) continue;
         int on0 = st->vm[x].mask & st->vm[y].mask & 1;
         if (pass == 0 ? !on0 : on0 || !(st->vm[x].mask & rest) || !(st->vm[y].mask & rest)) continue;
@@ -911,8 +911,8 @@ static cdt3_status split_at(seg_state *st, uint32_t i, const double *p, uint32_t
   }
   for (size_t k = 0; !s && k < st->ncand; k++) {
     uint32_t x = st->cand[k];
-    for (uint32_t e = ct_seg_first(st->sub, x); !s && e != NONE; e = st->sub->next[e]) {
-      uint32_t j = e / 2, y = st->sub->ab[2 * (size_t)j + 1 - e % 2];
+    for (uint32_t e = ct_seg_first(st->sub, x); !s && e != NONE; e = ct_seg_next(st->sub, e)) {
+      uint32_t j = e / 2, y = ct_seg_other(st->sub, e);
       /* each pair once; both ends must neighbour q */
       if (y < x || st->vm[y].stamp != st->vepoch || (st->sub->flags[j] & (CT_SEG_DEAD | CT_SEG_QUEUED)))
         continue;

@@ -99,8 +99,8 @@ static inline int dt_check(const segdt *d, const seg_state *st, const char *what
     uint32_t a = pp->seg[2 * s], b = pp->seg[2 * s + 1], cur = a, steps = 0, prev = PLC_NONE;
     while (cur != b && steps++ <= st->sub->n) {
       uint32_t nxt = PLC_NONE;
-      for (uint32_t e = st->sub->head[cur]; e != PLC_NONE; e = st->sub->next[e]) {
-        uint32_t j = e / 2, y = st->sub->ab[2 * j + 1 - e % 2];
+      for (uint32_t e = st->sub->head[cur]; e != PLC_NONE; e = ct_seg_next(st->sub, e)) {
+        uint32_t j = e / 2, y = ct_seg_other(st->sub, e);
         if (!(st->sub->flags[j] & CT_SEG_DEAD) && st->sub->seg[j] == s && y != prev) nxt = y;
       }
       if (nxt == PLC_NONE) break;
