@@ -167,6 +167,25 @@ cdt3_status seg_acute_vertices(const plc_prep *pp, uint8_t **out) {
 
 /* ------------------------------------------------------------ mesh queries */
 
+/* A cache hint: the walks below are bound by memory latency, and loads
+ * requested together overlap. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SEG_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define SEG_PREFETCH(p) ((void)0)
+#endif
+
+/* Requests the marks and vertices of tet t's four neighbours, which the
+ * growth of a cavity reads when it reaches t. */
+static void prefetch_nbrs(const seg_state *st, uint32_t t) {
+  const segdt *d = st->dt;
+  for (int i = 0; i < 4; i++) {
+    uint32_t n = segdt_adj(d, t, i);
+    SEG_PREFETCH(st->tm + n);
+    SEG_PREFETCH(segdt_tet(d, n));
+  }
+}
+
 /* Stamps: a tet (vertex) is marked in the current epoch when its stamp
  * equals st->epoch. */
 static cdt3_status stamps_fit(seg_state *st) {
@@ -772,7 +791,8 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
     st->tm[t].stamp = st->epoch, st->tm[t].mask = (uint16_t)mk;
     if (mk) s = cav_push(st, t);
   }
-  for (size_t k = 0; !s && k < st->ncav; k++)
+  for (size_t k = 0; !s && k < st->ncav; k++) {
+    if (k + 1 < st->ncav) prefetch_nbrs(st, st->cav[k + 1]);
     for (int f = 0; !s && f < 4; f++) {
       uint32_t n = segdt_adj(d, st->cav[k], f);
       if (st->tm[n].stamp == st->epoch) continue;
@@ -781,6 +801,7 @@ static cdt3_status split_costs(seg_state *st, uint32_t i, const double (*cand)[3
       st->tm[n].stamp = st->epoch, st->tm[n].mask = (uint16_t)mk;
       if (mk) s = cav_push(st, n);
     }
+  }
   if (s) return s;
   /* The halves: is an end of i a vertex of the candidate's cavity? */
   uint32_t a = st->sub->ab[2 * (size_t)i], b = st->sub->ab[2 * (size_t)i + 1], va = 0, vb = 0;
