@@ -12,7 +12,8 @@ the bases it applies to, seeded):
              abx strictly Delaunay: the 2-2 flip to cdx (tets and .face rows
              rewritten; the facet is tiled again, cdx is strictly not
              Delaunay): D (S when cd runs along a segment beside its Steiner
-             point a or b: the search path then walks cd)
+             point a or b: the search path then walks cd); F or D when a, b,
+             c, d are not coplanar (the new subfaces leave the facet's surface)
   off        a Steiner point moved off its carrier by 1e-6 of the model's
              size (along the axis that leaves its segment or facet most):
              S for a segment point, F for a facet point
@@ -146,7 +147,13 @@ def e_flip(m, rng, segs):
         w.tets[t1], w.tets[others[0]] = n1, n2
         w.faces[r1], w.faces[r2] = [c, d, a], [c, d, b]
         # D; or S when the new diagonal cd runs along a segment beside one of
-        # its Steiner points (a or b): the walk of a foreign mesh takes cd
+        # its Steiner points (a or b): the walk of a foreign mesh takes cd.
+        # When a, b, c, d are not coplanar (a facet whose vertices are not),
+        # the new subfaces also leave the surface F measures the facet by
+        # (one triangulation of it), unless merging within the tolerance took
+        # both tilings: F, else D (or S as above).
+        if orient(m, a, b, c, d) != 0:
+            return w, "flip %d-%d to %d-%d (not coplanar)" % (a, b, c, d), {"D", "F", "S"}
         return w, "flip %d-%d to %d-%d" % (a, b, c, d), {"D", "S"}
     return None
 
