@@ -205,56 +205,47 @@ static unsigned digits8(const char *s, uint64_t *v) {
   return nd;
 }
 
-int vf_text_uints(vf_text *t, long long *out, int n) {
-  /* le holds '\n', '#' or the NUL after the data: neither a digit nor a
-   * separator, so the scans stop there by themselves; the buffer's padding
-   * makes the 8-byte loads safe */
-  const char *s = t->p, *le = t->le;
-  for (int i = 0; i < n; i++) {
-    while (is_sep(*s)) s++;
-    static const uint64_t p10[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
-    uint64_t v, w;
-    unsigned nd = digits8(s, &v);
-    if (nd == 0) return 0;
-    s += nd;
-    if (nd == 8) { /* up to 7 more digits; longer numbers go the general way */
-      unsigned nw = digits8(s, &w);
-      if (nw == 8) return 0;
-      v = v * p10[nw] + w;
-      s += nw;
-    }
-    if (s < le && !is_sep(*s)) return 0;
-    out[i] = (long long)v;
-  }
-  while (is_sep(*s)) s++;
-  if (s < le) return 0;
-  t->p = (char *)(uintptr_t)s;
-  return 1;
-}
-
-int vf_text_uints_row(vf_text *t, long long *out, int n) {
-  /* the buffer's NUL after the data is no digit, separator or '\n': a line
-   * not complete in the buffer fails below, and the padding makes the 8-byte
-   * loads safe */
-  const char *s = t->buf + t->pos;
+/* n plain unsigned decimals (up to 15 digits each) from s, each followed by
+ * a separator or a stop ('\n', '#' or the buffer's NUL: neither a digit nor
+ * a separator, so the scans stop there by themselves; the buffer's padding
+ * makes the 8-byte loads safe): their values in out[0..n) and the position
+ * after them and the separators that follow, or NULL (a longer number, or
+ * another token: the general getters then decide). */
+static const char *plain_uints(const char *s, long long *out, int n) {
   static const uint64_t p10[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
   for (int i = 0; i < n; i++) {
     while (is_sep(*s)) s++;
     uint64_t v, w;
     unsigned nd = digits8(s, &v);
-    if (nd == 0) return 0;
+    if (nd == 0) return NULL;
     s += nd;
-    if (nd == 8) {
+    if (nd == 8) { /* up to 7 more digits; longer numbers go the general way */
       unsigned nw = digits8(s, &w);
-      if (nw == 8) return 0;
+      if (nw == 8) return NULL;
       v = v * p10[nw] + w;
       s += nw;
     }
-    if (!is_sep(*s) && *s != '\n') return 0;
+    if (!is_sep(*s) && *s != '\n' && *s != '#' && *s != '\0') return NULL;
     out[i] = (long long)v;
   }
   while (is_sep(*s)) s++;
-  if (*s != '\n') return 0;
+  return s;
+}
+
+int vf_text_uints(vf_text *t, long long *out, int n) {
+  /* le holds '\n', '#' or the NUL after the data, and [p, le) none of them
+   * but a NUL in the data, which stops the scan before le: refused */
+  const char *s = plain_uints(t->p, out, n);
+  if (!s || s < t->le) return 0;
+  t->p = (char *)(uintptr_t)s;
+  return 1;
+}
+
+int vf_text_uints_row(vf_text *t, long long *out, int n) {
+  /* a line not complete in the buffer ends at the NUL after the data: no
+   * '\n', refused */
+  const char *s = plain_uints(t->buf + t->pos, out, n);
+  if (!s || *s != '\n') return 0;
   /* digits and separators only up to its '\n': no '#', not blank, so
    * vf_text_next would stop at this line, and vf_text_uints read it so */
   t->pos = (size_t)(s - t->buf) + 1;
