@@ -161,7 +161,7 @@ static cdt3_status vec_copy(cdt3_ctx *ctx, const ct_vec *src, ct_vec *dst) {
 
 cdt3_status ct_seg_add(cdt3_ctx *ctx, ct_segs *G, uint32_t a, uint32_t b, uint32_t seg, uint32_t *id) {
   size_t need = (size_t)G->n + 1;
-  if (G->n >= CT_TOMB / 2 - 1) return core_error(ctx, CDT3_ELIMIT, "too many subsegments");
+  if (G->n >= CT_NONE / 2 - 1) return core_error(ctx, CDT3_ELIMIT, "too many subsegments");
   if (need > G->cap) {
     size_t c1 = G->cap, c2 = G->cap, c3 = G->cap, c4 = G->cap, c5 = G->cap;
     if (core_grow(ctx, (void **)&G->ab, &c1, need, 2 * sizeof(uint32_t)) ||
@@ -264,7 +264,7 @@ cdt3_status ct_surf_reserve(ct *c, size_t n) {
 cdt3_status ct_surf_add(ct *c, uint32_t f, uint32_t a, uint32_t b, uint32_t cc, uint32_t *id) {
   ct_surf *S = &c->surf;
   cdt3_ctx *ctx = c->ctx;
-  if (S->n >= CT_TOMB - 1) return core_error(ctx, CDT3_ELIMIT, "too many subfaces");
+  if (S->n >= CT_NONE - 1) return core_error(ctx, CDT3_ELIMIT, "too many subfaces");
   const uint32_t e[3][2] = {{a, b}, {b, cc}, {cc, a}};
   for (int k = 0; k < 3; k++)
     if (ct_hash_get(&S->edge, f, e[k][0], e[k][1]) != CT_NONE) {

@@ -34,14 +34,13 @@
 #include "prep.h"
 
 #define CT_NONE UINT32_MAX
-#define CT_TOMB (CT_NONE - 1)
 
 /* ---------------------------------------------------------------- tools */
 
-/* Open-addressing hash from a key of three 32-bit words to a value
- * (< CT_TOMB): linear probing, deletion by backward shift (no tombstones),
- * any capacity; rebuilt when its keys would fill 7/10 of the slots, to
- * twice the keys. */
+/* Open-addressing hash from a key of three 32-bit words to a value (< CT_NONE,
+ * which marks an empty slot): linear probing, deletion by backward shift (no
+ * tombstones), any capacity; rebuilt when its keys would fill 7/10 of the
+ * slots, to twice the keys. */
 typedef struct ct_hash {
   uint32_t *slot; /* 4 per slot: the key's 3 words, the value (CT_NONE empty) */
   size_t cap, n;

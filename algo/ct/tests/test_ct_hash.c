@@ -33,7 +33,7 @@ int main(void) {
         if (ref[k] != CT_NONE) live--;
         ref[k] = CT_NONE;
       } else {
-        uint32_t v = below(CT_TOMB);
+        uint32_t v = below(CT_NONE);
         REQUIRE(ct_hash_put(ctx, &h, k, k * 7 + 1, k % 5, v) == CDT3_OK);
         if (ref[k] == CT_NONE) live++;
         ref[k] = v;
