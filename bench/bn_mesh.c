@@ -789,9 +789,8 @@ static int parse_opts(int argc, char **argv, mesh_run *m, int *use_tetgen, const
     } else if (!strcmp(a, "--threads") || !strcmp(a, "--verify-jobs") || !strcmp(a, "--verify-threads")) {
       uint64_t t;
       if (bn_parse_u64(v, &t) || t < 1 || t > 64) return bn_fail(2, "%s takes an integer from 1 to 64", a);
-      *(!strcmp(a, "--threads") ? &m->threads : !strcmp(a, "--verify-jobs") ? &m->verify_jobs
-                                                                            : &m->verify_threads) = (int)t;
-      i++;
+      int *dst = a[2] == 't' ? &m->threads : a[9] == 'j' ? &m->verify_jobs : &m->verify_threads;
+      *dst = (int)t, i++;
     } else if (!strcmp(a, "--repeat")) {
       uint64_t n;
       if (bn_parse_u64(v, &n) || n < 1 || n > BN_MESH_MAXREP)
